@@ -1,0 +1,113 @@
+# The shared shape of an afford package. A package's CMakeLists.txt reads:
+#
+#   project(afford_thing CXX)
+#   find_package(afford_cmake REQUIRED)
+#   afford_package(DEPENDS afford_dataset Eigen3)     # find_package()s them, once
+#   afford_library(afford_thing SOURCES src/a.cpp LIBRARIES afford_dataset::afford_dataset)
+#   afford_executable(afford_thing_tool SOURCES ... LIBRARIES ...)
+#   afford_add_gtest(test_thing SOURCES test/test_thing.cpp LIBRARIES afford_thing)
+#   afford_install_package()                          # Config file + exported targets
+#
+# Other packages then find_package(afford_thing) and link afford_thing::afford_thing.
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(_AFFORD_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
+get_filename_component(_AFFORD_CMAKE_INCLUDE_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../include" ABSOLUTE)
+
+macro(afford_package)
+  cmake_parse_arguments(_AP "" "" "DEPENDS" ${ARGN})
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  if(NOT CMAKE_CXX_STANDARD)
+    set(CMAKE_CXX_STANDARD 17)
+  endif()
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  option(AFFORD_WARNINGS "Build with -Wall -Wextra" ON)
+  set(AFFORD_PACKAGE_DEPENDS ${_AP_DEPENDS})
+  foreach(_dep IN LISTS _AP_DEPENDS)
+    find_package(${_dep} REQUIRED)
+  endforeach()
+  if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+  endif()
+endmacro()
+
+# Warnings for our own code (never for generated code, see afford_interfaces.cmake).
+function(afford_target_warnings target)
+  if(AFFORD_WARNINGS)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  endif()
+endfunction()
+
+function(afford_library name)
+  cmake_parse_arguments(_AL "" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
+  add_library(${name} SHARED ${_AL_SOURCES})
+  add_library(${PROJECT_NAME}::${name} ALIAS ${name})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${name} PUBLIC ${_AL_LIBRARIES} PRIVATE ${_AL_PRIVATE_LIBRARIES})
+  afford_target_warnings(${name})
+  install(TARGETS ${name} EXPORT ${PROJECT_NAME}Targets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include")
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY AFFORD_${PROJECT_NAME}_EXPORTED ${name})
+endfunction()
+
+function(afford_executable name)
+  cmake_parse_arguments(_AE "NO_INSTALL" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${_AE_SOURCES})
+  target_link_libraries(${name} PRIVATE ${_AE_LIBRARIES})
+  afford_target_warnings(${name})
+  if(NOT _AE_NO_INSTALL)
+    install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endfunction()
+
+# A GoogleTest binary whose tests ctest discovers one by one, so colcon's summary names them.
+# Tests find the real data through afford_testing/cad120.hpp ($AFFORD_CAD120_DIR at run time, else
+# ../shared/cad120 beside the workspace, compiled in here). DEFINITIONS are added as compile
+# definitions (e.g. the path of a binary under test: AFFORD_BIN="$<TARGET_FILE:afford>").
+function(afford_add_gtest name)
+  cmake_parse_arguments(_AT "" "TIMEOUT" "SOURCES;LIBRARIES;DEFINITIONS" ${ARGN})
+  if(DEFINED BUILD_TESTING AND NOT BUILD_TESTING)
+    return()
+  endif()
+  if(NOT _AT_TIMEOUT)
+    set(_AT_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${_AT_SOURCES})
+  target_link_libraries(${name} PRIVATE ${_AT_LIBRARIES} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE "${_AFFORD_CMAKE_INCLUDE_DIR}")
+  # colcon's build dirs sit at <ws>/build/<pkg>; the data sits beside the workspace.
+  get_filename_component(_data "${CMAKE_BINARY_DIR}/../../../shared/cad120" ABSOLUTE)
+  target_compile_definitions(${name} PRIVATE AFFORD_DEFAULT_CAD120_DIR="${_data}" ${_AT_DEFINITIONS})
+  afford_target_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_AT_TIMEOUT})
+endfunction()
+
+# Writes <pkg>Config.cmake and the exported targets so other packages find_package() this one.
+function(afford_install_package)
+  get_property(_targets GLOBAL PROPERTY AFFORD_${PROJECT_NAME}_EXPORTED)
+  set(_cfgdir "${CMAKE_INSTALL_DATADIR}/${PROJECT_NAME}/cmake")
+  if(_targets)
+    install(EXPORT ${PROJECT_NAME}Targets NAMESPACE ${PROJECT_NAME}:: DESTINATION ${_cfgdir})
+  else()
+    file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/${PROJECT_NAME}Targets.cmake" "# no targets\n")
+    install(FILES "${CMAKE_CURRENT_BINARY_DIR}/${PROJECT_NAME}Targets.cmake" DESTINATION ${_cfgdir})
+  endif()
+  configure_file("${_AFFORD_CMAKE_DIR}/afford_package_config.cmake.in"
+    "${CMAKE_CURRENT_BINARY_DIR}/${PROJECT_NAME}Config.cmake" @ONLY)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/${PROJECT_NAME}Config.cmake" DESTINATION ${_cfgdir})
+endfunction()

@@ -1,0 +1,38 @@
+// The label maps: the one place that knows the names and order of sub-activities, affordances
+// and high-level activities (SPEC §5; the order of labels/classmap.txt and labels/affmap.txt that
+// the released features use, 0-based here, 1-based in the files).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace afford::dataset {
+
+inline constexpr int kNumSubActivities = 10;
+inline constexpr int kNumAffordances = 12;
+inline constexpr int kNumActivities = 10;
+
+// classmap.txt order. "cleaning" is the paper's "scrubbing".
+inline constexpr std::array<std::string_view, kNumSubActivities> kSubActivityNames = {
+    "reaching", "moving", "pouring", "eating", "drinking",
+    "opening",  "placing", "closing", "null",  "cleaning"};
+
+// affmap.txt order. "cleanable"/"cleaner" are the paper's "scrubbable"/"scrubber". The shipped
+// labeling also has "eatable", which has no index here (see labels.cpp for how it is handled).
+inline constexpr std::array<std::string_view, kNumAffordances> kAffordanceNames = {
+    "movable",   "stationary", "reachable", "pourable",  "pourto",    "containable",
+    "drinkable", "openable",   "placeable", "closeable", "cleanable", "cleaner"};
+
+// High-level activities: the CAD-120 folder names, in the order of CAD120.mat's Yhigh.keySet.
+inline constexpr std::array<std::string_view, kNumActivities> kActivityNames = {
+    "arranging_objects", "cleaning_objects", "having_meal",     "making_cereal",
+    "microwaving_food",  "picking_objects",  "stacking_objects", "taking_food",
+    "taking_medicine",   "unstacking_objects"};
+
+std::optional<int> sub_activity_index(std::string_view name);  // nullopt for an unknown name
+std::optional<int> affordance_index(std::string_view name);
+// Accepts folder names and the short names of activityLabel.txt (cereal, takeout, ...).
+std::optional<int> activity_index(std::string_view name);
+
+}  // namespace afford::dataset

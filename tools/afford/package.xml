@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>afford_tools</name>
+  <version>0.1.0</version>
+  <description>The afford command line: offline jobs (evaluate, train, label, segment, featurize, simulate, bench) and the runtime verbs ROS 2 users know (topic, service, param, node, lifecycle, component, launch).</description>
+  <maintainer email="dev@afford.invalid">afford developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>afford_cmake</buildtool_depend>
+  <export><build_type>cmake</build_type></export>
+</package>

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages the afford workspace needs to build, test and run.
+# Idempotent: when every package is present it only checks and returns (no apt-get update).
+# Every package of the project adds what it needs to PACKAGES below, nowhere else.
+set -euo pipefail
+
+PACKAGES=(
+  # build tools: colcon with the extensions our commands use (Debian has no common-extensions)
+  cmake g++ make pkg-config git
+  colcon python3-colcon-core python3-colcon-cmake python3-colcon-test-result
+  python3-colcon-package-selection python3-colcon-parallel-executor python3-colcon-defaults
+  python3-colcon-output python3-colcon-library-path python3-colcon-bash python3-colcon-metadata
+  python3-colcon-recursive-crawl python3-colcon-ros  # colcon-ros: package.xml declares dependencies
+  # DDS: Fast DDS and its IDL code generator (fastddsgen needs a JRE)
+  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
+  # second DDS vendor, for the cross-vendor interoperability test
+  cyclonedds-dev cyclonedds-tools
+  # math, vision, point clouds, optimisation, data files
+  libeigen3-dev libopencv-dev libpcl-dev libglpk-dev glpk-utils libmatio-dev libyaml-cpp-dev
+  # command line, tests, benchmarks
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+if [[ "${1:-}" == "--list" ]]; then printf '%s\n' "${PACKAGES[@]}"; exit 0; fi
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
+  echo "usage: tools/setup.sh [--list]"
+  echo "Installs the Debian 12 packages afford needs (as root). --list prints them and exits."
+  exit 0
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "setup: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+if [[ $(id -u) -ne 0 ]]; then
+  echo "setup: missing packages: ${missing[*]}" >&2
+  echo "setup: run as root (sudo tools/setup.sh) to install them" >&2
+  exit 1
+fi
+
+echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"
