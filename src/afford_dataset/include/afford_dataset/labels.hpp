@@ -24,11 +24,22 @@ inline constexpr std::array<std::string_view, kNumAffordances> kAffordanceNames 
     "movable",   "stationary", "reachable", "pourable",  "pourto",    "containable",
     "drinkable", "openable",   "placeable", "closeable", "cleanable", "cleaner"};
 
-// High-level activities: the CAD-120 folder names, in the order of CAD120.mat's Yhigh.keySet.
+// High-level activities: the CAD-120 folder names, in the order of CAD120.mat's Yhigh.keySet
+// (labels 1..10 there), which is the alphabetical order of the short names below, not of the
+// folder names.
 inline constexpr std::array<std::string_view, kNumActivities> kActivityNames = {
-    "arranging_objects", "cleaning_objects", "having_meal",     "making_cereal",
-    "microwaving_food",  "picking_objects",  "stacking_objects", "taking_food",
-    "taking_medicine",   "unstacking_objects"};
+    "picking_objects",  "making_cereal",     "cleaning_objects",  "having_meal",
+    "taking_medicine",  "microwaving_food",  "arranging_objects", "stacking_objects",
+    "taking_food",      "unstacking_objects"};
+
+// The short names of activityLabel.txt and Yhigh.keySet, same order as kActivityNames.
+inline constexpr std::array<std::string_view, kNumActivities> kActivityShortNames = {
+    "bending", "cereal",    "cleaning", "eating", "medicine",
+    "microwave", "placing", "stacking", "takeout", "unstacking"};
+
+// The affordance name of the shipped labels that has no index in affmap.txt (SPEC §5). Readers
+// map it to kUnlabeled (video.hpp) and report how often they did.
+inline constexpr std::string_view kEatable = "eatable";
 
 std::optional<int> sub_activity_index(std::string_view name);  // nullopt for an unknown name
 std::optional<int> affordance_index(std::string_view name);

@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.16)
+project(afford_dataset VERSION 0.1.0 LANGUAGES CXX)
+find_package(afford_cmake REQUIRED)
+afford_package()
+
+# libmatio reads and writes the MATLAB v5 files; zlib inflates the two bulk variables (X, Xt)
+# directly because matio's per-cell decoding is ~15x slower than zlib (mat_bulk_reader.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(ZLIB REQUIRED)
+
+afford_library(afford_dataset
+  SOURCES
+    src/labels.cpp
+    src/mat_bulk_reader.cpp
+    src/mat_read.cpp
+    src/mat_write.cpp
+    src/text_format.cpp
+    src/label_files.cpp
+    src/folds.cpp
+    src/summary.cpp
+  PRIVATE_LIBRARIES PkgConfig::MATIO ZLIB::ZLIB)
+
+afford_add_gtest(test_afford_dataset
+  SOURCES
+    test/test_labels.cpp
+  LIBRARIES afford_dataset)
+
+afford_install_package()
