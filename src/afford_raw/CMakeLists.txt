@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.16)
+project(afford_raw VERSION 0.1.0 LANGUAGES CXX)
+find_package(afford_cmake REQUIRED)
+afford_package(DEPENDS Eigen3)
+# Only the PNG codec of OpenCV is needed (RGB-D image pairs).
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
+afford_library(afford_raw
+  SOURCES
+    src/parse_error.cpp
+    src/text_fields.cpp
+    src/skeleton.cpp
+    src/object_track.cpp
+    src/label_files.cpp
+    src/global_transform.cpp
+    src/rgbd.cpp
+    src/camera.cpp
+    src/segmentation_files.cpp
+  LIBRARIES Eigen3::Eigen
+  PRIVATE_LIBRARIES opencv_core opencv_imgcodecs)
+
+afford_add_gtest(test_afford_raw
+  SOURCES test/test_skeleton.cpp test/test_object_track.cpp test/test_label_files.cpp
+          test/test_rgbd_camera.cpp test/test_segmentation_files.cpp
+  LIBRARIES afford_raw)
+afford_install_package()

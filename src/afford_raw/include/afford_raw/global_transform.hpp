@@ -1,0 +1,19 @@
+// `<id>_globalTransform.txt` (SPEC §1, pcl tree): 4 lines of 4 comma-separated numbers, a
+// row-major 4x4 homogeneous matrix taking camera coordinates (X right, Y forward, Z up, mm) to
+// world coordinates (the table frame: z up).
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace afford::raw {
+
+Eigen::Matrix4d read_global_transform(const std::filesystem::path& file);
+Eigen::Matrix4d parse_global_transform(std::string_view text, const std::filesystem::path& name);
+void write_global_transform(const Eigen::Matrix4d& t, const std::filesystem::path& file);
+
+std::filesystem::path global_transform_path(const std::filesystem::path& dir, const std::string& id);
+
+}  // namespace afford::raw
