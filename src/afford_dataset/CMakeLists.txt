@@ -13,6 +13,7 @@ afford_library(afford_dataset
   SOURCES
     src/labels.cpp
     src/mat_bulk_reader.cpp
+    src/matio_util.cpp
     src/mat_read.cpp
     src/mat_write.cpp
     src/text_format.cpp
@@ -24,6 +25,7 @@ afford_library(afford_dataset
 afford_add_gtest(test_afford_dataset
   SOURCES
     test/test_labels.cpp
+    test/test_mat_file.cpp
   LIBRARIES afford_dataset)
 
 afford_install_package()

@@ -1,1 +1,304 @@
-// placeholder, being written
+// MATLAB v5 element format (MathWorks "MAT-File Format", ch. 1): a 128-byte header, then tagged
+// elements. A tag is (type u32, size u32), or the "small element" form (size << 16 | type, 4 data
+// bytes). miCOMPRESSED (15) holds one zlib-compressed miMATRIX (14); an miMATRIX holds array
+// flags, dimensions, name and, for a cell array, one miMATRIX per cell.
+#include "mat_bulk_reader.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <new>
+#include <limits>
+
+#include <zlib.h>
+
+#include "afford_dataset/error.hpp"
+
+namespace afford::dataset::detail {
+namespace {
+
+enum : std::uint32_t {
+  miINT8 = 1, miUINT8 = 2, miINT16 = 3, miUINT16 = 4, miINT32 = 5, miUINT32 = 6, miSINGLE = 7,
+  miDOUBLE = 9, miINT64 = 12, miUINT64 = 13, miMATRIX = 14, miCOMPRESSED = 15, miUTF8 = 16
+};
+enum : std::uint8_t { mxCELL = 1, mxSTRUCT = 2, mxCHAR = 4, mxSPARSE = 5, mxDOUBLE = 6, mxUINT64 = 15 };
+
+std::uint32_t load_u32(const std::uint8_t* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+// A bounds-checked cursor over one decoded miMATRIX. Every overrun is a structural problem.
+struct Cursor {
+  const std::uint8_t* data;
+  std::size_t size;
+  std::size_t pos = 0;
+
+  struct Tag {
+    std::uint32_t type = 0;
+    std::size_t size = 0;
+    std::size_t data = 0;  // offset of the payload
+    std::size_t next = 0;  // offset of the element after this one (payload padded to 8)
+  };
+
+  bool tag(Tag& t, std::string& problem) {
+    if (pos + 8 > size) { problem = "element tag runs past the end of the data"; return false; }
+    const std::uint32_t w = load_u32(data + pos);
+    if (w >> 16) {  // small element: payload in the tag's second word
+      t.type = w & 0xffff;
+      t.size = w >> 16;
+      if (t.size > 4) { problem = "small element larger than 4 bytes"; return false; }
+      t.data = pos + 4;
+      t.next = pos + 8;
+    } else {
+      t.type = w;
+      t.size = load_u32(data + pos + 4);
+      t.data = pos + 8;
+      const std::size_t padded = t.type == miCOMPRESSED ? t.size : (t.size + 7) / 8 * 8;
+      if (t.data + t.size > size) { problem = "element runs past the end of the data"; return false; }
+      t.next = std::min(size, t.data + padded);
+    }
+    pos = t.next;
+    return true;
+  }
+};
+
+int type_width(std::uint32_t type) {
+  switch (type) {
+    case miINT8: case miUINT8: case miUTF8: return 1;
+    case miINT16: case miUINT16: return 2;
+    case miINT32: case miUINT32: case miSINGLE: return 4;
+    case miDOUBLE: case miINT64: case miUINT64: return 8;
+    default: return 0;
+  }
+}
+
+template <class T>
+void collect_ones(const std::uint8_t* p, std::size_t n, BinaryCell& cell) {
+  for (std::size_t i = 0; i < n; ++i) {
+    // Skip runs of zero bytes fast: the data is ~97% zeros.
+    if (sizeof(T) == 1 && i + 8 <= n) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      if (w == 0) { i += 7; continue; }
+    }
+    T v;
+    std::memcpy(&v, p + i * sizeof(T), sizeof(T));
+    if (v == T(0)) continue;
+    if (v == T(1)) {
+      cell.ones.push_back(static_cast<std::uint32_t>(i));
+    } else if (cell.problem.empty()) {
+      cell.problem = "value " + std::to_string(static_cast<double>(v)) + " at index " +
+                     std::to_string(i) + " is not 0 or 1";
+    }
+  }
+}
+
+void collect_typed(std::uint32_t type, const std::uint8_t* p, std::size_t n, BinaryCell& cell) {
+  switch (type) {
+    case miINT8: collect_ones<std::int8_t>(p, n, cell); break;
+    case miUINT8: collect_ones<std::uint8_t>(p, n, cell); break;
+    case miINT16: collect_ones<std::int16_t>(p, n, cell); break;
+    case miUINT16: collect_ones<std::uint16_t>(p, n, cell); break;
+    case miINT32: collect_ones<std::int32_t>(p, n, cell); break;
+    case miUINT32: collect_ones<std::uint32_t>(p, n, cell); break;
+    case miSINGLE: collect_ones<float>(p, n, cell); break;
+    case miDOUBLE: collect_ones<double>(p, n, cell); break;
+    case miINT64: collect_ones<std::int64_t>(p, n, cell); break;
+    case miUINT64: collect_ones<std::uint64_t>(p, n, cell); break;
+    default: cell.problem = "data of MAT type " + std::to_string(type) + " is not numeric";
+  }
+}
+
+// Header part of an miMATRIX: flags, dims, name. Returns false with `problem` set.
+struct MatrixHeader {
+  std::uint8_t cls = 0;
+  bool complex = false;
+  std::vector<std::size_t> dims;
+  std::string name;
+};
+
+bool matrix_header(Cursor& c, MatrixHeader& h, std::string& problem) {
+  Cursor::Tag t;
+  if (!c.tag(t, problem)) return false;
+  if (t.type != miUINT32 || t.size != 8) { problem = "array flags missing"; return false; }
+  h.cls = c.data[t.data];
+  h.complex = (c.data[t.data + 1] & 0x08) != 0;
+  if (!c.tag(t, problem)) return false;
+  if (t.type != miINT32 || t.size % 4 || t.size < 8) { problem = "dimensions missing"; return false; }
+  for (std::size_t k = 0; k < t.size; k += 4) {
+    std::int32_t d;
+    std::memcpy(&d, c.data + t.data + k, 4);
+    if (d < 0) { problem = "negative dimension"; return false; }
+    h.dims.push_back(static_cast<std::size_t>(d));
+  }
+  if (!c.tag(t, problem)) return false;
+  if (t.type != miINT8) { problem = "array name missing"; return false; }
+  h.name.assign(reinterpret_cast<const char*>(c.data + t.data), t.size);
+  return true;
+}
+
+std::size_t numel_of(const std::vector<std::size_t>& dims) {
+  std::size_t n = 1;
+  for (auto d : dims) n *= d;
+  return n;
+}
+
+BinaryCell parse_cell(const std::uint8_t* data, std::size_t size) {
+  BinaryCell cell;
+  if (size == 0) return cell;  // an empty cell: [] (0x0)
+  Cursor c{data, size};
+  MatrixHeader h;
+  if (!matrix_header(c, h, cell.problem)) return cell;
+  cell.dims = h.dims;
+  cell.numel = numel_of(h.dims);
+  if (h.cls == mxSPARSE || h.cls < mxDOUBLE || h.cls > mxUINT64) {
+    cell.problem = "cell is of MATLAB class " + std::to_string(h.cls) + ", not a numeric array";
+    return cell;
+  }
+  if (h.complex) { cell.problem = "cell holds complex numbers"; return cell; }
+  Cursor::Tag t;
+  if (!c.tag(t, cell.problem)) return cell;
+  const int w = type_width(t.type);
+  if (w == 0 || t.type == miUTF8) { cell.problem = "cell data is not numeric"; return cell; }
+  if (t.size != cell.numel * static_cast<std::size_t>(w)) {
+    cell.problem = "cell data holds " + std::to_string(t.size / w) + " values for " +
+                   std::to_string(cell.numel) + " elements";
+    return cell;
+  }
+  cell.ones.reserve(cell.numel / 24);
+  collect_typed(t.type, c.data + t.data, cell.numel, cell);
+  return cell;
+}
+
+}  // namespace
+
+void Bytes::grow(std::size_t n) {
+  if (n <= cap_) return;
+  void* p = std::realloc(data_.get(), n);
+  if (!p) throw std::bad_alloc();
+  data_.release();
+  data_.reset(static_cast<std::uint8_t*>(p));
+  cap_ = n;
+}
+
+MatBulkFile::MatBulkFile(const std::filesystem::path& file) : file_(file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string(), "", "cannot open the file");
+  in.seekg(0, std::ios::end);
+  const auto n = static_cast<std::size_t>(in.tellg());
+  in.seekg(0);
+  bytes_.resize(n);
+  if (n && !in.read(reinterpret_cast<char*>(bytes_.data()), static_cast<std::streamsize>(n)))
+    throw Error(file.string(), "", "cannot read the file");
+  if (n < 128) throw Error(file.string(), "", "not a MATLAB v5 file (shorter than its 128-byte header)");
+  if (bytes_[126] != 'I' || bytes_[127] != 'M')
+    throw Error(file.string(), "", bytes_[126] == 'M' && bytes_[127] == 'I'
+                                       ? "big-endian MAT files are not supported"
+                                       : "not a MATLAB v5 file (no endian mark in the header)");
+  Cursor c{bytes_.data(), bytes_.size(), 128};
+  while (c.pos < c.size) {
+    const std::size_t at = c.pos;
+    Cursor::Tag t;
+    std::string problem;
+    if (!c.tag(t, problem))
+      throw Error(file.string(), "", "truncated or corrupt: the element at byte " +
+                                         std::to_string(at) + " " +
+                                         problem.substr(problem.find(' ') + 1));
+    if (t.type != miMATRIX && t.type != miCOMPRESSED) continue;  // padding or unknown: skip
+    Element e{"", t.data, t.size, t.type == miCOMPRESSED};
+    // The name sits in the first few dozen bytes of the (decoded) matrix.
+    const auto head = inflate_element(e, 256);
+    MatrixHeader h;
+    if (head.size() < 8 || load_u32(head.data()) != miMATRIX) {
+      throw Error(file.string(), "", "corrupt: the element at byte " + std::to_string(at) +
+                                         " is not a MATLAB array");
+    }
+    // Only the first 256 bytes are decoded: enough for flags, dims and any sane name.
+    Cursor inner{head.data(), head.size(), 8};
+    if (!matrix_header(inner, h, problem))
+      throw Error(file.string(), "", "corrupt: the array at byte " + std::to_string(at) + ": " +
+                                         problem);
+    e.name = h.name;
+    elements_.push_back(e);
+    names_.push_back(h.name);
+  }
+}
+
+bool MatBulkFile::has(const std::string& name) const {
+  for (const auto& n : names_) if (n == name) return true;
+  return false;
+}
+
+Bytes MatBulkFile::inflate_element(const Element& e, std::size_t limit) const {
+  Bytes out;
+  if (!e.compressed) {
+    // Re-create the miMATRIX tag in front so callers see one layout.
+    out.grow(8 + std::min(e.size, limit));
+    const std::uint32_t tag[2] = {miMATRIX, static_cast<std::uint32_t>(e.size)};
+    std::memcpy(out.data(), tag, 8);
+    std::memcpy(out.data() + 8, bytes_.data() + e.offset, out.capacity() - 8);
+    out.set_size(out.capacity());
+    return out;
+  }
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw Error(file_.string(), "", "zlib initialisation failed");
+  z.next_in = const_cast<Bytef*>(bytes_.data() + e.offset);
+  z.avail_in = static_cast<uInt>(e.size);
+  // The bulk variables inflate ~25x; start near that so the buffer rarely moves. Growth uses
+  // realloc (no zero-filling, and large blocks are remapped rather than copied).
+  std::size_t cap = std::min<std::size_t>(limit, std::max<std::size_t>(4096, e.size * 32));
+  int rc = Z_OK;
+  for (;;) {
+    out.grow(cap);
+    z.next_out = out.data() + z.total_out;
+    z.avail_out = static_cast<uInt>(std::min<std::size_t>(cap - z.total_out, 1u << 30));
+    rc = inflate(&z, Z_NO_FLUSH);
+    if (rc == Z_STREAM_END || z.total_out >= limit) break;
+    if (rc != Z_OK && rc != Z_BUF_ERROR) break;
+    if (z.avail_out != 0) { rc = Z_DATA_ERROR; break; }  // input ended early: truncated
+    if (z.total_out >= cap) cap = std::min(limit, cap * 2);
+  }
+  const std::size_t got = z.total_out;
+  const char* msg = z.msg;
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END && got < limit) {
+    throw Error(file_.string(), "", std::string("corrupt or truncated compressed variable ") +
+                                        (e.name.empty() ? "" : e.name + " ") + "(zlib: " +
+                                        (msg ? msg : "data ends early") + ")");
+  }
+  out.set_size(std::min(got, limit));
+  return out;
+}
+
+std::vector<BinaryCell> MatBulkFile::binary_cells(const std::string& name) const {
+  const Element* e = nullptr;
+  for (const auto& el : elements_) if (el.name == name) e = &el;
+  if (!e) throw Error(file_.string(), "", "variable " + name + " is missing");
+  const auto raw = inflate_element(*e, std::numeric_limits<std::size_t>::max());
+  Cursor c{raw.data(), raw.size()};
+  Cursor::Tag mt;
+  MatrixHeader h;
+  std::string problem;
+  if (!c.tag(mt, problem) || mt.type != miMATRIX)
+    throw Error(file_.string(), "", "variable " + name + " is not a MATLAB array");
+  Cursor body{raw.data(), mt.data + mt.size, mt.data};
+  if (!matrix_header(body, h, problem))
+    throw Error(file_.string(), "", "variable " + name + ": " + problem);
+  if (h.cls != mxCELL) throw Error(file_.string(), "", "variable " + name + " is not a cell array");
+  const std::size_t n = numel_of(h.dims);
+  std::vector<BinaryCell> cells;
+  cells.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Cursor::Tag ct;
+    if (!body.tag(ct, problem) || ct.type != miMATRIX)
+      throw Error(file_.string(), "", "variable " + name + ": cell " + std::to_string(i + 1) +
+                                          " of " + std::to_string(n) + " is corrupt or missing" +
+                                          (problem.empty() ? "" : " (" + problem + ")"));
+    cells.push_back(parse_cell(raw.data() + ct.data, ct.size));
+  }
+  return cells;
+}
+
+}  // namespace afford::dataset::detail
