@@ -26,6 +26,7 @@ afford_add_gtest(test_afford_dataset
   SOURCES
     test/test_labels.cpp
     test/test_mat_file.cpp
+    test/test_text_format.cpp
   LIBRARIES afford_dataset)
 
 afford_install_package()
