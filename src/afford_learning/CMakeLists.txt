@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_learning VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS Threads)
+afford_package(DEPENDS Threads afford_dataset afford_mrf afford_inference)
 
 # The generic learner: knows only the StructuredProblem interface.
 afford_library(afford_learning
@@ -9,7 +9,16 @@ afford_library(afford_learning
           src/multiclass.cpp
   LIBRARIES Threads::Threads)
 
+# The CAD-120 side: the MRF as a learning problem, model files, the high-level activity SVM.
+afford_library(afford_learning_mrf
+  SOURCES src/mrf_problem.cpp src/model_file.cpp src/activity_classifier.cpp src/model_training.cpp
+  LIBRARIES afford_learning afford_mrf::afford_mrf afford_inference::afford_inference
+            afford_dataset::afford_dataset)
+
 afford_add_gtest(test_afford_learning
   SOURCES test/test_working_set_qp.cpp test/test_cutting_plane.cpp
   LIBRARIES afford_learning)
+afford_add_gtest(test_afford_learning_mrf
+  SOURCES test/test_model_file.cpp test/test_activity_classifier.cpp test/test_mrf_problem.cpp
+  LIBRARIES afford_learning_mrf)
 afford_install_package()

@@ -1,0 +1,44 @@
+// The CAD-120 MRF as a StructuredProblem (SPEC §5): one example per video, Psi and Delta from
+// afford_mrf, the loss-augmented oracle = any afford_inference engine on the loss-augmented
+// potentials. With a relaxation engine ("qpbo", the paper's choice, or "lp") the plane is built
+// from the relaxed labeling's Psi and loss, as SVM^python's QPBO oracle does.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "afford_dataset/video.hpp"
+#include "afford_inference/engine.hpp"
+#include "afford_learning/cutting_plane.hpp"
+#include "afford_learning/structured_problem.hpp"
+#include "afford_mrf/feature_map.hpp"
+#include "afford_mrf/labeling.hpp"
+
+namespace afford::learning {
+
+SparseVector to_learning(mrf::SparseVector v);
+
+class MrfProblem : public StructuredProblem {
+ public:
+  // The videos must outlive the problem.
+  MrfProblem(std::vector<const dataset::Video*> videos, const mrf::FeatureMap& feature_map,
+             std::shared_ptr<const inference::Engine> oracle);
+
+  int dimension() const override { return feature_map_.dimension(); }
+  int num_examples() const override { return static_cast<int>(videos_.size()); }
+  SparseVector psi_truth(int i) const override;
+  Separation separate(int i, const std::vector<double>& w) const override;
+
+ private:
+  std::vector<const dataset::Video*> videos_;
+  std::vector<mrf::Labeling> truth_;  // restricted to the node kinds the model has
+  const mrf::FeatureMap& feature_map_;
+  std::shared_ptr<const inference::Engine> oracle_;
+};
+
+// MAP labels of one video under w (engine "exact" by default); nodes the model lacks are -1.
+mrf::Labeling predict(const dataset::Video& video, const mrf::FeatureMap& feature_map,
+                      const std::vector<double>& w, const inference::Engine& engine);
+
+}  // namespace afford::learning

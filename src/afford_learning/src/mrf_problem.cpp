@@ -1,0 +1,52 @@
+#include "afford_learning/mrf_problem.hpp"
+
+#include <stdexcept>
+
+#include "afford_mrf/loss.hpp"
+#include "afford_mrf/potentials.hpp"
+
+namespace afford::learning {
+
+SparseVector to_learning(mrf::SparseVector v) {
+  SparseVector out;
+  out.index = std::move(v.index);
+  out.value = std::move(v.value);
+  return out;
+}
+
+MrfProblem::MrfProblem(std::vector<const dataset::Video*> videos,
+                       const mrf::FeatureMap& feature_map,
+                       std::shared_ptr<const inference::Engine> oracle)
+    : videos_(std::move(videos)), feature_map_(feature_map), oracle_(std::move(oracle)) {
+  if (!oracle_) throw std::invalid_argument("MrfProblem: no oracle engine");
+  truth_.reserve(videos_.size());
+  for (const auto* v : videos_) truth_.push_back(mrf::truth_of(*v, feature_map_.options()));
+}
+
+SparseVector MrfProblem::psi_truth(int i) const {
+  return to_learning(feature_map_.psi(*videos_[i], truth_[i]));
+}
+
+Separation MrfProblem::separate(int i, const std::vector<double>& w) const {
+  const auto& video = *videos_[i];
+  auto potentials = mrf::build_potentials(video, feature_map_, w);
+  mrf::add_loss_augmentation(potentials, video, truth_[i]);
+  const auto result = oracle_->solve(potentials);
+  Separation s;
+  if (result.relaxed) {
+    s.psi = to_learning(feature_map_.psi(video, *result.relaxed));
+    s.loss = mrf::loss(video, truth_[i], *result.relaxed);
+  } else {
+    s.psi = to_learning(feature_map_.psi(video, result.labeling));
+    s.loss = mrf::loss(video, truth_[i], result.labeling);
+  }
+  return s;
+}
+
+mrf::Labeling predict(const dataset::Video& video, const mrf::FeatureMap& feature_map,
+                      const std::vector<double>& w, const inference::Engine& engine) {
+  const auto potentials = mrf::build_potentials(video, feature_map, w);
+  return engine.solve(potentials).labeling;
+}
+
+}  // namespace afford::learning
