@@ -16,6 +16,7 @@ afford_library(afford_raw
     src/rgbd.cpp
     src/camera.cpp
     src/segmentation_files.cpp
+    src/object_centroids.cpp
   LIBRARIES Eigen3::Eigen
   PRIVATE_LIBRARIES opencv_core opencv_imgcodecs)
 

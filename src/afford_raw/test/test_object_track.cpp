@@ -62,3 +62,21 @@ TEST(GlobalTransform, RoundTripAndErrors) {
     EXPECT_EQ(e.field(), "row 2 column 3");
   }
 }
+
+#include "afford_raw/object_centroids.hpp"
+
+TEST(ObjectCentroids, RoundTripAndErrors) {
+  TempDir d;
+  std::filesystem::create_directories(d.path / "objects");
+  CentroidTrack t = {{1, {10.5, -20, 800.25}, 350}, {2, {0, 0, 0}, 4}};
+  const auto file = centroids_path(d.path, "0123456789", 1);
+  write_centroids(t, file);
+  const auto r = read_centroids(file);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].centroid, t[0].centroid);
+  EXPECT_FALSE(r[0].occluded());
+  EXPECT_TRUE(r[1].occluded());  // <= 10 points
+  EXPECT_THROW(parse_centroids("1,2,3,4\n", "c.txt"), ParseError);
+  EXPECT_THROW(parse_centroids("1,2,3,4,-1\n", "c.txt"), ParseError);
+  EXPECT_THROW(parse_centroids("2,2,3,4,1\n1,2,3,4,1\n", "c.txt"), ParseError);
+}

@@ -1,0 +1,497 @@
+#include "afford_simulator/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "afford_raw/camera.hpp"
+#include "afford_raw/global_transform.hpp"
+#include "afford_raw/rgbd.hpp"
+#include "afford_raw/text_fields.hpp"
+#include "body_model.hpp"
+#include "scene_renderer.hpp"
+
+namespace afford::simulator {
+
+namespace fs = std::filesystem;
+using V = Eigen::Vector3d;
+
+std::array<SubjectStyle, 4> default_styles() {
+  return {SubjectStyle{1, 1.0, false, 1750}, SubjectStyle{3, 1.25, false, 1650},
+          SubjectStyle{4, 0.85, true, 1820}, SubjectStyle{5, 1.1, false, 1580}};
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct ObjectModel {
+  V size;  // x (width), y (depth), z (height), mm
+  std::array<std::uint8_t, 3> colour;
+};
+
+ObjectModel object_model(const std::string& type) {
+  if (type == "bowl") return {{160, 160, 70}, {230, 230, 225}};
+  if (type == "box") return {{200, 80, 280}, {220, 170, 40}};
+  if (type == "milk") return {{90, 90, 230}, {245, 245, 250}};
+  if (type == "cup") return {{80, 80, 100}, {200, 40, 40}};
+  if (type == "medcinebox") return {{100, 60, 60}, {240, 240, 240}};
+  if (type == "plate") return {{220, 220, 25}, {235, 235, 235}};
+  if (type == "remote") return {{50, 180, 25}, {30, 30, 30}};
+  if (type == "book") return {{160, 230, 35}, {60, 120, 60}};
+  if (type == "microwave") return {{480, 360, 290}, {190, 190, 195}};
+  if (type == "cloth") return {{150, 150, 15}, {90, 160, 220}};
+  return {{120, 120, 120}, {128, 128, 128}};
+}
+
+double min_jerk(double t) { t = std::clamp(t, 0.0, 1.0); return t * t * t * (10 - 15 * t + 6 * t * t); }
+
+// Everything about the scene that evolves while the script runs.
+struct World {
+  Body body;
+  bool left_handed = false;
+  std::vector<ObjectModel> models;
+  std::vector<V> centre;        // bounding-box centres
+  std::vector<double> tilt;     // rotation about x while pouring/drinking (rad)
+  std::vector<double> door;     // door angle of openable objects
+  int held = -1;
+  V held_offset = V::Zero();    // object centre - hand, fixed at grasp time
+  V hand, other_hand;
+  std::vector<double> free_x;   // free table spots
+  double side = 1;              // +1: dominant hand on the person's left (+x)
+};
+
+double support_height(const World& w, int obj, const V& at, int into) {
+  if (into >= 0) return w.centre[into].z() - w.models[into].size.z() / 2 + 20;  // inside the target
+  double z = kTableTop;
+  for (std::size_t k = 0; k < w.centre.size(); ++k) {
+    if (static_cast<int>(k) == obj || w.models[k].size.x() > 400) continue;
+    const V half = w.models[k].size / 2;
+    if (std::abs(at.x() - w.centre[k].x()) < half.x() && std::abs(at.y() - w.centre[k].y()) < half.y())
+      z = std::max(z, w.centre[k].z() + half.z());
+  }
+  return z;
+}
+
+V grasp_point(const World& w, int o) {
+  const V c = w.centre[o];
+  const V s = w.models[o].size;
+  if (s.x() > 400) {  // a microwave: the door handle, on the side towards the table centre
+    const double sgn = c.x() > 0 ? -1 : 1;
+    const V hinge = c + V(-sgn * s.x() / 2, s.y() / 2, 0);
+    const V handle0(sgn * (s.x() - 60), 20, 0);
+    return hinge + Eigen::AngleAxisd(-sgn * w.door[o], V::UnitZ()) * handle0;
+  }
+  return c + V(0, s.y() / 2 * 0.6, s.z() * 0.2);  // the side facing the person, a little high
+}
+
+std::string make_id(const VideoOptions& o) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "1%1d%02d%02d%04d", o.style.subject % 10, o.activity % 100,
+                o.variant % 100, static_cast<int>(o.seed % 10000));
+  return buf;
+}
+
+}  // namespace
+
+SimulatedVideo simulate_video(const VideoOptions& opt) {
+  if (opt.style.speed <= 0 || opt.style.height_mm < 1000 || opt.style.height_mm > 2300)
+    throw std::invalid_argument("subject style out of range (speed > 0, height 1000..2300 mm)");
+  const ActivityScript script = activity_script(opt.activity, opt.variant);
+  std::mt19937_64 rng(opt.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(opt.activity) * 131 + opt.style.subject);
+  std::normal_distribution<double> gauss(0, 1);
+  std::uniform_real_distribution<double> unif(0, 1);
+
+  SimulatedVideo video;
+  video.id = opt.id.empty() ? make_id(opt) : opt.id;
+  if (!raw::is_video_id(video.id)) throw std::invalid_argument("video id must have 10 digits: " + video.id);
+  const std::size_t n_obj = script.object_types.size();
+  video.activity_label = {video.id, script.short_name, opt.style.subject, script.object_types};
+
+  // Camera: on a tripod in front of the table, pitched down; camera -> world.
+  const double pitch = 0.25 + 0.03 * gauss(rng), cam_h = 1150 + 40 * gauss(rng);
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  t.block<3, 1>(0, 0) = V(1, 0, 0);
+  t.block<3, 1>(0, 1) = V(0, std::cos(pitch), -std::sin(pitch));
+  t.block<3, 1>(0, 2) = V(0, std::sin(pitch), std::cos(pitch));
+  t.block<3, 1>(0, 3) = V(15 * gauss(rng), 0, cam_h);
+  video.global_transform = t;
+  const Eigen::Matrix3d rcw = t.topLeftCorner<3, 3>();
+  const V cam = t.topRightCorner<3, 1>();
+
+  World w;
+  w.body.height = opt.style.height_mm;
+  w.body.base = V(40 * gauss(rng), 2200 + 30 * gauss(rng), 0);
+  w.left_handed = opt.style.left_handed;
+  w.side = w.left_handed ? 1 : -1;
+  // Table spots, shuffled; a microwave takes the outer spot on the dominant side.
+  std::vector<double> spots = {-450, -225, 0, 225, 450};
+  std::shuffle(spots.begin(), spots.end(), rng);
+  for (std::size_t k = 0; k < n_obj; ++k) {
+    w.models.push_back(object_model(script.object_types[k]));
+    video.object_colours.push_back(w.models.back().colour);
+  }
+  const bool stacked = script.folder == "unstacking_objects";
+  const bool food_inside = script.folder == "taking_food";  // the food waits in the microwave
+  for (std::size_t k = 0; k < n_obj; ++k) {
+    const V s = w.models[k].size;
+    double x;
+    if (s.x() > 400) {
+      x = w.side * 390;
+      spots.erase(std::remove_if(spots.begin(), spots.end(), [&](double v) { return v * w.side > 100; }), spots.end());
+    } else if (stacked && k > 0) {
+      x = w.centre[0].x();
+    } else {
+      x = spots.back() + 25 * gauss(rng);
+      spots.pop_back();
+    }
+    const double y = (s.x() > 400 ? 1620 : 1700) + 30 * gauss(rng);
+    double z = kTableTop + s.z() / 2;
+    if (stacked && k > 0) z = w.centre[k - 1].z() + w.models[k - 1].size.z() / 2 + s.z() / 2;
+    if (food_inside && k > 0) {
+      x = w.centre[0].x();
+      z = w.centre[0].z() - w.models[0].size.z() / 2 + 20 + s.z() / 2;
+    }
+    w.centre.push_back(V(x, k > 0 && food_inside ? w.centre[0].y() : y, z));
+  }
+  w.free_x = spots;
+  w.tilt.assign(n_obj, 0);
+  w.door.assign(n_obj, 0);
+  w.hand = w.body.rest_hand(w.left_handed);
+  w.other_hand = w.body.rest_hand(!w.left_handed);
+  const V food(w.side * 80, 1750, kTableTop + 30);
+
+  // Dropped joints: a tracked limb joint loses tracking for a while (confidence 0, frozen).
+  const int limb_joints[] = {raw::kLeftElbow, raw::kRightElbow, raw::kLeftKnee, raw::kRightKnee,
+                             raw::kLeftHand, raw::kRightHand, raw::kLeftFoot, raw::kRightFoot};
+  std::array<int, raw::kNumJoints> dropped_until{};
+  video.objects.resize(n_obj);
+  video.centroids.resize(n_obj);
+  video.true_centres.resize(n_obj);
+  std::vector<std::array<double, 4>> prev_box(n_obj);
+  const double sway_phase = 2 * kPi * unif(rng);
+
+  int frame = 0;
+  for (const Step& step : script.steps) {
+    const double jitter = 0.75 + 0.55 * unif(rng);
+    const int frames = std::max(8, static_cast<int>(std::lround(step.frames * jitter / opt.style.speed)));
+    video.labels.push_back({video.id, frame + 1, frame + frames, step.sub_activity, step_affordances(step, n_obj)});
+
+    // Where the hand goes in this step.
+    const V start = w.hand;
+    V goal = start;
+    V hinge = V::Zero(), handle0 = V::Zero();
+    double door0 = 0, door1 = 0;
+    auto object_goal = [&](const V& centre) { return V(centre - w.held_offset); };
+    const int o = step.object;
+    switch (step.motion) {
+      case Motion::kNull:
+        if (w.held < 0) goal = w.body.rest_hand(w.left_handed);
+        break;
+      case Motion::kReach:
+        goal = o >= 0 ? grasp_point(w, o) : food;
+        break;
+      case Motion::kMove: {
+        const ObjectModel* m = o >= 0 ? &w.models[o] : nullptr;
+        const double h = m ? m->size.z() : 0;
+        switch (step.destination) {
+          case Destination::kAboveTarget: {
+            const V tc = w.centre[step.target];
+            goal = object_goal(tc + V(0, 60, w.models[step.target].size.z() / 2 + h / 2 + 80));
+            break;
+          }
+          case Destination::kMouth:
+            goal = w.body.mouth() + (m ? V(0, -30, -h / 2) : V(0, 0, 0));
+            break;
+          case Destination::kNewSpot: {
+            double x = w.centre[o].x() + 150;
+            if (!w.free_x.empty()) {
+              std::swap(w.free_x[rng() % w.free_x.size()], w.free_x.back());
+              x = w.free_x.back() + 25 * gauss(rng);
+              w.free_x.pop_back();
+            }
+            w.free_x.push_back(w.centre[o].x());  // its old spot is free now
+            const V spot(x, 1700 + 30 * gauss(rng), 0);
+            goal = object_goal(V(x, spot.y(), support_height(w, o, spot, -1) + h / 2 + 100));
+            break;
+          }
+          case Destination::kIntoTarget: {
+            const V tc = w.centre[step.target];
+            goal = object_goal(tc + V(0, w.models[step.target].size.y() / 2 + 70, 0));
+            break;
+          }
+          case Destination::kOntoStack: {
+            const V base = w.centre[step.target];
+            goal = object_goal(V(base.x(), base.y(), support_height(w, o, base, -1) + h / 2 + 100));
+            break;
+          }
+          case Destination::kLift:
+            goal = w.body.base + V(w.side * 0.08 * w.body.height, -0.28 * w.body.height, 0.66 * w.body.height);
+            break;
+          case Destination::kFood:
+          case Destination::kNone:
+            goal = food + V(0, 60, 40);
+            break;
+        }
+        break;
+      }
+      case Motion::kPlace: {
+        const V c = w.centre[o];
+        const double z = support_height(w, o, c, step.target) + w.models[o].size.z() / 2;
+        V dest(c.x(), c.y(), z);
+        if (step.target >= 0) dest = V(w.centre[step.target].x(), w.centre[step.target].y(), z);
+        goal = object_goal(dest);
+        break;
+      }
+      case Motion::kOpen:
+      case Motion::kClose: {
+        door0 = w.door[o];
+        door1 = step.motion == Motion::kOpen ? 1.1 : 0.0;
+        const V c = w.centre[o];
+        const V s = w.models[o].size;
+        const double sgn = c.x() > 0 ? -1 : 1;
+        hinge = c + V(-sgn * s.x() / 2, s.y() / 2, 0);
+        handle0 = V(sgn * (s.x() - 60), 20, 0);
+        break;
+      }
+      default:
+        break;
+    }
+
+    for (int i = 0; i < frames; ++i, ++frame) {
+      const double tau = frames > 1 ? double(i) / (frames - 1) : 1.0;
+      const double s = min_jerk(tau);
+      const double secs = frame / 30.0;
+      V hand = start + (goal - start) * s;
+      switch (step.motion) {
+        case Motion::kNull:
+          hand += V(8 * std::sin(2 * kPi * secs * 0.4 + sway_phase), 6 * std::sin(2 * kPi * secs * 0.3), 5 * std::sin(2 * kPi * secs * 0.5));
+          break;
+        case Motion::kReach:
+        case Motion::kMove:
+          hand.z() += 70 * std::sin(kPi * s);  // hand paths arc upwards
+          break;
+        case Motion::kPour:
+          hand += V(25 * std::sin(2 * kPi * 0.8 * secs), 0, -30 * std::sin(kPi * tau));
+          if (w.held >= 0) w.tilt[w.held] = 1.9 * std::sin(kPi * std::min(1.0, tau * 1.15));
+          break;
+        case Motion::kOpen:
+        case Motion::kClose: {
+          const ObjectModel& m = w.models[o];
+          if (m.size.x() > 400) {
+            w.door[o] = door0 + (door1 - door0) * s;
+            const double sgn = w.centre[o].x() > 0 ? -1 : 1;
+            hand = hinge + Eigen::AngleAxisd(-sgn * w.door[o], V::UnitZ()) * handle0;
+          } else {  // a lid: twist and lift
+            hand = start + V(15 * std::sin(2 * kPi * 1.5 * secs), 0, 45 * std::sin(kPi * tau));
+          }
+          break;
+        }
+        case Motion::kEat:
+          hand = start + V(0, -10 * std::sin(2 * kPi * 1.2 * secs), -35 * std::abs(std::sin(2 * kPi * 0.9 * secs)));
+          break;
+        case Motion::kDrink:
+          hand = start + V(0, -8 * std::sin(kPi * tau), 10 * std::sin(kPi * tau));
+          if (w.held >= 0) w.tilt[w.held] = 0.9 * std::sin(kPi * tau);
+          break;
+        case Motion::kClean:
+          hand = start + V(50 * std::sin(2 * kPi * 1.4 * secs), 0, 45 * std::cos(2 * kPi * 1.4 * secs) - 45);
+          break;
+        case Motion::kPlace:
+          break;
+      }
+      // Grasp at the end of a reach; release at the end of a place.
+      w.hand = hand;
+      if (w.held >= 0) w.centre[w.held] = hand + w.held_offset;
+      const double other_sway = 2 * kPi * secs * 0.35;
+      w.other_hand = w.body.rest_hand(!w.left_handed) + V(6 * std::sin(other_sway), 4 * std::cos(other_sway), 0);
+      const double sway = 0.03 * std::sin(2 * kPi * secs / 4.5 + sway_phase);
+      const BodyPose pose = w.left_handed ? w.body.pose(w.hand, w.other_hand, sway) : w.body.pose(w.other_hand, w.hand, sway);
+
+      // Skeleton in OpenNI coordinates with jitter and dropouts.
+      raw::SkeletonFrame sf;
+      sf.frame = frame + 1;
+      for (int j : limb_joints)
+        if (dropped_until[j] <= frame && unif(rng) < opt.noise.dropout_per_frame)
+          dropped_until[j] = frame + 5 + static_cast<int>(rng() % 16);
+      const Eigen::Matrix3d to_openni = [&] {
+        Eigen::Matrix3d p;
+        p << 1, 0, 0, 0, 0, 1, 0, 1, 0;  // camera (X, Y, Z) -> OpenNI (x, y, z) = (X, Z, Y)
+        return Eigen::Matrix3d(p * rcw.transpose());
+      }();
+      for (int j = 0; j < raw::kNumJoints; ++j) {
+        auto& js = sf.joints[j];
+        const bool dropped = dropped_until[j] > frame && !video.skeleton.frames.empty();
+        if (dropped) {
+          js = video.skeleton.frames.back().joints[j];
+          js.position_confidence = 0;
+          if (j < raw::kNumOrientedJoints) js.orientation_confidence = 0;
+          continue;
+        }
+        const V noisy = pose.position[j] + opt.noise.joint_jitter_mm * V(gauss(rng), gauss(rng), gauss(rng));
+        js.position = to_openni * (noisy - cam);
+        js.position_confidence = 1;
+        if (j < raw::kNumOrientedJoints) {
+          js.orientation = to_openni * pose.orientation[j];
+          js.orientation_confidence = 1;
+        }
+      }
+      video.skeleton.frames.push_back(sf);
+
+      // Objects: projected boxes, tracker transform, perception's centroid with occlusion.
+      SimulatedVideo::FrameScene scene;
+      scene.joints_world = pose.position;
+      for (std::size_t k = 0; k < n_obj; ++k) {
+        const V half = w.models[k].size / 2;
+        const Eigen::Matrix3d tilt = Eigen::AngleAxisd(w.tilt[k], V::UnitX()).toRotationMatrix();
+        double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+        for (int c = 0; c < 8; ++c) {
+          const V corner = w.centre[k] + tilt * V(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z());
+          const V px = raw::project(rcw.transpose() * (corner - cam));
+          u0 = std::min(u0, px.x()); u1 = std::max(u1, px.x());
+          v0 = std::min(v0, px.y()); v1 = std::max(v1, px.y());
+        }
+        std::array<double, 4> box = {u0, v0, u1, v1};
+        for (double& b : box) b = std::lround(b + opt.noise.box_jitter_px * gauss(rng));
+        box[0] = std::clamp(box[0], 0.0, 639.0); box[2] = std::clamp(box[2], box[0], 639.0);
+        box[1] = std::clamp(box[1], 0.0, 479.0); box[3] = std::clamp(box[3], box[1], 479.0);
+        raw::ObjectFrame of;
+        of.frame = frame + 1;
+        of.object_id = static_cast<int>(k) + 1;
+        of.box = box;
+        const double du = frame == 0 ? 0 : (box[0] + box[2] - prev_box[k][0] - prev_box[k][2]) / 2;
+        const double dv = frame == 0 ? 0 : (box[1] + box[3] - prev_box[k][1] - prev_box[k][3]) / 2;
+        of.transform = {1 + 0.002 * gauss(rng), 0.002 * gauss(rng), du + 0.3 * gauss(rng),
+                        0.002 * gauss(rng), 1 + 0.002 * gauss(rng), dv + 0.3 * gauss(rng)};
+        prev_box[k] = box;
+        video.objects[k].frames.push_back(of);
+
+        // Hand occlusion: share of the object's image box covered by a hand that is nearer the
+        // camera than the object's back.
+        const double area = std::max(1.0, (box[2] - box[0]) * (box[3] - box[1]));
+        const V obj_cam = rcw.transpose() * (w.centre[k] - cam);
+        double covered = 0;
+        for (const V& hnd : {V(pose.position[raw::kLeftHand]), V(pose.position[raw::kRightHand])}) {
+          const V hc = rcw.transpose() * (hnd - cam);
+          if (hc.y() > obj_cam.y() + half.y()) continue;
+          const V hp = raw::project(hc);
+          const double r = 75 / (hc.y() * raw::kScaleX);  // hand + wrist radius in pixels
+          const double ox = std::max(0.0, std::min(box[2], hp.x() + r) - std::max(box[0], hp.x() - r));
+          const double oy = std::max(0.0, std::min(box[3], hp.y() + r) - std::max(box[1], hp.y() - r));
+          covered += ox * oy * 0.785 / area;  // the disc's share of its square
+        }
+        covered = std::min(covered, 1.0);
+        int points = static_cast<int>(area * 0.7 * (1 - covered));
+        if (covered > 0.6 && unif(rng) < opt.noise.full_occlusion_chance) points = static_cast<int>(rng() % 11);
+        raw::ObjectCentroid oc;
+        oc.frame = frame + 1;
+        oc.points = points;
+        if (!oc.occluded()) {
+          // The visible surface (front and top) is nearer the camera than the box centre.
+          const V visible = w.centre[k] + V(0, -half.y() * 0.5, half.z() * 0.3);
+          oc.centroid = visible + opt.noise.centroid_noise_mm * (1 + 3 * covered) * V(gauss(rng), gauss(rng), gauss(rng));
+        }
+        video.centroids[k].push_back(oc);
+        video.true_centres[k].push_back(w.centre[k]);
+        scene.object_centre.push_back(w.centre[k]);
+        scene.object_size.push_back(w.models[k].size);
+        scene.object_tilt.push_back(w.tilt[k]);
+      }
+      video.scenes.push_back(std::move(scene));
+    }
+    // State changes at the end of the step.
+    if (step.motion == Motion::kReach && o >= 0 && w.models[o].size.x() < 400) {
+      w.held = o;
+      w.held_offset = w.centre[o] - w.hand;
+    }
+    if (step.motion == Motion::kPlace || step.motion == Motion::kClose || step.motion == Motion::kOpen) {
+      if (w.held >= 0) w.tilt[w.held] = 0;
+      if (step.motion == Motion::kPlace) w.held = -1;
+    }
+    if (step.motion == Motion::kPour || step.motion == Motion::kDrink) if (w.held >= 0) w.tilt[w.held] = 0;
+  }
+  return video;
+}
+
+void write_video(const SimulatedVideo& v, const VideoOptions& opt, const fs::path& dir) {
+  fs::create_directories(dir / "objects");
+  raw::write_skeleton(v.skeleton, dir / (v.id + ".txt"));
+  for (std::size_t k = 0; k < v.objects.size(); ++k) {
+    raw::write_object_track(v.objects[k], raw::object_track_path(dir, v.id, static_cast<int>(k) + 1));
+    raw::write_centroids(v.centroids[k], raw::centroids_path(dir, v.id, static_cast<int>(k) + 1));
+  }
+  raw::write_global_transform(v.global_transform, raw::global_transform_path(dir, v.id));
+  auto append = [](const fs::path& f, const std::string& text) {
+    std::ofstream out(f, std::ios::app | std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error(f.string() + ": cannot append");
+  };
+  append(dir / "activityLabel.txt", raw::format_activity_labels({v.activity_label}));
+  append(dir / "labeling.txt", raw::format_labeling(v.labels));
+
+  if (opt.rgbd == RgbdOutput::kNone) return;
+  const int n = opt.rgbd_max_frames < 0 ? static_cast<int>(v.scenes.size())
+                                        : std::min<int>(opt.rgbd_max_frames, static_cast<int>(v.scenes.size()));
+  std::mt19937_64 rng(opt.seed ^ 0xD1B54A32D192ED03ULL);
+  if (opt.rgbd == RgbdOutput::kText) {
+    raw::RgbdTextWriter writer(raw::rgbd_text_path(dir, v.id));
+    for (int i = 0; i < n; ++i) writer.write(render_frame(v, i, opt.noise.depth_noise, rng));
+  } else {
+    fs::create_directories(dir / v.id);
+    for (int i = 0; i < n; ++i) raw::write_png_pair(render_frame(v, i, opt.noise.depth_noise, rng), dir / v.id);
+  }
+}
+
+int simulate_dataset(const fs::path& out, const DatasetOptions& opt,
+                     const std::function<void(const std::string&, int, int)>& progress) {
+  std::vector<int> activities = opt.activities;
+  if (activities.empty()) for (int a = 0; a < 10; ++a) activities.push_back(a);
+  std::vector<SubjectStyle> styles = opt.styles;
+  if (styles.empty()) { const auto d = default_styles(); styles.assign(d.begin(), d.end()); }
+  if (opt.videos_per_pair < 1) throw std::invalid_argument("videos per subject and activity must be >= 1");
+  const int total = static_cast<int>(styles.size() * activities.size()) * opt.videos_per_pair;
+  int done = 0;
+  std::vector<std::vector<std::string>> ids(styles.size());
+  for (std::size_t si = 0; si < styles.size(); ++si)
+    for (int a : activities)
+      for (int rep = 0; rep < opt.videos_per_pair; ++rep) {
+        VideoOptions vo;
+        vo.activity = a;
+        vo.variant = static_cast<int>(si) + rep * 4;
+        vo.style = styles[si];
+        vo.seed = opt.seed * 1000003ULL + si * 7919 + static_cast<std::uint64_t>(a) * 104729 + rep * 15485863ULL;
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "1%1d%02d%02d%04d", styles[si].subject % 10, a, rep % 100,
+                      static_cast<int>(opt.seed % 10000));
+        vo.id = buf;
+        vo.noise = opt.noise;
+        vo.rgbd = opt.rgbd;
+        vo.rgbd_max_frames = opt.rgbd_max_frames;
+        const SimulatedVideo v = simulate_video(vo);
+        const fs::path dir = out / ("Subject" + std::to_string(styles[si].subject) + "_annotations") /
+                             std::string(activity_script(a, 0).folder);
+        write_video(v, vo, dir);
+        ids[si].push_back(v.id);
+        if (progress) progress(v.id, ++done, total);
+      }
+  // Leave-one-subject-out lists in the authors' format (fold k = subject k's first ~2/3).
+  if (styles.size() == 4) {
+    fs::create_directories(out / "folds");
+    for (std::size_t si = 0; si < 4; ++si) {
+      const std::size_t n_fold = (ids[si].size() * 2 + 2) / 3;
+      std::string fold, cvfold;
+      for (std::size_t i = 0; i < ids[si].size(); ++i)
+        (i < n_fold ? fold : cvfold) += "/<path_to_files>/" + ids[si][i] + ".txt\n";
+      raw::write_text_file(out / "folds" / ("fold" + std::to_string(si + 1) + ".txt"), fold);
+      raw::write_text_file(out / "folds" / ("cvfold" + std::to_string(si + 1) + ".txt"), cvfold);
+    }
+  }
+  return total;
+}
+
+}  // namespace afford::simulator
