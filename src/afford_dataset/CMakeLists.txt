@@ -27,6 +27,7 @@ afford_add_gtest(test_afford_dataset
     test/test_labels.cpp
     test/test_mat_file.cpp
     test/test_text_format.cpp
+    test/test_label_files.cpp
   LIBRARIES afford_dataset)
 
 afford_install_package()
