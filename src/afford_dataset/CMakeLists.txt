@@ -28,6 +28,8 @@ afford_add_gtest(test_afford_dataset
     test/test_mat_file.cpp
     test/test_text_format.cpp
     test/test_label_files.cpp
-  LIBRARIES afford_dataset)
+    test/test_bad_input.cpp
+  # libmatio and zlib make the damaged copies of the real files.
+  LIBRARIES afford_dataset PkgConfig::MATIO ZLIB::ZLIB)
 
 afford_install_package()

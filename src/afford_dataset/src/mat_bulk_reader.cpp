@@ -4,6 +4,7 @@
 // flags, dimensions, name and, for a cell array, one miMATRIX per cell.
 #include "mat_bulk_reader.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -203,9 +204,9 @@ MatBulkFile::MatBulkFile(const std::filesystem::path& file) : file_(file) {
     Cursor::Tag t;
     std::string problem;
     if (!c.tag(t, problem))
-      throw Error(file.string(), "", "truncated or corrupt: the element at byte " +
-                                         std::to_string(at) + " " +
-                                         problem.substr(problem.find(' ') + 1));
+      throw Error(file.string(), "", "truncated or corrupt: the variable at byte " +
+                                         std::to_string(at) + " runs past the end of the file (" +
+                                         std::to_string(bytes_.size()) + " bytes)");
     if (t.type != miMATRIX && t.type != miCOMPRESSED) continue;  // padding or unknown: skip
     Element e{"", t.data, t.size, t.type == miCOMPRESSED};
     // The name sits in the first few dozen bytes of the (decoded) matrix.
@@ -270,6 +271,13 @@ Bytes MatBulkFile::inflate_element(const Element& e, std::size_t limit) const {
   }
   out.set_size(std::min(got, limit));
   return out;
+}
+
+void MatBulkFile::verify_compressed(const std::vector<std::string>& skip) const {
+  for (const auto& e : elements_) {
+    if (!e.compressed || std::find(skip.begin(), skip.end(), e.name) != skip.end()) continue;
+    inflate_element(e, std::numeric_limits<std::size_t>::max());
+  }
 }
 
 std::vector<BinaryCell> MatBulkFile::binary_cells(const std::string& name) const {

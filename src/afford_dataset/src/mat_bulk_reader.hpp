@@ -52,6 +52,10 @@ class MatBulkFile {
   // or its compressed data is corrupt. Cell-level problems land in BinaryCell::problem.
   std::vector<BinaryCell> binary_cells(const std::string& name) const;
 
+  // Inflates every compressed variable except `skip` and throws Error for corrupt data, so that
+  // libmatio (which reports zlib errors only as log lines) is never handed a broken stream.
+  void verify_compressed(const std::vector<std::string>& skip) const;
+
  private:
   struct Element {
     std::string name;

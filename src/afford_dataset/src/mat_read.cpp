@@ -169,6 +169,12 @@ Dataset read_mat(const std::filesystem::path& cad120_mat) {
   for (const char* name : kVariables)
     if (!bulk.has(name)) r.fail("", std::string("variable ") + name + " is missing");
 
+  // Bulk variables first (their zlib streams are checked while inflating), then the integrity of
+  // every other compressed variable, then libmatio reads those.
+  const std::vector<BinaryCell> X = bulk.binary_cells("X");
+  const std::vector<BinaryCell> Xt = bulk.binary_cells("Xt");
+  bulk.verify_compressed({"X", "Xt"});
+
   {  // libmatio, one pass in file order: the small variables read, X and Xt only stepped over.
     detail::MatPtr mat(Mat_Open(r.file.c_str(), MAT_ACC_RDONLY));
     if (!mat) r.fail("", "libmatio cannot open it: " + detail::last_matio_message());
@@ -205,8 +211,6 @@ Dataset read_mat(const std::filesystem::path& cad120_mat) {
   const matvar_t* A = r.cell_array("A", V);
   const matvar_t* Yt = r.cell_array("Yt", V);
   const matvar_t* At = r.cell_array("At", V);
-  const std::vector<BinaryCell> X = bulk.binary_cells("X");
-  const std::vector<BinaryCell> Xt = bulk.binary_cells("Xt");
   if (X.size() != V || Xt.size() != V)
     r.fail("", "X has " + std::to_string(X.size()) + " and Xt " + std::to_string(Xt.size()) +
                    " cells, expected " + std::to_string(V) + " (one per video of vid_id)");
