@@ -1,14 +1,16 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS CLI11)
+afford_package(DEPENDS CLI11 afford_dataset)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
 set(AFFORD_VERB_SOURCES
+  src/verbs/dataset.cpp
   src/verbs/version.cpp
 )
 set(AFFORD_VERB_LIBRARIES
+  afford_dataset::afford_dataset
 )
 
 afford_executable(afford
@@ -18,5 +20,7 @@ target_include_directories(afford PRIVATE src)
 target_compile_definitions(afford PRIVATE AFFORD_VERSION="${PROJECT_VERSION}")
 
 afford_add_gtest(test_afford_cli SOURCES test/test_cli.cpp
+  DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
+afford_add_gtest(test_afford_dataset_verb SOURCES test/test_dataset_verb.cpp
   DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
 afford_install_package()

@@ -11,6 +11,7 @@
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/labels.hpp"
 #include "afford_dataset/mat_file.hpp"
+#include "afford_dataset/summary.hpp"
 #include "temp_dir.hpp"
 
 namespace ad = afford::dataset;
@@ -249,4 +250,22 @@ TEST(MatFile, WriteRejectsWhatTheFormatCannotHold) {
   ds.videos[0].segments[0].object_object = {{{}}};
   ds.videos[0].segments[0].affordances = {0};
   EXPECT_THROW(ad::write_mat(ds, dir / "x.mat"), ad::Error);
+}
+
+// The summary `afford dataset info` prints counts what the README counts.
+TEST(Summary, GroundTruthCounts) {
+  AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
+  const ad::Summary s = ad::summarize(groundtruth());
+  EXPECT_EQ(s.videos, 125);
+  EXPECT_EQ(s.segments, 1194);
+  EXPECT_EQ(s.temporal_links, 1194 - 125);
+  EXPECT_EQ(s.max_segments, 25);
+  EXPECT_EQ(s.objects_per_video, (std::map<int, int>{{1, 36}, {2, 51}, {3, 24}, {4, 10}, {5, 4}}));
+  EXPECT_EQ(s.videos_per_subject, (std::map<int, int>{{0, 1}, {1, 31}, {3, 31}, {4, 31}, {5, 31}}));
+  EXPECT_EQ(s.videos_without_activity, 1);
+  EXPECT_EQ(s.unlabeled_object_segments, 0);
+  EXPECT_EQ(s.activity_histogram[*ad::activity_index("making_cereal")], 16);  // 4 per subject
+  std::ostringstream out;
+  ad::print_summary(groundtruth(), s, out);
+  EXPECT_NE(out.str().find("segments   1194"), std::string::npos) << out.str();
 }

@@ -17,6 +17,7 @@ struct Summary {
   int temporal_links = 0;
   int object_segments = 0;               // sum over segments of the video's objects
   int unlabeled_object_segments = 0;
+  int min_segments = 0;                  // per video
   int max_segments = 0;                  // per video
   std::map<int, int> objects_per_video;  // objects -> videos
   std::map<int, int> videos_per_subject; // subject (0 = unknown) -> videos
