@@ -27,6 +27,10 @@ macro(afford_package)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   set(CMAKE_CXX_EXTENSIONS OFF)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Installed binaries find our libraries in colcon's per-package prefixes without a sourced
+  # setup file (the RPATH keeps the directories they were linked against).
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+  list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   option(AFFORD_WARNINGS "Build with -Wall -Wextra" ON)
   set(AFFORD_PACKAGE_DEPENDS ${_AP_DEPENDS})
   foreach(_dep IN LISTS _AP_DEPENDS)
