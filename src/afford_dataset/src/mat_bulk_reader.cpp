@@ -43,7 +43,9 @@ struct Cursor {
     std::size_t next = 0;  // offset of the element after this one (payload padded to 8)
   };
 
-  bool tag(Tag& t, std::string& problem) {
+  // check_payload = false: only the tag must lie inside the data (streaming reads the payload
+  // later, window by window).
+  bool tag(Tag& t, std::string& problem, bool check_payload = true) {
     if (pos + 8 > size) { problem = "element tag runs past the end of the data"; return false; }
     const std::uint32_t w = load_u32(data + pos);
     if (w >> 16) {  // small element: payload in the tag's second word
@@ -57,8 +59,8 @@ struct Cursor {
       t.size = load_u32(data + pos + 4);
       t.data = pos + 8;
       const std::size_t padded = t.type == miCOMPRESSED ? t.size : (t.size + 7) / 8 * 8;
-      if (t.data + t.size > size) { problem = "element runs past the end of the data"; return false; }
-      t.next = std::min(size, t.data + padded);
+      if (check_payload && t.data + t.size > size) { problem = "element runs past the end of the data"; return false; }
+      t.next = check_payload ? std::min(size, t.data + padded) : t.data;
     }
     pos = t.next;
     return true;
@@ -76,7 +78,7 @@ int type_width(std::uint32_t type) {
 }
 
 template <class T>
-void collect_ones(const std::uint8_t* p, std::size_t n, BinaryCell& cell) {
+void collect_ones(const std::uint8_t* p, std::size_t n, std::size_t base, BinaryCell& cell) {
   for (std::size_t i = 0; i < n; ++i) {
     // Skip runs of zero bytes fast: the data is ~97% zeros.
     if (sizeof(T) == 1 && i + 8 <= n) {
@@ -88,26 +90,27 @@ void collect_ones(const std::uint8_t* p, std::size_t n, BinaryCell& cell) {
     std::memcpy(&v, p + i * sizeof(T), sizeof(T));
     if (v == T(0)) continue;
     if (v == T(1)) {
-      cell.ones.push_back(static_cast<std::uint32_t>(i));
+      cell.ones.push_back(static_cast<std::uint32_t>(base + i));
     } else if (cell.problem.empty()) {
       cell.problem = "value " + std::to_string(static_cast<double>(v)) + " at index " +
-                     std::to_string(i) + " is not 0 or 1";
+                     std::to_string(base + i + 1) + " is not 0 or 1";
     }
   }
 }
 
-void collect_typed(std::uint32_t type, const std::uint8_t* p, std::size_t n, BinaryCell& cell) {
+void collect_typed(std::uint32_t type, const std::uint8_t* p, std::size_t n, std::size_t base,
+                   BinaryCell& cell) {
   switch (type) {
-    case miINT8: collect_ones<std::int8_t>(p, n, cell); break;
-    case miUINT8: collect_ones<std::uint8_t>(p, n, cell); break;
-    case miINT16: collect_ones<std::int16_t>(p, n, cell); break;
-    case miUINT16: collect_ones<std::uint16_t>(p, n, cell); break;
-    case miINT32: collect_ones<std::int32_t>(p, n, cell); break;
-    case miUINT32: collect_ones<std::uint32_t>(p, n, cell); break;
-    case miSINGLE: collect_ones<float>(p, n, cell); break;
-    case miDOUBLE: collect_ones<double>(p, n, cell); break;
-    case miINT64: collect_ones<std::int64_t>(p, n, cell); break;
-    case miUINT64: collect_ones<std::uint64_t>(p, n, cell); break;
+    case miINT8: collect_ones<std::int8_t>(p, n, base, cell); break;
+    case miUINT8: collect_ones<std::uint8_t>(p, n, base, cell); break;
+    case miINT16: collect_ones<std::int16_t>(p, n, base, cell); break;
+    case miUINT16: collect_ones<std::uint16_t>(p, n, base, cell); break;
+    case miINT32: collect_ones<std::int32_t>(p, n, base, cell); break;
+    case miUINT32: collect_ones<std::uint32_t>(p, n, base, cell); break;
+    case miSINGLE: collect_ones<float>(p, n, base, cell); break;
+    case miDOUBLE: collect_ones<double>(p, n, base, cell); break;
+    case miINT64: collect_ones<std::int64_t>(p, n, base, cell); break;
+    case miUINT64: collect_ones<std::uint64_t>(p, n, base, cell); break;
     default: cell.problem = "data of MAT type " + std::to_string(type) + " is not numeric";
   }
 }
@@ -146,31 +149,123 @@ std::size_t numel_of(const std::vector<std::size_t>& dims) {
   return n;
 }
 
-BinaryCell parse_cell(const std::uint8_t* data, std::size_t size) {
+// Sequential access to one element's decoded bytes through a fixed window, so the bulk
+// variables are never held whole in memory (that costs more in page faults than inflating).
+class ElementStream {
+ public:
+  static constexpr std::size_t kWindow = 1 << 20;
+
+  ElementStream(const std::uint8_t* data, std::size_t size, bool compressed, std::string file,
+                std::string var)
+      : compressed_(compressed), file_(std::move(file)), var_(std::move(var)) {
+    if (!compressed_) {
+      cur_ = data;
+      end_ = data + size;
+      return;
+    }
+    if (inflateInit(&z_) != Z_OK) throw Error(file_, "", "zlib initialisation failed");
+    z_.next_in = const_cast<Bytef*>(data);
+    z_.avail_in = static_cast<uInt>(size);
+    buf_.resize(kWindow * 2);
+    cur_ = end_ = buf_.data();
+  }
+  ~ElementStream() {
+    if (compressed_) inflateEnd(&z_);
+  }
+  ElementStream(const ElementStream&) = delete;
+  ElementStream& operator=(const ElementStream&) = delete;
+
+  // Makes min(n, kWindow) bytes available at ptr() if the element holds that many; returns
+  // whether it did. Throws Error for corrupt compressed data.
+  bool ensure(std::size_t n) {
+    n = std::min(n, kWindow);
+    if (avail() >= n || !compressed_ || done_) return avail() >= n;
+    const std::size_t keep = avail();
+    std::memmove(buf_.data(), cur_, keep);
+    cur_ = buf_.data();
+    end_ = cur_ + keep;
+    while (avail() < n && !done_) {
+      z_.next_out = const_cast<std::uint8_t*>(end_);
+      z_.avail_out = static_cast<uInt>(buf_.data() + buf_.size() - end_);
+      const int rc = inflate(&z_, Z_NO_FLUSH);
+      end_ = z_.next_out;
+      if (rc == Z_STREAM_END) done_ = true;
+      else if (rc != Z_OK && rc != Z_BUF_ERROR) fail(z_.msg ? z_.msg : "inflate failed");
+      else if (z_.avail_in == 0 && z_.avail_out != 0) fail("data ends early");
+    }
+    return avail() >= n;
+  }
+  const std::uint8_t* ptr() const { return cur_; }
+  std::size_t avail() const { return static_cast<std::size_t>(end_ - cur_); }
+  void consume(std::size_t n) { cur_ += n; consumed_ += n; }
+  std::size_t consumed() const { return consumed_; }
+  void skip(std::size_t n) {
+    while (n) {
+      if (!ensure(std::min(n, kWindow)) && avail() == 0) fail("data ends early");
+      const std::size_t take = std::min(n, avail());
+      consume(take);
+      n -= take;
+    }
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw Error(file_, "", "corrupt or truncated compressed variable " + var_ + " (zlib: " + why + ")");
+  }
+
+ private:
+  bool compressed_;
+  std::string file_, var_;
+  z_stream z_{};
+  std::vector<std::uint8_t> buf_;
+  const std::uint8_t* cur_ = nullptr;
+  const std::uint8_t* end_ = nullptr;
+  std::size_t consumed_ = 0;
+  bool done_ = false;
+};
+
+// One cell (an miMATRIX of `size` bytes whose tag was consumed): header, then the data in
+// windows. Leaves the stream at the cell's end.
+BinaryCell stream_cell(ElementStream& st, std::size_t size) {
   BinaryCell cell;
   if (size == 0) return cell;  // an empty cell: [] (0x0)
-  Cursor c{data, size};
+  const std::size_t end = st.consumed() + size;
+  const auto finish = [&] {
+    if (st.consumed() < end) st.skip(end - st.consumed());
+    return cell;
+  };
+  st.ensure(std::min<std::size_t>(size, 4096));
+  Cursor c{st.ptr(), std::min(st.avail(), size)};
   MatrixHeader h;
-  if (!matrix_header(c, h, cell.problem)) return cell;
+  if (!matrix_header(c, h, cell.problem)) return finish();
   cell.dims = h.dims;
   cell.numel = numel_of(h.dims);
   if (h.cls == mxSPARSE || h.cls < mxDOUBLE || h.cls > mxUINT64) {
     cell.problem = "cell is of MATLAB class " + std::to_string(h.cls) + ", not a numeric array";
-    return cell;
+    return finish();
   }
-  if (h.complex) { cell.problem = "cell holds complex numbers"; return cell; }
+  if (h.complex) { cell.problem = "cell holds complex numbers"; return finish(); }
   Cursor::Tag t;
-  if (!c.tag(t, cell.problem)) return cell;
+  if (!c.tag(t, cell.problem, false)) return finish();
   const int w = type_width(t.type);
-  if (w == 0 || t.type == miUTF8) { cell.problem = "cell data is not numeric"; return cell; }
-  if (t.size != cell.numel * static_cast<std::size_t>(w)) {
+  if (w == 0 || t.type == miUTF8) { cell.problem = "cell data is not numeric"; return finish(); }
+  if (t.size != cell.numel * static_cast<std::size_t>(w) || t.data + t.size > size) {
     cell.problem = "cell data holds " + std::to_string(t.size / w) + " values for " +
                    std::to_string(cell.numel) + " elements";
-    return cell;
+    return finish();
   }
+  st.consume(t.data);
   cell.ones.reserve(cell.numel / 24);
-  collect_typed(t.type, c.data + t.data, cell.numel, cell);
-  return cell;
+  std::size_t remaining = t.size, base = 0;
+  while (remaining) {
+    st.ensure(std::min(remaining, ElementStream::kWindow));
+    std::size_t take = std::min(remaining, st.avail());
+    take -= take % static_cast<std::size_t>(w);
+    if (take == 0) st.fail("data ends early");
+    collect_typed(t.type, st.ptr(), take / w, base, cell);
+    base += take / w;
+    st.consume(take);
+    remaining -= take;
+  }
+  return finish();
 }
 
 }  // namespace
@@ -208,7 +303,7 @@ MatBulkFile::MatBulkFile(const std::filesystem::path& file) : file_(file) {
                                          std::to_string(at) + " runs past the end of the file (" +
                                          std::to_string(bytes_.size()) + " bytes)");
     if (t.type != miMATRIX && t.type != miCOMPRESSED) continue;  // padding or unknown: skip
-    Element e{"", t.data, t.size, t.type == miCOMPRESSED};
+    Element e{"", t.data, t.size, t.type == miCOMPRESSED, at, c.pos};
     // The name sits in the first few dozen bytes of the (decoded) matrix.
     const auto head = inflate_element(e, 256);
     MatrixHeader h;
@@ -280,31 +375,42 @@ void MatBulkFile::verify_compressed(const std::vector<std::string>& skip) const 
   }
 }
 
+std::string MatBulkFile::without(const std::vector<std::string>& skip) const {
+  std::string out(reinterpret_cast<const char*>(bytes_.data()), 128);
+  for (const auto& e : elements_)
+    if (std::find(skip.begin(), skip.end(), e.name) == skip.end())
+      out.append(reinterpret_cast<const char*>(bytes_.data() + e.begin), e.end - e.begin);
+  return out;
+}
+
 std::vector<BinaryCell> MatBulkFile::binary_cells(const std::string& name) const {
   const Element* e = nullptr;
   for (const auto& el : elements_) if (el.name == name) e = &el;
   if (!e) throw Error(file_.string(), "", "variable " + name + " is missing");
-  const auto raw = inflate_element(*e, std::numeric_limits<std::size_t>::max());
-  Cursor c{raw.data(), raw.size()};
-  Cursor::Tag mt;
-  MatrixHeader h;
+  ElementStream st(bytes_.data() + e->offset, e->size, e->compressed, file_.string(), name);
   std::string problem;
-  if (!c.tag(mt, problem) || mt.type != miMATRIX)
-    throw Error(file_.string(), "", "variable " + name + " is not a MATLAB array");
-  Cursor body{raw.data(), mt.data + mt.size, mt.data};
-  if (!matrix_header(body, h, problem))
-    throw Error(file_.string(), "", "variable " + name + ": " + problem);
-  if (h.cls != mxCELL) throw Error(file_.string(), "", "variable " + name + " is not a cell array");
+  const auto bad = [&](const std::string& why) {
+    throw Error(file_.string(), "", "variable " + name + ": " + why);
+  };
+  if (e->compressed) {  // the stream holds the miMATRIX with its tag
+    if (!st.ensure(8) || load_u32(st.ptr()) != miMATRIX) bad("not a MATLAB array");
+    st.consume(8);
+  }
+  st.ensure(4096);
+  Cursor c{st.ptr(), st.avail()};
+  MatrixHeader h;
+  if (!matrix_header(c, h, problem)) bad(problem);
+  if (h.cls != mxCELL) bad("not a cell array");
+  st.consume(c.pos);
   const std::size_t n = numel_of(h.dims);
   std::vector<BinaryCell> cells;
   cells.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Cursor::Tag ct;
-    if (!body.tag(ct, problem) || ct.type != miMATRIX)
-      throw Error(file_.string(), "", "variable " + name + ": cell " + std::to_string(i + 1) +
-                                          " of " + std::to_string(n) + " is corrupt or missing" +
-                                          (problem.empty() ? "" : " (" + problem + ")"));
-    cells.push_back(parse_cell(raw.data() + ct.data, ct.size));
+    if (!st.ensure(8) || load_u32(st.ptr()) != miMATRIX)
+      bad("cell " + std::to_string(i + 1) + " of " + std::to_string(n) + " is corrupt or missing");
+    const std::size_t size = load_u32(st.ptr() + 4);
+    st.consume(8);
+    cells.push_back(stream_cell(st, size));
   }
   return cells;
 }

@@ -56,12 +56,17 @@ class MatBulkFile {
   // libmatio (which reports zlib errors only as log lines) is never handed a broken stream.
   void verify_compressed(const std::vector<std::string>& skip) const;
 
+  // The file's bytes without the variables `skip`: still a valid MAT file (elements are
+  // self-contained), which libmatio reads without stepping through the bulk variables.
+  std::string without(const std::vector<std::string>& skip) const;
+
  private:
   struct Element {
     std::string name;
     std::size_t offset = 0;  // of the data after the 8-byte tag
     std::size_t size = 0;
     bool compressed = false;
+    std::size_t begin = 0, end = 0;  // the whole element, tag included, in the file
   };
   Bytes inflate_element(const Element& e, std::size_t limit) const;
 

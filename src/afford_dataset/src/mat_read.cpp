@@ -1,6 +1,10 @@
 // CAD120.mat -> Dataset (layout: data README "Feature files"). The two bulk cell arrays X and Xt
 // come from MatBulkFile (fast, see mat_bulk_reader.hpp), all other variables from libmatio. Every
 // cross-variable fact the README states is checked, and a failure names file, video and problem.
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,6 +36,46 @@ std::string id_from_number(double v) {
   std::snprintf(buf, sizeof buf, "%010lld", static_cast<long long>(std::llround(v)));
   return buf;
 }
+
+// Bytes given to libmatio by path: an anonymous in-memory file (memfd) where the system has one,
+// else a temporary file, removed on destruction.
+class MemoryFile {
+ public:
+  MemoryFile(const std::string& bytes, const std::string& for_file) {
+#ifdef __linux__
+    fd_ = memfd_create("afford_dataset_mat", MFD_CLOEXEC);
+#endif
+    if (fd_ >= 0) {
+      path_ = "/proc/self/fd/" + std::to_string(fd_);
+    } else {
+      path_ = (std::filesystem::temp_directory_path() /
+               ("afford_dataset_" + std::to_string(::getpid()) + "_" +
+                std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".mat")).string();
+      fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+      temp_ = true;
+    }
+    std::size_t done = 0;
+    while (fd_ >= 0 && done < bytes.size()) {
+      const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    if (fd_ < 0 || done != bytes.size())
+      throw Error(for_file, "", "cannot stage its small variables for libmatio in " + path_);
+  }
+  ~MemoryFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (temp_) ::unlink(path_.c_str());
+  }
+  MemoryFile(const MemoryFile&) = delete;
+  MemoryFile& operator=(const MemoryFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  int fd_ = -1;
+  bool temp_ = false;
+  std::string path_;
+};
 
 std::string dims_text(const matvar_t* v) {
   std::string s;
@@ -175,15 +219,16 @@ Dataset read_mat(const std::filesystem::path& cad120_mat) {
   const std::vector<BinaryCell> Xt = bulk.binary_cells("Xt");
   bulk.verify_compressed({"X", "Xt"});
 
-  {  // libmatio, one pass in file order: the small variables read, X and Xt only stepped over.
-    detail::MatPtr mat(Mat_Open(r.file.c_str(), MAT_ACC_RDONLY));
+  {  // libmatio reads the small variables from a copy of the file without X and Xt (in memory).
+    const MemoryFile small(bulk.without({"X", "Xt"}), r.file);
+    detail::MatPtr mat(Mat_Open(small.path().c_str(), MAT_ACC_RDONLY));
     if (!mat) r.fail("", "libmatio cannot open it: " + detail::last_matio_message());
     for (const auto& name : bulk.names()) {
-      const bool skip = name == "X" || name == "Xt";
-      VarPtr v(skip ? Mat_VarReadNextInfo(mat.get()) : Mat_VarReadNext(mat.get()));
+      if (name == "X" || name == "Xt") continue;
+      VarPtr v(Mat_VarReadNext(mat.get()));
       if (!v) r.fail("", "variable " + name + " cannot be read (libmatio: " +
                              detail::last_matio_message() + ")");
-      if (!skip) r.vars[name] = std::move(v);
+      r.vars[name] = std::move(v);
     }
   }
 
