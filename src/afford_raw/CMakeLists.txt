@@ -17,6 +17,7 @@ afford_library(afford_raw
     src/camera.cpp
     src/segmentation_files.cpp
     src/object_centroids.cpp
+    src/recording_folders.cpp
   LIBRARIES Eigen3::Eigen
   PRIVATE_LIBRARIES opencv_core opencv_imgcodecs)
 

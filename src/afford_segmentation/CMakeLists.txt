@@ -9,6 +9,7 @@ afford_library(afford_segmentation
     src/graph_segmentation.cpp
     src/simple_segmentations.cpp
     src/merge_and_sample.cpp
+    src/segment_recordings.cpp
   LIBRARIES afford_raw::afford_raw Eigen3::Eigen)
 
 afford_add_gtest(test_afford_segmentation

@@ -7,6 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>afford_raw</depend>
+  <depend>afford_dataset</depend>
   <depend>eigen</depend>
   <export><build_type>cmake</build_type></export>
 </package>

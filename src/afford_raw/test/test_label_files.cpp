@@ -122,3 +122,25 @@ TEST(RealLabelFiles, TruncatedCopyIsRejectedWithLine) {
     EXPECT_EQ(e.file(), damaged);
   }
 }
+
+#include "afford_raw/recording_folders.hpp"
+
+TEST(RecordingFolders, FindsEveryVideoOfTheRealTree) {
+  AFFORD_REQUIRE_CAD120(root, "annotations");
+  const auto rec = find_recordings(root);
+  EXPECT_EQ(rec.size(), 124u);
+  std::size_t intervals = 0;
+  for (const auto& r : rec) intervals += r.intervals.size();
+  EXPECT_EQ(intervals, 1191u);
+}
+
+TEST(RecordingFolders, RejectsLabelsOfUnknownVideos) {
+  TempDir d;
+  d.write("activityLabel.txt", "0123456789,cereal,subject1,1:bowl,\n");
+  d.write("labeling.txt", "0123456789,1,5,null,stationary\n0000000009,1,5,null,stationary\n");
+  EXPECT_THROW(find_recordings(d.path), ParseError);
+  d.write("labeling.txt", "0123456789,1,5,null,stationary\n");
+  const auto r = find_recordings(d.path);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].intervals.size(), 1u);
+}

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "afford_dataset/labels.hpp"
+
 namespace afford::simulator {
 
 namespace {
@@ -152,19 +154,26 @@ ActivityScript unstacking(int variant) {
 }  // namespace
 
 ActivityScript activity_script(int activity, int variant) {
-  switch (activity) {
-    case 0: return arranging(variant);
-    case 1: return cleaning(variant);
-    case 2: return having_meal(variant);
-    case 3: return making_cereal(variant);
-    case 4: return microwaving(variant);
-    case 5: return picking(variant);
-    case 6: return stacking(variant);
-    case 7: return taking_food(variant);
-    case 8: return taking_medicine(variant);
-    case 9: return unstacking(variant);
-    default: throw std::invalid_argument("activity index must be 0..9, got " + std::to_string(activity));
-  }
+  if (activity < 0 || activity >= dataset::kNumActivities)
+    throw std::invalid_argument("activity index must be 0..9, got " + std::to_string(activity));
+  const std::string_view name = dataset::kActivityNames[activity];
+  if (name == "arranging_objects") return arranging(variant);
+  if (name == "cleaning_objects") return cleaning(variant);
+  if (name == "having_meal") return having_meal(variant);
+  if (name == "making_cereal") return making_cereal(variant);
+  if (name == "microwaving_food") return microwaving(variant);
+  if (name == "picking_objects") return picking(variant);
+  if (name == "stacking_objects") return stacking(variant);
+  if (name == "taking_food") return taking_food(variant);
+  if (name == "taking_medicine") return taking_medicine(variant);
+  if (name == "unstacking_objects") return unstacking(variant);
+  throw std::invalid_argument("no script for activity " + std::string(name));
+}
+
+int activity_by_name(std::string_view name) {
+  const auto i = dataset::activity_index(name);
+  if (!i) throw std::invalid_argument("unknown activity '" + std::string(name) + "'");
+  return *i;
 }
 
 std::vector<std::string> step_affordances(const Step& s, std::size_t n) {

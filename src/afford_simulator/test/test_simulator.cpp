@@ -3,6 +3,7 @@
 #include <afford_testing/cad120.hpp>
 #include <algorithm>
 #include <random>
+#include <map>
 #include <set>
 
 #include "afford_raw/camera.hpp"
@@ -29,7 +30,7 @@ struct TempDir {
 
 VideoOptions cereal(std::uint64_t seed) {
   VideoOptions o;
-  o.activity = 3;  // making_cereal
+  o.activity = activity_by_name("making_cereal");
   o.style = default_styles()[0];
   o.seed = seed;
   return o;
@@ -65,26 +66,27 @@ TEST(Simulator, MakingCerealFollowsThePaper) {
 TEST(Simulator, EveryActivityUsesItsTable2SubActivities) {
   // Paper Table 2 (scrubbing = cleaning); picking has no placing, taking food no moving is
   // allowed to differ: we check the ticks we simulate are a subset of the row.
-  const std::vector<std::set<std::string>> table2 = {
-      {"reaching", "moving", "placing", "null"},                                  // arranging
-      {"reaching", "moving", "opening", "closing", "cleaning", "null", "placing"},  // cleaning (+placing the cloth)
-      {"reaching", "moving", "eating", "drinking", "null", "placing"},             // having meal (+placing the cup)
-      {"reaching", "moving", "placing", "pouring", "null"},                        // making cereal
-      {"reaching", "moving", "placing", "opening", "closing", "null"},             // microwaving
-      {"reaching", "moving", "null"},                                              // picking
-      {"reaching", "moving", "placing", "null"},                                   // stacking
-      {"reaching", "moving", "placing", "opening", "closing", "null"},             // taking food
-      {"reaching", "moving", "placing", "opening", "eating", "drinking", "null"},  // taking medicine
-      {"reaching", "moving", "placing", "null"}};                                  // unstacking
-  for (int a = 0; a < 10; ++a)
+  const std::map<std::string, std::set<std::string>> table2 = {
+      {"arranging_objects", {"reaching", "moving", "placing", "null"}},
+      {"cleaning_objects", {"reaching", "moving", "opening", "closing", "cleaning", "null", "placing"}},  // + placing the cloth
+      {"having_meal", {"reaching", "moving", "eating", "drinking", "null", "placing"}},  // + placing the cup
+      {"making_cereal", {"reaching", "moving", "placing", "pouring", "null"}},
+      {"microwaving_food", {"reaching", "moving", "placing", "opening", "closing", "null"}},
+      {"picking_objects", {"reaching", "moving", "null"}},
+      {"stacking_objects", {"reaching", "moving", "placing", "null"}},
+      {"taking_food", {"reaching", "moving", "placing", "opening", "closing", "null"}},
+      {"taking_medicine", {"reaching", "moving", "placing", "opening", "eating", "drinking", "null"}},
+      {"unstacking_objects", {"reaching", "moving", "placing", "null"}}};
+  for (const auto& [name, row] : table2)
     for (int variant = 0; variant < 4; ++variant) {
       VideoOptions o;
-      o.activity = a;
+      o.activity = activity_by_name(name);
+      EXPECT_EQ(activity_script(o.activity, variant).folder, name);
       o.variant = variant;
       o.style = default_styles()[variant];
       const auto v = simulate_video(o);
       for (const auto& l : v.labels) {
-        EXPECT_TRUE(table2[a].count(l.sub_activity)) << a << " " << l.sub_activity;
+        EXPECT_TRUE(row.count(l.sub_activity)) << name << " " << l.sub_activity;
         EXPECT_EQ(l.affordances.size(), v.activity_label.object_types.size());
       }
       EXPECT_GE(v.skeleton.frames.size(), 100u);
@@ -179,7 +181,7 @@ TEST(Simulator, WritesACad120FolderThatReadsBack) {
 TEST(Simulator, DatasetHasFoldsAndAllActivities) {
   TempDir d;
   DatasetOptions o;
-  o.activities = {5, 0};  // two short activities keep the test fast
+  o.activities = {activity_by_name("picking_objects"), activity_by_name("arranging_objects")};
   const int n = simulate_dataset(d.path, o);
   EXPECT_EQ(n, 8);
   int lines = 0;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace afford::simulator {
@@ -42,9 +43,11 @@ struct ActivityScript {
   std::vector<Step> steps;
 };
 
-// Script of activity `activity` (0-based, kActivityNames order). `variant` (0, 1, ...) picks among
+// Script of activity `activity` (0-based, afford_dataset/labels.hpp kActivityNames order). `variant` (0, 1, ...) picks among
 // the object sets and orderings the dataset shows for it (e.g. stacking 3 or 4 objects).
 ActivityScript activity_script(int activity, int variant);
+// kActivityNames index of a folder or short name (making_cereal, cereal); invalid_argument if unknown.
+int activity_by_name(std::string_view name);
 
 // Affordance of every object during `step` (the rule of the dataset's labels: the hand's object
 // is reachable/movable/pourable/placeable/openable/closeable/drinkable/cleaner, a pour target is

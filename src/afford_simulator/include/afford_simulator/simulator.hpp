@@ -55,7 +55,7 @@ struct NoiseOptions {
 };
 
 struct VideoOptions {
-  int activity = 0;        // 0-based, kActivityNames order
+  int activity = 0;        // 0-based, afford_dataset kActivityNames order (activity_by_name)
   int variant = 0;         // picks the object set / ordering (activity_scripts.hpp)
   SubjectStyle style;
   std::uint64_t seed = 1;
