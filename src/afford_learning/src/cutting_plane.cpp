@@ -20,9 +20,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void print_line(std::ostream& os, const IterationRecord& r, double slack) {
   char line[200];
   std::snprintf(line, sizeof line,
-                "  iter %4d  planes %3d  primal %.6f  dual %.6f  gap %.2e  xi %.5f  viol %+.5f"
+                "  iter %4d%s planes %3d  primal %.6f  dual %.6f  gap %.2e  xi %.5f  viol %+.5f"
                 "  %.1fs\n",
-                r.iteration, r.working_set, r.primal, r.dual, r.primal - r.dual, slack,
+                r.iteration, r.from_cache ? "c" : " ", r.working_set, r.primal, r.dual,
+                r.primal - r.dual, slack,
                 r.violation, r.seconds);
   os << line << std::flush;
 }
@@ -53,31 +54,68 @@ CuttingPlaneResult train_cutting_plane(const StructuredProblem& problem,
   std::vector<SparseVector> planes;
   std::vector<int> idle;  // iterations since the plane last had alpha > 0
   std::vector<Separation> found(n);
+  std::vector<std::vector<Separation>> cache(n);  // oldest first, at most cache_size each
+  bool try_cache = false;
   std::vector<double> acc(dim);
   // The QP is solved far below eps so that the outer stopping test is about the cutting planes.
   const double qp_tol = opt.qp_tolerance * opt.epsilon * opt.C;
 
   for (int it = 1; it <= opt.max_iterations; ++it) {
     const std::vector<double>& w = res.w;
-    pool.run(n, [&](int i) { found[i] = problem.separate(i, w); });
-    res.oracle_calls += n;
-
-    // a = (1/n) sum_i Psi(x_i, y_i) - Psi(x_i, y_hat_i), b = (1/n) sum_i Delta_i.
-    acc = truth_mean;
-    double b = 0.0;
-    for (int i = 0; i < n; ++i) {
-      add_scaled(acc, found[i].psi, -1.0 / n);
-      b += found[i].loss / n;
-      found[i] = Separation{};  // free the memory early
-    }
-    SparseVector a = sparse_from_dense(acc);
-    const double hinge = b - dot(w, a);
-    const double xi = qp.size() ? qp.slack() : 0.0;
     double wnorm2 = 0.0;
     for (double x : w) wnorm2 += x * x;
+    const double xi = qp.size() ? qp.slack() : 0.0;
+
+    // First the cache: each example's cached labeling that is most violated under w.
+    double b = 0.0, hinge = 0.0;
+    SparseVector a;
+    bool from_cache = false;
+    if (try_cache) {
+      acc = truth_mean;
+      for (int i = 0; i < n; ++i) {
+        const Separation* best = nullptr;
+        double best_value = 0;
+        for (const auto& c : cache[i]) {
+          const double value = c.loss + dot(w, c.psi);
+          if (!best || value > best_value) { best = &c; best_value = value; }
+        }
+        add_scaled(acc, best->psi, -1.0 / n);
+        b += best->loss / n;
+      }
+      a = sparse_from_dense(acc);
+      hinge = b - dot(w, a);
+      from_cache = hinge > xi + opt.epsilon;
+    }
+    if (!from_cache) {
+      pool.run(n, [&](int i) { found[i] = problem.separate(i, w); });
+      res.oracle_calls += n;
+      // a = (1/n) sum_i Psi(x_i, y_i) - Psi(x_i, y_hat_i), b = (1/n) sum_i Delta_i.
+      acc = truth_mean;
+      b = 0.0;
+      for (int i = 0; i < n; ++i) {
+        add_scaled(acc, found[i].psi, -1.0 / n);
+        b += found[i].loss / n;
+        if (opt.cache_size > 0) {
+          auto& c = cache[i];
+          const bool known = std::any_of(c.begin(), c.end(), [&](const Separation& s) {
+            return s.loss == found[i].loss && s.psi.index == found[i].psi.index &&
+                   s.psi.value == found[i].psi.value;
+          });
+          if (!known) {
+            if (static_cast<int>(c.size()) == opt.cache_size) c.erase(c.begin());
+            c.push_back(std::move(found[i]));
+          }
+        }
+        found[i] = Separation{};  // free the memory early
+      }
+      a = sparse_from_dense(acc);
+      hinge = b - dot(w, a);
+    }
+    try_cache = opt.cache_size > 0;
 
     IterationRecord rec;
     rec.iteration = it;
+    rec.from_cache = from_cache;
     rec.working_set = qp.size();
     rec.primal = 0.5 * wnorm2 + opt.C * std::max(0.0, hinge);
     rec.dual = qp.size() ? qp.dual_objective() : 0.0;
@@ -85,14 +123,18 @@ CuttingPlaneResult train_cutting_plane(const StructuredProblem& problem,
     rec.seconds = seconds_since(t0);
     res.history.push_back(rec);
     res.iterations = it;
-    res.primal = rec.primal;
-    res.dual = rec.dual;
-    res.slack = xi;
+    if (!from_cache) {
+      res.primal = rec.primal;
+      res.dual = rec.dual;
+      res.slack = xi;
+    }
     if (opt.progress) print_line(*opt.progress, rec, xi);
-    if (opt.on_iteration) opt.on_iteration(it, rec.primal, rec.dual);
-    if (hinge <= xi + opt.epsilon) {
-      res.converged = true;
-      break;
+    if (!from_cache) {
+      if (opt.on_iteration) opt.on_iteration(it, rec.primal, rec.dual);
+      if (hinge <= xi + opt.epsilon) {
+        res.converged = true;
+        break;
+      }
     }
 
     std::vector<double> row(planes.size() + 1);

@@ -128,3 +128,31 @@ TEST(CuttingPlane, RejectsBadInput) {
   MulticlassProblem empty({}, {}, 2);
   EXPECT_THROW(train_cutting_plane(empty), std::invalid_argument);
 }
+
+// The constraint cache changes the path, not the problem: both runs end within their own gaps of
+// the same optimum (each one's dual is a lower bound on the other's primal).
+TEST(CuttingPlane, ConstraintCacheReachesTheSameOptimum) {
+  auto data = make_separable(200, 4, 5, 23);
+  std::mt19937 rng(8);
+  for (auto& y : data.y) if (rng() % 4 == 0) y = static_cast<int>(rng() % 5);
+  MulticlassProblem problem(data.x, data.y, 5);
+  CuttingPlaneOptions opt;
+  opt.C = 1.0;
+  opt.epsilon = 0.001;
+  const auto plain = train_cutting_plane(problem, opt);
+  opt.cache_size = 5;
+  int oracle_rounds = 0;
+  opt.on_iteration = [&](int, double primal, double dual) {
+    EXPECT_LE(dual, primal + 1e-12);
+    ++oracle_rounds;
+  };
+  const auto cached = train_cutting_plane(problem, opt);
+  ASSERT_TRUE(plain.converged);
+  ASSERT_TRUE(cached.converged);
+  EXPECT_LE(plain.dual, cached.primal + 1e-9);
+  EXPECT_LE(cached.dual, plain.primal + 1e-9);
+  EXPECT_EQ(cached.oracle_calls, oracle_rounds * 200L);
+  EXPECT_LT(oracle_rounds, cached.iterations);  // some planes came from the cache
+  const auto again = train_cutting_plane(problem, opt);
+  EXPECT_EQ(again.w, cached.w);
+}

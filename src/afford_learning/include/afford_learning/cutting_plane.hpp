@@ -19,16 +19,23 @@ struct CuttingPlaneOptions {
   int max_iterations = 2000;        // a cap, reported as "not converged" when hit
   int jobs = 0;                     // oracle threads; 0 = all cores
   int drop_inactive_after = 50;     // drop a plane whose alpha stayed 0 this many iterations
+  // Joachims et al. 2009's constraint cache (SVMstruct -w 4): keep each example's last
+  // `cache_size` separations and build the next plane from them while it is violated by more
+  // than eps, calling the oracle only when the cache has nothing left. The stopping test always
+  // uses the oracle, so the solution meets the same eps guarantee. 0 = plain -w 3.
+  int cache_size = 0;
   double qp_tolerance = 1e-9;       // relative to the dual objective's scale
   std::ostream* progress = nullptr; // one line per iteration when set
-  // Called after each iteration with (iteration, primal, dual); tests use it to check the bound.
+  // Called after each oracle iteration with (iteration, primal, dual); tests check the bound.
   std::function<void(int, double, double)> on_iteration;
 };
 
 struct IterationRecord {
   int iteration = 0;
   int working_set = 0;
+  bool from_cache = false;  // the plane came from the constraint cache (no oracle calls)
   double primal = 0;   // 1/2|w|^2 + C * max(0, b_new - w . a_new): the oracle's objective at w
+                       // (for a cached plane only a lower estimate; not reported to on_iteration)
   double dual = 0;     // the working-set dual: a lower bound on the optimum
   double violation = 0;  // b_new - w . a_new - xi
   double seconds = 0;
