@@ -18,6 +18,7 @@
 #include "afford_dataset/text_format.hpp"
 #include "mat_bulk_reader.hpp"
 #include "matio_util.hpp"
+#include "text_util.hpp"
 
 namespace afford::dataset {
 namespace {
@@ -232,15 +233,18 @@ Dataset read_mat(const std::filesystem::path& cad120_mat) {
     }
   }
 
-  // Layout: the released block sizes; a file with another sub-activity block (1030 with the
-  // paper's quaternions) is accepted, anything else is a wrong dimension.
+  // Layout: the released block sizes, or the paper's 1030-bit sub-activity block (40 body-pose
+  // quaternions more, SPEC §3); any other length is a wrong dimension.
   const double fl = r.scalar("FEATURE_LENGTH"), tfl = r.scalar("TEMPORAL_FEATURE_LENGTH");
-  r.layout.sub_activity_node += static_cast<int>(fl) - r.layout.segment_length();
-  if (r.layout.sub_activity_node <= 0 || fl != r.layout.segment_length())
-    r.fail("", "FEATURE_LENGTH is " + std::to_string(fl) + ", not a CAD-120 segment length");
+  const int released = r.layout.segment_length();
+  if (fl != released && fl != released + 400)
+    r.fail("", "FEATURE_LENGTH is " + std::to_string(static_cast<long long>(fl)) + "; CAD-120 segments have " +
+                   std::to_string(released) + " bits (630-bit skeleton block) or " +
+                   std::to_string(released + 400) + " (1030)");
+  r.layout.sub_activity_node += static_cast<int>(fl) - released;
   if (tfl != fl + r.layout.temporal_length())
-    r.fail("", "TEMPORAL_FEATURE_LENGTH is " + std::to_string(tfl) + ", expected FEATURE_LENGTH + " +
-                   std::to_string(r.layout.temporal_length()));
+    r.fail("", "TEMPORAL_FEATURE_LENGTH is " + std::to_string(static_cast<long long>(tfl)) +
+                   ", expected FEATURE_LENGTH + " + std::to_string(r.layout.temporal_length()));
   const FeatureLayout& L = r.layout;
   const std::size_t seg_len = L.segment_length(), tmp_len = seg_len + L.temporal_length();
   const int slots = L.max_objects, K = kNumAffordances;
@@ -265,7 +269,7 @@ Dataset read_mat(const std::filesystem::path& cad120_mat) {
   for (std::size_t i = 0; i < V; ++i) {
     Video& v = ds.videos[i];
     v.id = r.text_of(r.cell(vid, i, "vid_id", ""), "vid_id cell " + std::to_string(i + 1));
-    if (v.id.size() != 10 || !std::all_of(v.id.begin(), v.id.end(), ::isdigit))
+    if (!detail::is_video_id(v.id))
       r.fail(v.id, "vid_id cell " + std::to_string(i + 1) + " is not a 10-digit video id");
     if (!seen.insert(v.id).second) r.fail(v.id, "listed twice in vid_id");
     const std::string id_t = r.text_of(r.cell(vid_t, i, "vid_id_t", v.id), "vid_id_t cell");

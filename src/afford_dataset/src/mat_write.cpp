@@ -3,6 +3,8 @@
 // zlib-compressed, so read_mat and the authors' MATLAB scripts read it alike.
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <climits>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -72,7 +74,8 @@ matvar_t* cells(const char* name, std::vector<matvar_t*> items) {
 }
 
 std::int32_t id_number(const Writer& w, const std::string& id) {
-  if (id.empty() || id.size() > 10 || !std::all_of(id.begin(), id.end(), ::isdigit))
+  if (id.empty() || id.size() > 10 ||
+      !std::all_of(id.begin(), id.end(), [](unsigned char c) { return std::isdigit(c) != 0; }))
     w.fail(id, "video id is not at most 10 digits; `subjects`, Yhigh and occlusion_features store ids as numbers");
   const long long v = std::stoll(id);
   if (v > INT32_MAX) w.fail(id, "video id does not fit the int32 ids of `subjects`");

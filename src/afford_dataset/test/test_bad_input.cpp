@@ -182,7 +182,7 @@ TEST(BadMat, WrongDimensions) {
     if (std::string(v->name) == "FEATURE_LENGTH") *static_cast<double*>(v->data) = 7531;
     return true;
   });
-  EXPECT_TRUE(has(read_error(dir / "fl.mat"), "TEMPORAL_FEATURE_LENGTH")) << read_error(dir / "fl.mat").what();
+  EXPECT_TRUE(has(read_error(dir / "fl.mat"), "FEATURE_LENGTH is 7531")) << read_error(dir / "fl.mat").what();
   // Video 3's A replaced by video 4's (another segment count).
   rewrite(mat, dir / "a.mat", {"A"}, [](matvar_t* v) {
     if (std::string(v->name) == "A") {

@@ -269,3 +269,28 @@ TEST(Summary, GroundTruthCounts) {
   ad::print_summary(groundtruth(), s, out);
   EXPECT_NE(out.str().find("segments   1194"), std::string::npos) << out.str();
 }
+
+// The paper's 1030-bit sub-activity block (SPEC §3): written and read back with its layout.
+TEST(MatFile, RoundTripOfThePapersSkeletonBlock) {
+  ad::Dataset ds;
+  ds.layout.sub_activity_node = 1030;
+  ad::Video v;
+  v.id = "0000000007";
+  v.num_objects = 1;
+  ad::Segment seg;
+  seg.object_node = {{0}};
+  seg.sub_activity_node = {1029};
+  seg.object_object = {{{}}};
+  seg.object_sub_activity = {{7}};
+  seg.sub_activity = 0;
+  seg.affordances = {1};
+  v.segments = {seg};
+  ds.videos = {v};
+  ad::testing::TempDir dir;
+  ad::write_mat(ds, dir / "p.mat");
+  const ad::Dataset back = ad::read_mat(dir / "p.mat");
+  EXPECT_EQ(back.layout.sub_activity_node, 1030);
+  EXPECT_EQ(back.layout.segment_length(), 7930);
+  ASSERT_EQ(back.videos.size(), 1u);
+  EXPECT_TRUE(back.videos[0] == v);
+}
