@@ -94,7 +94,8 @@ std::vector<std::pair<std::string, std::string>> elements(const std::string& byt
 // or return false to leave it out. The other variables are copied byte for byte (fast: the bulk
 // X and Xt stay untouched unless named).
 void rewrite(const fs::path& src, const fs::path& dst, const std::vector<std::string>& names,
-             const std::function<bool(matvar_t*)>& edit) {
+             const std::function<bool(matvar_t*)>& edit,
+             matio_compression compression = MAT_COMPRESSION_ZLIB) {
   const std::string bytes = slurp(src);
   std::string out = bytes.substr(0, 128);
   mat_t* in = Mat_Open(src.string().c_str(), MAT_ACC_RDONLY);
@@ -109,7 +110,7 @@ void rewrite(const fs::path& src, const fs::path& dst, const std::vector<std::st
     if (edit(v)) {
       const fs::path one = dst.string() + ".one";
       mat_t* w = Mat_CreateVer(one.string().c_str(), nullptr, MAT_FT_MAT5);
-      Mat_VarWrite(w, v, MAT_COMPRESSION_ZLIB);
+      Mat_VarWrite(w, v, compression);
       Mat_Close(w);
       out += slurp(one).substr(128);
       fs::remove(one);
@@ -305,4 +306,18 @@ TEST(BadText, SegmentFiles) {
     EXPECT_EQ(e.video(), "0126141638");
     EXPECT_NE(std::string(e.what()).find("cannot find the file"), std::string::npos) << e.what();
   }
+}
+
+// Not bad input: MATLAB may store variables uncompressed (save -v6); the bulk and the small
+// variables read the same either way.
+TEST(MatLayouts, UncompressedVariables) {
+  AFFORD_REQUIRE_CAD120(mat, kMat);
+  ad::Dataset ds = ad::read_mat(mat);
+  ds.videos.resize(4);  // a small file keeps the uncompressed copy quick
+  ad::testing::TempDir dir;
+  ad::write_mat(ds, dir / "small.mat");
+  rewrite(dir / "small.mat", dir / "plain.mat", {"X", "Xt", "Y", "A", "vid_id", "Yhigh"},
+          [](matvar_t*) { return true; }, MAT_COMPRESSION_NONE);
+  EXPECT_LT(fs::file_size(dir / "small.mat") * 10, fs::file_size(dir / "plain.mat"));  // really plain
+  EXPECT_TRUE(ad::read_mat(dir / "plain.mat").videos == ds.videos);
 }
