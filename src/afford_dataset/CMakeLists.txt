@@ -8,6 +8,7 @@ afford_package()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 
 afford_library(afford_dataset
   SOURCES
@@ -20,7 +21,7 @@ afford_library(afford_dataset
     src/label_files.cpp
     src/folds.cpp
     src/summary.cpp
-  PRIVATE_LIBRARIES PkgConfig::MATIO ZLIB::ZLIB)
+  PRIVATE_LIBRARIES PkgConfig::MATIO ZLIB::ZLIB Threads::Threads)
 
 afford_add_gtest(test_afford_dataset
   SOURCES

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <map>
 #include <set>
 
@@ -216,8 +217,16 @@ Dataset read_mat(const std::filesystem::path& cad120_mat) {
 
   // Bulk variables first (their zlib streams are checked while inflating), then the integrity of
   // every other compressed variable, then libmatio reads those.
-  const std::vector<BinaryCell> X = bulk.binary_cells("X");
-  const std::vector<BinaryCell> Xt = bulk.binary_cells("Xt");
+  // X and Xt are separate zlib streams: inflate them on two threads.
+  auto xt_future = std::async(std::launch::async, [&bulk] { return bulk.binary_cells("Xt"); });
+  std::vector<BinaryCell> X;
+  try {
+    X = bulk.binary_cells("X");
+  } catch (...) {
+    xt_future.wait();  // never leave the thread running on `bulk` while unwinding
+    throw;
+  }
+  const std::vector<BinaryCell> Xt = xt_future.get();
   bulk.verify_compressed({"X", "Xt"});
 
   {  // libmatio reads the small variables from a copy of the file without X and Xt (in memory).
