@@ -1,15 +1,21 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS CLI11 afford_dataset)
+afford_package(DEPENDS CLI11 afford_dataset afford_simulator afford_segmentation afford_features)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
 set(AFFORD_VERB_SOURCES
+  src/verbs/featurize.cpp
+  src/verbs/segment.cpp
+  src/verbs/simulate.cpp
   src/verbs/dataset.cpp
   src/verbs/version.cpp
 )
 set(AFFORD_VERB_LIBRARIES
+  afford_features::afford_features
+  afford_segmentation::afford_segmentation
+  afford_simulator::afford_simulator
   afford_dataset::afford_dataset
 )
 

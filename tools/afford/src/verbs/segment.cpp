@@ -1,0 +1,92 @@
+// `afford segment`: temporal segmentation of recordings (afford_segmentation).
+#include <iostream>
+#include <memory>
+
+#include "afford_raw/parse_error.hpp"
+#include "afford_segmentation/segment_recordings.hpp"
+#include "verb_registry.hpp"
+
+namespace {
+
+using namespace afford;
+
+struct Args {
+  std::string recordings, out, method = "gt", filter = "median", distance = "euclidean";
+  double k = 500;
+  int size = 20, offset = 0, min_length = 4, cap = 50;
+  bool released_code = false, shipped_sampling = false, quiet = false;
+};
+
+void run(const Args& a) {
+  segmentation::SegmentOptions o;
+  if (a.method == "gt") {
+    o.method = segmentation::Method::kGroundTruth;
+  } else if (a.method == "uniform") {
+    o.method = segmentation::Method::kUniform;
+    if (a.size < 1 || a.offset < 0) throw cli::ExitError{2, "--size must be >= 1 and --offset >= 0"};
+  } else if (a.method == "m1" || a.method == "m2") {
+    o.method = segmentation::Method::kGraph;
+    const int m = a.method == "m1" ? 1 : 2;
+    if (a.k <= 0) throw cli::ExitError{2, "--k must be > 0"};
+    if (a.released_code) {
+      o.graph = segmentation::GraphOptions::released_code(m, a.k);
+    } else {
+      o.graph.method = m;
+      o.graph.k = a.k;
+      if (a.filter == "median") o.graph.filter = segmentation::Filter::kMedian;
+      else if (a.filter == "min") o.graph.filter = segmentation::Filter::kSequentialMinimum;
+      else if (a.filter == "none") o.graph.filter = segmentation::Filter::kNone;
+      else throw cli::ExitError{2, "--filter must be median, min or none"};
+      if (a.distance == "euclidean") o.graph.distance = segmentation::Distance::kEuclidean;
+      else if (a.distance == "squared") o.graph.distance = segmentation::Distance::kSquared;
+      else throw cli::ExitError{2, "--distance must be euclidean or squared"};
+    }
+    o.graph.max_segment_length = a.cap;
+  } else {
+    throw cli::ExitError{2, "--method must be gt, uniform, m1 or m2"};
+  }
+  o.merge.min_length = a.min_length;
+  o.merge.shipped_sampling = a.shipped_sampling;
+  try {
+    const auto r = segmentation::segment_recordings(a.recordings, a.out, o, [&](const std::string& id) {
+      if (!a.quiet) std::cerr << "  segmented " << id << "\n";
+    });
+    std::cout << "segmented " << r.videos << " videos: " << r.raw_segments << " segments, " << r.segments
+              << " after merging and dropping unlabelled ones; wrote " << a.out
+              << "/Segmentation{,_labeling,_sampled}.txt\n";
+  } catch (const raw::ParseError& e) {
+    throw cli::ExitError{1, e.what()};
+  }
+}
+
+void add_segment(CLI::App& root) {
+  auto a = std::make_shared<Args>();
+  auto* cmd = root.add_subcommand("segment", "Temporally segment recordings: ground truth, uniform or graph-based (m1, m2)");
+  cmd->footer(
+      "Temporally segment CAD-120 recordings (every folder with an activityLabel.txt under\n"
+      "RECORDINGS): ground truth (labeling.txt), uniform (--size, --offset) or graph-based\n"
+      "(Felzenszwalb on the skeleton chain; m1: joint-position distance, m2: rate of change; --k).\n"
+      "The graph method follows the paper by default (median filter, Euclidean distances, every\n"
+      "frame); --released-code gives the authors' code (minimum filter, squared distances, last\n"
+      "frame dropped). Segments are cut every 50 frames, short ones (< 4 frames) merged, labelled\n"
+      "by the majority ground-truth interval and sampled (SPEC §2; no dummy segment). Writes\n"
+      "Segmentation.txt, Segmentation_labeling.txt and Segmentation_sampled.txt to --out.");
+  cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
+  cmd->add_option("--out,-o", a->out, "output folder")->required();
+  cmd->add_option("--method", a->method, "gt, uniform, m1 or m2")->capture_default_str();
+  cmd->add_option("--k", a->k, "graph-based threshold constant k (the paper used 100, 500, 1000)")->capture_default_str();
+  cmd->add_option("--size", a->size, "uniform segment size in frames")->capture_default_str();
+  cmd->add_option("--offset", a->offset, "uniform: length of the first segment (0: none)")->capture_default_str();
+  cmd->add_option("--filter", a->filter, "graph smoothing: median (paper), min (code), none")->capture_default_str();
+  cmd->add_option("--distance", a->distance, "graph edge weights: euclidean (paper) or squared (code)")->capture_default_str();
+  cmd->add_flag("--released-code", a->released_code, "graph-based exactly as the authors' code");
+  cmd->add_option("--cap", a->cap, "cut graph segments every N frames (0: never)")->capture_default_str();
+  cmd->add_option("--min-length", a->min_length, "merge segments shorter than this")->capture_default_str();
+  cmd->add_flag("--shipped-sampling", a->shipped_sampling, "sample 0,1,1+s,... like the shipped example file");
+  cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");
+  cmd->callback([a] { run(*a); });
+}
+
+AFFORD_REGISTER_VERB("segment", add_segment);
+
+}  // namespace
