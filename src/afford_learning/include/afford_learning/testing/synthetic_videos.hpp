@@ -23,15 +23,18 @@ inline dataset::FeatureLayout small_layout() {
   return l;
 }
 
-inline dataset::SparseBits bits(std::mt19937& rng, int size, int offset, int tell_tale) {
+// Bit `tell_tale` (if >= 0) plus each bit of [offset, size) with probability `noise`.
+inline dataset::SparseBits bits(std::mt19937& rng, int size, int offset, int tell_tale,
+                                double noise) {
   dataset::SparseBits b;
   if (tell_tale >= 0) b.push_back(static_cast<std::uint16_t>(tell_tale));
+  std::bernoulli_distribution on(noise);
   for (int i = offset; i < size; ++i)
-    if (rng() % 2) b.push_back(static_cast<std::uint16_t>(i));
+    if (on(rng)) b.push_back(static_cast<std::uint16_t>(i));
   return b;
 }
 
-inline dataset::Dataset make_dataset(int videos, unsigned seed) {
+inline dataset::Dataset make_dataset(int videos, unsigned seed, double noise = 0.5) {
   std::mt19937 rng(seed);
   dataset::Dataset d;
   d.layout = small_layout();
@@ -47,24 +50,24 @@ inline dataset::Dataset make_dataset(int videos, unsigned seed) {
     for (int s = 0; s < segments; ++s) {
       dataset::Segment seg;
       seg.sub_activity = static_cast<int>(rng() % dataset::kNumSubActivities);
-      seg.sub_activity_node = bits(rng, l.sub_activity_node, dataset::kNumSubActivities, seg.sub_activity);
+      seg.sub_activity_node = bits(rng, l.sub_activity_node, dataset::kNumSubActivities, seg.sub_activity, noise);
       seg.object_object.assign(l.max_objects, std::vector<dataset::SparseBits>(l.max_objects));
       seg.object_node.resize(l.max_objects);
       seg.object_sub_activity.resize(l.max_objects);
       seg.affordances.assign(l.max_objects, dataset::kUnlabeled);
       for (int o = 0; o < video.num_objects; ++o) {
         seg.affordances[o] = static_cast<int>(rng() % dataset::kNumAffordances);
-        seg.object_node[o] = bits(rng, l.object_node, dataset::kNumAffordances, seg.affordances[o]);
-        seg.object_sub_activity[o] = bits(rng, l.object_sub_activity, 0, -1);
+        seg.object_node[o] = bits(rng, l.object_node, dataset::kNumAffordances, seg.affordances[o], noise);
+        seg.object_sub_activity[o] = bits(rng, l.object_sub_activity, 0, -1, noise);
         for (int p = 0; p < video.num_objects; ++p)
-          if (p != o) seg.object_object[o][p] = bits(rng, l.object_object, 0, -1);
+          if (p != o) seg.object_object[o][p] = bits(rng, l.object_object, 0, -1, noise);
       }
       video.segments.push_back(std::move(seg));
       if (s > 0) {
         dataset::TemporalLink link;
         link.object.resize(l.max_objects);
-        for (int o = 0; o < video.num_objects; ++o) link.object[o] = bits(rng, l.temporal_object, 0, -1);
-        link.sub_activity = bits(rng, l.temporal_sub_activity, 0, -1);
+        for (int o = 0; o < video.num_objects; ++o) link.object[o] = bits(rng, l.temporal_object, 0, -1, noise);
+        link.sub_activity = bits(rng, l.temporal_sub_activity, 0, -1, noise);
         video.temporal.push_back(std::move(link));
       }
     }

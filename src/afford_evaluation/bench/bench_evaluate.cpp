@@ -1,0 +1,85 @@
+// Benchmark of the full 4-fold training + evaluation (SSVM training with the QPBO oracle, exact
+// MAP labeling, high-level classifier, metrics) on a features folder: wall time and peak memory
+// (getrusage), printed as ratios to the goals (2 minutes, 1 GiB on 2 cores) and to the max-class
+// baseline measured in the same run (the cost of reading the data and running the protocol
+// without any learning).
+//
+//   bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR]
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "afford_dataset/dataset.hpp"
+#include "afford_evaluation/data_location.hpp"
+#include "afford_evaluation/protocol.hpp"
+
+using namespace afford;
+
+namespace {
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string features = evaluation::default_features_folder().string(), rows = "full", folds;
+  int jobs = 2;
+  bool verbose = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rows" && i + 1 < argc) rows = argv[++i];
+    else if (a == "--jobs" && i + 1 < argc) jobs = std::stoi(argv[++i]);
+    else if (a == "--folds" && i + 1 < argc) folds = argv[++i];
+    else if (a == "--verbose") verbose = true;
+    else if (a == "--help" || a == "-h") {
+      std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose]\n";
+      return 0;
+    } else features = a;
+  }
+  const auto folds_dir = folds.empty() ? evaluation::default_folds_folder(features) : std::filesystem::path(folds);
+  if (const auto missing = evaluation::missing_data(features, folds_dir)) {
+    std::cerr << "bench_evaluate: " << *missing << "\n";
+    return 2;
+  }
+  try {
+    const double t0 = now_s();
+    const auto data = dataset::read_features(features);
+    const auto fl = dataset::read_folds(folds_dir, data);
+    const double t_read = now_s() - t0;
+    evaluation::ProtocolOptions opt;
+    opt.jobs = jobs;
+    const double t1 = now_s();
+    const auto base = evaluation::evaluate_row(data, fl, evaluation::select_rows("max_class")[0], opt);
+    const double t_base = now_s() - t1 + t_read;
+    std::vector<evaluation::RowResult> results{base};
+    const double t2 = now_s();
+    opt.log = &std::cerr;
+    opt.ssvm_progress = verbose;
+    for (const auto& row : evaluation::select_rows(rows))
+      results.push_back(evaluation::evaluate_row(data, fl, row, opt));
+    const double t_eval = now_s() - t2 + t_read;
+    const double rss = peak_rss_mib();
+    evaluation::print_table(std::cout, results);
+    std::printf("\nbench evaluate (%s, rows %s, %d jobs):\n", features.c_str(), rows.c_str(), jobs);
+    std::printf("  read features + folds     %8.2f s\n", t_read);
+    std::printf("  baseline (read + max class, 4 folds) %8.2f s\n", t_base);
+    std::printf("  read + 4-fold train + evaluate       %8.2f s   = %.2fx the baseline, %.2fx the 120 s goal\n",
+                t_eval, t_eval / t_base, t_eval / 120.0);
+    std::printf("  peak memory (getrusage)   %8.1f MiB = %.2fx the 1024 MiB goal\n", rss, rss / 1024.0);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_evaluate: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,60 @@
+// One evaluated row of the paper's table (a model variant or a baseline) and the ways it is
+// reported: the console table (one row a line, starting with its name), results.csv in long form
+// (`row,task,metric,mean,se`, values in %), the Markdown table, and the confusion matrices as CSV
+// and PNG (rows = predicted, columns = true, as the authors' per-fold matrices).
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "afford_evaluation/metrics.hpp"
+
+namespace afford::evaluation {
+
+enum Task { kAffordance = 0, kSubActivity = 1, kHighLevel = 2 };
+inline constexpr std::array<const char*, 3> kTaskNames = {"affordance", "sub-activity", "high-level"};
+// Segmental F1 overlaps for sub-activities.
+inline constexpr std::array<double, 3> kSegmentalOverlaps = {0.10, 0.25, 0.50};
+
+struct FoldResult {
+  int subject = 0;
+  std::array<std::optional<Scores>, 3> scores;  // absent for a task the row does not predict
+  std::array<double, 3> segmental_f1{};         // sub-activity, kSegmentalOverlaps
+  std::array<ConfusionMatrix, 3> confusion;
+  int iterations = 0;
+  bool converged = true;
+  double train_seconds = 0;
+  double activity_C = 0;
+};
+
+struct RowResult {
+  std::string name;  // as printed, e.g. "full model"
+  std::string key;   // as --rows takes it, e.g. "full"
+  std::vector<FoldResult> folds;
+
+  bool has(Task t) const { return !folds.empty() && folds[0].scores[t].has_value(); }
+  ConfusionMatrix confusion(Task t) const;  // summed over folds
+};
+
+// One figure of results.csv: metric in micro, macro_p, macro_r, macro_f1, f1@0.10, f1@0.25, f1@0.50.
+struct Figure {
+  std::string row, task, metric;
+  MeanSe value;  // in %
+};
+std::vector<Figure> figures(const RowResult& row);
+
+void print_table(std::ostream& out, const std::vector<RowResult>& rows);
+std::string markdown_table(const std::vector<RowResult>& rows);
+void write_results_csv(const std::filesystem::path& file, const std::vector<RowResult>& rows);
+// CSV with a header naming the orientation, then one line per predicted class.
+void write_confusion_csv(const std::filesystem::path& file, const ConfusionMatrix& m,
+                         const std::vector<std::string>& class_names);
+// Heat map normalised per true class (each column sums to 1), class names on both axes.
+void write_confusion_png(const std::filesystem::path& file, const ConfusionMatrix& m,
+                         const std::vector<std::string>& class_names, const std::string& title);
+
+}  // namespace afford::evaluation
