@@ -4,6 +4,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <matio.h>
 
 #include <afford_testing/cad120.hpp>
 
@@ -60,4 +61,24 @@ TEST(Labels, ReleasedLabelFilesHaveThisOrder) {
   AFFORD_REQUIRE_CAD120(affmap, "labels/affmap.txt");
   expect_file_order(classmap, ad::kSubActivityNames);
   expect_file_order(affmap, ad::kAffordanceNames);
+}
+
+// kActivityNames follows CAD120.mat's Yhigh.keySet (labels 1..10 index it), read here with
+// libmatio directly, not through our reader.
+TEST(Labels, ActivityOrderIsYhighKeySet) {
+  AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
+  mat_t* m = Mat_Open(mat.string().c_str(), MAT_ACC_RDONLY);
+  ASSERT_NE(m, nullptr);
+  matvar_t* yhigh = Mat_VarRead(m, "Yhigh");
+  ASSERT_NE(yhigh, nullptr);
+  matvar_t* keys = Mat_VarGetStructFieldByName(yhigh, "keySet", 0);
+  ASSERT_NE(keys, nullptr);
+  for (int i = 0; i < ad::kNumActivities; ++i) {
+    matvar_t* c = Mat_VarGetCell(keys, i);
+    ASSERT_NE(c, nullptr);
+    const std::string name(static_cast<const char*>(c->data), c->nbytes);
+    EXPECT_EQ(name, ad::kActivityShortNames[i]) << i;
+  }
+  Mat_VarFree(yhigh);
+  Mat_Close(m);
 }
