@@ -476,7 +476,14 @@ Dataset read_features(const std::filesystem::path& p) {
   if (fs::is_directory(p)) {
     if (fs::exists(p / "CAD120.mat")) return read_mat(p / "CAD120.mat");
     if (fs::exists(p / "all.txt")) return read_text_format(p);
-    throw Error(p.string(), "", "folder holds neither CAD120.mat nor a text-format all.txt");
+    std::vector<std::string> inside;  // the user named the folder above the segmentations?
+    for (const auto& e : fs::directory_iterator(p))
+      if (e.is_directory() && fs::exists(e.path() / "CAD120.mat")) inside.push_back(e.path().filename().string());
+    std::sort(inside.begin(), inside.end());
+    std::string hint;
+    for (const auto& name : inside) hint += (hint.empty() ? "" : ", ") + name;
+    throw Error(p.string(), "", "folder holds neither CAD120.mat nor a text-format all.txt" +
+                                    (hint.empty() ? std::string() : "; these subfolders do: " + hint));
   }
   if (p.extension() == ".mat") return read_mat(p);
   return read_text_format(p);

@@ -294,3 +294,14 @@ TEST(MatFile, RoundTripOfThePapersSkeletonBlock) {
   ASSERT_EQ(back.videos.size(), 1u);
   EXPECT_TRUE(back.videos[0] == v);
 }
+
+// Pointing at the folder above the segmentations names the ones to pick.
+TEST(MatFile, FeaturesRootNamesItsSegmentations) {
+  AFFORD_REQUIRE_CAD120(features, "features");
+  try {
+    ad::read_features(features);
+    FAIL() << "no error";
+  } catch (const ad::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("groundtruth, m1_100"), std::string::npos) << e.what();
+  }
+}
