@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.16)
+project(afford_runtime VERSION 0.1.0 LANGUAGES CXX)
+find_package(afford_cmake REQUIRED)
+afford_package(DEPENDS fastcdr fastrtps yaml-cpp builtin_interfaces std_msgs std_srvs sensor_msgs
+  rcl_interfaces rmw_dds_common)
+find_package(Threads REQUIRED)
+
+afford_library(afford_runtime
+  SOURCES
+    src/names.cpp src/qos.cpp src/logger.cpp src/safe_type.cpp src/parameter.cpp
+    src/parameter_yaml.cpp src/context.cpp src/graph.cpp src/pubsub.cpp src/timer.cpp
+    src/executor.cpp src/service.cpp src/node.cpp src/parameter_services.cpp src/discovery.cpp
+  LIBRARIES fastrtps fastcdr rcl_interfaces::rcl_interfaces rmw_dds_common::rmw_dds_common
+    Threads::Threads
+  PRIVATE_LIBRARIES yaml-cpp)
+
+# Each test binary uses its own ROS_DOMAIN_ID (set in its main) and per-test topic names, so
+# tests running in parallel never see each other's samples.
+set(_test_libs afford_runtime std_msgs::std_msgs std_srvs::std_srvs sensor_msgs::sensor_msgs)
+afford_add_gtest(test_runtime_names SOURCES test/test_names.cpp LIBRARIES ${_test_libs} TIMEOUT 30)
+afford_add_gtest(test_runtime_parameters SOURCES test/test_parameters.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
+afford_add_gtest(test_runtime_pubsub SOURCES test/test_pubsub.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
+afford_add_gtest(test_runtime_services SOURCES test/test_services.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
+afford_add_gtest(test_runtime_executor SOURCES test/test_executor.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
+afford_add_gtest(test_runtime_malformed SOURCES test/test_malformed.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
+
+afford_install_package()

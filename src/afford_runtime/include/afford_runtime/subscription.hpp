@@ -1,0 +1,95 @@
+// Subscription<T>: a DataReader whose samples the executor hands to a callback. Malformed
+// samples are dropped and counted per subscription (dropped_count()), never delivered.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "afford_runtime/publisher.hpp"
+#include "afford_runtime/waitable.hpp"
+
+namespace afford::runtime {
+
+struct MessageInfo {
+  int64_t source_timestamp_ns = 0;
+  int64_t received_timestamp_ns = 0;
+  std::string publisher_gid;
+  uint64_t sequence_number = 0;
+};
+
+struct SubscriptionOptions {
+  QoSEventCallback on_event;  // deadline missed, liveliness changed, incompatible QoS, matched
+  std::shared_ptr<CallbackGroup> callback_group;  // default: the node's
+  // Run the callback on Fast DDS's listener thread as samples arrive, without an executor
+  // (graph bookkeeping, command-line tools). The callback must be quick and thread-safe.
+  bool on_listener_thread = false;
+};
+
+class SubscriptionBase : public Waitable {
+ public:
+  SubscriptionBase(std::shared_ptr<Context> ctx, const std::string& fq_topic,
+                   const TypeInfo& type, const QoS& qos, SubscriptionOptions options,
+                   std::shared_ptr<CallbackGroup> group);
+  ~SubscriptionBase() override;
+
+  const std::string& topic_name() const { return topic_; }
+  const std::string& dds_topic_name() const;
+  size_t publisher_count() const;
+  // Samples that arrived malformed and were dropped, and the reason for the last one.
+  uint64_t dropped_count() const { return dropped_.load(); }
+  std::string last_drop_reason() const;
+  std::string gid() const;
+  // Starts delivery; Node::create_subscription calls it once the object is fully built.
+  void attach();
+
+ protected:
+  // Stops listener-thread delivery; derived classes call it first thing in their destructor.
+  void detach();
+  friend struct SubscriptionImplAccess;
+  void drain() {
+    while (auto job = take_work()) job();
+  }
+
+  // Takes the next valid sample into `data` (a T); false when none is left.
+  bool take_raw(void* data, MessageInfo* info);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string topic_;
+  std::atomic<uint64_t> dropped_{0};
+};
+
+template <class T>
+class Subscription : public SubscriptionBase {
+ public:
+  using Callback = std::function<void(const T&, const MessageInfo&)>;
+  Subscription(std::shared_ptr<Context> ctx, const std::string& fq_topic, const QoS& qos,
+               Callback cb, SubscriptionOptions options, std::shared_ptr<CallbackGroup> group)
+      : SubscriptionBase(std::move(ctx), fq_topic, type_info<T>(), qos, std::move(options),
+                         std::move(group)),
+        cb_(std::move(cb)) {}
+  ~Subscription() override { detach(); }
+
+  std::function<void()> take_work() override {
+    auto msg = std::make_shared<T>();
+    auto info = std::make_shared<MessageInfo>();
+    if (!take_raw(msg.get(), info.get())) return {};
+    auto self = std::static_pointer_cast<Subscription<T>>(shared_from_this());
+    return [self, msg, info] { self->cb_(*msg, *info); };
+  }
+
+  // Takes one sample now, outside any executor (tests, tools).
+  bool take(T& out, MessageInfo* info = nullptr) {
+    MessageInfo dummy;
+    return take_raw(&out, info ? info : &dummy);
+  }
+
+ private:
+  Callback cb_;
+};
+
+}  // namespace afford::runtime

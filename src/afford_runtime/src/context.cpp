@@ -1,0 +1,348 @@
+#include "afford_runtime/context.hpp"
+
+#include <semaphore.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <stdexcept>
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include "afford_runtime/graph.hpp"
+#include "afford_runtime/type_support.hpp"
+#include "dds_util.hpp"
+
+namespace afford::runtime {
+namespace dds = eprosima::fastdds::dds;
+
+// --- arguments ----------------------------------------------------------------------------
+
+Arguments parse_arguments(const std::vector<std::string>& args) {
+  Arguments out;
+  bool in_ros = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--ros-args") { in_ros = true; continue; }
+    if (!in_ros) { out.unparsed.push_back(a); continue; }
+    if (a == "--") { in_ros = false; continue; }
+    auto value = [&](const char* what) -> std::string {
+      if (i + 1 >= args.size()) {
+        throw std::invalid_argument("--ros-args " + a + " needs " + what);
+      }
+      return args[++i];
+    };
+    if (a == "-r" || a == "--remap") {
+      out.remaps.push_back(parse_remap_rule(value("a rule from:=to")));
+    } else if (a == "-p" || a == "--param") {
+      const std::string p = value("name:=value");
+      const auto sep = p.find(":=");
+      if (sep == std::string::npos || sep == 0) {
+        throw std::invalid_argument("--ros-args -p '" + p + "' is not of the form name:=value");
+      }
+      out.params[p.substr(0, sep)] = parse_parameter_value(p.substr(sep + 2));
+    } else if (a == "--params-file") {
+      out.param_files.push_back(value("a YAML file"));
+    } else if (a == "--log-level") {
+      out.log_level = log_level_from_string(value("a level"));
+    } else if (a == "-e" || a == "--enclave") {
+      value("an enclave");  // security enclaves are not supported; accepted and ignored
+    } else if (a == "--disable-rosout-logs" || a == "--enable-rosout-logs" ||
+               a == "--disable-stdout-logs" || a == "--enable-stdout-logs" ||
+               a == "--disable-external-lib-logs" || a == "--enable-external-lib-logs") {
+      // logging switches: stdout logging is always on
+    } else {
+      throw std::invalid_argument("unknown --ros-args argument '" + a + "'");
+    }
+  }
+  return out;
+}
+
+// --- wake signal --------------------------------------------------------------------------
+
+uint64_t WakeSignal::generation() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return generation_;
+}
+void WakeSignal::notify() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++generation_;
+  }
+  cv_.notify_all();
+}
+void WakeSignal::wait(uint64_t seen, std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait_until(lock, deadline, [&] { return generation_ != seen; });
+}
+
+// --- graph listener -----------------------------------------------------------------------
+
+namespace {
+
+template <class Qos>
+void fill_qos(EndpointInfo& e, const Qos& q) {
+  e.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::Reliable
+                                                                          : Reliability::BestEffort;
+  e.durability = q.m_durability.kind == dds::VOLATILE_DURABILITY_QOS ? Durability::Volatile
+                                                                       : Durability::TransientLocal;
+}
+
+class GraphListener : public dds::DomainParticipantListener {
+ public:
+  GraphListener(Graph& g, WakeSignal& w) : graph_(g), wake_(w) {}
+  void on_participant_discovery(dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT) {
+      graph_.remove_participant(detail::participant_gid_string(info.info.m_guid.guidPrefix));
+      wake_.notify();
+    }
+  }
+  void on_publisher_discovery(dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    const auto& d = info.info;
+    if (info.status == S::DISCOVERED_WRITER || info.status == S::CHANGED_QOS_WRITER) {
+      EndpointInfo e;
+      e.dds_topic = d.topicName().to_string();
+      e.dds_type = d.typeName().to_string();
+      e.gid = detail::gid_string(d.guid());
+      e.participant_gid = detail::participant_gid_string(d.guid().guidPrefix);
+      e.is_writer = true;
+      fill_qos(e, d.m_qos);
+      graph_.add_endpoint(std::move(e));
+    } else {
+      graph_.remove_endpoint(detail::gid_string(d.guid()));
+    }
+    wake_.notify();
+  }
+  void on_subscriber_discovery(dds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    const auto& d = info.info;
+    if (info.status == S::DISCOVERED_READER || info.status == S::CHANGED_QOS_READER) {
+      EndpointInfo e;
+      e.dds_topic = d.topicName().to_string();
+      e.dds_type = d.typeName().to_string();
+      e.gid = detail::gid_string(d.guid());
+      e.participant_gid = detail::participant_gid_string(d.guid().guidPrefix);
+      e.is_writer = false;
+      fill_qos(e, d.m_qos);
+      graph_.add_endpoint(std::move(e));
+    } else {
+      graph_.remove_endpoint(detail::gid_string(d.guid()));
+    }
+    wake_.notify();
+  }
+
+ private:
+  Graph& graph_;
+  WakeSignal& wake_;
+};
+
+// Live contexts, for the signal watcher.
+std::mutex g_contexts_mutex;
+std::vector<std::weak_ptr<Context>> g_contexts;
+sem_t g_signal_sem;
+std::once_flag g_signal_once;
+volatile std::sig_atomic_t g_last_signal = 0;
+
+void on_signal(int sig) {
+  g_last_signal = sig;
+  sem_post(&g_signal_sem);  // async-signal-safe
+}
+
+// One listener object per participant; kept here so the header stays free of Fast DDS types.
+std::mutex g_listeners_mutex;
+std::map<const Context*, std::unique_ptr<GraphListener>> g_listeners;
+
+}  // namespace
+
+void Context::install_signal_handlers() {
+  std::call_once(g_signal_once, [] {
+    sem_init(&g_signal_sem, 0, 0);
+    std::thread([] {
+      while (true) {
+        while (sem_wait(&g_signal_sem) != 0) {
+        }
+        std::vector<std::shared_ptr<Context>> live;
+        {
+          std::lock_guard<std::mutex> lock(g_contexts_mutex);
+          for (auto& w : g_contexts) {
+            if (auto c = w.lock()) live.push_back(c);
+          }
+        }
+        const std::string why = g_last_signal == SIGTERM ? "SIGTERM" : "SIGINT";
+        for (auto& c : live) c->shutdown(why);
+      }
+    }).detach();
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+  });
+}
+
+// --- context ------------------------------------------------------------------------------
+
+std::shared_ptr<Context> Context::create(Options options) {
+  const bool signals = options.install_signal_handlers;
+  std::shared_ptr<Context> ctx(new Context(std::move(options)));
+  {
+    std::lock_guard<std::mutex> lock(g_contexts_mutex);
+    g_contexts.erase(std::remove_if(g_contexts.begin(), g_contexts.end(),
+                                    [](const std::weak_ptr<Context>& w) { return w.expired(); }),
+                     g_contexts.end());
+    g_contexts.push_back(ctx);
+  }
+  if (signals) install_signal_handlers();
+  return ctx;
+}
+
+std::shared_ptr<Context> Context::create(int argc, const char* const* argv,
+                                         bool install_signal_handlers) {
+  Options o;
+  for (int i = 1; i < argc; ++i) o.arguments.emplace_back(argv[i]);
+  o.install_signal_handlers = install_signal_handlers;
+  return create(std::move(o));
+}
+
+Context::Context(Options options) : args_(parse_arguments(options.arguments)) {
+  if (args_.log_level) Logger::set_level(*args_.log_level);
+  domain_id_ = options.domain_id;
+  if (domain_id_ < 0) {
+    const char* env = std::getenv("ROS_DOMAIN_ID");
+    domain_id_ = 0;
+    if (env && *env) {
+      char* end = nullptr;
+      const long v = std::strtol(env, &end, 10);
+      if (*end != '\0' || v < 0 || v > 232) {
+        throw std::invalid_argument(std::string("ROS_DOMAIN_ID='") + env +
+                                    "' is not a domain id (0..232)");
+      }
+      domain_id_ = static_cast<int>(v);
+    }
+  }
+  graph_ = std::make_unique<Graph>();
+
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile("afford_participant", pqos) != ReturnCode_t::RETCODE_OK) {
+    // Built-in default: this host only. Shared memory between processes, UDP on loopback for
+    // discovery and for peers that have no shared memory (other DDS vendors).
+    pqos = dds::PARTICIPANT_QOS_DEFAULT;
+    pqos.transport().use_builtin_transports = false;
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(8 * 1024 * 1024);  // room for a few RGB-D frames in flight
+    pqos.transport().user_transports.push_back(shm);
+    pqos.transport().user_transports.push_back(udp);
+  }
+  pqos.name(options.participant_name.empty() ? "afford_" + std::to_string(getpid())
+                                             : options.participant_name);
+  // rmw_fastrtps announces the security enclave in USER_DATA; ROS 2 tools read it.
+  const std::string enclave = "enclave=/;";
+  pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+
+  auto listener = std::make_unique<GraphListener>(*graph_, wake_);
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id_), pqos,
+                                             listener.get(), dds::StatusMask::none());
+  if (!participant_) {
+    throw std::runtime_error("cannot create a DDS participant on domain " +
+                             std::to_string(domain_id_));
+  }
+  {
+    std::lock_guard<std::mutex> lock(g_listeners_mutex);
+    g_listeners[this] = std::move(listener);
+  }
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
+}
+
+Context::~Context() {
+  shutdown("context destroyed");
+  if (participant_) {
+    participant_->set_listener(nullptr);
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  std::lock_guard<std::mutex> lock(g_listeners_mutex);
+  g_listeners.erase(this);
+}
+
+void Context::shutdown(const std::string& reason) {
+  if (shutdown_.exchange(true)) return;
+  if (reason != "context destroyed") Logger("afford.context").info("shutting down: " + reason);
+  std::vector<std::function<void()>> cbs;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cbs.swap(on_shutdown_);
+  }
+  for (auto& cb : cbs) cb();
+  wake_.notify();
+}
+
+void Context::on_shutdown(std::function<void()> cb) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  on_shutdown_.push_back(std::move(cb));
+}
+
+ParameterOverrides Context::parameter_overrides_for(const std::string& node_fqn) const {
+  ParameterOverrides out;
+  for (const auto& f : args_.param_files) {
+    for (auto& [k, v] : load_parameter_file(f, node_fqn)) out[k] = v;
+  }
+  for (const auto& [k, v] : args_.params) out[k] = v;
+  return out;
+}
+
+dds::Topic* Context::acquire_topic(const std::string& dds_name, const TypeInfo& type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = topics_.find(dds_name);
+  if (it != topics_.end()) {
+    if (it->second.first->get_type_name() != type.dds_name) {
+      throw std::runtime_error("topic '" + dds_name + "' already has type " +
+                               it->second.first->get_type_name() + ", not " + type.dds_name);
+    }
+    ++it->second.second;
+    return it->second.first;
+  }
+  if (!participant_->find_type(type.dds_name).get()) {
+    dds::TypeSupport ts(make_safe_type(type.make()).release());
+    if (ts.register_type(participant_, type.dds_name) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("cannot register type " + type.dds_name);
+    }
+  }
+  dds::Topic* topic = participant_->create_topic(dds_name, type.dds_name, dds::TOPIC_QOS_DEFAULT);
+  if (!topic) throw std::runtime_error("cannot create topic '" + dds_name + "'");
+  topics_[dds_name] = {topic, 1};
+  return topic;
+}
+
+void Context::release_topic(dds::Topic* topic) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = topics_.begin(); it != topics_.end(); ++it) {
+    if (it->second.first == topic) {
+      if (--it->second.second == 0) {
+        participant_->delete_topic(topic);
+        topics_.erase(it);
+      }
+      return;
+    }
+  }
+}
+
+}  // namespace afford::runtime

@@ -1,0 +1,140 @@
+#include "afford_runtime/executor.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <thread>
+
+#include "afford_runtime/context.hpp"
+#include "afford_runtime/node.hpp"
+#include "afford_runtime/waitable.hpp"
+
+namespace afford::runtime {
+
+using Clock = std::chrono::steady_clock;
+
+Executor::Executor(std::shared_ptr<Context> ctx, size_t threads)
+    : ctx_(std::move(ctx)), threads_(threads == 0 ? 1 : threads) {}
+
+Executor::~Executor() { cancel(); }
+
+MultiThreadedExecutor::MultiThreadedExecutor(std::shared_ptr<Context> ctx, size_t threads)
+    : Executor(std::move(ctx),
+               threads ? threads : std::max<size_t>(2, std::thread::hardware_concurrency())) {}
+
+void Executor::add_node(std::shared_ptr<Node> node) {
+  std::lock_guard<std::mutex> lock(nodes_mutex_);
+  nodes_.push_back(node);
+  ctx_->wake().notify();
+}
+
+void Executor::remove_node(const std::shared_ptr<Node>& node) {
+  std::lock_guard<std::mutex> lock(nodes_mutex_);
+  nodes_.erase(std::remove_if(nodes_.begin(), nodes_.end(),
+                              [&](const std::weak_ptr<Node>& w) {
+                                auto n = w.lock();
+                                return !n || n == node;
+                              }),
+               nodes_.end());
+}
+
+std::vector<std::shared_ptr<Waitable>> Executor::collect() {
+  std::vector<std::shared_ptr<Node>> nodes;
+  {
+    std::lock_guard<std::mutex> lock(nodes_mutex_);
+    for (auto& w : nodes_) {
+      if (auto n = w.lock()) nodes.push_back(std::move(n));
+    }
+  }
+  std::vector<std::shared_ptr<Waitable>> out;
+  for (auto& n : nodes) n->collect_waitables(out);
+  return out;
+}
+
+bool Executor::run_ready(bool just_one) {
+  bool ran = false;
+  for (auto& w : collect()) {
+    if (cancelled_ || !ctx_->ok()) break;
+    CallbackGroup& g = w->group();
+    std::unique_lock<std::mutex> exclusive(g.mutex(), std::defer_lock);
+    if (g.type() == CallbackGroup::Type::MutuallyExclusive && !exclusive.try_lock()) continue;
+    auto job = w->take_work();
+    if (!job) continue;
+    try {
+      job();
+    } catch (const std::exception& e) {
+      // A throwing callback must not take the component down with it.
+      Logger("afford.executor").error(std::string("callback threw: ") + e.what());
+    }
+    if (exclusive.owns_lock()) exclusive.unlock();
+    ran = true;
+    ctx_->wake().notify();  // a group became free; other threads may have work for it
+    if (just_one) break;
+  }
+  return ran;
+}
+
+Clock::time_point Executor::next_wake(Clock::time_point cap) {
+  const auto now = Clock::now();
+  auto wake = cap;
+  for (auto& w : collect()) {
+    if (auto d = w->next_deadline()) {
+      if (*d > now && *d < wake) wake = *d;
+    }
+  }
+  return wake;
+}
+
+void Executor::worker(const std::function<bool()>& done, Clock::time_point until) {
+  while (!cancelled_ && ctx_->ok() && !(done && done())) {
+    const auto gen = ctx_->wake().generation();
+    if (run_ready(false)) continue;
+    const auto now = Clock::now();
+    if (now >= until) break;
+    // Wake at the next timer, on data/shutdown, and at least every 100 ms.
+    ctx_->wake().wait(gen, next_wake(std::min(until, now + std::chrono::milliseconds(100))));
+  }
+}
+
+void Executor::spin() {
+  if (spinning_.fetch_add(1) > 0) {
+    spinning_--;
+    throw std::runtime_error("executor is already spinning");
+  }
+  cancelled_ = false;
+  std::vector<std::thread> pool;
+  for (size_t i = 1; i < threads_; ++i) pool.emplace_back([this] { worker({}, Clock::time_point::max()); });
+  worker({}, Clock::time_point::max());
+  for (auto& t : pool) t.join();
+  spinning_--;
+}
+
+void Executor::spin_some() { while (run_ready(false)) {} }
+
+bool Executor::spin_once(std::chrono::nanoseconds timeout) {
+  const auto until = Clock::now() + timeout;
+  while (!cancelled_ && ctx_->ok()) {
+    const auto gen = ctx_->wake().generation();
+    if (run_ready(true)) return true;
+    const auto now = Clock::now();
+    if (now >= until) return false;
+    ctx_->wake().wait(gen, next_wake(std::min(until, now + std::chrono::milliseconds(100))));
+  }
+  return false;
+}
+
+bool Executor::spin_until(const std::function<bool()>& done, std::chrono::nanoseconds timeout) {
+  cancelled_ = false;
+  const auto until = Clock::now() + timeout;
+  std::vector<std::thread> pool;
+  for (size_t i = 1; i < threads_; ++i) pool.emplace_back([&] { worker(done, until); });
+  worker(done, until);
+  for (auto& t : pool) t.join();
+  return done();
+}
+
+void Executor::cancel() {
+  cancelled_ = true;
+  ctx_->wake().notify();
+}
+
+}  // namespace afford::runtime

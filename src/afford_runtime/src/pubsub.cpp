@@ -1,0 +1,301 @@
+// The DDS side of Publisher<T> and Subscription<T>.
+#include <chrono>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include "afford_runtime/context.hpp"
+#include "afford_runtime/graph.hpp"
+#include "afford_runtime/subscription.hpp"
+#include "dds_qos.hpp"
+#include "dds_util.hpp"
+
+namespace afford::runtime {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+QoSEvent incompatible(QoSEvent::Kind k, const dds::IncompatibleQosStatus& s) {
+  QoSEvent e{k};
+  e.total_count = static_cast<int>(s.total_count);
+  e.total_count_change = static_cast<int>(s.total_count_change);
+  e.policy = detail::policy_name(s.last_policy_id);
+  return e;
+}
+
+QoSEvent deadline(QoSEvent::Kind k, uint32_t total, uint32_t change) {
+  QoSEvent e{k};
+  e.total_count = static_cast<int>(total);
+  e.total_count_change = static_cast<int>(change);
+  return e;
+}
+
+template <class Qos>
+EndpointInfo local_endpoint(const std::string& topic, const std::string& type,
+                            const eprosima::fastrtps::rtps::GUID_t& guid, bool writer,
+                            const Qos& q) {
+  EndpointInfo e;
+  e.dds_topic = topic;
+  e.dds_type = type;
+  e.gid = detail::gid_string(guid);
+  e.participant_gid = detail::participant_gid_string(guid.guidPrefix);
+  e.is_writer = writer;
+  e.local = true;
+  e.reliability = q.reliability().kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::Reliable
+                                                                          : Reliability::BestEffort;
+  e.durability = q.durability().kind == dds::VOLATILE_DURABILITY_QOS ? Durability::Volatile
+                                                                       : Durability::TransientLocal;
+  return e;
+}
+
+std::string dds_name_for(const std::string& fq_topic, const QoS& qos) {
+  // avoid_ros_namespace_conventions: the name is used on DDS as given (no "rt", no leading '/').
+  if (qos.avoid_ros_namespace_conventions) {
+    return fq_topic[0] == '/' ? fq_topic.substr(1) : fq_topic;
+  }
+  return dds_topic_name("rt", fq_topic);
+}
+
+}  // namespace
+
+// --- publisher ----------------------------------------------------------------------------
+
+struct PublisherBase::Impl : dds::DataWriterListener {
+  std::shared_ptr<Context> ctx;
+  dds::Topic* topic = nullptr;
+  dds::DataWriter* writer = nullptr;
+  std::string dds_name;
+  PublisherOptions options;
+
+  void emit(const QoSEvent& e) {
+    if (options.on_event) options.on_event(e);
+  }
+  void on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) override {
+    emit(deadline(QoSEvent::Kind::OfferedDeadlineMissed, s.total_count, s.total_count_change));
+  }
+  void on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& s) override {
+    emit(incompatible(QoSEvent::Kind::OfferedIncompatibleQoS, s));
+  }
+  void on_liveliness_lost(dds::DataWriter*, const dds::LivelinessLostStatus& s) override {
+    emit(deadline(QoSEvent::Kind::LivelinessLost, s.total_count, s.total_count_change));
+  }
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
+    QoSEvent e{QoSEvent::Kind::Matched};
+    e.total_count = s.total_count;
+    e.total_count_change = s.total_count_change;
+    e.current_count = s.current_count;
+    emit(e);
+    ctx->wake().notify();
+  }
+};
+
+PublisherBase::PublisherBase(std::shared_ptr<Context> ctx, const std::string& fq_topic,
+                             const TypeInfo& type, const QoS& qos, PublisherOptions options)
+    : impl_(std::make_unique<Impl>()), topic_(fq_topic) {
+  impl_->ctx = std::move(ctx);
+  impl_->options = std::move(options);
+  impl_->dds_name = dds_name_for(fq_topic, qos);
+  impl_->topic = impl_->ctx->acquire_topic(impl_->dds_name, type);
+  dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
+  auto* pub = impl_->ctx->dds_publisher();
+  if (!qos.fastdds_profile.empty()) {
+    if (pub->get_datawriter_qos_from_profile(qos.fastdds_profile, wq) != ReturnCode_t::RETCODE_OK) {
+      impl_->ctx->release_topic(impl_->topic);
+      throw std::runtime_error("no Fast DDS data_writer profile '" + qos.fastdds_profile +
+                               "' is loaded (FASTRTPS_DEFAULT_PROFILES_FILE)");
+    }
+  } else {
+    detail::to_dds(qos, wq);
+  }
+  impl_->writer = pub->create_datawriter(impl_->topic, wq, impl_.get(), dds::StatusMask::all());
+  if (!impl_->writer) {
+    impl_->ctx->release_topic(impl_->topic);
+    throw std::runtime_error("cannot create a DataWriter on '" + impl_->dds_name + "'");
+  }
+  impl_->ctx->graph().add_endpoint(
+      local_endpoint(impl_->dds_name, type.dds_name, impl_->writer->guid(), true, wq));
+}
+
+PublisherBase::~PublisherBase() {
+  impl_->ctx->graph().remove_endpoint(detail::gid_string(impl_->writer->guid()));
+  impl_->writer->set_listener(nullptr);
+  impl_->ctx->dds_publisher()->delete_datawriter(impl_->writer);
+  impl_->ctx->release_topic(impl_->topic);
+}
+
+const std::string& PublisherBase::dds_topic_name() const { return impl_->dds_name; }
+
+size_t PublisherBase::subscription_count() const {
+  dds::PublicationMatchedStatus s;
+  impl_->writer->get_publication_matched_status(s);
+  return static_cast<size_t>(s.current_count);
+}
+
+void PublisherBase::assert_liveliness() { impl_->writer->assert_liveliness(); }
+std::string PublisherBase::gid() const { return detail::gid_string(impl_->writer->guid()); }
+
+bool PublisherBase::write_raw(void* sample) { return impl_->writer->write(sample); }
+
+// --- subscription -------------------------------------------------------------------------
+
+struct SubscriptionImplAccess {
+  static void drain(SubscriptionBase& s) { s.drain(); }
+};
+
+struct SubscriptionBase::Impl : dds::DataReaderListener {
+  std::shared_ptr<Context> ctx;
+  dds::Topic* topic = nullptr;
+  dds::DataReader* reader = nullptr;
+  std::string dds_name;
+  SubscriptionOptions options;
+  std::mutex reason_mutex;
+  std::string last_reason;
+  SubscriptionBase* owner = nullptr;
+  std::mutex drain_mutex;  // detach() waits for a listener-thread delivery in progress
+  // Listener-thread delivery starts only once the derived object exists (attach()): samples of
+  // a transient-local topic arrive while the reader is still being constructed.
+  bool detached = true;
+
+  void emit(const QoSEvent& e) {
+    if (options.on_event) options.on_event(e);
+  }
+  void on_data_available(dds::DataReader*) override {
+    if (options.on_listener_thread) {
+      std::lock_guard<std::mutex> lock(drain_mutex);
+      if (!detached) SubscriptionImplAccess::drain(*owner);
+    } else {
+      ctx->wake().notify();
+    }
+  }
+  void on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus& s) override {
+    emit(deadline(QoSEvent::Kind::RequestedDeadlineMissed, s.total_count, s.total_count_change));
+  }
+  void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& s) override {
+    emit(incompatible(QoSEvent::Kind::RequestedIncompatibleQoS, s));
+  }
+  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& s) override {
+    QoSEvent e{QoSEvent::Kind::LivelinessChanged};
+    e.alive_count = s.alive_count;
+    e.not_alive_count = s.not_alive_count;
+    emit(e);
+  }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
+    QoSEvent e{QoSEvent::Kind::Matched};
+    e.total_count = s.total_count;
+    e.total_count_change = s.total_count_change;
+    e.current_count = s.current_count;
+    emit(e);
+    ctx->wake().notify();
+  }
+};
+
+SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> ctx, const std::string& fq_topic,
+                                   const TypeInfo& type, const QoS& qos,
+                                   SubscriptionOptions options,
+                                   std::shared_ptr<CallbackGroup> group)
+    : Waitable(std::move(group)), impl_(std::make_unique<Impl>()), topic_(fq_topic) {
+  impl_->ctx = std::move(ctx);
+  impl_->options = std::move(options);
+  impl_->owner = this;
+  impl_->dds_name = dds_name_for(fq_topic, qos);
+  impl_->topic = impl_->ctx->acquire_topic(impl_->dds_name, type);
+  dds::DataReaderQos rq = dds::DATAREADER_QOS_DEFAULT;
+  auto* sub = impl_->ctx->dds_subscriber();
+  if (!qos.fastdds_profile.empty()) {
+    if (sub->get_datareader_qos_from_profile(qos.fastdds_profile, rq) != ReturnCode_t::RETCODE_OK) {
+      impl_->ctx->release_topic(impl_->topic);
+      throw std::runtime_error("no Fast DDS data_reader profile '" + qos.fastdds_profile +
+                               "' is loaded (FASTRTPS_DEFAULT_PROFILES_FILE)");
+    }
+  } else {
+    detail::to_dds(qos, rq);
+  }
+  impl_->reader = sub->create_datareader(impl_->topic, rq, impl_.get(), dds::StatusMask::all());
+  if (!impl_->reader) {
+    impl_->ctx->release_topic(impl_->topic);
+    throw std::runtime_error("cannot create a DataReader on '" + impl_->dds_name + "'");
+  }
+  impl_->ctx->graph().add_endpoint(
+      local_endpoint(impl_->dds_name, type.dds_name, impl_->reader->guid(), false, rq));
+}
+
+SubscriptionBase::~SubscriptionBase() {
+  impl_->ctx->graph().remove_endpoint(detail::gid_string(impl_->reader->guid()));
+  impl_->reader->set_listener(nullptr);
+  impl_->ctx->dds_subscriber()->delete_datareader(impl_->reader);
+  impl_->ctx->release_topic(impl_->topic);
+}
+
+void SubscriptionBase::attach() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->drain_mutex);
+    impl_->detached = false;
+  }
+  if (impl_->options.on_listener_thread) {
+    std::lock_guard<std::mutex> lock(impl_->drain_mutex);
+    drain();  // what arrived before attach()
+  } else {
+    impl_->ctx->wake().notify();
+  }
+}
+
+void SubscriptionBase::detach() {
+  std::lock_guard<std::mutex> lock(impl_->drain_mutex);
+  impl_->detached = true;
+  impl_->reader->set_listener(nullptr);
+}
+
+const std::string& SubscriptionBase::dds_topic_name() const { return impl_->dds_name; }
+
+size_t SubscriptionBase::publisher_count() const {
+  dds::SubscriptionMatchedStatus s;
+  impl_->reader->get_subscription_matched_status(s);
+  return static_cast<size_t>(s.current_count);
+}
+
+std::string SubscriptionBase::last_drop_reason() const {
+  std::lock_guard<std::mutex> lock(impl_->reason_mutex);
+  return impl_->last_reason;
+}
+
+std::string SubscriptionBase::gid() const { return detail::gid_string(impl_->reader->guid()); }
+
+bool SubscriptionBase::take_raw(void* data, MessageInfo* info) {
+  // A sample that fails to deserialize is removed by take(); keep taking until a good one or none.
+  for (int attempt = 0; attempt < 256; ++attempt) {
+    dds::SampleInfo si;
+    const uint64_t before = detail::deserialize_failures_on_this_thread();
+    const auto rc = impl_->reader->take_next_sample(data, &si);
+    const uint64_t failed = detail::deserialize_failures_on_this_thread() - before;
+    if (failed > 0) {
+      dropped_ += failed;
+      const std::string& why = detail::last_deserialize_error_on_this_thread();
+      {
+        std::lock_guard<std::mutex> lock(impl_->reason_mutex);
+        impl_->last_reason = why;
+      }
+      Logger("afford.subscription").warn("dropped a malformed sample on '" + impl_->dds_name +
+                                         "': " + why);
+      // Fast DDS skips a sample that fails to deserialize and may return the next good one
+      // from the same call: only retry when this call returned nothing.
+      if (rc != ReturnCode_t::RETCODE_OK) continue;
+    }
+    if (rc != ReturnCode_t::RETCODE_OK) return false;
+    if (!si.valid_data) continue;  // dispose/unregister notifications carry no data
+    info->source_timestamp_ns = si.source_timestamp.to_ns();
+    info->received_timestamp_ns = si.reception_timestamp.to_ns();
+    info->publisher_gid = detail::gid_string(si.sample_identity.writer_guid());
+    info->sequence_number = si.sample_identity.sequence_number().to64long();
+    return true;
+  }
+  return false;
+}
+
+}  // namespace afford::runtime

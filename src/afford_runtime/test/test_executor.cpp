@@ -1,0 +1,110 @@
+// Executors, timers and callback groups; shutdown with callbacks in flight, by cancel() and by
+// SIGINT.
+#include <csignal>
+
+#include "test_support.hpp"
+
+using namespace afford::runtime;
+using namespace afford::runtime::testing;
+
+namespace {
+constexpr int kDomain = 64;
+}
+
+TEST(Timers, FireAtTheirPeriod) {
+  auto ctx = make_context(kDomain);
+  auto node = std::make_shared<Node>(ctx, "timed");
+  std::atomic<int> ticks{0};
+  auto timer = node->create_wall_timer(20ms, [&] { ++ticks; });
+  SingleThreadedExecutor exec(ctx);
+  exec.add_node(node);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(exec.spin_until([&] { return ticks >= 5; }, 2s));
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 95ms);  // 5 periods of 20 ms
+  timer->cancel();
+  const int frozen = ticks;
+  exec.spin_until([] { return false; }, 100ms);
+  EXPECT_EQ(ticks.load(), frozen);
+}
+
+TEST(CallbackGroups, ReentrantRunsInParallelExclusiveDoesNot) {
+  auto ctx = make_context(kDomain);
+  auto node = std::make_shared<Node>(ctx, "groups");
+  std::atomic<int> running{0}, max_reentrant{0}, max_exclusive{0}, runs{0};
+  auto body = [&](std::atomic<int>& max) {
+    const int now = ++running;
+    int seen = max.load();
+    while (now > seen && !max.compare_exchange_weak(seen, now)) {}
+    std::this_thread::sleep_for(30ms);
+    --running;
+    ++runs;
+  };
+  auto reentrant = node->create_callback_group(CallbackGroup::Type::Reentrant);
+  std::vector<std::shared_ptr<Timer>> timers;
+  for (int i = 0; i < 3; ++i) {
+    timers.push_back(node->create_wall_timer(10ms, [&] { body(max_reentrant); }, reentrant));
+  }
+  MultiThreadedExecutor exec(ctx, 4);
+  exec.add_node(node);
+  exec.spin_until([&] { return runs >= 9; }, 3s);
+  EXPECT_GE(max_reentrant.load(), 2);
+  for (auto& t : timers) t->cancel();
+
+  runs = 0;
+  auto exclusive = node->create_callback_group(CallbackGroup::Type::MutuallyExclusive);
+  for (int i = 0; i < 3; ++i) {
+    timers.push_back(node->create_wall_timer(10ms, [&] { body(max_exclusive); }, exclusive));
+  }
+  exec.spin_until([&] { return runs >= 6; }, 3s);
+  EXPECT_EQ(max_exclusive.load(), 1);
+}
+
+TEST(Shutdown, CancelWaitsForCallbacksInFlight) {
+  auto ctx = make_context(kDomain);
+  auto node = std::make_shared<Node>(ctx, "busy");
+  std::atomic<bool> started{false}, finished{false};
+  auto group = node->create_callback_group(CallbackGroup::Type::Reentrant);
+  auto timer = node->create_wall_timer(5ms, [&] {
+    if (started.exchange(true)) return;
+    std::this_thread::sleep_for(200ms);
+    finished = true;
+  }, group);
+  MultiThreadedExecutor exec(ctx, 3);
+  exec.add_node(node);
+  std::thread spinner([&] { exec.spin(); });
+  ASSERT_TRUE(wait_until([&] { return started.load(); }));
+  exec.cancel();
+  spinner.join();  // spin() returned...
+  EXPECT_TRUE(finished.load());  // ...only after the callback in flight completed
+}
+
+TEST(Shutdown, SigintShutsTheContextDownAndSpinReturns) {
+  auto ctx = make_context(kDomain);
+  Context::install_signal_handlers();
+  auto node = std::make_shared<Node>(ctx, "interrupted");
+  std::atomic<int> ticks{0};
+  auto timer = node->create_wall_timer(10ms, [&] {
+    if (++ticks == 3) std::raise(SIGINT);
+  });
+  SingleThreadedExecutor exec(ctx);
+  exec.add_node(node);
+  std::thread spinner([&] { exec.spin(); });
+  ASSERT_TRUE(wait_until([&] { return !ctx->ok(); }));
+  spinner.join();
+  EXPECT_GE(ticks.load(), 3);
+  // After shutdown nothing runs any more.
+  const int frozen = ticks;
+  exec.spin_until([] { return false; }, 50ms);
+  EXPECT_EQ(ticks.load(), frozen);
+}
+
+TEST(Executor, ThrowingCallbackDoesNotStopTheExecutor) {
+  auto ctx = make_context(kDomain);
+  auto node = std::make_shared<Node>(ctx, "thrower");
+  std::atomic<int> good{0};
+  auto bad = node->create_wall_timer(10ms, [] { throw std::runtime_error("boom"); });
+  auto ok = node->create_wall_timer(10ms, [&] { ++good; });
+  SingleThreadedExecutor exec(ctx);
+  exec.add_node(node);
+  EXPECT_TRUE(exec.spin_until([&] { return good >= 3; }, 2s));
+}
