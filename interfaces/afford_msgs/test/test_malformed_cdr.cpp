@@ -25,6 +25,8 @@ using Payload = eprosima::fastrtps::rtps::SerializedPayload_t;
 
 namespace {
 
+using eprosima::fastdds::dds::TopicDataType;
+
 Payload make_payload(const Bytes& bytes) {
   Payload p(static_cast<std::uint32_t>(bytes.size()));
   if (!bytes.empty()) std::memcpy(p.data, bytes.data(), bytes.size());
@@ -32,28 +34,61 @@ Payload make_payload(const Bytes& bytes) {
   return p;
 }
 
+// The damage below runs through the type-erased TopicDataType interface (as the runtime sees a
+// type), so that this file compiles once and not once per type.
+
+// A sample of `type`, created and deleted by the type itself.
+class Sample {
+ public:
+  explicit Sample(TopicDataType& type) : type_(type), data_(type.createData()) {}
+  ~Sample() { type_.deleteData(data_); }
+  Sample(const Sample&) = delete;
+  Sample& operator=(const Sample&) = delete;
+  void* get() const { return data_; }
+
+ private:
+  TopicDataType& type_;
+  void* data_;
+};
+
+Bytes serialize(TopicDataType& type, void* sample) {
+  Payload p(type.getSerializedSizeProvider(sample)());
+  EXPECT_TRUE(type.serialize(sample, &p)) << type.getName();
+  return {p.data, p.data + p.length};
+}
+
 template <class PubSubType>
 Bytes serialize(const typename PubSubType::type& sample) {
   PubSubType type;
   auto copy = sample;
-  Payload p(type.getSerializedSizeProvider(&copy)());
-  EXPECT_TRUE(type.serialize(&copy, &p)) << type.getName();
-  return {p.data, p.data + p.length};
+  return serialize(type, &copy);
 }
 
 enum class Raw { kDecoded, kReturnedFalse, kThrew };
 
+// What escaped the generated deserialize, by kind, over the whole test binary.
+int g_escaped_cdr = 0;    // eprosima::fastcdr::exception::Exception (BadParamException)
+int g_escaped_other = 0;  // anything else (std::bad_alloc, std::length_error, ...)
+
 // The generated deserializer on its own; an exception escaping it is caught here and counted.
+Raw raw_deserialize(TopicDataType& type, const Bytes& bytes) {
+  Payload p = make_payload(bytes);
+  Sample sample(type);
+  try {
+    return type.deserialize(&p, sample.get()) ? Raw::kDecoded : Raw::kReturnedFalse;
+  } catch (const eprosima::fastcdr::exception::Exception&) {
+    ++g_escaped_cdr;
+    return Raw::kThrew;
+  } catch (...) {
+    ++g_escaped_other;
+    return Raw::kThrew;
+  }
+}
+
 template <class PubSubType>
 Raw raw_deserialize(const Bytes& bytes) {
   PubSubType type;
-  Payload p = make_payload(bytes);
-  try {
-    typename PubSubType::type sample;
-    return type.deserialize(&p, &sample) ? Raw::kDecoded : Raw::kReturnedFalse;
-  } catch (...) {
-    return Raw::kThrew;
-  }
+  return raw_deserialize(type, bytes);
 }
 
 struct Stats {
@@ -65,94 +100,100 @@ struct Stats {
 // safe_deserialize on damaged bytes that may still be a valid encoding (a flipped bit in a
 // double is just another double; a longer string swallows the next fields): it must return, with
 // either an error naming the type or a sample that can be used (serialized again) safely.
-template <class PubSubType>
-void expect_no_crash(const Bytes& bytes, const std::string& what, Stats& stats) {
+void expect_no_crash(TopicDataType& type, const Bytes& bytes, const std::string& what,
+                     Stats& stats) {
   ++stats.cases;
-  if (raw_deserialize<PubSubType>(bytes) == Raw::kThrew) ++stats.raw_threw;
-  PubSubType type;
+  if (raw_deserialize(type, bytes) == Raw::kThrew) ++stats.raw_threw;
   Payload p = make_payload(bytes);
-  typename PubSubType::type sample;
-  const am::DeserializeResult r = am::safe_deserialize(type, p, sample);
+  Sample sample(type);
+  const am::DeserializeResult r = am::safe_deserialize(type, p, sample.get());
   if (r.ok) {
     ++stats.decoded;
-    EXPECT_FALSE(serialize<PubSubType>(sample).empty()) << type.getName() << ": " << what;
+    EXPECT_FALSE(serialize(type, sample.get()).empty()) << type.getName() << ": " << what;
   } else {
     EXPECT_NE(r.error.find(type.getName()), std::string::npos) << what << ": " << r.error;
   }
 }
 
-template <class PubSubType>
-void expect_error(const Bytes& bytes, const std::string& what, Stats& stats) {
+void expect_error(TopicDataType& type, const Bytes& bytes, const std::string& what, Stats& stats) {
   ++stats.cases;
-  const Raw raw = raw_deserialize<PubSubType>(bytes);
+  const Raw raw = raw_deserialize(type, bytes);
   if (raw == Raw::kThrew) ++stats.raw_threw;
-  PubSubType type;
   EXPECT_NE(raw, Raw::kDecoded) << type.getName() << ": generated code accepted " << what;
   Payload p = make_payload(bytes);
-  typename PubSubType::type sample;
-  const am::DeserializeResult r = am::safe_deserialize(type, p, sample);
+  Sample sample(type);
+  const am::DeserializeResult r = am::safe_deserialize(type, p, sample.get());
   EXPECT_FALSE(r.ok) << type.getName() << ": safe_deserialize accepted " << what;
   EXPECT_NE(r.error.find(type.getName()), std::string::npos) << r.error;
+}
+
+template <class PubSubType>
+void expect_error(const Bytes& bytes, const std::string& what, Stats& stats) {
+  PubSubType type;
+  expect_error(type, bytes, what, stats);
 }
 
 void put_u32(Bytes& bytes, std::size_t offset, std::uint32_t value) {
   for (int i = 0; i < 4; ++i) bytes[offset + i] = static_cast<std::uint8_t>(value >> (8 * i));
 }
 
-// All the damage we do to one well-formed encoding of a PubSubType's sample.
-template <class PubSubType>
-void damage(const typename PubSubType::type& sample, Stats& stats, std::mt19937& rng) {
-  const Bytes good = serialize<PubSubType>(sample);
-  {  // The undamaged payload decodes to the sample, through both paths.
-    PubSubType type;
+// All the damage we do to one well-formed encoding of `sample`.
+void damage(TopicDataType& type, void* sample, Stats& stats, std::mt19937& rng) {
+  const Bytes good = serialize(type, sample);
+  ASSERT_GE(good.size(), 5u) << type.getName();
+  {  // The undamaged payload decodes, through both paths, to what encodes to the same bytes.
     Payload p = make_payload(good);
-    typename PubSubType::type back;
-    const am::DeserializeResult r = am::safe_deserialize(type, p, back);
+    Sample back(type);
+    const am::DeserializeResult r = am::safe_deserialize(type, p, back.get());
     ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_TRUE(back == sample) << type.getName() << " changed in a serialize/deserialize round trip";
-    EXPECT_EQ(raw_deserialize<PubSubType>(good), Raw::kDecoded);
+    EXPECT_EQ(serialize(type, back.get()), good) << type.getName() << " changed in a round trip";
+    EXPECT_EQ(raw_deserialize(type, good), Raw::kDecoded);
   }
   // Truncated: every strict prefix lacks at least the last field's bytes (up to 64 cut points).
   const std::size_t step = std::max<std::size_t>(1, good.size() / 64);
   for (std::size_t n = 0; n < good.size(); n += step) {
-    expect_error<PubSubType>(Bytes(good.begin(), good.begin() + n),
-                             "a payload cut to " + std::to_string(n) + " bytes", stats);
+    expect_error(type, Bytes(good.begin(), good.begin() + n),
+                 "a payload cut to " + std::to_string(n) + " bytes", stats);
   }
-  expect_error<PubSubType>(Bytes(good.begin(), good.end() - 1), "a payload missing its last byte",
-                           stats);
+  expect_error(type, Bytes(good.begin(), good.end() - 1), "a payload missing its last byte", stats);
   // Over-long: every aligned 32-bit word (where the lengths live) set to a huge value.
   for (std::size_t off = 4; off + 4 <= good.size(); off += 4) {
     for (const std::uint32_t value : {0xffffffffu, 0x7fffffffu,
                                       static_cast<std::uint32_t>(good.size() + 1)}) {
       Bytes bad = good;
       put_u32(bad, off, value);
-      expect_no_crash<PubSubType>(bad, "word " + std::to_string(off) + " = " +
-                                                    std::to_string(value), stats);
+      expect_no_crash(type, bad, "word " + std::to_string(off) + " = " + std::to_string(value),
+                      stats);
     }
   }
-  // An encapsulation ROS 2 never sends.
-  {
+  {  // An encapsulation ROS 2 never sends.
     Bytes bad = good;
     bad[0] = 0x7f;
     bad[1] = 0x13;
-    expect_error<PubSubType>(bad, "an unknown encapsulation", stats);
+    expect_error(type, bad, "an unknown encapsulation", stats);
   }
   // Random bit flips of the good payload, and random garbage behind a valid header or none.
   std::uniform_int_distribution<int> byte(0, 255);
   for (int trial = 0; trial < 16; ++trial) {
     Bytes bad = good;
-    const std::size_t at = 4 + static_cast<std::size_t>(rng() % std::max<std::size_t>(1, good.size() - 4));
-    if (at < bad.size()) bad[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
-    expect_no_crash<PubSubType>(bad, "a flipped bit at " + std::to_string(at), stats);
+    const std::size_t at = 4 + static_cast<std::size_t>(rng() % (good.size() - 4));
+    bad[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+    expect_no_crash(type, bad, "a flipped bit at " + std::to_string(at), stats);
   }
   for (const std::size_t size : {1u, 3u, 4u, 5u, 9u, 32u, 255u, 4096u}) {
     for (const bool header : {false, true}) {
       Bytes bad(size);
       for (auto& b : bad) b = static_cast<std::uint8_t>(byte(rng));
       if (header && size >= 4) std::copy_n(good.begin(), 4, bad.begin());
-      expect_no_crash<PubSubType>(bad, std::to_string(size) + " random bytes", stats);
+      expect_no_crash(type, bad, std::to_string(size) + " random bytes", stats);
     }
   }
+}
+
+template <class PubSubType>
+void damage(typename PubSubType::type sample, Stats& stats, std::mt19937& rng) {
+  PubSubType type;
+  damage(type, &sample, stats, rng);
 }
 
 }  // namespace
@@ -162,14 +203,17 @@ TEST(MalformedCdr, EveryGeneratedTypeRejectsDamagedPayloadsWithoutCrashing) {
   Stats stats;
   int types = 0;
   amt::for_each_interface_type([&](auto tag, const char*) {
-    using PubSubType = typename decltype(tag)::type;
-    damage<PubSubType>(typename PubSubType::type{}, stats, rng);
+    typename decltype(tag)::type type;
+    Sample sample(type);  // a default sample: every sequence empty, every number 0
+    damage(type, sample.get(), stats, rng);
     ++types;
   });
   EXPECT_EQ(types, amt::kNumInterfaceTypes);
   std::printf("%d damaged payloads over %d types: %d still valid encodings, %d times an "
               "exception escaped the generated deserialize (caught by safe_deserialize)\n",
               stats.cases, types, stats.decoded, stats.raw_threw);
+  std::printf("escaped so far: %d fastcdr exceptions, %d other exceptions\n", g_escaped_cdr,
+              g_escaped_other);
 }
 
 // Filled samples reach the nested sequences and strings that default ones leave empty.
@@ -269,4 +313,28 @@ TEST(MalformedCdr, SafeDeserializeChecksThePayloadBookkeeping) {
     EXPECT_TRUE(am::safe_deserialize(type, p, out).ok);
     EXPECT_TRUE(out == amt::filled_image(3 * 256));
   }
+}
+
+// The generated code does not enforce bounds (documented in safe_deserialize.hpp): a string<256>
+// sent with 300 characters decodes, cut to 256.
+TEST(MalformedCdr, BoundedStringsAreCutNotRejected) {
+  Bytes bytes = {0x00, 0x01, 0x00, 0x00};
+  auto append_string = [&bytes](const std::string& text) {
+    while ((bytes.size() - 4) % 4 != 0) bytes.push_back(0);
+    const auto n = static_cast<std::uint32_t>(text.size() + 1);
+    for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<std::uint8_t>(n >> (8 * i)));
+    bytes.insert(bytes.end(), text.begin(), text.end());
+    bytes.push_back(0);
+  };
+  append_string(std::string(300, 'n'));  // node_namespace, bound 256
+  append_string("node");                 // node_name
+  while ((bytes.size() - 4) % 4 != 0) bytes.push_back(0);
+  bytes.insert(bytes.end(), 8, 0);       // two empty Gid sequences
+  rmw_dds_common::msg::NodeEntitiesInfoPubSubType type;
+  Payload p = make_payload(bytes);
+  rmw_dds_common::msg::NodeEntitiesInfo info;
+  const am::DeserializeResult r = am::safe_deserialize(type, p, info);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(std::string(info.node_namespace()), std::string(256, 'n'));
+  EXPECT_EQ(std::string(info.node_name()), "node");
 }

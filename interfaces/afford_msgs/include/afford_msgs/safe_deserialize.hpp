@@ -14,10 +14,15 @@
 // into the caller's on success.
 //
 // Lengths: fastcdr 1.0.26 already refuses a sequence or string whose length exceeds the bytes
-// left in the payload, so no length field can make it allocate more than
-// (payload size) x sizeof(element) at once; `max_payload_bytes` caps the payload size and with it
-// that worst case. Bounded fields (string<256>, sequence<T, 1>) are not checked against their
-// bound by the generated code; callers that rely on a bound must check it themselves.
+// left in the payload (test_malformed_cdr: a count of 2^31 fails at once), but it compares the
+// count with bytes, not with bytes per element, and resizes before decoding the elements: a
+// crafted count just under the payload size briefly allocates (payload size) x sizeof(element),
+// e.g. x592 for rmw_dds_common's NodeEntitiesInfo (two fixed 257-byte strings), x8 for
+// sequence<double>. `max_payload_bytes` caps the payload size and with it that worst case: give
+// small-message topics (graph info, parameters, lifecycle) a small limit.
+// Bounds: the generated code does not check bounded fields. A sequence<T, 1> decodes with any
+// length, and a string<256> longer than 256 is silently cut to 256 (fastrtps::fixed_string);
+// callers that rely on a bound must check it.
 #pragma once
 
 #include <cstdint>
