@@ -277,6 +277,25 @@ bool looks_like_video_file(const fs::path& p) {
   return static_cast<bool>(ss >> s >> t) && !(ss >> rest);
 }
 
+// The sub-activity block size of a video's files: the highest index on the first segment's
+// sub-activity line (dense files write all of them). 1030 selects the paper's layout; anything
+// else keeps `layout` (and a sparse line with a high index then fails with a clear message).
+FeatureLayout layout_of(const fs::path& video_file, FeatureLayout layout) {
+  std::ifstream vf(video_file);
+  std::string line, first_segment;
+  if (!std::getline(vf, line) || !std::getline(vf, first_segment)) return layout;
+  const fs::path seg = resolve(std::string(first_segment.substr(0, first_segment.find_last_not_of(" \t\r") + 1)), video_file);
+  std::ifstream in(seg);
+  long n = -1;
+  if (seg.empty() || !std::getline(in, line) || !(std::istringstream(line) >> n) || n < 0) return layout;
+  for (long k = 0; k <= n && std::getline(in, line); ++k) {}
+  const std::size_t colon = line.rfind(':');
+  if (colon == std::string::npos) return layout;
+  const std::size_t start = line.find_last_of(" \t", colon) + 1;
+  if (std::atol(line.substr(start, colon - start).c_str()) == 1030) layout.sub_activity_node = 1030;
+  return layout;
+}
+
 }  // namespace
 
 void write_text_format(const Dataset& ds, const fs::path& dir) {
@@ -378,6 +397,7 @@ Dataset read_text_format(const fs::path& dir_or_list) {
   if (fs::is_directory(dir_or_list)) list = dir_or_list / "all.txt";
   if (!fs::is_regular_file(list)) throw Error(list.string(), "", "no such list or video file");
   if (looks_like_video_file(list)) {
+    ds.layout = layout_of(list, ds.layout);
     ds.videos.push_back(read_text_video(list, ds.layout));
     return ds;
   }
@@ -388,6 +408,7 @@ Dataset read_text_format(const fs::path& dir_or_list) {
     const std::string written(l.substr(l.find_first_not_of(" \t"), l.find_last_not_of(" \t") - l.find_first_not_of(" \t") + 1));
     const fs::path p = resolve(written, list);
     if (p.empty()) r.fail("cannot find the video file '" + written + "'");
+    if (ds.videos.empty()) ds.layout = layout_of(p, ds.layout);
     Video v = read_text_video(p, ds.layout);
     if (ds.find(v.id)) r.fail("video " + v.id + " listed twice");
     ds.videos.push_back(std::move(v));

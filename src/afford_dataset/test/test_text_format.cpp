@@ -130,3 +130,28 @@ TEST(TextFormat, ReadsOriginalToolQuirks) {
   // A single video file works as input too.
   EXPECT_TRUE(ad::read_text_format(dir / "segments/0126141638.txt").videos[0] == v);
 }
+
+// The paper's 1030-bit sub-activity block round-trips through the text format too.
+TEST(TextFormat, PapersSkeletonBlock) {
+  ad::Dataset ds;
+  ds.layout.sub_activity_node = 1030;
+  ad::Video v;
+  v.id = "0000000009";
+  v.num_objects = 2;
+  ad::Segment seg;
+  seg.object_node = {{0}, {179}};
+  seg.sub_activity_node = {3, 1029};
+  seg.object_object = {{{}, {1}}, {{2}, {}}};
+  seg.object_sub_activity = {{399}, {}};
+  seg.sub_activity = 4;
+  seg.affordances = {0, 11};
+  v.segments = {seg, seg};
+  v.temporal = {ad::TemporalLink{{{39}, {}}, {0, 159}}};
+  ds.videos = {v};
+  ad::testing::TempDir dir;
+  ad::write_text_format(ds, dir.path());
+  const ad::Dataset back = ad::read_text_format(dir.path());
+  EXPECT_EQ(back.layout.sub_activity_node, 1030);
+  ASSERT_EQ(back.videos.size(), 1u);
+  EXPECT_TRUE(back.videos[0] == v);
+}

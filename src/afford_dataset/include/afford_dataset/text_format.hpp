@@ -24,7 +24,9 @@ namespace afford::dataset {
 void write_text_format(const Dataset& dataset, const std::filesystem::path& dir);
 
 // A list file (one video-file path per line), a single video file, or a folder written by
-// write_text_format (reads its all.txt). Throws Error naming the file, the video and the problem.
+// write_text_format (reads its all.txt). The layout is the released one, or the paper's 1030-bit
+// sub-activity block when the first segment file's sub-activity line ends at index 1030.
+// Throws Error naming the file, the video and the problem.
 Dataset read_text_format(const std::filesystem::path& dir_or_list);
 
 // One video from its video file (segments/<id>.txt); `layout` gives the block sizes to expect.
