@@ -17,6 +17,7 @@
   <test_depend>composition_interfaces</test_depend>
   <test_depend>tf2_msgs</test_depend>
   <test_depend>nav2_msgs</test_depend>
+  <test_depend>bond</test_depend>
   <test_depend>afford_dataset</test_depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>

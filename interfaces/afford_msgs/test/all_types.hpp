@@ -14,6 +14,7 @@
 #include <afford_msgs/msg/SegmentLabelsPubSubTypes.h>
 #include <afford_msgs/msg/SkeletonPubSubTypes.h>
 #include <afford_msgs/msg/TemporalSegmentPubSubTypes.h>
+#include <bond/msg/StatusPubSubTypes.h>
 #include <builtin_interfaces/msg/DurationPubSubTypes.h>
 #include <builtin_interfaces/msg/TimePubSubTypes.h>
 #include <composition_interfaces/srv/ListNodesPubSubTypes.h>
@@ -86,6 +87,7 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<afford_msgs::msg::SegmentLabelsPubSubType>{}, "afford_msgs/msg/SegmentLabels");
   f(TypeTag<afford_msgs::msg::SkeletonPubSubType>{}, "afford_msgs/msg/Skeleton");
   f(TypeTag<afford_msgs::msg::TemporalSegmentPubSubType>{}, "afford_msgs/msg/TemporalSegment");
+  f(TypeTag<bond::msg::StatusPubSubType>{}, "bond/msg/Status");
   f(TypeTag<builtin_interfaces::msg::DurationPubSubType>{}, "builtin_interfaces/msg/Duration");
   f(TypeTag<builtin_interfaces::msg::TimePubSubType>{}, "builtin_interfaces/msg/Time");
   f(TypeTag<composition_interfaces::srv::ListNodes_RequestPubSubType>{}, "composition_interfaces/srv/ListNodes_Request");
@@ -152,6 +154,6 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<tf2_msgs::msg::TFMessagePubSubType>{}, "tf2_msgs/msg/TFMessage");
 }
 
-inline constexpr int kNumInterfaceTypes = 76;
+inline constexpr int kNumInterfaceTypes = 77;
 
 }  // namespace afford::msgs::test
