@@ -6,19 +6,11 @@ afford_interfaces(
        msg/ObjectTrack.idl msg/ObjectTrackArray.idl msg/TemporalSegment.idl
        msg/ObjectAffordance.idl msg/SegmentLabels.idl msg/ActivityEstimate.idl
        msg/ObjectConstraint.idl msg/AssistiveTask.idl
-  DEPENDS geometry_msgs std_msgs builtin_interfaces)
-
-# The hand-written header-only helpers (ROS name mapping, safe deserialization) beside the
-# generated headers. afford_interfaces() has no option for extra headers, hence these two lines.
-target_include_directories(afford_msgs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  DEPENDS geometry_msgs std_msgs
+  # the hand-written header-only helpers (ROS name mapping, safe deserialization)
+  INCLUDE_DIRS include)
 
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
-  # afford_interfaces() runs afford_package() inside a function, so its enable_testing() and
-  # include(GoogleTest) (whose script path is a variable) do not reach this directory's scope:
-  # without these two lines ctest finds no tests.
-  enable_testing()
-  include(GoogleTest)
   # Test-only dependencies (package.xml <test_depend>): every interface package, so that the
   # malformed-payload test covers every generated type, and afford_dataset for the label order.
   set(_test_interfaces sensor_msgs rcl_interfaces std_srvs rmw_dds_common lifecycle_msgs

@@ -3,7 +3,8 @@
 #
 #   project(sensor_msgs CXX)
 #   find_package(afford_cmake REQUIRED)
-#   afford_interfaces(IDLS msg/Image.idl msg/PointField.idl DEPENDS std_msgs)
+#   afford_interfaces(IDLS msg/Image.idl msg/PointField.idl DEPENDS std_msgs
+#                     [INCLUDE_DIRS include])   # hand-written headers installed beside the types
 #
 # It builds the shared library target `sensor_msgs` (exported as sensor_msgs::sensor_msgs) with
 # the generated types and their PubSubTypes, installs the headers as
@@ -13,16 +14,22 @@
 find_program(AFFORD_FASTDDSGEN fastddsgen REQUIRED)
 
 function(afford_interfaces)
-  cmake_parse_arguments(_AI "" "" "IDLS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(_AI "" "" "IDLS;DEPENDS;INCLUDE_DIRS" ${ARGN})
   afford_package(DEPENDS fastcdr fastrtps ${_AI_DEPENDS})
   set(_pkg ${PROJECT_NAME})
   set(_idl_root "${CMAKE_CURRENT_BINARY_DIR}/idl")     # <root>/<pkg>/msg/X.idl
   set(_gen_root "${CMAKE_CURRENT_BINARY_DIR}/include") # <root>/<pkg>/msg/X.h
 
-  # Include paths for fastddsgen: our own IDL copy, then every dependency's installed IDL root.
+  # Include paths for fastddsgen: our own IDL copy, then the installed IDL roots of every
+  # dependency and of theirs (<pkg>_IDL_DIRS is transitive, see the config written below).
   set(_includes -I "${_idl_root}")
+  set(_idl_dirs)
   foreach(_dep IN LISTS _AI_DEPENDS)
-    list(APPEND _includes -I "${${_dep}_IDL_DIR}")
+    list(APPEND _idl_dirs ${${_dep}_IDL_DIRS})
+  endforeach()
+  list(REMOVE_DUPLICATES _idl_dirs)
+  foreach(_dir IN LISTS _idl_dirs)
+    list(APPEND _includes -I "${_dir}")
   endforeach()
 
   set(_sources)
@@ -65,12 +72,20 @@ function(afford_interfaces)
     list(APPEND _dep_targets ${_dep}::${_dep})
   endforeach()
   target_link_libraries(${_pkg} PUBLIC fastcdr fastrtps ${_dep_targets})
+  foreach(_dir IN LISTS _AI_INCLUDE_DIRS)
+    target_include_directories(${_pkg} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${_dir}>)
+    install(DIRECTORY ${_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endforeach()
   # Generated code is not ours to fix: no warnings flags on it.
   install(TARGETS ${_pkg} EXPORT ${_pkg}Targets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   set_property(GLOBAL APPEND PROPERTY AFFORD_${_pkg}_EXPORTED ${_pkg})
-  # Dependent interface packages find our IDL files through <pkg>_IDL_DIR.
+  # Dependent interface packages find our IDL files, and our dependencies', through
+  # <pkg>_IDL_DIRS (our dependencies' configs have run by then: find_dependency comes first).
   set(AFFORD_PACKAGE_EXTRA_CONFIG
-    "get_filename_component(${_pkg}_IDL_DIR \"\${CMAKE_CURRENT_LIST_DIR}/../..\" ABSOLUTE)")
+    "get_filename_component(${_pkg}_IDL_DIR \"\${CMAKE_CURRENT_LIST_DIR}/../..\" ABSOLUTE)\nset(${_pkg}_IDL_DIRS \"\${${_pkg}_IDL_DIR}\")")
+  foreach(_dep IN LISTS _AI_DEPENDS)
+    string(APPEND AFFORD_PACKAGE_EXTRA_CONFIG "\nlist(APPEND ${_pkg}_IDL_DIRS \${${_dep}_IDL_DIRS})")
+  endforeach()
   set(AFFORD_PACKAGE_EXTRA_CONFIG "${AFFORD_PACKAGE_EXTRA_CONFIG}" PARENT_SCOPE)
   afford_install_package()
 endfunction()

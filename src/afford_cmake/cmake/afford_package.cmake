@@ -12,6 +12,9 @@
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+# Here, at file level, so that its script path variable lives in the calling directory's scope
+# (included from a function, gtest_discover_tests would run an empty script and find no tests).
+include(GoogleTest)
 
 set(_AFFORD_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
 get_filename_component(_AFFORD_CMAKE_INCLUDE_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../include" ABSOLUTE)
@@ -39,7 +42,6 @@ macro(afford_package)
   if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
     enable_testing()
     find_package(GTest REQUIRED)
-    include(GoogleTest)
   endif()
 endmacro()
 
