@@ -1,11 +1,14 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS CLI11 afford_dataset afford_simulator afford_segmentation afford_features)
+afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
 set(AFFORD_VERB_SOURCES
+  src/verbs/evaluate.cpp
+  src/verbs/train.cpp
+  src/verbs/label.cpp
   src/verbs/featurize.cpp
   src/verbs/segment.cpp
   src/verbs/simulate.cpp
@@ -13,6 +16,8 @@ set(AFFORD_VERB_SOURCES
   src/verbs/version.cpp
 )
 set(AFFORD_VERB_LIBRARIES
+  afford_evaluation::afford_evaluation
+  afford_learning::afford_learning_mrf
   afford_features::afford_features
   afford_segmentation::afford_segmentation
   afford_simulator::afford_simulator
@@ -28,5 +33,8 @@ target_compile_definitions(afford PRIVATE AFFORD_VERSION="${PROJECT_VERSION}")
 afford_add_gtest(test_afford_cli SOURCES test/test_cli.cpp
   DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
 afford_add_gtest(test_afford_dataset_verb SOURCES test/test_dataset_verb.cpp
+  DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
+afford_add_gtest(test_afford_learning_verbs SOURCES test/test_learning_verbs.cpp
+  LIBRARIES afford_learning::afford_learning_mrf
   DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
 afford_install_package()

@@ -7,6 +7,8 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>afford_dataset</depend>
+  <depend>afford_evaluation</depend>
+  <depend>afford_learning</depend>
   <depend>afford_features</depend>
   <depend>afford_segmentation</depend>
   <depend>afford_simulator</depend>

@@ -1,0 +1,176 @@
+// `afford evaluate`: the paper's 4-fold leave-one-subject-out evaluation on a features folder,
+// printing the paper's table and writing results.csv, results.md, confusion matrices and models.
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "afford_dataset/dataset.hpp"
+#include "afford_dataset/labels.hpp"
+#include "afford_evaluation/data_location.hpp"
+#include "afford_evaluation/paper_reference.hpp"
+#include "afford_evaluation/protocol.hpp"
+#include "afford_evaluation/results.hpp"
+#include "verb_registry.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace afford;
+
+struct Args {
+  std::string features = evaluation::default_features_folder().string();
+  std::string out, folds, rows = "all", oracle = "qpbo", engine = "exact", train_set = "folds";
+  double C = 0.1, epsilon = 0.01;
+  int jobs = 0, max_iterations = 2000, cache = 0;
+  bool verbose = false;
+};
+
+template <std::size_t N>
+std::vector<std::string> names(const std::array<std::string_view, N>& a) {
+  return {a.begin(), a.end()};
+}
+
+std::string paper_markdown(const std::vector<evaluation::RowResult>& rows) {
+  std::ostringstream md;
+  md << "| method (paper, ground-truth segmentation) | aff. micro P/R | aff. macro P | aff. macro R "
+        "| sub-act. micro P/R | sub-act. macro P | sub-act. macro R | high-level micro P/R "
+        "| high-level macro P | high-level macro R |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    if (const auto p = evaluation::paper_row(r.name)) {
+      md << "| " << r.name;
+      for (const char* v : *p) md << " | " << v;
+      md << " |\n";
+    }
+  return md.str();
+}
+
+void run(const Args& a, const std::string& command_line) {
+  const fs::path features(a.features);
+  const fs::path folds_dir = a.folds.empty() ? evaluation::default_folds_folder(features) : fs::path(a.folds);
+  if (const auto missing = evaluation::missing_data(features, folds_dir))
+    throw cli::ExitError{2, *missing};
+  std::vector<evaluation::RowSpec> rows;
+  try {
+    rows = evaluation::select_rows(a.rows);
+  } catch (const std::invalid_argument& e) {
+    throw cli::ExitError{2, std::string("--rows: ") + e.what()};
+  }
+  if (a.train_set != "folds" && a.train_set != "all")
+    throw cli::ExitError{2, "--train-set must be 'folds' (the authors' 63 videos) or 'all' (93)"};
+  std::string name = fs::weakly_canonical(fs::absolute(features)).filename().string();
+  if (fs::is_regular_file(features)) name = fs::absolute(features).parent_path().filename().string();
+  const fs::path out = a.out.empty() ? fs::path("results") / name : fs::path(a.out);
+
+  std::cerr << "afford evaluate: reading " << features.string() << "\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto data = dataset::read_features(features);
+  const auto folds = dataset::read_folds(folds_dir, data);
+  for (const auto& n : folds.notes) std::cerr << "  note: " << n << "\n";
+  std::cerr << "  " << data.videos.size() << " videos; 4 folds from " << folds_dir.string()
+            << "; writing to " << out.string() << "\n";
+  fs::create_directories(out / "confusion");
+
+  evaluation::ProtocolOptions opt;
+  opt.C = a.C;
+  opt.epsilon = a.epsilon;
+  opt.oracle = a.oracle;
+  opt.engine = a.engine;
+  opt.train_on_all_training_subject_videos = a.train_set == "all";
+  opt.max_iterations = a.max_iterations;
+  opt.cache_size = a.cache;
+  opt.jobs = a.jobs;
+  opt.log = &std::cerr;
+  opt.ssvm_progress = a.verbose;
+  opt.models_dir = out / "models";
+  opt.segmentation = name;
+
+  std::vector<evaluation::RowResult> results;
+  for (const auto& row : rows) {
+    std::cerr << "row '" << row.name << "'\n";
+    results.push_back(evaluation::evaluate_row(data, folds, row, opt));
+    const auto& r = results.back();
+    const std::array<std::vector<std::string>, 3> class_names = {
+        names(dataset::kAffordanceNames), names(dataset::kSubActivityNames),
+        names(dataset::kActivityNames)};
+    for (int t = 0; t < 3; ++t) {
+      const auto task = static_cast<evaluation::Task>(t);
+      if (!r.has(task)) continue;
+      const auto base = out / "confusion" / (r.key + "_" + evaluation::kTaskNames[t]);
+      const auto m = r.confusion(task);
+      evaluation::write_confusion_csv(base.string() + ".csv", m, class_names[t]);
+      evaluation::write_confusion_png(base.string() + ".png", m, class_names[t],
+                                      r.name + ": " + evaluation::kTaskNames[t] + " (" + name + ")");
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::cout << "\nCAD-120 " << name << ", 4-fold leave-one-subject-out (SSVM C=" << a.C
+            << ", eps=" << a.epsilon << ", oracle " << a.oracle << ", test engine " << a.engine
+            << ", training set: " << (a.train_set == "all" ? "all 93 training-subject videos" : "fold files (63 videos)")
+            << ")\n";
+  evaluation::print_table(std::cout, results);
+  std::cout << "\n" << seconds << " s in all\n";
+
+  evaluation::write_results_csv(out / "results.csv", results);
+  std::ofstream md(out / "results.md");
+  md << "# CAD-120 `" << name << "`: 4-fold leave-one-subject-out\n\n"
+     << "Made by `" << command_line << "` in " << static_cast<int>(seconds) << " s. "
+     << "Mean ± standard error (population SD / √4) over the 4 test subjects, in %.\n\n"
+     << evaluation::markdown_table(results) << "\n"
+     << "For comparison, the paper's table (ground-truth segmentation):\n\n"
+     << paper_markdown(results);
+  if (!md) throw std::runtime_error((out / "results.md").string() + ": write failed");
+  std::cerr << "wrote " << (out / "results.csv").string() << ", results.md, confusion/, models/\n";
+}
+
+void add_evaluate(CLI::App& root) {
+  auto a = std::make_shared<Args>();
+  auto* cmd = root.add_subcommand(
+      "evaluate",
+      "Run the paper's evaluation on a CAD-120 features folder: for each of the 4 subjects, train\n"
+      "the SSVM on the other three (1-slack cutting plane, QPBO oracle), label the test subject\n"
+      "with exact MAP inference, classify its high-level activities, and print the paper's table\n"
+      "(max class, SVM multiclass (nodes only), object only, sub-activity only, no temporal\n"
+      "interactions, no object interactions, full model; micro P/R, macro P, macro R, mean ±\n"
+      "standard error over folds), plus macro-F1 and segmental F1@{0.10,0.25,0.50}.\n"
+      "Writes results.csv (row,task,metric,mean,se), results.md, confusion/*.csv|png and models/.");
+  cmd->add_option("FEATURES_FOLDER", a->features,
+                  "folder with CAD120.mat (ground truth or an automatic segmentation)")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "output folder (default: ./results/<features folder name>)");
+  cmd->add_option("--folds", a->folds, "folder with fold1-4.txt, cvfold1-4.txt (default: FEATURES_FOLDER/../../folds)");
+  cmd->add_option("--rows", a->rows,
+                  "comma list of rows: max_class, nodes_only, object_only, sub_activity_only, "
+                  "no_temporal, no_object_object, full (default: all)")
+      ->capture_default_str();
+  cmd->add_option("--jobs,-j", a->jobs, "threads for oracle calls and labeling (0 = all cores)")
+      ->capture_default_str();
+  cmd->add_option("--C", a->C, "SSVM regularisation C (SPEC §5)")->capture_default_str();
+  cmd->add_option("--epsilon", a->epsilon, "SSVM stopping tolerance")->capture_default_str();
+  cmd->add_option("--oracle", a->oracle, "loss-augmented inference engine: qpbo, lp, exact, glpk")
+      ->capture_default_str();
+  cmd->add_option("--engine", a->engine, "test-time MAP engine: exact, glpk")->capture_default_str();
+  cmd->add_option("--train-set", a->train_set,
+                  "folds: the other subjects' fold files (63 videos, as the authors); all: also "
+                  "their cvfold files (93)")
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", a->max_iterations, "SSVM iteration cap")->capture_default_str();
+  cmd->add_option("--cache", a->cache,
+                  "SSVM constraint cache per video (SVMstruct -w 4 style; 0 = plain -w 3 as the "
+                  "authors; same eps guarantee, fewer oracle calls)")
+      ->capture_default_str();
+  cmd->add_flag("--verbose,-v", a->verbose, "print every SSVM iteration");
+  cmd->callback([a] {
+    run(*a, "afford evaluate " + a->features + (a->rows != "all" ? " --rows " + a->rows : "") +
+                (a->train_set != "folds" ? " --train-set " + a->train_set : "") +
+                (a->oracle != "qpbo" ? " --oracle " + a->oracle : "") +
+                (a->cache ? " --cache " + std::to_string(a->cache) : ""));
+  });
+}
+
+AFFORD_REGISTER_VERB("evaluate", add_evaluate);
+
+}  // namespace

@@ -1,0 +1,107 @@
+// `afford evaluate`, `afford train`, `afford label` as a user runs them: missing data, bad
+// arguments, damaged models, and labeling real videos with a saved model.
+#include <gtest/gtest.h>
+
+#include <afford_testing/cad120.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "afford_learning/model_file.hpp"
+#include "afford_mrf/feature_map.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  std::string cmd = std::string(AFFORD_BIN) + " " + args + " 2>&1";
+  Run r{-1, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("afford_verbs_" + std::to_string(std::random_device{}()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+}  // namespace
+
+TEST(LearningVerbs, EvaluateWithoutDataSaysWhatItNeedsInOneLine) {
+  TempDir tmp;
+  const auto r = run("evaluate " + (tmp.path / "nothing").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("no CAD-120 features at"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("CAD120.mat"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+}
+
+TEST(LearningVerbs, EvaluateRejectsUnknownRows) {
+  AFFORD_REQUIRE_CAD120(features, "features/groundtruth");
+  const auto r = run("evaluate " + features.string() + " --rows full,bogus");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown row 'bogus'"), std::string::npos) << r.out;
+}
+
+TEST(LearningVerbs, HelpExplainsEachVerb) {
+  for (const char* verb : {"evaluate", "train", "label"}) {
+    const auto r = run(std::string(verb) + " --help");
+    EXPECT_EQ(r.code, 0) << verb;
+    EXPECT_NE(r.out.find("FEATURES_FOLDER"), std::string::npos) << verb << ": " << r.out;
+  }
+}
+
+TEST(LearningVerbs, LabelUsesASavedModelAndRefusesADamagedOne) {
+  AFFORD_REQUIRE_CAD120(features, "features/groundtruth/CAD120.mat");
+  TempDir tmp;
+  // A model for the released layout (all-zero weights: every label ties, the engine picks one).
+  afford::learning::MrfModel m;
+  m.w.assign(afford::mrf::FeatureMap(m.layout, m.options).dimension(), 0.0);
+  m.w[0] = 1.0;  // object node feature 0 for class 0 ("movable")
+  m.segmentation = "groundtruth";
+  const auto model = tmp.path / "m.model";
+  afford::learning::save_model(m, model);
+  const auto ok = run("label " + model.string() + " " + features.parent_path().string() +
+                      " --video 0510175829");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("video 0510175829"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("segment  1"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("node labels agree"), std::string::npos) << ok.out;
+
+  // Damaged copy: the dimension line no longer matches the layout.
+  std::ifstream in(model);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto at = text.find("dimension ");
+  text.replace(at, text.find('\n', at) - at, "dimension 12");
+  const auto bad = tmp.path / "bad.model";
+  std::ofstream(bad) << text;
+  const auto refused = run("label " + bad.string() + " " + features.parent_path().string());
+  EXPECT_NE(refused.code, 0);
+  EXPECT_NE(refused.out.find(bad.string()), std::string::npos) << refused.out;
+  EXPECT_NE(refused.out.find("dimension 12 does not match"), std::string::npos) << refused.out;
+
+  const auto unknown = run("label " + model.string() + " " + features.parent_path().string() +
+                           " --video 9999999999");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("9999999999"), std::string::npos) << unknown.out;
+}
