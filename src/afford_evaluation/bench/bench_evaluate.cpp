@@ -36,14 +36,17 @@ int main(int argc, char** argv) {
   std::string features = evaluation::default_features_folder().string(), rows = "full", folds;
   int jobs = 2;
   bool verbose = false;
+  int cache = 0, max_iterations = 2000;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--rows" && i + 1 < argc) rows = argv[++i];
     else if (a == "--jobs" && i + 1 < argc) jobs = std::stoi(argv[++i]);
     else if (a == "--folds" && i + 1 < argc) folds = argv[++i];
     else if (a == "--verbose") verbose = true;
+    else if (a == "--cache" && i + 1 < argc) cache = std::stoi(argv[++i]);
+    else if (a == "--max-iterations" && i + 1 < argc) max_iterations = std::stoi(argv[++i]);
     else if (a == "--help" || a == "-h") {
-      std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose]\n";
+      std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose] [--cache N] [--max-iterations N]\n";
       return 0;
     } else features = a;
   }
@@ -59,6 +62,8 @@ int main(int argc, char** argv) {
     const double t_read = now_s() - t0;
     evaluation::ProtocolOptions opt;
     opt.jobs = jobs;
+    opt.cache_size = cache;
+    opt.max_iterations = max_iterations;
     const double t1 = now_s();
     const auto base = evaluation::evaluate_row(data, fl, evaluation::select_rows("max_class")[0], opt);
     const double t_base = now_s() - t1 + t_read;

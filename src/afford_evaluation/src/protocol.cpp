@@ -76,6 +76,7 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
   to.oracle = opt.oracle;
   to.engine = opt.engine;
   to.max_iterations = opt.max_iterations;
+  to.cache_size = opt.cache_size;
   to.jobs = opt.jobs;
   to.progress = opt.ssvm_progress ? opt.log : nullptr;
 

@@ -37,6 +37,7 @@ MrfModel train_model(const dataset::Dataset& data, const std::vector<const datas
   cp.epsilon = to.epsilon;
   cp.jobs = to.jobs;
   cp.max_iterations = to.max_iterations;
+  cp.cache_size = to.cache_size;
   cp.progress = to.progress;
   auto res = train_cutting_plane(problem, cp);
   m.w = std::move(res.w);

@@ -41,6 +41,7 @@ struct ProtocolOptions {
   std::string engine = "exact";  // test-time MAP
   bool train_on_all_training_subject_videos = false;  // false: fold files only, as the authors
   int max_iterations = 2000;
+  int cache_size = 0;            // SSVM constraint cache (0 = plain 1-slack, as SVMstruct -w 3)
   int jobs = 0;                  // 0 = all cores
   std::ostream* log = nullptr;   // progress lines
   bool ssvm_progress = false;    // one line per SSVM iteration in the log

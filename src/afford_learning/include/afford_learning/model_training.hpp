@@ -18,6 +18,7 @@ struct TrainOptions {
   std::string oracle = "qpbo";     // loss-augmented inference (the paper's relaxation)
   std::string engine = "exact";    // MAP for labeling the held-out videos
   int max_iterations = 2000;
+  int cache_size = 0;              // constraint cache per example (0 = plain SVMstruct -w 3)
   int jobs = 0;                    // 0 = all cores
   std::ostream* progress = nullptr;  // SSVM iterations
 };
