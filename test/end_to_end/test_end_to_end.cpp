@@ -1,0 +1,137 @@
+// simulate 40 videos (10 activities x 4 subject styles) -> segment with every method ->
+// featurize (bins fitted on the training subjects of each fold) -> evaluate, all through the
+// `afford` command line as a user runs it.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <regex>
+#include <string>
+
+#include "afford_dataset/labels.hpp"
+#include "afford_dataset/mat_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace afford;
+
+namespace {
+
+struct CommandResult {
+  int code;
+  std::string out;
+};
+
+CommandResult run_afford(const std::string& args) {
+  const std::string cmd = std::string(AFFORD_BIN) + " " + args + " 2>&1";
+  CommandResult r{-1, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+struct Pipeline : ::testing::Test {
+  static fs::path root;
+  static void SetUpTestSuite() {
+    root = fs::temp_directory_path() / ("afford_e2e_" + std::to_string(std::random_device{}()));
+    const CommandResult r = run_afford("simulate " + (root / "rec").string() + " -q");
+    ASSERT_EQ(r.code, 0) << r.out;
+  }
+  static void TearDownTestSuite() { fs::remove_all(root); }
+};
+fs::path Pipeline::root;
+
+// The fraction of the most frequent sub-activity among the fold's test videos (max class).
+double max_class_share(const dataset::Dataset& d, int subject) {
+  std::map<int, int> count;
+  int total = 0;
+  for (const auto& v : d.videos)
+    if (v.subject == subject)
+      for (const auto& s : v.segments) { ++count[s.sub_activity]; ++total; }
+  int best = 0;
+  for (const auto& [c, n] : count) best = std::max(best, n);
+  return total ? 100.0 * best / total : 0;
+}
+
+// The same for the affordances of the labelled object-segments.
+double max_affordance_share(const dataset::Dataset& d, int subject) {
+  std::map<int, int> count;
+  int total = 0;
+  for (const auto& v : d.videos)
+    if (v.subject == subject)
+      for (const auto& s : v.segments)
+        for (int a : s.affordances)
+          if (a != dataset::kUnlabeled) { ++count[a]; ++total; }
+  int best = 0;
+  for (const auto& [c, n] : count) best = std::max(best, n);
+  return total ? 100.0 * best / total : 0;
+}
+
+}  // namespace
+
+TEST_F(Pipeline, SimulatesFortyVideosOfTenActivitiesAndFourSubjects) {
+  int videos = 0;
+  std::map<std::string, int> per_subject;
+  for (const auto& s : fs::directory_iterator(root / "rec")) {
+    if (s.path().filename() == "folds") continue;
+    int acts = 0;
+    for (const auto& a : fs::directory_iterator(s.path())) {
+      ++acts;
+      for (const auto& f : fs::directory_iterator(a.path())) {
+        const auto name = f.path().filename().string();
+        if (name.size() == 14 && name.substr(10) == ".txt") ++videos, ++per_subject[s.path().filename().string()];
+      }
+    }
+    EXPECT_EQ(acts, 10) << s.path();
+  }
+  EXPECT_EQ(videos, 40);
+  EXPECT_EQ(per_subject.size(), 4u);
+}
+
+TEST_F(Pipeline, EverySegmentationMethodGivesAFeaturesFolder) {
+  const std::pair<const char*, const char*> methods[] = {
+      {"gt", "--method gt"}, {"uniform_20_0", "--method uniform --size 20"},
+      {"m1_500", "--method m1 --k 500"}, {"m2_500", "--method m2 --k 500"},
+      {"m1_100_code", "--method m1 --k 100 --released-code"}};
+  for (const auto& [name, args] : methods) {
+    const fs::path seg = root / "seg" / name, feat = root / "features" / name;
+    CommandResult r = run_afford("segment " + (root / "rec").string() + " -o " + seg.string() + " " + args + " -q");
+    ASSERT_EQ(r.code, 0) << r.out;
+    r = run_afford("featurize " + (root / "rec").string() + " " + seg.string() + " -o " + feat.string() + " -q");
+    ASSERT_EQ(r.code, 0) << r.out;
+    for (int k = 1; k <= 4; ++k) {
+      const auto d = dataset::read_features(feat / ("fold" + std::to_string(k)));
+      EXPECT_EQ(d.videos.size(), 40u) << name;
+      std::size_t segments = 0;
+      for (const auto& v : d.videos) segments += v.segments.size();
+      EXPECT_GT(segments, 200u) << name;
+    }
+  }
+}
+
+TEST_F(Pipeline, EvaluateBeatsMaxClassByFar) {
+  const fs::path seg = root / "seg_gt", feat = root / "features_gt";
+  ASSERT_EQ(run_afford("segment " + (root / "rec").string() + " -o " + seg.string() + " -q").code, 0);
+  ASSERT_EQ(run_afford("featurize " + (root / "rec").string() + " " + seg.string() + " -o " + feat.string() + " -q").code, 0);
+  // Fold 1's folder has bins fitted without subject 1: its fold-1 result is the honest one.
+  // A short SSVM run (looser epsilon, capped iterations) keeps the test affordable.
+  const CommandResult r = run_afford("evaluate " + (feat / "fold1").string() + " --folds " + (root / "rec" / "folds").string() +
+                       " --out " + (root / "results").string() + " --rows full --epsilon 0.1 --max-iterations 25");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(fold 1 \(subject 1\): affordance ([0-9.]+)\s+sub-activity ([0-9.]+))")))
+      << r.out;
+  const double affordance = std::stod(m[1]), sub_activity = std::stod(m[2]);
+  const auto d = dataset::read_features(feat / "fold1");
+  const double max_class = max_class_share(d, 1);
+  EXPECT_GT(sub_activity, max_class + 30) << r.out;
+  EXPECT_GT(affordance, max_affordance_share(d, 1) + 15) << r.out;
+  EXPECT_TRUE(fs::exists(root / "results" / "results.csv"));
+}
