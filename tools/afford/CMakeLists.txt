@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features)
+afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_inference)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
@@ -14,6 +14,8 @@ set(AFFORD_VERB_SOURCES
   src/verbs/simulate.cpp
   src/verbs/dataset.cpp
   src/verbs/version.cpp
+  src/verbs/bench.cpp
+  src/verbs/bench_inference.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_evaluation::afford_evaluation
@@ -22,6 +24,7 @@ set(AFFORD_VERB_LIBRARIES
   afford_segmentation::afford_segmentation
   afford_simulator::afford_simulator
   afford_dataset::afford_dataset
+  afford_inference::afford_inference
 )
 
 afford_executable(afford

@@ -7,6 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>afford_dataset</depend>
+  <depend>afford_inference</depend>
   <depend>afford_evaluation</depend>
   <depend>afford_learning</depend>
   <depend>afford_features</depend>
