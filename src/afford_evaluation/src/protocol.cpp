@@ -8,6 +8,7 @@
 
 #include "afford_dataset/labels.hpp"
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/activity_classifier.hpp"
 #include "afford_learning/model_training.hpp"
 
 namespace afford::evaluation {
@@ -30,6 +31,37 @@ std::vector<const Video*> lookup(const dataset::Dataset& data, const std::vector
 
 int most_frequent(const std::vector<long>& counts) {
   return static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+}
+
+// The high-level accuracy on `test` of an activity SVM trained on the predictions for the training
+// and held-out videos together.
+double activity_trained_on_all(const learning::MrfModel& model, const std::vector<const Video*>& train,
+                               const std::vector<const Video*>& held_out,
+                               const std::vector<const Video*>& test,
+                               const std::vector<mrf::Labeling>& test_labels,
+                               const ProtocolOptions& opt) {
+  std::vector<const Video*> all = train;
+  all.insert(all.end(), held_out.begin(), held_out.end());
+  const auto labels = learning::label_videos(model, all, opt.engine, opt.jobs);
+  std::vector<std::vector<double>> x;
+  std::vector<int> y;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i]->activity >= 0) {
+      x.push_back(learning::activity_features(labels[i].sub_activity, labels[i].affordance,
+                                              all[i]->occlusion));
+      y.push_back(all[i]->activity);
+    }
+  if (x.empty()) return -1;
+  const auto clf = learning::train_activity_classifier(x, y);
+  int right = 0, total = 0;
+  for (std::size_t j = 0; j < test.size(); ++j)
+    if (test[j]->activity >= 0) {
+      ++total;
+      right += clf.predict(learning::activity_features(test_labels[j].sub_activity,
+                                                       test_labels[j].affordance,
+                                                       test[j]->occlusion)) == test[j]->activity;
+    }
+  return total ? static_cast<double>(right) / total : -1;
 }
 
 }  // namespace
@@ -128,6 +160,8 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
       predicted = learning::label_videos(model, test, opt.engine, opt.jobs);
       for (std::size_t i = 0; i < test.size(); ++i)
         predicted_activity[i] = learning::classify_activity(model, *test[i], predicted[i]);
+      if (opt.compare_activity_training)
+        fr.high_level_all_training = activity_trained_on_all(model, train, held_out, test, predicted, opt);
       if (!opt.models_dir.empty()) {
         std::filesystem::create_directories(opt.models_dir);
         learning::save_model(model, opt.models_dir / (row.key + "_fold" + std::to_string(k + 1) + ".model"));
@@ -170,6 +204,9 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
         *opt.log << "[" << fr.iterations << " SSVM iterations"
                  << (fr.converged ? "" : ", NOT converged") << ", activity C " << fr.activity_C
                  << ", " << fr.train_seconds << " s]";
+      if (fr.high_level_all_training >= 0)
+        *opt.log << " [high-level with the activity SVM trained on all " << train.size() + held_out.size()
+                 << " training-subject videos: " << 100.0 * fr.high_level_all_training << "]";
       *opt.log << "\n" << std::flush;
     }
     result.folds.push_back(std::move(fr));

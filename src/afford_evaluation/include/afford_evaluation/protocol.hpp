@@ -43,6 +43,7 @@ struct ProtocolOptions {
   int max_iterations = 2000;
   int cache_size = 0;            // SSVM constraint cache (0 = plain 1-slack, as SVMstruct -w 3)
   int jobs = 0;                  // 0 = all cores
+  bool compare_activity_training = false;  // also measure FoldResult::high_level_all_training
   std::ostream* log = nullptr;   // progress lines
   bool ssvm_progress = false;    // one line per SSVM iteration in the log
   std::filesystem::path models_dir;  // save each fold's model here when set
