@@ -24,7 +24,7 @@ struct Args {
   std::string out, folds, rows = "all", oracle = "qpbo", engine = "exact", train_set = "folds";
   double C = 0.1, epsilon = 0.01;
   int jobs = 0, max_iterations = 2000, cache = 0;
-  bool verbose = false;
+  bool verbose = false, compare_activity = false;
 };
 
 template <std::size_t N>
@@ -80,6 +80,7 @@ void run(const Args& a, const std::string& command_line) {
   opt.train_on_all_training_subject_videos = a.train_set == "all";
   opt.max_iterations = a.max_iterations;
   opt.cache_size = a.cache;
+  opt.compare_activity_training = a.compare_activity;
   opt.jobs = a.jobs;
   opt.log = &std::cerr;
   opt.ssvm_progress = a.verbose;
@@ -162,6 +163,9 @@ void add_evaluate(CLI::App& root) {
                   "SSVM constraint cache per video (SVMstruct -w 4 style; 0 = plain -w 3 as the "
                   "authors; same eps guarantee, fewer oracle calls)")
       ->capture_default_str();
+  cmd->add_flag("--compare-activity-training", a->compare_activity,
+               "also report (in the log) the high-level accuracy of an activity SVM trained on "
+               "the predictions for all training-subject videos, not only the held-out ones");
   cmd->add_flag("--verbose,-v", a->verbose, "print every SSVM iteration");
   cmd->callback([a] {
     run(*a, "afford evaluate " + a->features + (a->rows != "all" ? " --rows " + a->rows : "") +
