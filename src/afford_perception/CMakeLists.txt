@@ -15,7 +15,7 @@ find_library(FLANN_LIBRARY flann_cpp REQUIRED)
 list(APPEND PCL_LIBRARIES ${FLANN_LIBRARY})
 
 afford_library(afford_perception
-  SOURCES src/object_cloud.cpp
+  SOURCES src/object_cloud.cpp src/perceive_recording.cpp
   LIBRARIES afford_raw::afford_raw Eigen3::Eigen
   PRIVATE_LIBRARIES ${PCL_LIBRARIES})
 target_include_directories(afford_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIR})

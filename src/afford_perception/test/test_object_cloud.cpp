@@ -80,3 +80,31 @@ TEST_F(Scene, NoTableInAnEmptyFrame) {
   empty.resize(raw::kImageWidth, raw::kImageHeight);
   EXPECT_FALSE(perception::find_table(empty, video.global_transform).found);
 }
+
+#include "afford_perception/perceive_recording.hpp"
+#include "afford_raw/parse_error.hpp"
+
+TEST(PerceiveRecording, WritesCentroidsForTheRgbdFrames) {
+  const fs::path dir = fs::temp_directory_path() / ("afford_perceive_" + std::to_string(std::random_device{}()));
+  simulator::VideoOptions o;
+  o.activity = simulator::activity_by_name("picking_objects");
+  o.seed = 3;
+  o.rgbd = simulator::RgbdOutput::kText;
+  o.rgbd_max_frames = 2;
+  const auto v = simulator::simulate_video(o);
+  simulator::write_video(v, o, dir);
+  const auto entries = raw::find_recordings(dir);
+  ASSERT_EQ(entries.size(), 1u);
+  fs::remove(raw::centroids_path(dir, v.id, 1));
+  const auto r = perception::perceive_recording(entries[0]);
+  EXPECT_EQ(r.frames, 2);
+  EXPECT_EQ(r.tables_missed, 0);
+  const auto c = raw::read_centroids(raw::centroids_path(dir, v.id, 1));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[1].frame, 2);
+  EXPECT_LT((c[0].centroid - v.centroids[0][0].centroid).norm(), 80);
+  // Without RGB-D frames there is nothing to perceive: a clear error.
+  fs::remove(raw::rgbd_text_path(dir, v.id));
+  EXPECT_THROW(perception::perceive_recording(entries[0]), raw::ParseError);
+  fs::remove_all(dir);
+}
