@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <regex>
@@ -134,4 +135,36 @@ TEST_F(Pipeline, EvaluateBeatsMaxClassByFar) {
   EXPECT_GT(sub_activity, max_class + 30) << r.out;
   EXPECT_GT(affordance, max_affordance_share(d, 1) + 15) << r.out;
   EXPECT_TRUE(fs::exists(root / "results" / "results.csv"));
+}
+
+TEST_F(Pipeline, BadInputsGiveClearErrors) {
+  // A missing recordings folder.
+  CommandResult r = run_afford("segment " + (root / "nowhere").string() + " -o " + (root / "x").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("nowhere"), std::string::npos) << r.out;
+  // A truncated skeleton file in a copy of one activity folder: the error names file and line.
+  const fs::path src = root / "rec" / "Subject1_annotations" / "picking_objects";
+  const fs::path bad = root / "bad" / "picking_objects";
+  fs::create_directories(bad.parent_path());
+  fs::copy(src, bad, fs::copy_options::recursive);
+  fs::path skeleton;
+  for (const auto& f : fs::directory_iterator(bad))
+    if (f.path().filename().string().size() == 14) skeleton = f.path();
+  ASSERT_FALSE(skeleton.empty());
+  {
+    std::string text;
+    {
+      std::ifstream in(skeleton);
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    std::ofstream(skeleton, std::ios::trunc) << text.substr(0, text.size() / 2);
+  }
+  ASSERT_EQ(run_afford("segment " + bad.string() + " -o " + (root / "bad_seg").string() + " -q").code, 0);
+  r = run_afford("featurize " + bad.string() + " " + (root / "bad_seg").string() + " -o " + (root / "bad_feat").string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find(skeleton.filename().string() + ":"), std::string::npos) << r.out;
+  // An unknown method is a usage error.
+  r = run_afford("segment " + bad.string() + " -o " + (root / "x").string() + " --method m3");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--method"), std::string::npos) << r.out;
 }
