@@ -9,6 +9,7 @@ set(AFFORD_VERB_SOURCES
   src/verbs/evaluate.cpp
   src/verbs/train.cpp
   src/verbs/label.cpp
+  src/verbs/bench_features.cpp
   src/verbs/featurize.cpp
   src/verbs/segment.cpp
   src/verbs/simulate.cpp
