@@ -97,3 +97,25 @@ TEST_F(Fixture, BadSegmentationFolderIsRejected) {
   EXPECT_THROW(features::featurize(root / "rec", bad, root / "x", {}), raw::ParseError);
   EXPECT_THROW(features::featurize(root / "rec", root / "nowhere", root / "x", {}), raw::ParseError);
 }
+
+#include "afford_dataset/text_format.hpp"
+
+TEST_F(Fixture, TextFormatHoldsTheSameBits) {
+  features::FeaturizeOptions o;
+  o.test_subject = 1;
+  o.text_format = true;
+  features::featurize(root / "rec", root / "seg_gt", root / "text", o);
+  const auto m = dataset::read_features(root / "text");
+  const auto t = dataset::read_text_format(root / "text" / "text");
+  ASSERT_EQ(m.videos.size(), t.videos.size());
+  for (const auto& v : m.videos) {
+    const auto* w = t.find(v.id);
+    ASSERT_NE(w, nullptr) << v.id;
+    ASSERT_EQ(w->segments.size(), v.segments.size());
+    for (std::size_t s = 0; s < v.segments.size(); ++s) {
+      EXPECT_EQ(w->segments[s].sub_activity_node, v.segments[s].sub_activity_node);
+      EXPECT_EQ(w->segments[s].object_sub_activity, v.segments[s].object_sub_activity);
+      EXPECT_EQ(w->segments[s].sub_activity, v.segments[s].sub_activity);
+    }
+  }
+}
