@@ -10,9 +10,17 @@ afford_library(afford_runtime
     src/names.cpp src/qos.cpp src/logger.cpp src/safe_type.cpp src/parameter.cpp
     src/parameter_yaml.cpp src/context.cpp src/graph.cpp src/pubsub.cpp src/timer.cpp
     src/executor.cpp src/service.cpp src/node.cpp src/parameter_services.cpp src/discovery.cpp
+    src/tools.cpp
   LIBRARIES fastrtps fastcdr rcl_interfaces::rcl_interfaces rmw_dds_common::rmw_dds_common
+    std_msgs::std_msgs std_srvs::std_srvs
     Threads::Threads
   PRIVATE_LIBRARIES yaml-cpp)
+
+# The two-process benchmark behind `afford bench runtime` (a library so the CLI stays DDS-free).
+afford_library(afford_runtime_bench SOURCES bench/runtime_bench.cpp
+  LIBRARIES afford_runtime std_msgs::std_msgs sensor_msgs::sensor_msgs)
+afford_executable(afford_runtime_bench_main SOURCES bench/bench_main.cpp LIBRARIES afford_runtime_bench
+  NO_INSTALL)
 
 # Each test binary uses its own ROS_DOMAIN_ID (set in its main) and per-test topic names, so
 # tests running in parallel never see each other's samples.
@@ -23,5 +31,8 @@ afford_add_gtest(test_runtime_pubsub SOURCES test/test_pubsub.cpp LIBRARIES ${_t
 afford_add_gtest(test_runtime_services SOURCES test/test_services.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 afford_add_gtest(test_runtime_executor SOURCES test/test_executor.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 afford_add_gtest(test_runtime_malformed SOURCES test/test_malformed.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
+
+afford_add_gtest(test_runtime_xml SOURCES test/test_xml_profiles.cpp LIBRARIES ${_test_libs} TIMEOUT 60
+  DEFINITIONS "AFFORD_CONFIG_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../config\"")
 
 afford_install_package()

@@ -67,7 +67,7 @@ bool Executor::run_ready(bool just_one) {
     }
     if (exclusive.owns_lock()) exclusive.unlock();
     ran = true;
-    ctx_->wake().notify();  // a group became free; other threads may have work for it
+    if (threads_ > 1) ctx_->wake().notify();  // a group became free: wake the other threads
     if (just_one) break;
   }
   return ran;

@@ -158,6 +158,9 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
   std::mutex reason_mutex;
   std::string last_reason;
   SubscriptionBase* owner = nullptr;
+  // Set by the listener when data arrives, cleared by the executor before it takes: idle
+  // subscriptions cost the executor an atomic load instead of a take() per wake-up.
+  std::atomic<bool> notified{true};
   std::mutex drain_mutex;  // detach() waits for a listener-thread delivery in progress
   // Listener-thread delivery starts only once the derived object exists (attach()): samples of
   // a transient-local topic arrive while the reader is still being constructed.
@@ -166,11 +169,15 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
   void emit(const QoSEvent& e) {
     if (options.on_event) options.on_event(e);
   }
+  bool on_listener_thread_or_notified() {
+    return options.on_listener_thread || notified.exchange(false);
+  }
   void on_data_available(dds::DataReader*) override {
     if (options.on_listener_thread) {
       std::lock_guard<std::mutex> lock(drain_mutex);
       if (!detached) SubscriptionImplAccess::drain(*owner);
     } else {
+      notified = true;
       ctx->wake().notify();
     }
   }
@@ -267,7 +274,8 @@ std::string SubscriptionBase::last_drop_reason() const {
 
 std::string SubscriptionBase::gid() const { return detail::gid_string(impl_->reader->guid()); }
 
-bool SubscriptionBase::take_raw(void* data, MessageInfo* info) {
+bool SubscriptionBase::take_raw(void* data, MessageInfo* info, bool only_if_notified) {
+  if (only_if_notified && !impl_->on_listener_thread_or_notified()) return false;
   // A sample that fails to deserialize is removed by take(); keep taking until a good one or none.
   for (int attempt = 0; attempt < 256; ++attempt) {
     dds::SampleInfo si;
@@ -293,6 +301,7 @@ bool SubscriptionBase::take_raw(void* data, MessageInfo* info) {
     info->received_timestamp_ns = si.reception_timestamp.to_ns();
     info->publisher_gid = detail::gid_string(si.sample_identity.writer_guid());
     info->sequence_number = si.sample_identity.sequence_number().to64long();
+    impl_->notified = true;  // there may be more: look again on the next pass
     return true;
   }
   return false;

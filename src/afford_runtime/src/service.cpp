@@ -134,7 +134,11 @@ bool take_counted(dds::DataReader* reader, void* data, dds::SampleInfo& si,
 struct ServiceBase::Impl : dds::DataReaderListener, dds::DataWriterListener {
   Endpoints ep;
   std::atomic<uint64_t> dropped{0};
-  void on_data_available(dds::DataReader*) override { ep.ctx->wake().notify(); }
+  std::atomic<bool> notified{true};  // as in Subscription: skip take() on idle services
+  void on_data_available(dds::DataReader*) override {
+    notified = true;
+    ep.ctx->wake().notify();
+  }
 };
 
 ServiceBase::ServiceBase(std::shared_ptr<Context> ctx, const std::string& fq_name,
@@ -150,10 +154,12 @@ ServiceBase::~ServiceBase() { impl_->ep.close(); }
 uint64_t ServiceBase::dropped_count() const { return impl_->dropped.load(); }
 
 bool ServiceBase::take_request(void* request, RequestId* id) {
+  if (!impl_->notified.exchange(false)) return false;
   dds::SampleInfo si;
   if (!take_counted(impl_->ep.reader, request, si, impl_->dropped, "request on " + name_)) {
     return false;
   }
+  impl_->notified = true;  // there may be more
   GUID_t reply_to = si.sample_identity.writer_guid();
   if (si.related_sample_identity.writer_guid() != GUID_t::unknown()) {
     reply_to = si.related_sample_identity.writer_guid();

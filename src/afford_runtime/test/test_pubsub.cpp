@@ -40,13 +40,19 @@ TEST_P(PubSub, ProfileDeliversBetweenTwoParticipants) {
   exec.add_node(listener);
   // Best effort may lose a sample; keep sending until three arrived.
   int sent = 0;
+  auto last = std::chrono::steady_clock::now() - 1s;
   const bool ok = exec.spin_until(
       [&] {
         std::lock_guard<std::mutex> lock(m);
-        if (got.size() < 3 && sent < 200) pub->publish(text("msg" + std::to_string(sent++)));
+        // One every 5 ms: system_default readers keep only the last sample, so a burst would
+        // overwrite itself before the executor takes it.
+        if (got.size() < 3 && std::chrono::steady_clock::now() - last > 5ms) {
+          pub->publish(text("msg" + std::to_string(sent++)));
+          last = std::chrono::steady_clock::now();
+        }
         return got.size() >= 3;
       },
-      3s);
+      5s);
   ASSERT_TRUE(ok) << "profile " << GetParam();
   std::lock_guard<std::mutex> lock(m);
   EXPECT_EQ(got[0].rfind("msg", 0), 0u);

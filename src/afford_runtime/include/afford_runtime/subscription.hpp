@@ -54,7 +54,8 @@ class SubscriptionBase : public Waitable {
   }
 
   // Takes the next valid sample into `data` (a T); false when none is left.
-  bool take_raw(void* data, MessageInfo* info);
+  // `only_if_notified`: skip the DDS take when no data arrived since the last empty take.
+  bool take_raw(void* data, MessageInfo* info, bool only_if_notified = true);
 
  private:
   struct Impl;
@@ -85,7 +86,7 @@ class Subscription : public SubscriptionBase {
   // Takes one sample now, outside any executor (tests, tools).
   bool take(T& out, MessageInfo* info = nullptr) {
     MessageInfo dummy;
-    return take_raw(&out, info ? info : &dummy);
+    return take_raw(&out, info ? info : &dummy, false);
   }
 
  private:

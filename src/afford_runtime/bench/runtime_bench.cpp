@@ -1,0 +1,365 @@
+// Two processes: this one pings, a forked child echoes. For each message kind and each layer:
+//  latency   = half the round trip of one message at a time (median, p99 over N);
+//  throughput = echoed messages per second with `window` messages in flight.
+// Both layers use the same DDS QoS (reliable, keep last, synchronous writer, 200 ms heartbeat,
+// realloc history memory) and the same transports (the runtime's default: shared memory + UDP on
+// loopback), so the difference is the framework: type wrapper, executor, callbacks, copies.
+#include "afford_runtime/bench.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <iomanip>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <sensor_msgs/msg/Image.h>
+#include <sensor_msgs/msg/ImagePubSubTypes.h>
+#include <std_msgs/msg/String.h>
+#include <std_msgs/msg/StringPubSubTypes.h>
+
+#include "afford_runtime/executor.hpp"
+#include "afford_runtime/node.hpp"
+#include "../src/dds_qos.hpp"
+
+AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
+AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
+
+namespace afford::runtime::bench {
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using std_msgs::msg::String;
+using sensor_msgs::msg::Image;
+
+namespace {
+
+const QoS kQoS = QoS(16);  // default profile, depth 16 so the throughput window fits
+
+std::string topic(const std::string& layer, const std::string& kind, const std::string& dir,
+                  int pid) {
+  return "/afford_bench_" + std::to_string(pid) + "/" + layer + "_" + kind + "_" + dir;
+}
+
+// --- plain Fast DDS ------------------------------------------------------------------------
+
+struct Plain {
+  dds::DomainParticipant* p = nullptr;
+  dds::Publisher* pub = nullptr;
+  dds::Subscriber* sub = nullptr;
+  explicit Plain(int domain) {
+    dds::DomainParticipantQos q = dds::PARTICIPANT_QOS_DEFAULT;
+    q.transport().use_builtin_transports = false;
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(8 * 1024 * 1024);
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    q.transport().user_transports = {shm, udp};
+    p = dds::DomainParticipantFactory::get_instance()->create_participant(domain, q);
+    if (!p) throw std::runtime_error("cannot create the plain Fast DDS participant");
+    pub = p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    sub = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    dds::TypeSupport(new std_msgs::msg::StringPubSubType()).register_type(p);
+    dds::TypeSupport(new sensor_msgs::msg::ImagePubSubType()).register_type(p);
+  }
+  ~Plain() {
+    p->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(p);
+  }
+  dds::DataWriter* writer(const std::string& name, const std::string& type) {
+    auto* t = p->create_topic("rt" + name, type, dds::TOPIC_QOS_DEFAULT);
+    dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+    detail::to_dds(kQoS, q);
+    return pub->create_datawriter(t, q);
+  }
+  dds::DataReader* reader(const std::string& name, const std::string& type,
+                          dds::DataReaderListener* l) {
+    auto* t = p->create_topic("rt" + name, type, dds::TOPIC_QOS_DEFAULT);
+    dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+    detail::to_dds(kQoS, q);
+    return sub->create_datareader(t, q, l);
+  }
+};
+
+template <class T>
+struct PlainEcho : dds::DataReaderListener {
+  dds::DataWriter* out = nullptr;
+  void on_data_available(dds::DataReader* r) override {
+    T msg;
+    dds::SampleInfo si;
+    while (r->take_next_sample(&msg, &si) == ReturnCode_t::RETCODE_OK) {
+      if (si.valid_data) out->write(&msg);
+    }
+  }
+};
+
+template <class T>
+struct PlainCounter : dds::DataReaderListener {
+  std::mutex m;
+  std::condition_variable cv;
+  long received = 0;
+  void on_data_available(dds::DataReader* r) override {
+    T msg;
+    dds::SampleInfo si;
+    while (r->take_next_sample(&msg, &si) == ReturnCode_t::RETCODE_OK) {
+      if (!si.valid_data) continue;
+      std::lock_guard<std::mutex> lock(m);
+      ++received;
+      cv.notify_all();
+    }
+  }
+};
+
+// --- child: echo both layers until SIGTERM ------------------------------------------------
+
+[[noreturn]] void child_main(int domain, int parent) {
+  try {
+    Context::Options o;
+    o.domain_id = domain;
+    o.install_signal_handlers = true;
+    auto ctx = Context::create(o);
+    auto node = std::make_shared<Node>(ctx, "bench_echo");
+    auto s_out = node->create_publisher<String>(topic("fw", "small", "pong", parent), kQoS);
+    auto s_in = node->create_subscription<String>(
+        topic("fw", "small", "ping", parent), kQoS,
+        std::function<void(const String&)>([&](const String& m) { s_out->publish(m); }));
+    auto i_out = node->create_publisher<Image>(topic("fw", "image", "pong", parent), kQoS);
+    auto i_in = node->create_subscription<Image>(
+        topic("fw", "image", "ping", parent), kQoS,
+        std::function<void(const Image&)>([&](const Image& m) { i_out->publish(m); }));
+
+    Plain plain(domain);
+    PlainEcho<String> se;
+    PlainEcho<Image> ie;
+    se.out = plain.writer(topic("dds", "small", "pong", parent), "std_msgs::msg::dds_::String_");
+    ie.out = plain.writer(topic("dds", "image", "pong", parent), "sensor_msgs::msg::dds_::Image_");
+    plain.reader(topic("dds", "small", "ping", parent), "std_msgs::msg::dds_::String_", &se);
+    plain.reader(topic("dds", "image", "ping", parent), "sensor_msgs::msg::dds_::Image_", &ie);
+
+    SingleThreadedExecutor exec(ctx);
+    exec.add_node(node);
+    exec.spin();  // until SIGTERM
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench echo process: %s\n", e.what());
+    _exit(1);
+  }
+  _exit(0);
+}
+
+// --- parent: the measurements -------------------------------------------------------------
+
+struct Stats {
+  double median_us, p99_us, msgs_per_s;
+};
+
+// send(i) publishes message i; received() is the echo count so far; wait(n, deadline) waits.
+Stats measure(int n, int window, const std::function<void()>& send,
+              const std::function<long()>& received,
+              const std::function<bool(long, Clock::time_point)>& wait_for) {
+  // Warm up (allocations, discovery of the reply path).
+  for (int i = 0; i < 10; ++i) {
+    const long target = received() + 1;
+    send();
+    if (!wait_for(target, Clock::now() + std::chrono::seconds(5))) {
+      throw std::runtime_error("no echo within 5 s (is the echo process up?)");
+    }
+  }
+  std::vector<double> lat;
+  lat.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    const long target = received() + 1;
+    const auto t0 = Clock::now();
+    send();
+    if (!wait_for(target, t0 + std::chrono::seconds(5))) throw std::runtime_error("echo lost");
+    lat.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / 2);
+  }
+  std::sort(lat.begin(), lat.end());
+  Stats s{lat[lat.size() / 2], lat[std::min(lat.size() - 1, lat.size() * 99 / 100)], 0};
+  // Throughput: keep `window` in flight.
+  const long base = received();
+  const auto t0 = Clock::now();
+  long sent = 0;
+  while (received() - base < n) {
+    while (sent < n && sent - (received() - base) < window) {
+      send();
+      ++sent;
+    }
+    if (!wait_for(base + std::min<long>(n, received() - base + 1), Clock::now() + std::chrono::seconds(5))) {
+      throw std::runtime_error("echo lost during the throughput run");
+    }
+  }
+  s.msgs_per_s = n / std::chrono::duration<double>(Clock::now() - t0).count();
+  return s;
+}
+
+struct Counter {
+  std::mutex m;
+  std::condition_variable cv;
+  long n = 0;
+  void hit() {
+    std::lock_guard<std::mutex> lock(m);
+    ++n;
+    cv.notify_all();
+  }
+  long get() {
+    std::lock_guard<std::mutex> lock(m);
+    return n;
+  }
+  bool wait(long target, Clock::time_point until) {
+    std::unique_lock<std::mutex> lock(m);
+    return cv.wait_until(lock, until, [&] { return n >= target; });
+  }
+};
+
+template <class T>
+Stats run_framework(const std::shared_ptr<Node>& node, const std::string& kind, int parent,
+                    const T& msg, int n, int window) {
+  Counter c;
+  auto pub = node->create_publisher<T>(topic("fw", kind, "ping", parent), kQoS);
+  auto sub = node->create_subscription<T>(topic("fw", kind, "pong", parent), kQoS,
+                                          std::function<void(const T&)>([&](const T&) { c.hit(); }));
+  SingleThreadedExecutor exec(node->context());
+  exec.add_node(node);
+  std::thread spinner([&] { exec.spin(); });
+  const auto until = Clock::now() + std::chrono::seconds(10);
+  while ((pub->subscription_count() == 0 || sub->publisher_count() == 0) && Clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  Stats s;
+  try {
+    s = measure(n, window, [&] { pub->publish(msg); }, [&] { return c.get(); },
+                [&](long t, Clock::time_point u) { return c.wait(t, u); });
+  } catch (...) {
+    exec.cancel();
+    spinner.join();
+    throw;
+  }
+  exec.cancel();
+  spinner.join();
+  exec.remove_node(node);
+  return s;
+}
+
+template <class T, class PubSub>
+Stats run_plain(Plain& plain, const std::string& kind, const std::string& type, int parent,
+                const T& msg, int n, int window) {
+  (void)sizeof(PubSub);
+  PlainCounter<T> c;
+  auto* w = plain.writer(topic("dds", kind, "ping", parent), type);
+  auto* r = plain.reader(topic("dds", kind, "pong", parent), type, &c);
+  const auto until = Clock::now() + std::chrono::seconds(10);
+  dds::PublicationMatchedStatus ps;
+  dds::SubscriptionMatchedStatus ss;
+  do {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    w->get_publication_matched_status(ps);
+    r->get_subscription_matched_status(ss);
+  } while ((ps.current_count == 0 || ss.current_count == 0) && Clock::now() < until);
+  return measure(
+      n, window, [&] { w->write(const_cast<T*>(&msg)); },
+      [&] {
+        std::lock_guard<std::mutex> lock(c.m);
+        return c.received;
+      },
+      [&](long t, Clock::time_point u) {
+        std::unique_lock<std::mutex> lock(c.m);
+        return c.cv.wait_until(lock, u, [&] { return c.received >= t; });
+      });
+}
+
+}  // namespace
+
+std::vector<Row> run(const Options& o, std::ostream& out) {
+  int domain = o.domain_id;
+  if (domain < 0) {
+    const char* env = std::getenv("ROS_DOMAIN_ID");
+    domain = env ? std::atoi(env) : 0;
+  }
+  const int parent = static_cast<int>(getpid());
+  std::fflush(nullptr);
+  const pid_t child = fork();  // before any DDS thread exists in this process
+  if (child < 0) throw std::runtime_error("fork failed");
+  if (child == 0) child_main(domain, parent);
+
+  auto stop_child = [&] {
+    kill(child, SIGTERM);
+    int status = 0;
+    waitpid(child, &status, 0);
+  };
+  std::vector<Row> rows;
+  try {
+    String small;
+    small.data(std::string(96, 'x'));  // 4-byte length + 96 bytes = 100 bytes of CDR payload
+    Image image;
+    image.width(640);
+    image.height(480);
+    image.encoding("rgbd8_16");
+    image.step(640 * 5);
+    image.data().assign(640 * 480 * (3 + 2), 0x5a);  // RGB8 + 16-bit depth per pixel
+    const double small_bytes = 100, image_bytes = static_cast<double>(image.data().size());
+
+    Context::Options co;
+    co.domain_id = domain;
+    auto ctx = Context::create(co);
+    auto node = std::make_shared<Node>(ctx, "bench_ping");
+    Plain plain(domain);
+    auto note = [&](const std::string& what) {
+      if (o.progress) out << "  measuring " << what << " ..." << std::endl;
+    };
+    auto add = [&](const std::string& m, const std::string& l, const Stats& s, double bytes) {
+      rows.push_back({m, l, s.median_us, s.p99_us, s.msgs_per_s, s.msgs_per_s * bytes / 1e6});
+    };
+    note("100 B, afford_runtime");
+    add("100 B", "afford_runtime", run_framework(node, "small", parent, small, o.small_round_trips, o.window), small_bytes);
+    note("100 B, plain Fast DDS");
+    add("100 B", "plain Fast DDS",
+        run_plain<String, std_msgs::msg::StringPubSubType>(plain, "small", "std_msgs::msg::dds_::String_", parent, small, o.small_round_trips, o.window),
+        small_bytes);
+    note("640x480 RGB-D, afford_runtime");
+    add("640x480 RGB-D", "afford_runtime", run_framework(node, "image", parent, image, o.image_round_trips, o.window), image_bytes);
+    note("640x480 RGB-D, plain Fast DDS");
+    add("640x480 RGB-D", "plain Fast DDS",
+        run_plain<Image, sensor_msgs::msg::ImagePubSubType>(plain, "image", "sensor_msgs::msg::dds_::Image_", parent, image, o.image_round_trips, o.window),
+        image_bytes);
+  } catch (...) {
+    stop_child();
+    throw;
+  }
+  stop_child();
+
+  out << std::fixed << std::setprecision(1);
+  out << "| message | layer | latency median (us) | latency p99 (us) | throughput (msg/s) | throughput (MB/s) |\n"
+      << "|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    out << "| " << r.message << " | " << r.layer << " | " << r.median_us << " | " << r.p99_us
+        << " | " << r.msgs_per_s << " | " << r.mb_per_s << " |\n";
+  }
+  out << std::setprecision(3);
+  for (size_t i = 0; i + 1 < rows.size(); i += 2) {
+    const auto& f = rows[i];
+    const auto& d = rows[i + 1];
+    out << f.message << ": overhead median latency x" << f.median_us / d.median_us
+        << ", p99 x" << f.p99_us / d.p99_us << ", throughput x" << d.msgs_per_s / f.msgs_per_s
+        << " (1.000 = no overhead; goal < 1.10)\n";
+  }
+  return rows;
+}
+
+}  // namespace afford::runtime::bench

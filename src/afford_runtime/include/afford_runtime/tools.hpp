@@ -1,0 +1,86 @@
+// What the `afford topic|service|param|node` verbs do, as functions over a live graph: the CLI
+// verbs only parse arguments and print. Each call opens its own Context (one participant) with a
+// hidden node, waits for discovery, and returns plain data or throws std::runtime_error with a
+// message for the user.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "afford_runtime/graph.hpp"
+#include "afford_runtime/parameter.hpp"
+
+namespace afford::runtime {
+class Context;
+class Node;
+}
+
+namespace afford::runtime::tools {
+
+struct Session {
+  std::shared_ptr<Context> ctx;
+  std::shared_ptr<Node> node;
+};
+// A context and a node named "_afford_cli_<pid>" (no parameter services), after waiting
+// `discovery` for the graph to fill in (ROS_DOMAIN_ID, FASTRTPS_DEFAULT_PROFILES_FILE honoured).
+Session open_session(std::chrono::milliseconds discovery = std::chrono::milliseconds(1500));
+
+struct TopicSummary {
+  std::string name;
+  std::vector<std::string> types;
+  size_t publishers = 0, subscribers = 0;
+  std::vector<EndpointInfo> endpoints;
+};
+std::vector<TopicSummary> topics(Session& s);
+// Throws when the topic is not in the graph.
+TopicSummary topic(Session& s, const std::string& name);
+std::map<std::string, std::vector<std::string>> services(Session& s);
+std::vector<NodeInfo> nodes(Session& s);
+
+struct NodeDetails {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> publishers, subscribers, services;  // name, type
+};
+NodeDetails node_info(Session& s, const std::string& fq_node);
+
+// Subscribes to `name` with whatever type its publishers use, without knowing the type at
+// compile time: `on_sample` gets the CDR bytes (with the 4-byte encapsulation header).
+class RawSubscription {
+ public:
+  RawSubscription(Session& s, const std::string& name,
+                  std::function<void(const std::vector<uint8_t>&)> on_sample);
+  ~RawSubscription();
+  const std::string& type() const { return ros_type_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string ros_type_;
+};
+
+// YAML text for the types the CLI knows (std_msgs String/Bool/Header, builtin_interfaces Time);
+// for others a size and hex dump of the CDR bytes.
+std::string format_sample(const std::string& ros_type, const std::vector<uint8_t>& cdr);
+
+// Publishes `yaml` ("{data: hello}") as `ros_type` (std_msgs/msg/String or std_msgs/msg/Bool)
+// `times` times at `rate_hz`, after waiting up to 2 s for a subscriber. Returns how many were sent.
+int publish(Session& s, const std::string& name, const std::string& ros_type,
+            const std::string& yaml, int times, double rate_hz);
+
+// Calls a std_srvs/srv/Trigger service; returns "success: true\nmessage: ..." or throws.
+std::string call_trigger(Session& s, const std::string& name, std::chrono::milliseconds timeout);
+
+// Parameters of a remote node through its rcl_interfaces services.
+std::vector<std::string> list_parameters(Session& s, const std::string& fq_node);
+std::map<std::string, ParameterValue> get_parameters(Session& s, const std::string& fq_node,
+                                                     const std::vector<std::string>& names);
+SetParametersResult set_parameter(Session& s, const std::string& fq_node, const Parameter& p);
+// ROS 2's `ros2 param dump` YAML: "<node>:\n  ros__parameters:\n    name: value".
+std::string dump_parameters(Session& s, const std::string& fq_node);
+
+}  // namespace afford::runtime::tools
