@@ -28,7 +28,9 @@ foreach(_pair "builtin_interfaces;msg/Time" "std_msgs;msg/String" "std_msgs;msg/
   execute_process(COMMAND ${CMAKE_COMMAND} -DIN=${${_pkg}_IDL_DIR}/${_pkg}/${_rel}.idl
     -DOUT=${_cyc_root}/cyclone/${_pkg}/${_rel}.idl -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/cyclone_idl.cmake")
 endforeach()
-idlc_generate(TARGET cyclone_ros_types FILES ${_cyc_idls} INCLUDES "${_cyc_root}" BASE_DIR "${_cyc_root}")
+# ROS 2 types are final (XCDR1), as rmw_cyclonedds and rmw_fastrtps both put them on the wire.
+idlc_generate(TARGET cyclone_ros_types FILES ${_cyc_idls} INCLUDES "${_cyc_root}" BASE_DIR "${_cyc_root}"
+  DEFAULT_EXTENSIBILITY final)
 add_dependencies(cyclone_ros_types cyclone_idl_copies)
 
 afford_add_gtest(test_cyclone_interop SOURCES test/test_cyclone_interop.cpp
