@@ -52,23 +52,46 @@ Bond::Bond(runtime::Node& node, const std::string& topic, const std::string& id,
 }
 
 Bond::~Bond() {
+  stop(true);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   cv_.notify_all();
   if (thread_.joinable()) thread_.join();
-  if (!broken_) beat(false);  // tell the peer we are leaving on purpose
-  sub_.reset();               // the subscription's destructor detaches the listener
+  sub_.reset();  // the subscription's destructor detaches the listener
+}
+
+void Bond::start() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    formed_ = false;
+    broken_ = false;
+    reported_ = false;
+    running_ = true;
+  }
+  cv_.notify_all();
+}
+
+void Bond::stop(bool say_goodbye) {
+  bool was;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    was = running_.exchange(false);
+  }
+  if (was && say_goodbye && !broken_) beat(false);  // tell the peer we are leaving on purpose
 }
 
 void Bond::on_status(const bond::msg::Status& s) {
-  if (stop_ || s.id() != id_ || s.instance_id() == instance_id_) return;
+  if (!running_ || s.id() != id_ || s.instance_id() == instance_id_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   if (!s.active()) {
     if (formed_) broken_ = true;  // the peer ended the bond
   } else {
     last_heard_ = std::chrono::steady_clock::now();
+    // Answer a new peer at once rather than at our next period: the other side's
+    // wait_until_formed() then returns after one round trip.
+    if (!formed_) beat_now_ = true;
     formed_ = true;
   }
   cv_.notify_all();
@@ -78,7 +101,7 @@ void Bond::beat(bool active) { publish_(active); }
 
 bool Bond::wait_until_formed(std::chrono::nanoseconds timeout) {
   std::unique_lock<std::mutex> lock(mutex_);
-  return cv_.wait_for(lock, timeout, [this] { return formed_.load() || stop_.load(); }) && formed_;
+  return cv_.wait_for(lock, timeout, [this] { return formed_.load() || stop_.load() || !running_; }) && formed_;
 }
 
 std::chrono::milliseconds Bond::silence() const {
@@ -92,26 +115,31 @@ void Bond::loop() {
   const auto period = std::chrono::duration_cast<std::chrono::nanoseconds>(options_.heartbeat_period);
   const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(options_.heartbeat_timeout);
   auto next = std::chrono::steady_clock::now();
-  bool reported = false;
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stop_) {
+    if (!running_) {
+      cv_.wait(lock, [this] { return stop_.load() || running_.load(); });
+      next = std::chrono::steady_clock::now();
+      continue;
+    }
     const auto now = std::chrono::steady_clock::now();
-    if (now >= next) {
+    if (now >= next || beat_now_) {
+      beat_now_ = false;
       lock.unlock();
       beat(true);
       lock.lock();
       next = now + period;
     }
     if (formed_ && !broken_ && now - last_heard_ > timeout) broken_ = true;
-    if (broken_ && !reported) {
-      reported = true;
+    if (broken_ && !reported_) {
+      reported_ = true;
       lock.unlock();
       if (on_broken_) on_broken_();
       lock.lock();
     }
     // Wake often enough to notice a timeout within a few ms of it.
     cv_.wait_until(lock, std::min(next, std::chrono::steady_clock::now() + std::chrono::milliseconds(20)),
-                   [this] { return stop_.load(); });
+                   [this] { return stop_.load() || !running_ || beat_now_; });
   }
 }
 

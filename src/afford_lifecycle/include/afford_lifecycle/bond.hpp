@@ -4,6 +4,9 @@
 // the peer has been silent for heartbeat_timeout or said active=false. The heartbeat runs on a
 // thread of its own and the status arrives on Fast DDS's listener thread, so a bond keeps beating
 // (and watching) even while the node's executor is busy.
+// The DDS endpoints are made once, in the constructor, and the bond is started and stopped as
+// the node activates and deactivates: a new reader takes a discovery round trip to match, which
+// would otherwise delay (or, under load, time out) every activation.
 #pragma once
 
 #include <atomic>
@@ -29,10 +32,15 @@ class Bond {
     std::chrono::duration<double> heartbeat_period{0.1};
     std::chrono::duration<double> heartbeat_timeout{4.0};
   };
-  // `on_broken` runs on the bond's thread, once; keep it short (set a flag, notify).
+  // `on_broken` runs on the bond's thread, once per start(); keep it short (set a flag, notify).
   Bond(runtime::Node& node, const std::string& topic, const std::string& id, Options options,
        std::function<void()> on_broken = {});
-  ~Bond();  // says active=false to the peer, stops the thread
+  ~Bond();  // stop(), then ends the thread
+  // Starts beating and watching afresh (not formed, not broken).
+  void start();
+  // Stops; with `say_goodbye` the peer gets active=false (bond_core's breakBond).
+  void stop(bool say_goodbye = true);
+  bool is_running() const { return running_; }
   Bond(const Bond&) = delete;
   Bond& operator=(const Bond&) = delete;
 
@@ -57,7 +65,9 @@ class Bond {
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::chrono::steady_clock::time_point last_heard_{};
-  std::atomic<bool> formed_{false}, broken_{false}, stop_{false};
+  std::atomic<bool> formed_{false}, broken_{false}, stop_{false}, running_{false};
+  bool reported_ = false;
+  bool beat_now_ = false;
   std::thread thread_;
 };
 

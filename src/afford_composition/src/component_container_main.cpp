@@ -1,0 +1,38 @@
+// afford_component_container: an empty container process; load components into it with
+// `afford component load` or a launch file. Options (before or after --ros-args):
+//   --executor single|multi|isolated   (default single; rclcpp's component_container,
+//                                       component_container_mt, component_container_isolated)
+//   --threads N                        (multi: threads, default one per core)
+// The node is named ComponentManager unless remapped (--ros-args -r __node:=my_container).
+#include <iostream>
+#include <string>
+
+#include "afford_composition/component_manager.hpp"
+
+int main(int argc, char** argv) {
+  try {
+    auto ctx = afford::runtime::Context::create(argc, argv);
+    auto kind = afford::composition::ExecutorKind::Single;
+    size_t threads = 0;
+    const auto& rest = ctx->arguments().unparsed;
+    for (size_t i = 0; i < rest.size(); ++i) {
+      if (rest[i] == "--executor" && i + 1 < rest.size()) {
+        kind = afford::composition::executor_kind_from_string(rest[++i]);
+      } else if (rest[i] == "--threads" && i + 1 < rest.size()) {
+        threads = std::stoul(rest[++i]);
+      } else if (rest[i] == "--help" || rest[i] == "-h") {
+        std::cout << "usage: afford_component_container [--executor single|multi|isolated] "
+                     "[--threads N] [--ros-args ...]\n";
+        return 0;
+      } else {
+        throw std::invalid_argument("unknown argument '" + rest[i] + "' (see --help)");
+      }
+    }
+    auto manager = std::make_shared<afford::composition::ComponentManager>(ctx, kind, threads);
+    manager->spin();
+  } catch (const std::exception& e) {
+    std::cerr << "afford_component_container: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

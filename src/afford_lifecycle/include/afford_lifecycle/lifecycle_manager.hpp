@@ -1,0 +1,97 @@
+// A lifecycle manager with nav2_lifecycle_manager's semantics:
+//   parameters  node_names (bring-up order), autostart (false), bond_timeout (4.0 s, 0 = no
+//               bonds), service_timeout (5.0 s), attempt_respawn_reconnection (true),
+//               bond_respawn_max_duration (10.0 s)
+//   services    ~/manage_nodes (nav2_msgs/ManageLifecycleNodes: STARTUP 0, PAUSE 1, RESUME 2,
+//               RESET 3, SHUTDOWN 4, CONFIGURE 5, CLEANUP 6), ~/is_active (std_srvs/Trigger)
+// Configure and activate go through node_names in order; deactivate, cleanup and shutdown in
+// reverse. A change_state call that times out is not a failure by itself: the manager asks
+// get_state and accepts the transition when the node reached the goal state.
+//
+// Supervision (as nav2's checkBondConnections): after ACTIVATE the manager forms a bond with the
+// node and waits up to bond_timeout for it. When a bond breaks (no heartbeat for bond_timeout;
+// the process died) the manager logs "CRITICAL FAILURE: SERVER <n> IS DOWN after not receiving a
+// heartbeat for <ms> ms", hard-resets the whole set (deactivate + cleanup of every node still
+// reachable, failures ignored) and, with attempt_respawn_reconnection, checks once a second for
+// bond_respawn_max_duration whether every node answers get_state again; if they all do it runs
+// STARTUP, otherwise it gives up and stays inactive.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "afford_lifecycle/bond.hpp"
+#include "afford_lifecycle/state_machine.hpp"
+#include "afford_runtime/node.hpp"
+
+namespace afford::lifecycle {
+
+class ManagedNodeClient;  // lifecycle_manager.cpp: change_state / get_state clients of one node
+
+class LifecycleManager : public runtime::Node {
+ public:
+  enum class Command : uint8_t {
+    Startup = 0, Pause = 1, Resume = 2, Reset = 3, Shutdown = 4, Configure = 5, Cleanup = 6
+  };
+  // What happened, for tests and logs (also printed by the logger).
+  struct Event {
+    enum class Kind { Transition, TransitionFailed, BondBroken, Reset, RespawnStartup, RespawnGaveUp };
+    Kind kind;
+    std::string node;       // the managed node concerned (empty for set-wide events)
+    uint8_t transition = 0;
+    std::chrono::steady_clock::time_point when;
+  };
+
+  LifecycleManager(std::shared_ptr<runtime::Context> ctx, const std::string& name = "lifecycle_manager",
+                   runtime::NodeOptions options = {});
+  ~LifecycleManager() override;
+
+  bool manage(Command c);
+  bool startup() { return manage(Command::Startup); }
+  bool shutdown() { return manage(Command::Shutdown); }
+  bool is_active() const { return active_; }
+  const std::vector<std::string>& node_names() const { return node_names_; }
+  std::vector<Event> events() const;
+
+ private:
+  bool run(Command c);
+  bool change_all(uint8_t transition, bool hard);
+  bool change_one(const std::string& node, uint8_t transition);
+  void record(Event::Kind kind, const std::string& node, uint8_t transition = 0);
+  void stop_bond(const std::string& node);
+  void supervise();
+  void check_bonds();
+  void check_respawn();
+
+  std::vector<std::string> node_names_;
+  bool autostart_ = false;
+  std::chrono::duration<double> bond_timeout_{4.0};
+  std::chrono::duration<double> service_timeout_{5.0};
+  bool attempt_respawn_ = true;
+  std::chrono::duration<double> respawn_max_{10.0};
+
+  std::map<std::string, std::unique_ptr<ManagedNodeClient>> clients_;
+  std::map<std::string, std::unique_ptr<Bond>> bonds_;
+  std::shared_ptr<void> manage_srv_, is_active_srv_;
+  std::recursive_mutex op_mutex_;  // one command at a time; supervision runs between commands
+  std::atomic<bool> active_{false};
+  std::atomic<bool> stop_{false};
+  bool respawn_waiting_ = false;
+  std::chrono::steady_clock::time_point respawn_since_, respawn_last_check_;
+  mutable std::mutex events_mutex_;
+  std::vector<Event> events_;
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+  std::atomic<bool> bond_broke_{false};
+  std::thread supervisor_;
+};
+
+}  // namespace afford::lifecycle
