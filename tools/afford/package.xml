@@ -6,11 +6,13 @@
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
+  <depend>afford_runtime</depend>
   <depend>afford_dataset</depend>
   <depend>afford_inference</depend>
   <depend>afford_evaluation</depend>
   <depend>afford_learning</depend>
   <depend>afford_features</depend>
+  <depend>afford_perception</depend>
   <depend>afford_segmentation</depend>
   <depend>afford_simulator</depend>
   <export><build_type>cmake</build_type></export>

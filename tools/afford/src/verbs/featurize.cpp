@@ -4,6 +4,8 @@
 
 #include "afford_dataset/error.hpp"
 #include "afford_features/pipeline.hpp"
+#include "afford_perception/perceive_recording.hpp"
+#include "afford_raw/object_centroids.hpp"
 #include "afford_raw/parse_error.hpp"
 #include "verb_registry.hpp"
 
@@ -14,7 +16,7 @@ using namespace afford;
 struct Args {
   std::string recordings, segmentation, out, fit = "train", stumps;
   int test_subject = 0, node = 630;
-  bool text = false, flt_min_bug = false, no_rounding = false, quiet = false;
+  bool text = false, flt_min_bug = false, no_rounding = false, quiet = false, perceive = false;
 };
 
 void run(const Args& a) {
@@ -33,6 +35,19 @@ void run(const Args& a) {
   o.features.round_to_6_digits = !a.no_rounding;
   o.text_format = a.text;
   try {
+    if (a.perceive) {
+      // Perception first, for the recordings whose object centroids are not there yet.
+      for (const auto& e : raw::find_recordings(a.recordings)) {
+        bool have = true;
+        for (std::size_t k = 0; k < e.label.object_types.size(); ++k)
+          have = have && std::filesystem::exists(raw::centroids_path(e.folder, e.label.id, static_cast<int>(k) + 1));
+        if (have) continue;
+        const auto p = perception::perceive_recording(e);
+        if (!a.quiet)
+          std::cerr << "  perception of " << e.label.id << ": " << p.frames << " RGB-D frames, " << p.occluded
+                    << " occluded object-frames, " << p.tables_missed << " frames without a table\n";
+      }
+    }
     const auto r = features::featurize(a.recordings, a.segmentation, a.out, o, [&](const std::string& id) {
       if (!a.quiet) std::cerr << "  features of " << id << "\n";
     });
@@ -70,6 +85,8 @@ void add_featurize(CLI::App& root) {
   cmd->add_flag("--text", a->text, "also write the SPEC §4 text format to <folder>/text");
   cmd->add_flag("--flt-min-bug", a->flt_min_bug, "edge max starts at FLT_MIN, as in the original code");
   cmd->add_flag("--no-rounding", a->no_rounding, "skip the 6-significant-digit rounding of the raw files");
+  cmd->add_flag("--perceive", a->perceive,
+                "first run perception (PCL) on the RGB-D frames of recordings without object centroid files");
   cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");
   cmd->callback([a] { run(*a); });
 }
