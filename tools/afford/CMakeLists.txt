@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference)
+afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
@@ -17,8 +17,15 @@ set(AFFORD_VERB_SOURCES
   src/verbs/version.cpp
   src/verbs/bench.cpp
   src/verbs/bench_inference.cpp
+  src/verbs/bench_runtime.cpp
+  src/verbs/topic.cpp
+  src/verbs/service.cpp
+  src/verbs/param.cpp
+  src/verbs/node.cpp
 )
 set(AFFORD_VERB_LIBRARIES
+  afford_runtime::afford_runtime
+  afford_runtime::afford_runtime_bench
   afford_evaluation::afford_evaluation
   afford_learning::afford_learning_mrf
   afford_features::afford_features

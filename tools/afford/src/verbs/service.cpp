@@ -1,0 +1,55 @@
+// `afford service list|call`: the graph's services, as `ros2 service` shows them.
+#include <iostream>
+
+#include <afford_runtime/tools.hpp>
+
+#include "verb_registry.hpp"
+
+namespace {
+
+namespace rt = afford::runtime::tools;
+using afford::cli::ExitError;
+
+void add_service(CLI::App& root) {
+  auto* service = root.add_subcommand("service", "List and call services of the ROS graph");
+  service->require_subcommand(1);
+
+  auto* list = service->add_subcommand("list", "List the services that have a server");
+  static bool show_types = false;
+  list->add_flag("-t,--show-types", show_types, "Also print each service's type");
+  list->callback([] {
+    try {
+      auto s = rt::open_session();
+      for (const auto& [name, types] : rt::services(s)) {
+        std::cout << name;
+        if (show_types && !types.empty()) std::cout << " [" << types[0] << "]";
+        std::cout << "\n";
+      }
+    } catch (const std::exception& e) {
+      throw ExitError{1, e.what()};
+    }
+  });
+
+  auto* call = service->add_subcommand("call", "Call a service and print the reply (std_srvs/srv/Trigger)");
+  static std::string name, type, values;
+  static double timeout = 5;
+  call->add_option("service", name, "Service name, e.g. /camera/calibrate")->required();
+  call->add_option("type", type, "Service type: std_srvs/srv/Trigger")->required();
+  call->add_option("values", values, "Request as YAML (Trigger has no fields)");
+  call->add_option("--timeout", timeout, "Seconds to wait for the server and for the reply");
+  call->callback([] {
+    if (type != "std_srvs/srv/Trigger") {
+      throw ExitError{2, "calling " + type + " is not supported (supported: std_srvs/srv/Trigger)"};
+    }
+    try {
+      auto s = rt::open_session(std::chrono::milliseconds(300));
+      std::cout << rt::call_trigger(s, name, std::chrono::milliseconds(static_cast<int>(timeout * 1000)));
+    } catch (const std::exception& e) {
+      throw ExitError{1, e.what()};
+    }
+  });
+}
+
+AFFORD_REGISTER_VERB("service", add_service);
+
+}  // namespace
