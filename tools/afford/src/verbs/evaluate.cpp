@@ -23,7 +23,7 @@ struct Args {
   std::string features = evaluation::default_features_folder().string();
   std::string out, folds, rows = "all", oracle = "qpbo", engine = "exact", train_set = "folds";
   double C = 0.1, epsilon = 0.01;
-  int jobs = 0, max_iterations = 2000, cache = 0;
+  int jobs = 0, max_iterations = 20000, cache = 5;
   bool verbose = false, compare_activity = false;
 };
 
@@ -158,7 +158,7 @@ void add_evaluate(CLI::App& root) {
                   "folds: the other subjects' fold files (63 videos, as the authors); all: also "
                   "their cvfold files (93)")
       ->capture_default_str();
-  cmd->add_option("--max-iterations", a->max_iterations, "SSVM iteration cap")->capture_default_str();
+  cmd->add_option("--max-iterations", a->max_iterations, "SSVM cap on cutting planes (cached ones included)")->capture_default_str();
   cmd->add_option("--cache", a->cache,
                   "SSVM constraint cache per video (SVMstruct -w 4 style; 0 = plain -w 3 as the "
                   "authors; same eps guarantee, fewer oracle calls)")
@@ -171,7 +171,7 @@ void add_evaluate(CLI::App& root) {
     run(*a, "afford evaluate " + a->features + (a->rows != "all" ? " --rows " + a->rows : "") +
                 (a->train_set != "folds" ? " --train-set " + a->train_set : "") +
                 (a->oracle != "qpbo" ? " --oracle " + a->oracle : "") +
-                (a->cache ? " --cache " + std::to_string(a->cache) : ""));
+                (a->cache != 5 ? " --cache " + std::to_string(a->cache) : ""));
   });
 }
 

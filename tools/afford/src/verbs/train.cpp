@@ -17,7 +17,7 @@ using namespace afford;
 struct Args {
   std::string features = evaluation::default_features_folder().string();
   std::string out = "model.txt", folds, variant = "full", oracle = "qpbo";
-  int fold = 0, jobs = 0, max_iterations = 2000, cache = 0;
+  int fold = 0, jobs = 0, max_iterations = 20000, cache = 5;
   double C = 0.1, epsilon = 0.01;
   bool quiet = false;
 };
@@ -100,7 +100,7 @@ void add_train(CLI::App& root) {
   cmd->add_option("--oracle", a->oracle, "loss-augmented inference: qpbo, lp, exact, glpk")
       ->capture_default_str();
   cmd->add_option("--jobs,-j", a->jobs, "threads (0 = all cores)")->capture_default_str();
-  cmd->add_option("--max-iterations", a->max_iterations, "SSVM iteration cap")->capture_default_str();
+  cmd->add_option("--max-iterations", a->max_iterations, "SSVM cap on cutting planes (cached ones included)")->capture_default_str();
   cmd->add_option("--cache", a->cache, "SSVM constraint cache per video (0 = plain 1-slack)")
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", a->quiet, "no per-iteration progress");
