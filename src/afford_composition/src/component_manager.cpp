@@ -109,6 +109,9 @@ LoadResult ComponentManager::load(const LoadRequest& req) {
     return r;
   }
   runtime::NodeOptions o;
+  // The container's own command line (`-r __node:=my_container`, its parameters) is not the
+  // component's: forwarding it would rename every component after the container.
+  o.use_global_arguments = false;
   o.name_space = req.node_namespace.empty() ? get_namespace() : req.node_namespace;
   o.parameter_overrides = req.parameters;
   for (const auto& rule : req.remap_rules) {

@@ -204,9 +204,12 @@ bool LifecycleManager::change_one(const std::string& node, uint8_t transition) {
   if (!reply) {
     // Timed out: the node may still have got there (a slow on_configure). Believe get_state,
     // asking again while the node is still in the transition state (or busy and silent).
+    // The node answers get_state only once its callback is done, so give each query more
+    // room than the change_state call had.
     std::optional<uint8_t> s;
+    const auto verify_timeout = 2 * timeout + std::chrono::seconds(1);
     for (int i = 0; i < 5; ++i) {
-      s = client.get_state(timeout);
+      s = client.get_state(verify_timeout);
       if (s && is_primary(*s)) break;
     }
     reached = s && *s == goal_of(transition);

@@ -1,0 +1,60 @@
+// Runs a LaunchDescription: starts the containers, loads their components (LoadNode), starts the
+// lifecycle managers and plain processes, supervises them, and tears everything down.
+//
+// Order: containers first (each waits until its load_node service answers), then components in
+// file order, then plain processes, then managers (so the managed nodes exist when autostart
+// begins). Every child runs in its own process group. Tear-down (stop(), or SIGINT/SIGTERM to
+// the launcher) goes in reverse start order: SIGINT to each group, up to `grace` for it to exit,
+// then SIGKILL; no child is left behind. A child that exits on its own is reported; with
+// `respawn: true` a plain process is restarted.
+#pragma once
+
+#include <sys/types.h>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "afford_launch/launch_file.hpp"
+
+namespace afford::launch {
+
+// Where programs are looked up: $PATH and <prefix>/bin of every prefix the component index uses.
+std::string find_executable(const std::string& name);
+
+class Launcher {
+ public:
+  struct Child {
+    std::string name;
+    std::vector<std::string> argv;
+    pid_t pid = -1;
+    bool respawn = false;
+  };
+  explicit Launcher(LaunchDescription d, std::function<void(const std::string&)> log = {});
+  ~Launcher();  // stop()
+
+  // Starts everything; throws std::runtime_error naming what failed (after stopping what was
+  // started). `domain_id` >= 0 sets ROS_DOMAIN_ID for the children.
+  void start(int domain_id = -1);
+  // Supervises until stop_requested() (set by the signal handler or request_stop()).
+  void supervise();
+  void request_stop() { stop_ = true; }
+  bool stop_requested() const { return stop_; }
+  void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(5000));
+  const std::vector<Child>& children() const { return children_; }
+
+ private:
+  pid_t spawn(Child& c);
+  void load_components(const ContainerSpec& c);
+  void say(const std::string& m) const;
+
+  LaunchDescription d_;
+  std::function<void(const std::string&)> log_;
+  std::vector<Child> children_;
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace afford::launch

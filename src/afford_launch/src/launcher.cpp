@@ -1,0 +1,190 @@
+#include "afford_launch/launcher.hpp"
+
+#include <composition_interfaces/srv/LoadNode.h>
+#include <composition_interfaces/srv/LoadNodePubSubTypes.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "afford_composition/component_index.hpp"
+#include "afford_runtime/names.hpp"
+#include "afford_runtime/node.hpp"
+#include "afford_runtime/ros_types.hpp"
+
+AFFORD_RUNTIME_SERVICE(composition_interfaces, LoadNode)
+
+namespace afford::launch {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string find_executable(const std::string& name) {
+  if (name.find('/') != std::string::npos) return name;
+  std::vector<std::string> dirs;
+  for (const auto& p : composition::component_prefixes()) dirs.push_back(p + "/bin");
+  if (const char* path = std::getenv("PATH")) {
+    std::stringstream ss(path);
+    std::string d;
+    while (std::getline(ss, d, ':')) dirs.push_back(d);
+  }
+  for (const auto& d : dirs) {
+    const fs::path f = fs::path(d) / name;
+    if (access(f.c_str(), X_OK) == 0) return f.string();
+  }
+  throw std::runtime_error("program '" + name + "' not found in any install prefix or $PATH");
+}
+
+Launcher::Launcher(LaunchDescription d, std::function<void(const std::string&)> log)
+    : d_(std::move(d)), log_(std::move(log)) {}
+
+Launcher::~Launcher() { stop(); }
+
+void Launcher::say(const std::string& m) const {
+  if (log_) log_(m);
+  else std::cerr << "[launch] " << m << std::endl;
+}
+
+pid_t Launcher::spawn(Child& c) {
+  std::vector<char*> argv;
+  for (auto& a : c.argv) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed for " + c.name);
+  if (pid == 0) {
+    setpgid(0, 0);  // its own group: tear-down signals the whole subtree
+    execv(argv[0], argv.data());
+    std::cerr << "[launch] cannot execute " << argv[0] << "\n";
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  c.pid = pid;
+  say("started " + c.name + " [pid " + std::to_string(pid) + "]: " + c.argv[0]);
+  return pid;
+}
+
+void Launcher::load_components(const ContainerSpec& c) {
+  runtime::Context::Options o;
+  auto ctx = runtime::Context::create(o);
+  runtime::NodeOptions no;
+  no.start_parameter_services = false;
+  no.start_parameter_event_publisher = false;
+  auto node = std::make_shared<runtime::Node>(ctx, "launch_" + std::to_string(getpid()), no);
+  const std::string container = runtime::fully_qualified_node_name(c.name_space, c.name);
+  auto client = node->create_client<composition_interfaces::srv::LoadNode>(container + "/_container/load_node");
+  if (!client->wait_for_service(20s))
+    throw std::runtime_error("container " + container + " did not offer load_node within 20 s");
+  for (const auto& comp : c.components) {
+    composition_interfaces::srv::LoadNode_Request req;
+    req.package_name(comp.package);
+    req.plugin_name(comp.plugin);
+    req.node_name(comp.name);
+    const std::string ns = comp.name_space.empty() ? c.name_space : comp.name_space;
+    req.node_namespace(ns);
+    for (const auto& [from, to] : comp.remaps) req.remap_rules().push_back(from + ":=" + to);
+    const std::string fqn = runtime::fully_qualified_node_name(ns, comp.name.empty() ? "x" : comp.name);
+    runtime::ParameterOverrides params;
+    for (const auto& f : comp.parameter_files)
+      for (auto& [k, v] : runtime::load_parameter_file(f, fqn)) params[k] = v;
+    for (const auto& [k, v] : comp.inline_parameters) params[k] = v;
+    for (const auto& [k, v] : params) {
+      rcl_interfaces::msg::Parameter p;
+      p.name(k);
+      p.value(runtime::to_msg(v));
+      req.parameters().push_back(p);
+    }
+    auto r = client->call(req, 30s);
+    if (!r) throw std::runtime_error("load_node of " + comp.plugin + " into " + container + ": no reply");
+    if (!r->success())
+      throw std::runtime_error("load_node of " + comp.plugin + " into " + container + ": " + r->error_message());
+    say("loaded " + comp.plugin + " as " + r->full_node_name() + " into " + container);
+  }
+}
+
+void Launcher::start(int domain_id) {
+  if (domain_id >= 0) setenv("ROS_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
+  try {
+    for (const auto& c : d_.containers) {
+      Child ch{c.name, {find_executable("afford_component_container"), "--executor", c.executor,
+                        "--ros-args", "-r", "__node:=" + c.name, "-r", "__ns:=" + c.name_space}};
+      children_.push_back(ch);
+      spawn(children_.back());
+    }
+    for (const auto& c : d_.containers) load_components(c);
+    for (const auto& p : d_.processes) {
+      Child ch{p.name, p.cmd, -1, p.respawn};
+      ch.argv[0] = find_executable(ch.argv[0]);
+      children_.push_back(ch);
+      spawn(children_.back());
+    }
+    for (const auto& m : d_.managers) {
+      Child ch{m.name, {find_executable("afford_lifecycle_manager"), "--ros-args", "-r",
+                        "__node:=" + m.name, "-r", "__ns:=" + m.name_space}};
+      for (const auto& [k, v] : m.parameters) {
+        ch.argv.push_back("-p");
+        ch.argv.push_back(k + ":=" + v.to_string());
+      }
+      children_.push_back(ch);
+      spawn(children_.back());
+    }
+  } catch (...) {
+    stop();
+    throw;
+  }
+}
+
+void Launcher::supervise() {
+  while (!stop_) {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      for (auto& c : children_) {
+        if (c.pid != pid) continue;
+        c.pid = -1;
+        std::string how = WIFEXITED(status) ? "exited with code " + std::to_string(WEXITSTATUS(status))
+                          : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                : "stopped";
+        say("process " + c.name + " [pid " + std::to_string(pid) + "] " + how);
+        if (c.respawn && !stop_) {
+          std::this_thread::sleep_for(500ms);
+          spawn(c);
+        }
+      }
+      continue;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+}
+
+void Launcher::stop(std::chrono::milliseconds grace) {
+  stop_ = true;
+  for (auto it = children_.rbegin(); it != children_.rend(); ++it) {
+    if (it->pid <= 0) continue;
+    kill(-it->pid, SIGINT);
+    const auto until = std::chrono::steady_clock::now() + grace;
+    bool gone = false;
+    while (std::chrono::steady_clock::now() < until) {
+      if (waitpid(it->pid, nullptr, WNOHANG) == it->pid) {
+        gone = true;
+        break;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    if (!gone) {
+      say(it->name + " did not exit within " + std::to_string(grace.count()) + " ms of SIGINT: SIGKILL");
+      kill(-it->pid, SIGKILL);
+      waitpid(it->pid, nullptr, 0);
+    }
+    kill(-it->pid, SIGKILL);  // anything the child left in its group
+    say("stopped " + it->name);
+    it->pid = -1;
+  }
+}
+
+}  // namespace afford::launch
