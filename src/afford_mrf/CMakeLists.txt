@@ -30,4 +30,8 @@ afford_library(afford_mrf
 afford_add_gtest(test_afford_mrf
   SOURCES test/test_feature_map.cpp test/test_potentials.cpp test/synthetic_video.cpp
   LIBRARIES afford_mrf)
+if(afford_dataset_FOUND)   # read_mat / text format exist: the real-data tests
+  afford_add_gtest(test_afford_mrf_real_data SOURCES test/test_real_data.cpp
+    LIBRARIES afford_mrf)
+endif()
 afford_install_package()

@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "engines.hpp"
@@ -267,24 +269,6 @@ class Exact final : public Engine {
         best_x = std::move(x);
       }
     };
-    // 1. MPLP sweeps, alternating direction
-    const int max_sweeps = 60;
-    double prev = kInf;
-    for (int sweep = 0; sweep < max_sweeps && E > 0; ++sweep) {
-      if (sweep % 2 == 0)
-        for (int e = 0; e < E; ++e) P.update(e);
-      else
-        for (int e = E - 1; e >= 0; --e) P.update(e);
-      ub = P.bound();
-      try_decode();
-      if (ub - lb <= tol) break;
-      if (prev - ub < 1e-6 * std::max(1.0, std::fabs(ub)) && sweep >= 4) break;
-      prev = ub;
-      if (clock.seconds() > o_.time_limit_seconds) break;
-    }
-    if (E == 0) ub = P.bound();
-    if (ub - lb <= tol) return finish(p, best_x, lb, lb, true, "optimal (LP certificate)", clock);
-
     // 2. segment cliques
     const int S = g.num_segments;
     std::vector<Clique> cl(S);
@@ -311,105 +295,144 @@ class Exact final : public Engine {
         temporal[sb].push_back({e, local[A], local[B]});
       }
     }
-    std::vector<double> cmax(S);
-    double useg = p.constant;
-    for (int s = 0; s < S; ++s) {
-      CliqueSearch cs(P, cl[s]);
-      cmax[s] = cs.maximum();
-      useg += cmax[s];
-    }
-    ub = std::min(ub, useg);
-    if (ub - lb <= tol) return finish(p, best_x, lb, lb, true, "optimal (segment certificate)", clock);
-
-    const double slack = ub - lb + tol;
-    std::vector<std::vector<Candidate>> cand(S);
-    std::size_t total = 0;
-    for (int s = 0; s < S; ++s) {
-      CliqueSearch cs(P, cl[s]);
-      if (!cs.enumerate(cmax[s] - slack, kMaxCandidates - total, cand[s]))
-        return finish(p, best_x, lb, ub, false,
-                      "not certified: too many candidate states (gap " + std::to_string(ub - lb) + ")",
-                      clock);
-      total += cand[s].size();
-    }
-    // 3. Viterbi over the candidates; suffix[s] bounds the segments after s
-    std::vector<double> suffix(S + 1, 0.0);
-    for (int s = S - 1; s >= 0; --s) suffix[s] = suffix[s + 1] + cmax[s];
-    std::vector<std::vector<double>> V(S);
-    std::vector<std::vector<int>> from(S);
-    auto decode_code = [&](int s, std::uint32_t code, std::vector<int>& x) {
-      x.resize(cl[s].nodes.size());
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        const auto k = static_cast<std::uint32_t>(P.K[cl[s].nodes[i]]);
-        x[i] = static_cast<int>(code % k);
-        code /= k;
+    // 1. MPLP sweeps, alternating direction
+    int sweeps = 0;
+    auto run_sweeps = [&](int target) {
+      double prev = kInf;
+      for (; sweeps < target && E > 0; ++sweeps) {
+        if (sweeps % 2 == 0)
+          for (int e = 0; e < E; ++e) P.update(e);
+        else
+          for (int e = E - 1; e >= 0; --e) P.update(e);
+        ub = P.bound();
+        try_decode();
+        if (ub - lb <= tol) return;
+        if (prev - ub < 1e-9 * std::max(1.0, std::fabs(ub)) && sweeps >= 4) return;   // converged
+        prev = ub;
+        if (clock.seconds() > o_.time_limit_seconds) return;
       }
+      if (E == 0) ub = P.bound();
     };
-    const double need = lb - p.constant - tol;   // a labeling must reach this to matter
-    std::vector<int> xs, xp;
-    for (int s = 0; s < S; ++s) {
-      auto& cs = cand[s];
-      V[s].assign(cs.size(), -kInf);
-      from[s].assign(cs.size(), -1);
-      if (s == 0) {
-        for (std::size_t k = 0; k < cs.size(); ++k) V[0][k] = cs[k].value;
-      } else {
-        // previous states sorted by value, so the scan stops once nothing can beat the best
-        std::vector<int> prev_order;
-        for (std::size_t k = 0; k < cand[s - 1].size(); ++k)
-          if (V[s - 1][k] > -kInf) prev_order.push_back(static_cast<int>(k));
-        std::sort(prev_order.begin(), prev_order.end(),
-                  [&](int x, int y) { return V[s - 1][x] > V[s - 1][y]; });
-        std::vector<std::vector<int>> prev_x(prev_order.size());
-        for (std::size_t q = 0; q < prev_order.size(); ++q)
-          decode_code(s - 1, cand[s - 1][prev_order[q]].code, prev_x[q]);
-        for (std::size_t k = 0; k < cs.size(); ++k) {
-          decode_code(s, cs[k].code, xs);
-          double best = -kInf;
-          int arg = -1;
-          for (std::size_t q = 0; q < prev_order.size(); ++q) {
-            const double vp = V[s - 1][prev_order[q]];
-            if (vp <= best) break;   // temporal terms are <= 0
-            double v = vp;
-            for (const auto& t : temporal[s]) v += P.t(t.e, prev_x[q][t.i], xs[t.j]);
-            if (v > best) {
-              best = v;
-              arg = prev_order[q];
+    // 2. the segment-level bound and search with the current reparametrisation; nullopt when
+    // the candidate states would exceed `cap`
+    auto segment_stage = [&](std::size_t cap) -> std::optional<Result> {
+      const std::string mplp = std::to_string(sweeps) + " MPLP sweeps";
+      std::vector<double> cmax(S);
+      double useg = p.constant;
+      for (int s = 0; s < S; ++s) {
+        CliqueSearch cs(P, cl[s]);
+        cmax[s] = cs.maximum();
+        useg += cmax[s];
+      }
+      ub = std::min(ub, useg);
+      if (ub - lb <= tol) return finish(p, best_x, lb, lb, true, "optimal (segment certificate, " + mplp + ")", clock);
+
+      const double slack = ub - lb + tol;
+      std::vector<std::vector<Candidate>> cand(S);
+      std::size_t total = 0;
+      for (int s = 0; s < S; ++s) {
+        CliqueSearch cs(P, cl[s]);
+        if (!cs.enumerate(cmax[s] - slack, cap - total, cand[s]))
+          return std::nullopt;
+        total += cand[s].size();
+      }
+      // 3. Viterbi over the candidates; suffix[s] bounds the segments after s
+      std::vector<double> suffix(S + 1, 0.0);
+      for (int s = S - 1; s >= 0; --s) suffix[s] = suffix[s + 1] + cmax[s];
+      std::vector<std::vector<double>> V(S);
+      std::vector<std::vector<int>> from(S);
+      auto decode_code = [&](int s, std::uint32_t code, std::vector<int>& x) {
+        x.resize(cl[s].nodes.size());
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          const auto k = static_cast<std::uint32_t>(P.K[cl[s].nodes[i]]);
+          x[i] = static_cast<int>(code % k);
+          code /= k;
+        }
+      };
+      const double need = lb - p.constant - tol;   // a labeling must reach this to matter
+      std::vector<int> xs, xp;
+      for (int s = 0; s < S; ++s) {
+        auto& cs = cand[s];
+        V[s].assign(cs.size(), -kInf);
+        from[s].assign(cs.size(), -1);
+        if (s == 0) {
+          for (std::size_t k = 0; k < cs.size(); ++k) V[0][k] = cs[k].value;
+        } else {
+          // previous states sorted by value, so the scan stops once nothing can beat the best
+          std::vector<int> prev_order;
+          for (std::size_t k = 0; k < cand[s - 1].size(); ++k)
+            if (V[s - 1][k] > -kInf) prev_order.push_back(static_cast<int>(k));
+          std::sort(prev_order.begin(), prev_order.end(),
+                    [&](int x, int y) { return V[s - 1][x] > V[s - 1][y]; });
+          std::vector<std::vector<int>> prev_x(prev_order.size());
+          for (std::size_t q = 0; q < prev_order.size(); ++q)
+            decode_code(s - 1, cand[s - 1][prev_order[q]].code, prev_x[q]);
+          for (std::size_t k = 0; k < cs.size(); ++k) {
+            decode_code(s, cs[k].code, xs);
+            double best = -kInf;
+            int arg = -1;
+            for (std::size_t q = 0; q < prev_order.size(); ++q) {
+              const double vp = V[s - 1][prev_order[q]];
+              if (vp <= best) break;   // temporal terms are <= 0
+              double v = vp;
+              for (const auto& t : temporal[s]) v += P.t(t.e, prev_x[q][t.i], xs[t.j]);
+              if (v > best) {
+                best = v;
+                arg = prev_order[q];
+              }
             }
+            if (arg < 0) continue;
+            const double total_v = best + cs[k].value;
+            if (total_v + suffix[s + 1] < need) continue;   // cannot beat the incumbent
+            V[s][k] = total_v;
+            from[s][k] = arg;
           }
-          if (arg < 0) continue;
-          const double total_v = best + cs[k].value;
-          if (total_v + suffix[s + 1] < need) continue;   // cannot beat the incumbent
-          V[s][k] = total_v;
-          from[s][k] = arg;
+        }
+        if (s == 0)
+          for (std::size_t k = 0; k < cs.size(); ++k)
+            if (V[0][k] + suffix[1] < need) V[0][k] = -kInf;
+      }
+      int arg = -1;
+      double best = -kInf;
+      if (S > 0)
+        for (std::size_t k = 0; k < cand[S - 1].size(); ++k)
+          if (V[S - 1][k] > best) {
+            best = V[S - 1][k];
+            arg = static_cast<int>(k);
+          }
+      if (arg >= 0) {
+        std::vector<int> x(P.num_nodes);
+        for (int s = S - 1; s >= 0; --s) {
+          decode_code(s, cand[s][arg].code, xs);
+          for (std::size_t i = 0; i < xs.size(); ++i) x[cl[s].nodes[i]] = xs[i];
+          arg = from[s][arg];
+        }
+        const double sc = mrf::score(p, x);
+        if (sc > lb) {
+          lb = sc;
+          best_x = std::move(x);
         }
       }
-      if (s == 0)
-        for (std::size_t k = 0; k < cs.size(); ++k)
-          if (V[0][k] + suffix[1] < need) V[0][k] = -kInf;
+      return finish(p, best_x, lb, lb, true,
+                    "optimal (segment search, " + mplp + ", " + std::to_string(total) +
+                        " candidate states)",
+                    clock);
+    };
+
+    // More sweeps tighten the reparametrisation; the segment stage usually needs only a few.
+    const int schedule[] = {3, 10, 30, 100, 300};
+    const std::size_t caps[] = {20'000, 200'000, 1'000'000, 4'000'000, kMaxCandidates};
+    for (int i = 0; i < 5; ++i) {
+      run_sweeps(schedule[i]);
+      if (ub - lb <= tol)
+        return finish(p, best_x, lb, lb, true,
+                      "optimal (LP certificate, " + std::to_string(sweeps) + " MPLP sweeps)", clock);
+      if (auto r = segment_stage(caps[i])) return *r;
+      if (clock.seconds() > o_.time_limit_seconds) break;
     }
-    int arg = -1;
-    double best = -kInf;
-    if (S > 0)
-      for (std::size_t k = 0; k < cand[S - 1].size(); ++k)
-        if (V[S - 1][k] > best) {
-          best = V[S - 1][k];
-          arg = static_cast<int>(k);
-        }
-    if (arg >= 0) {
-      std::vector<int> x(P.num_nodes);
-      for (int s = S - 1; s >= 0; --s) {
-        decode_code(s, cand[s][arg].code, xs);
-        for (std::size_t i = 0; i < xs.size(); ++i) x[cl[s].nodes[i]] = xs[i];
-        arg = from[s][arg];
-      }
-      const double sc = mrf::score(p, x);
-      if (sc > lb) {
-        lb = sc;
-        best_x = std::move(x);
-      }
-    }
-    return finish(p, best_x, lb, lb, true, "optimal (segment search)", clock);
+    return finish(p, best_x, lb, ub, false,
+                  "not certified: too many candidate states (gap " + std::to_string(ub - lb) + ")",
+                  clock);
   }
 
  private:
