@@ -170,6 +170,7 @@ bool LifecycleManager::change_all(uint8_t transition, bool hard) {
   if (transition != transition::kConfigure && transition != transition::kActivate)
     std::reverse(order.begin(), order.end());
   for (const auto& n : order) {
+    if (n == skip_) continue;
     if (!change_one(n, transition) && !hard) return false;
   }
   return true;
@@ -269,10 +270,13 @@ void LifecycleManager::check_bonds() {
                        std::to_string(it->second->silence().count()) + " ms. Shutting down related nodes.");
     record(Event::Kind::BondBroken, n);
     for (auto& [name, b] : bonds_) b->stop(false);
-    // Hard reset of the whole set: every node still reachable goes back to Unconfigured.
+    // Hard reset of the whole set: every other node goes back to Unconfigured (the dead one is
+    // skipped: asking it would only wait out the service timeouts).
     active_ = false;
+    skip_ = n;
     change_all(transition::kDeactivate, true);
     change_all(transition::kCleanup, true);
+    skip_.clear();
     record(Event::Kind::Reset, "");
     if (attempt_respawn_) {
       respawn_waiting_ = true;

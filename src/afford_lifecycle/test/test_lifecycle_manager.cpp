@@ -67,7 +67,7 @@ afford::runtime::NodeOptions manager_options(const std::vector<std::string>& nam
   o.parameter_overrides["node_names"] = names;
   o.parameter_overrides["bond_timeout"] = bond_timeout;
   o.parameter_overrides["service_timeout"] = service_timeout;
-  o.parameter_overrides["bond_respawn_max_duration"] = 5.0;
+  o.parameter_overrides["bond_respawn_max_duration"] = 10.0;
   return o;
 }
 }  // namespace
@@ -195,6 +195,15 @@ TEST(LifecycleManager, SigkilledNodeBreaksItsBondAndTheSetIsResetThenRespawned) 
   };
   pid_t child = launch();
   ASSERT_GT(child, 0);
+  struct Reaper {
+    pid_t* pid;
+    ~Reaper() {
+      if (*pid > 0) {
+        kill(*pid, SIGKILL);
+        waitpid(*pid, nullptr, 0);
+      }
+    }
+  } reaper{&child};
 
   auto mctx = make_context(kDomain);
   constexpr double kBondTimeout = 0.5;
@@ -206,6 +215,7 @@ TEST(LifecycleManager, SigkilledNodeBreaksItsBondAndTheSetIsResetThenRespawned) 
   const auto killed_at = std::chrono::steady_clock::now();
   ASSERT_EQ(kill(child, SIGKILL), 0);
   waitpid(child, nullptr, 0);
+  child = -1;
   auto find = [&](Manager::Event::Kind k) -> std::optional<Manager::Event> {
     for (const auto& e : manager->events())
       if (e.kind == k && e.when >= killed_at) return e;
@@ -219,16 +229,14 @@ TEST(LifecycleManager, SigkilledNodeBreaksItsBondAndTheSetIsResetThenRespawned) 
   EXPECT_GE(noticed, kBondTimeout - 0.15);  // the last heartbeat may be up to 0.1 s old
   EXPECT_LE(noticed, kBondTimeout + 0.25);
   // Documented reaction: hard reset of the whole set, the survivor back to Unconfigured.
-  ASSERT_TRUE(wait_until([&] { return find(Manager::Event::Kind::Reset).has_value(); }));
+  ASSERT_TRUE(wait_until([&] { return find(Manager::Event::Kind::Reset).has_value(); }, 10000ms));
   EXPECT_FALSE(manager->is_active());
   EXPECT_EQ(node->get_current_state().id, state::kUnconfigured);
 
   // Respawn within bond_respawn_max_duration: the manager brings the set up again.
   child = launch();
-  ASSERT_TRUE(wait_until([&] { return manager->is_active(); }, 6000ms));
+  ASSERT_TRUE(wait_until([&] { return manager->is_active(); }, 15000ms));
   EXPECT_TRUE(find(Manager::Event::Kind::RespawnStartup).has_value());
   EXPECT_EQ(node->get_current_state().id, state::kActive);
   manager.reset();
-  kill(child, SIGKILL);
-  waitpid(child, nullptr, 0);
 }

@@ -11,8 +11,8 @@
 // Supervision (as nav2's checkBondConnections): after ACTIVATE the manager forms a bond with the
 // node and waits up to bond_timeout for it. When a bond breaks (no heartbeat for bond_timeout;
 // the process died) the manager logs "CRITICAL FAILURE: SERVER <n> IS DOWN after not receiving a
-// heartbeat for <ms> ms", hard-resets the whole set (deactivate + cleanup of every node still
-// reachable, failures ignored) and, with attempt_respawn_reconnection, checks once a second for
+// heartbeat for <ms> ms", hard-resets the whole set (deactivate + cleanup of every other node,
+// in reverse order, failures ignored) and, with attempt_respawn_reconnection, checks once a second for
 // bond_respawn_max_duration whether every node answers get_state again; if they all do it runs
 // STARTUP, otherwise it gives up and stays inactive.
 #pragma once
@@ -85,6 +85,7 @@ class LifecycleManager : public runtime::Node {
   std::atomic<bool> active_{false};
   std::atomic<bool> stop_{false};
   bool respawn_waiting_ = false;
+  std::string skip_;  // a dead node left out of a hard reset
   std::chrono::steady_clock::time_point respawn_since_, respawn_last_check_;
   mutable std::mutex events_mutex_;
   std::vector<Event> events_;
