@@ -32,6 +32,7 @@ afford_add_gtest(test_runtime_services SOURCES test/test_services.cpp LIBRARIES 
 afford_add_gtest(test_runtime_executor SOURCES test/test_executor.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 afford_add_gtest(test_runtime_malformed SOURCES test/test_malformed.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 
+afford_add_gtest(test_runtime_tools SOURCES test/test_tools.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 afford_add_gtest(test_runtime_xml SOURCES test/test_xml_profiles.cpp LIBRARIES ${_test_libs} TIMEOUT 60
   DEFINITIONS "AFFORD_CONFIG_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../config\"")
 

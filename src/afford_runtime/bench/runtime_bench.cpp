@@ -145,6 +145,18 @@ struct PlainCounter : dds::DataReaderListener {
         topic("fw", "image", "ping", parent), kQoS,
         std::function<void(const Image&)>([&](const Image& m) { i_out->publish(m); }));
 
+    // The same echo with callbacks on the DDS listener thread (no executor hop).
+    SubscriptionOptions direct;
+    direct.on_listener_thread = true;
+    auto ls_out = node->create_publisher<String>(topic("fwl", "small", "pong", parent), kQoS);
+    auto ls_in = node->create_subscription<String>(
+        topic("fwl", "small", "ping", parent), kQoS,
+        std::function<void(const String&)>([&](const String& m) { ls_out->publish(m); }), direct);
+    auto li_out = node->create_publisher<Image>(topic("fwl", "image", "pong", parent), kQoS);
+    auto li_in = node->create_subscription<Image>(
+        topic("fwl", "image", "ping", parent), kQoS,
+        std::function<void(const Image&)>([&](const Image& m) { li_out->publish(m); }), direct);
+
     Plain plain(domain);
     PlainEcho<String> se;
     PlainEcho<Image> ie;
@@ -230,11 +242,14 @@ struct Counter {
 
 template <class T>
 Stats run_framework(const std::shared_ptr<Node>& node, const std::string& kind, int parent,
-                    const T& msg, int n, int window) {
+                    const T& msg, int n, int window, bool listener_thread) {
   Counter c;
-  auto pub = node->create_publisher<T>(topic("fw", kind, "ping", parent), kQoS);
-  auto sub = node->create_subscription<T>(topic("fw", kind, "pong", parent), kQoS,
-                                          std::function<void(const T&)>([&](const T&) { c.hit(); }));
+  const std::string layer = listener_thread ? "fwl" : "fw";
+  SubscriptionOptions so;
+  so.on_listener_thread = listener_thread;
+  auto pub = node->create_publisher<T>(topic(layer, kind, "ping", parent), kQoS);
+  auto sub = node->create_subscription<T>(topic(layer, kind, "pong", parent), kQoS,
+                                          std::function<void(const T&)>([&](const T&) { c.hit(); }), so);
   SingleThreadedExecutor exec(node->context());
   exec.add_node(node);
   std::thread spinner([&] { exec.spin(); });
@@ -326,18 +341,23 @@ std::vector<Row> run(const Options& o, std::ostream& out) {
     auto add = [&](const std::string& m, const std::string& l, const Stats& s, double bytes) {
       rows.push_back({m, l, s.median_us, s.p99_us, s.msgs_per_s, s.msgs_per_s * bytes / 1e6});
     };
-    note("100 B, afford_runtime");
-    add("100 B", "afford_runtime", run_framework(node, "small", parent, small, o.small_round_trips, o.window), small_bytes);
+    // Plain first, then the framework in its two delivery modes, per message kind.
     note("100 B, plain Fast DDS");
     add("100 B", "plain Fast DDS",
         run_plain<String, std_msgs::msg::StringPubSubType>(plain, "small", "std_msgs::msg::dds_::String_", parent, small, o.small_round_trips, o.window),
         small_bytes);
-    note("640x480 RGB-D, afford_runtime");
-    add("640x480 RGB-D", "afford_runtime", run_framework(node, "image", parent, image, o.image_round_trips, o.window), image_bytes);
+    note("100 B, afford_runtime (executor)");
+    add("100 B", "afford_runtime, executor", run_framework(node, "small", parent, small, o.small_round_trips, o.window, false), small_bytes);
+    note("100 B, afford_runtime (listener thread)");
+    add("100 B", "afford_runtime, listener thread", run_framework(node, "small", parent, small, o.small_round_trips, o.window, true), small_bytes);
     note("640x480 RGB-D, plain Fast DDS");
     add("640x480 RGB-D", "plain Fast DDS",
         run_plain<Image, sensor_msgs::msg::ImagePubSubType>(plain, "image", "sensor_msgs::msg::dds_::Image_", parent, image, o.image_round_trips, o.window),
         image_bytes);
+    note("640x480 RGB-D, afford_runtime (executor)");
+    add("640x480 RGB-D", "afford_runtime, executor", run_framework(node, "image", parent, image, o.image_round_trips, o.window, false), image_bytes);
+    note("640x480 RGB-D, afford_runtime (listener thread)");
+    add("640x480 RGB-D", "afford_runtime, listener thread", run_framework(node, "image", parent, image, o.image_round_trips, o.window, true), image_bytes);
   } catch (...) {
     stop_child();
     throw;
@@ -352,12 +372,14 @@ std::vector<Row> run(const Options& o, std::ostream& out) {
         << " | " << r.msgs_per_s << " | " << r.mb_per_s << " |\n";
   }
   out << std::setprecision(3);
-  for (size_t i = 0; i + 1 < rows.size(); i += 2) {
-    const auto& f = rows[i];
-    const auto& d = rows[i + 1];
-    out << f.message << ": overhead median latency x" << f.median_us / d.median_us
-        << ", p99 x" << f.p99_us / d.p99_us << ", throughput x" << d.msgs_per_s / f.msgs_per_s
-        << " (1.000 = no overhead; goal < 1.10)\n";
+  for (size_t i = 0; i + 2 < rows.size(); i += 3) {
+    const auto& d = rows[i];
+    for (size_t k = 1; k <= 2; ++k) {
+      const auto& f = rows[i + k];
+      out << f.message << ", " << f.layer << " / plain: median latency x" << f.median_us / d.median_us
+          << ", p99 x" << f.p99_us / d.p99_us << ", throughput x" << d.msgs_per_s / f.msgs_per_s
+          << " (1.000 = no overhead; goal < 1.10)\n";
+    }
   }
   return rows;
 }

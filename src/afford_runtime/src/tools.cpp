@@ -50,6 +50,9 @@ Session open_session(std::chrono::milliseconds discovery) {
   while (std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(50ms);
     const uint64_t v = ctx->graph().version();
+    bool remote = false;  // settle only counts once something other than ourselves showed up
+    for (const auto& e : ctx->graph().endpoints()) remote = remote || !e.local;
+    if (!remote) continue;
     if (v != last) {
       last = v;
       quiet_since = std::chrono::steady_clock::now();
@@ -84,9 +87,14 @@ std::vector<TopicSummary> topics(Session& s) {
 
 TopicSummary topic(Session& s, const std::string& name) {
   const std::string fq = name.empty() || name[0] != '/' ? "/" + name : name;
-  for (auto& t : topics(s)) {
-    if (t.name == fq) return t;
-  }
+  // Discovery may still be filling in: look again for a moment before giving up.
+  const auto until = std::chrono::steady_clock::now() + 2s;
+  do {
+    for (auto& t : topics(s)) {
+      if (t.name == fq) return t;
+    }
+    std::this_thread::sleep_for(50ms);
+  } while (std::chrono::steady_clock::now() < until);
   throw std::runtime_error("topic '" + fq + "' is not in the graph (no publisher or subscriber found)");
 }
 
@@ -160,6 +168,7 @@ struct RawSubscription::Impl : dds::DataReaderListener {
   dds::Topic* topic = nullptr;
   dds::DataReader* reader = nullptr;
   std::function<void(const std::vector<uint8_t>&)> cb;
+  std::string dds_type;
   void on_data_available(dds::DataReader* r) override {
     std::vector<uint8_t> bytes;
     dds::SampleInfo si;
@@ -179,11 +188,18 @@ RawSubscription::RawSubscription(Session& s, const std::string& name,
   }
   if (dds_type.empty()) throw std::runtime_error("topic '" + t.name + "' has no publisher");
   ros_type_ = ros_type_from_dds(dds_type);
+  impl_->dds_type = dds_type;
   impl_->ctx = s.ctx;
   impl_->cb = std::move(on_sample);
   auto* p = s.ctx->participant();
   // Registered under the publishers' type name; our own typed entities never use this context.
-  if (!p->find_type(dds_type).get()) {
+  if (auto existing = p->find_type(dds_type); existing.get()) {
+    // A typed entity of this session already registered the real type: reading raw bytes
+    // through it would be wrong, so refuse rather than misread.
+    if (!dynamic_cast<RawType*>(existing.get())) {
+      throw std::runtime_error("this session already uses " + ros_type_ + " with its own type");
+    }
+  } else {
     dds::TypeSupport(new RawType(dds_type)).register_type(p, dds_type);
   }
   const std::string dds_topic = "rt" + t.name;
@@ -200,6 +216,8 @@ RawSubscription::~RawSubscription() {
   impl_->reader->set_listener(nullptr);
   impl_->ctx->dds_subscriber()->delete_datareader(impl_->reader);
   impl_->ctx->participant()->delete_topic(impl_->topic);
+  // The raw type must not linger: a typed Publisher in this session may need the name next.
+  impl_->ctx->participant()->unregister_type(impl_->dds_type);
 }
 
 namespace {

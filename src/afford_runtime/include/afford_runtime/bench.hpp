@@ -1,7 +1,8 @@
 // The runtime benchmark behind `afford bench runtime`: latency (median, p99) and throughput of a
 // 100-byte message and a 640x480 RGB-D image between two processes, through afford_runtime
-// (Node, Publisher, Subscription, executor) and through plain Fast DDS (DataWriter/DataReader
-// with a listener, same QoS and transports), in one run, with the overhead ratio.
+// (Node, Publisher, Subscription; callbacks through the executor, and on the listener thread) and
+// through plain Fast DDS (DataWriter/DataReader with a listener, same QoS and transports), in one
+// run, with the overhead ratios against plain Fast DDS.
 #pragma once
 
 #include <ostream>
@@ -20,7 +21,7 @@ struct Options {
 
 struct Row {
   std::string message;  // "100 B" or "640x480 RGB-D"
-  std::string layer;    // "afford_runtime" or "plain Fast DDS"
+  std::string layer;    // "plain Fast DDS", "afford_runtime, executor", "afford_runtime, listener thread"
   double median_us = 0, p99_us = 0;  // one-way latency (round trip / 2)
   double msgs_per_s = 0, mb_per_s = 0;
 };

@@ -1,0 +1,107 @@
+// The back end of `afford topic|service|param|node` against a live node in another participant:
+// graph listings, raw echo with YAML formatting, publishing from YAML, Trigger calls, and the
+// parameter list/get/set/dump round trip including a rejected value.
+#include "afford_runtime/tools.hpp"
+#include "test_support.hpp"
+
+using namespace afford::runtime;
+using namespace afford::runtime::testing;
+
+namespace {
+constexpr int kDomain = 68;
+
+struct Target {
+  std::shared_ptr<Context> ctx = make_context(kDomain);
+  std::shared_ptr<Node> node;
+  std::shared_ptr<Publisher<std_msgs::msg::String>> pub;
+  std::shared_ptr<Subscription<std_msgs::msg::String>> sub;
+  std::shared_ptr<Service<std_srvs::srv::Trigger>> srv;
+  std::shared_ptr<Timer> timer;
+  std::atomic<int> received{0};
+  Executor exec{ctx};
+  std::thread spinner;
+  Target() {
+    node = std::make_shared<Node>(ctx, "tool_target", in_namespace(unique_topic()));
+    ParameterDescriptor range;
+    range.integer_range = IntegerRange{1, 10, 1};
+    node->declare_parameter<int64_t>("level", 3, range);
+    node->declare_parameter<std::string>("camera.frame", "cam");
+    pub = node->create_publisher<std_msgs::msg::String>("~/out", QoS());
+    sub = node->create_subscription<std_msgs::msg::String>(
+        "~/in", QoS(), std::function<void(const std_msgs::msg::String&)>([this](const std_msgs::msg::String&) { ++received; }));
+    srv = node->create_service<std_srvs::srv::Trigger>(
+        "~/reset", [](const std_srvs::srv::Trigger::Request&, std_srvs::srv::Trigger::Response& r) {
+          r.success(true);
+          r.message("reset done");
+        });
+    timer = node->create_wall_timer(20ms, [this] { pub->publish(text("tick")); });
+    exec.add_node(node);
+    spinner = std::thread([this] { exec.spin(); });
+  }
+  ~Target() {
+    exec.cancel();
+    spinner.join();
+  }
+};
+}  // namespace
+
+TEST(Tools, GraphParametersEchoPublishAndCall) {
+  setenv("ROS_DOMAIN_ID", std::to_string(kDomain).c_str(), 1);
+  Target t;
+  const std::string fqn = t.node->get_fully_qualified_name();
+  auto s = tools::open_session(std::chrono::milliseconds(800));
+
+  ASSERT_TRUE(wait_until([&] {
+    for (const auto& n : tools::nodes(s)) if (n.fully_qualified_name() == fqn) return true;
+    return false;
+  }));
+  ASSERT_TRUE(wait_until([&] {
+    try {
+      auto info = tools::topic(s, fqn + "/out");
+      return info.publishers == 1 && info.types == std::vector<std::string>{"std_msgs/msg/String"};
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+  }));
+  EXPECT_THROW(tools::topic(s, "/no/such/topic"), std::runtime_error);
+  ASSERT_TRUE(wait_until([&] { return tools::services(s).count(fqn + "/reset") == 1; }));
+  EXPECT_EQ(tools::services(s).at(fqn + "/reset"), std::vector<std::string>{"std_srvs/srv/Trigger"});
+  const auto details = tools::node_info(s, fqn);
+  bool has_out = false;
+  for (const auto& [name, type] : details.publishers) has_out = has_out || (name == fqn + "/out" && type == "std_msgs/msg/String");
+  EXPECT_TRUE(has_out);
+
+  // echo: raw bytes of an unknown-at-compile-time type, formatted as YAML.
+  std::mutex m;
+  std::string echoed;
+  {
+    tools::RawSubscription raw(s, fqn + "/out", [&](const std::vector<uint8_t>& cdr) {
+      std::lock_guard<std::mutex> lock(m);
+      echoed = tools::format_sample("std_msgs/msg/String", cdr);
+    });
+    EXPECT_EQ(raw.type(), "std_msgs/msg/String");
+    ASSERT_TRUE(wait_until([&] {
+      std::lock_guard<std::mutex> lock(m);
+      return !echoed.empty();
+    }));
+  }
+  EXPECT_EQ(echoed, "data: 'tick'\n");
+  EXPECT_NE(tools::format_sample("pkg/msg/Unknown", {0, 1, 0, 0, 7}).find("5 bytes"), std::string::npos);
+
+  EXPECT_EQ(tools::publish(s, fqn + "/in", "std_msgs/msg/String", "{data: hello}", 3, 50), 3);
+  EXPECT_TRUE(wait_until([&] { return t.received >= 1; }));
+  EXPECT_THROW(tools::publish(s, fqn + "/in", "pkg/msg/Unknown", "{}", 1, 1), std::runtime_error);
+  EXPECT_THROW(tools::publish(s, fqn + "/in", "std_msgs/msg/String", "{data: [", 1, 1), std::runtime_error);
+
+  EXPECT_EQ(tools::call_trigger(s, fqn + "/reset", 2000ms), "success: true\nmessage: 'reset done'\n");
+
+  EXPECT_EQ(tools::list_parameters(s, fqn), (std::vector<std::string>{"camera.frame", "level"}));
+  EXPECT_EQ(tools::get_parameters(s, fqn, {"level"}).at("level"), ParameterValue(int64_t{3}));
+  EXPECT_TRUE(tools::set_parameter(s, fqn, {"level", parse_parameter_value("7")}).successful);
+  const auto bad = tools::set_parameter(s, fqn, {"level", parse_parameter_value("70")});
+  EXPECT_FALSE(bad.successful);
+  EXPECT_NE(bad.reason.find("outside"), std::string::npos);
+  EXPECT_EQ(tools::dump_parameters(s, fqn),
+            fqn + ":\n  ros__parameters:\n    camera:\n      frame: 'cam'\n    level: 7\n");
+  EXPECT_THROW(tools::list_parameters(s, "/no_such_node"), std::runtime_error);
+}
