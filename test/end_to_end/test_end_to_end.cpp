@@ -122,9 +122,10 @@ TEST_F(Pipeline, EvaluateBeatsMaxClassByFar) {
   ASSERT_EQ(run_afford("segment " + (root / "rec").string() + " -o " + seg.string() + " -q").code, 0);
   ASSERT_EQ(run_afford("featurize " + (root / "rec").string() + " " + seg.string() + " -o " + feat.string() + " -q").code, 0);
   // Fold 1's folder has bins fitted without subject 1: its fold-1 result is the honest one.
-  // A short SSVM run (looser epsilon, capped iterations) keeps the test affordable.
+  // The SSVM runs to convergence with the paper's C and epsilon (a capped run is not a fair test
+  // of the features); this is the slow part of the test, about 1 minute a fold on one core.
   const CommandResult r = run_afford("evaluate " + (feat / "fold1").string() + " --folds " + (root / "rec" / "folds").string() +
-                       " --out " + (root / "results").string() + " --rows full --epsilon 0.1 --max-iterations 25");
+                       " --out " + (root / "results").string() + " --rows full");
   ASSERT_EQ(r.code, 0) << r.out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(fold 1 \(subject 1\): affordance ([0-9.]+)\s+sub-activity ([0-9.]+))")))
