@@ -2,6 +2,7 @@
 // with the same potentials, print per-engine statistics, the glpk/exact ratio measured in this
 // run, and check that the engines reach the same score on every video.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "afford_dataset/mat_file.hpp"
 #include "afford_inference/engine.hpp"
+#include "afford_learning/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/potentials.hpp"
 #include "verb_registry.hpp"
@@ -44,6 +46,28 @@ std::vector<std::string> split(const std::string& s) {
 std::vector<double> load_weights(const std::string& path, int dimension) {
   std::ifstream in(path);
   if (!in) throw ExitError{2, "cannot open model file " + path};
+  {  // a model file written by `afford train` (afford_learning/model_file.hpp)?
+    std::string first;
+    while (std::getline(in, first) && first.find_first_not_of(" \t\r") == std::string::npos) {}
+    const auto at = first.find_first_not_of(" \t\r");
+    const bool numeric = at != std::string::npos &&
+                         (std::isdigit(static_cast<unsigned char>(first[at])) || first[at] == '-' ||
+                          first[at] == '+' || first[at] == '.' || first[at] == '#');
+    if (!numeric) {
+      learning::MrfModel m;
+      try {
+        m = learning::load_model(path);
+      } catch (const std::exception& e) {
+        throw ExitError{2, e.what()};
+      }
+      if (m.options != mrf::ModelOptions::full() || static_cast<int>(m.w.size()) != dimension)
+        throw ExitError{2, path + ": not a full model of this layout (" + m.options.name() + ", " +
+                               std::to_string(m.w.size()) + " weights)"};
+      return m.w;
+    }
+    in.clear();
+    in.seekg(0);
+  }
   std::vector<double> w;
   std::string line;
   int line_no = 0;
@@ -146,7 +170,8 @@ void run(const Options& opt) {
     std::fprintf(stderr, "[%zu/%zu] %s n=%d S=%zu", k + 1, nv, v.id.c_str(), v.num_objects,
                  v.segments.size());
     for (std::size_t e = 0; e < engines.size(); ++e)
-      std::fprintf(stderr, "  %s %.3f ms", names[e].c_str(), res[e].seconds * 1e3);
+      std::fprintf(stderr, "  %s %.3f ms [%s]", names[e].c_str(), res[e].seconds * 1e3,
+                   res[e].status.c_str());
     std::fprintf(stderr, "\n");
     if (compare) {
       const auto& a = res[ie];
@@ -198,14 +223,15 @@ void add_bench_inference(CLI::App& root) {
       "max, mean), 'ratio glpk/exact: <N>x' (median over videos of the per-video ratio, both\n"
       "measured in this run), the worst-case ratio, and whether exact and glpk reach the same\n"
       "score on every video (mismatches are listed).\n"
-      "Weights: --model FILE, a plain text file with one weight per line (107,020 for the full\n"
-      "model on the released features; '#' lines skipped), else random weights: every entry\n"
+      "Weights: --model FILE, a model written by `afford train` (full variant) or a plain text\n"
+      "file with one weight per line (107,020 for the full model on the released features;\n"
+      "'#' lines skipped), else random weights: every entry\n"
       "iid N(0, S^2) with S = --weights-scale (edge blocks scaled by --edge-scale). The MAP is\n"
       "invariant to the overall scale; --edge-scale < 1 mimics trained models whose node terms\n"
       "dominate.");
   cmd->add_option("features", opt->features, "features folder (CAD120.mat inside), .mat file or text-format list")
       ->required();
-  cmd->add_option("--model", opt->model, "weights file: one weight per line");
+  cmd->add_option("--model", opt->model, "model file of `afford train`, or one weight per line");
   cmd->add_option("--engines", opt->engines, "comma-separated engines: exact, glpk, lp, qpbo")
       ->capture_default_str();
   cmd->add_option("--weights-scale", opt->weights_scale, "sd of the random weights")
