@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime)
+afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
+  afford_lifecycle afford_composition afford_launch)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
@@ -15,6 +16,9 @@ set(AFFORD_VERB_SOURCES
   src/verbs/simulate.cpp
   src/verbs/dataset.cpp
   src/verbs/version.cpp
+  src/verbs/launch.cpp
+  src/verbs/lifecycle.cpp
+  src/verbs/component.cpp
   src/verbs/bench.cpp
   src/verbs/bench_inference.cpp
   src/verbs/bench_runtime.cpp
@@ -24,6 +28,9 @@ set(AFFORD_VERB_SOURCES
   src/verbs/node.cpp
 )
 set(AFFORD_VERB_LIBRARIES
+  afford_lifecycle::afford_lifecycle
+  afford_composition::afford_composition
+  afford_launch::afford_launch
   afford_runtime::afford_runtime
   afford_runtime::afford_runtime_bench
   afford_evaluation::afford_evaluation

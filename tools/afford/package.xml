@@ -7,6 +7,9 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>afford_runtime</depend>
+  <depend>afford_lifecycle</depend>
+  <depend>afford_composition</depend>
+  <depend>afford_launch</depend>
   <depend>afford_dataset</depend>
   <depend>afford_inference</depend>
   <depend>afford_evaluation</depend>

@@ -1,0 +1,53 @@
+// `afford launch FILE`: runs a YAML launch file (see afford_launch/launch_file.hpp) until Ctrl-C,
+// then stops every process it started, in reverse order.
+#include <signal.h>
+
+#include <iostream>
+
+#include "afford_launch/launcher.hpp"
+#include "verb_registry.hpp"
+
+namespace {
+
+afford::launch::Launcher* g_launcher = nullptr;
+extern "C" void on_stop_signal(int) {
+  if (g_launcher) g_launcher->request_stop();  // an atomic store: async-signal-safe
+}
+
+void add_launch(CLI::App& root) {
+  auto* cmd = root.add_subcommand(
+      "launch", "Start the containers, components, lifecycle managers and processes of a YAML "
+                "launch file (bringup/*.yaml), supervise them, stop them all on Ctrl-C");
+  auto file = std::make_shared<std::string>();
+  auto domain = std::make_shared<int>(-1);
+  cmd->add_option("file", *file, "Launch file (YAML)")->required();
+  cmd->add_option("--domain", *domain, "ROS_DOMAIN_ID for the launched processes (default: inherited)");
+  cmd->callback([file, domain] {
+    afford::launch::LaunchDescription d;
+    try {
+      d = afford::launch::load_launch_file(*file);
+    } catch (const std::exception& e) {
+      throw afford::cli::ExitError{2, e.what()};
+    }
+    afford::launch::Launcher l(std::move(d));
+    g_launcher = &l;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    try {
+      l.start(*domain);
+    } catch (const std::exception& e) {
+      g_launcher = nullptr;
+      throw afford::cli::ExitError{1, e.what()};
+    }
+    std::cerr << "[launch] all started; Ctrl-C to stop\n";
+    l.supervise();
+    l.stop();
+    g_launcher = nullptr;
+  });
+}
+
+AFFORD_REGISTER_VERB("launch", add_launch);
+
+}  // namespace
