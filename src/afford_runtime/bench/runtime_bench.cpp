@@ -185,14 +185,21 @@ struct Stats {
 Stats measure(int n, int window, const std::function<void()>& send,
               const std::function<long()>& received,
               const std::function<bool(long, Clock::time_point)>& wait_for) {
-  // Warm up (allocations, discovery of the reply path).
-  for (int i = 0; i < 10; ++i) {
+  // Warm up (allocations, discovery of the reply path). Discovery is not symmetric: the echo's
+  // writer may match our reader a little after our side matched, and an echo sent before that
+  // is lost (volatile), so resend until ten echoes came back.
+  const auto warm_until = Clock::now() + std::chrono::seconds(10);
+  for (int i = 0; i < 10;) {
     const long target = received() + 1;
     send();
-    if (!wait_for(target, Clock::now() + std::chrono::seconds(5))) {
-      throw std::runtime_error("no echo within 5 s (is the echo process up?)");
+    if (wait_for(target, Clock::now() + std::chrono::milliseconds(200))) {
+      ++i;
+    } else if (Clock::now() > warm_until) {
+      throw std::runtime_error("no echo within 10 s (is the echo process up?)");
     }
   }
+  // Late echoes of resent warm-up messages must not count as replies below.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   std::vector<double> lat;
   lat.reserve(n);
   for (int i = 0; i < n; ++i) {

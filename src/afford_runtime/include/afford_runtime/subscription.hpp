@@ -49,9 +49,11 @@ class SubscriptionBase : public Waitable {
   // Stops listener-thread delivery; derived classes call it first thing in their destructor.
   void detach();
   friend struct SubscriptionImplAccess;
-  void drain() {
-    while (auto job = take_work()) job();
-  }
+  // Listener-thread delivery: take and call back in place. No job owns a reference to the
+  // subscription here, so its last reference is never dropped inside the DDS callback (which
+  // would destroy the reader from its own listener and deadlock on detach()).
+  void drain() { deliver_in_place(); }
+  virtual void deliver_in_place() = 0;
 
   // Takes the next valid sample into `data` (a T); false when none is left.
   // `only_if_notified`: skip the DDS take when no data arrived since the last empty take.
@@ -81,6 +83,15 @@ class Subscription : public SubscriptionBase {
     if (!take_raw(msg.get(), info.get())) return {};
     auto self = std::static_pointer_cast<Subscription<T>>(shared_from_this());
     return [self, msg, info] { self->cb_(*msg, *info); };
+  }
+
+  void deliver_in_place() override {
+    T msg;
+    MessageInfo info;
+    while (take_raw(&msg, &info)) {
+      cb_(msg, info);
+      msg = T();
+    }
   }
 
   // Takes one sample now, outside any executor (tests, tools).
