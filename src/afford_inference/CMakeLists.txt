@@ -17,8 +17,6 @@ target_include_directories(afford_inference PRIVATE ${GLPK_INCLUDE_DIR} src)
 afford_add_gtest(test_afford_inference
   SOURCES test/test_engines.cpp test/random_potentials.cpp
   LIBRARIES afford_inference Threads::Threads)
-if(afford_dataset_FOUND)   # read_mat available: the real-data test
-  afford_add_gtest(test_afford_inference_real_data SOURCES test/test_real_data.cpp
-    LIBRARIES afford_inference)
-endif()
+afford_add_gtest(test_afford_inference_real_data SOURCES test/test_real_data.cpp
+  LIBRARIES afford_inference)
 afford_install_package()
