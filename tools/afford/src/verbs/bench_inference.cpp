@@ -181,7 +181,8 @@ void run(const Options& opt) {
       std::string problem;
       if (!a.certified) problem = "exact not certified (" + a.status + ")";
       else if (b.certified && std::fabs(a.score - b.score) > tol) problem = "scores differ";
-      else if (!b.certified && a.score < b.score - tol) problem = "glpk (uncertified) beats exact";
+      else if (!b.certified && std::isfinite(b.bound) && a.score < b.score - tol)
+        problem = "glpk (uncertified) beats exact";   // (no bound: glpk has no labeling at all)
       else if (!b.certified) problem = "glpk not optimal: " + b.status;
       if (!problem.empty()) {
         ++mismatches;
