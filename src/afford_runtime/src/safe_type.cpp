@@ -3,6 +3,7 @@
 // (rmw_fastrtps#665, #828). Fast CDR 1.0.26 itself refuses a sequence or string whose length
 // exceeds the bytes left in the payload before it allocates, so lengths are bounded by the
 // payload size; this wrapper turns every remaining failure into a dropped, counted sample.
+#include <algorithm>
 #include <new>
 #include <string>
 
@@ -21,11 +22,20 @@ namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::rtps::InstanceHandle_t;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
+// Initial history-pool payload size for types without a bound; larger samples grow the pool.
+constexpr uint32_t kInitialUnboundedSize = 64 * 1024;
+
 class SafeType : public dds::TopicDataType {
  public:
   explicit SafeType(std::unique_ptr<dds::TopicDataType> inner) : inner_(std::move(inner)) {
     setName(inner_->getName());
-    m_typeSize = inner_->m_typeSize;
+    // fastddsgen sizes an unbounded type for its worst case (a ParameterEvent: 8.5 MB), and
+    // Fast DDS preallocates its history pools at that size, which made every node creation
+    // allocate gigabytes and take seconds. Unbounded types are written with their true
+    // serialized size and our endpoints use PREALLOCATED_WITH_REALLOC (qos.cpp), so the pools
+    // may start small and grow; bounded types keep their exact fixed size.
+    m_typeSize = inner_->is_bounded() ? inner_->m_typeSize
+                                      : std::min<uint32_t>(inner_->m_typeSize, kInitialUnboundedSize);
     m_isGetKeyDefined = inner_->m_isGetKeyDefined;
     auto_fill_type_information(false);
     auto_fill_type_object(false);

@@ -7,7 +7,9 @@
 //          related_sample_identity.writer_guid() when the client sent one; the reply is written
 //          with related_sample_identity = that (GUID, seq);
 //  client: accepts replies whose related GUID is its reply reader or its request writer.
+#include <condition_variable>
 #include <cstring>
+#include <set>
 #include <thread>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -135,9 +137,31 @@ struct ServiceBase::Impl : dds::DataReaderListener, dds::DataWriterListener {
   Endpoints ep;
   std::atomic<uint64_t> dropped{0};
   std::atomic<bool> notified{true};  // as in Subscription: skip take() on idle services
+  // The reply readers our reply writer has matched. Fast DDS 2.9's
+  // DataWriter::get_matched_subscriptions() is not implemented (it returns no handles), so we
+  // keep the set from the matched events, as rmw_fastrtps's ServicePubListener does.
+  std::mutex matched_mutex;
+  std::condition_variable matched_changed;
+  std::set<GUID_t> matched_readers;
+
   void on_data_available(dds::DataReader*) override {
     notified = true;
     ep.ctx->wake().notify();
+  }
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& st) override {
+    GUID_t reader;
+    eprosima::fastrtps::rtps::iHandle2GUID(reader, st.last_subscription_handle);
+    {
+      std::lock_guard<std::mutex> lock(matched_mutex);
+      if (st.current_count_change > 0) matched_readers.insert(reader);
+      if (st.current_count_change < 0) matched_readers.erase(reader);
+    }
+    matched_changed.notify_all();
+  }
+  // Waits up to `limit` for the reader to be matched; true when it is.
+  bool wait_matched(const GUID_t& reader, std::chrono::milliseconds limit) {
+    std::unique_lock<std::mutex> lock(matched_mutex);
+    return matched_changed.wait_for(lock, limit, [&] { return matched_readers.count(reader) > 0; });
   }
 };
 
@@ -174,14 +198,7 @@ bool ServiceBase::send_response(const RequestId& id, void* response) {
   // Discovery is not symmetric: the client may see us before we see its reply reader. Give it
   // a moment (rmw_fastrtps waits likewise) so the reply is not sent into the void.
   if (to.entityId.value[3] == 0x04 || to.entityId.value[3] == 0x07) {  // a reader GUID
-    eprosima::fastrtps::rtps::InstanceHandle_t h;
-    h = to;
-    for (int i = 0; i < 50; ++i) {
-      std::vector<dds::InstanceHandle_t> matched;
-      impl_->ep.writer->get_matched_subscriptions(matched);
-      if (std::find(matched.begin(), matched.end(), h) != matched.end()) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    impl_->wait_matched(to, std::chrono::milliseconds(250));
   }
   eprosima::fastrtps::rtps::WriteParams params;
   params.related_sample_identity().writer_guid() = to;

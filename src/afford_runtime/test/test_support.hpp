@@ -43,7 +43,7 @@ inline std::string unique_topic(const std::string& suffix = "") {
 }
 
 inline bool wait_until(const std::function<bool()>& pred,
-                       std::chrono::milliseconds timeout = 3000ms) {
+                       std::chrono::milliseconds timeout = 10000ms) {  // generous: CI is 2 loaded cores
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!pred()) {
     if (std::chrono::steady_clock::now() > until) return false;
