@@ -15,30 +15,61 @@ namespace {
 constexpr int K1 = dataset::kNumAffordances;
 constexpr int K2 = dataset::kNumSubActivities;
 
-SparseVector to_sparse(std::vector<std::pair<int, double>> entries) {
-  std::sort(entries.begin(), entries.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  SparseVector v;
-  for (const auto& [i, x] : entries) {
-    if (!v.index.empty() && v.index.back() == i) {
-      v.value.back() += x;
-    } else {
-      v.index.push_back(i);
-      v.value.push_back(x);
+// Sums (index, value) contributions into a sparse vector. Psi of a relaxed labeling has
+// millions of contributions on a long video (every label pair of every edge), so they go into a
+// per-thread dense buffer instead of being sorted: the learner's oracle spent half its time
+// sorting pairs here. The result comes out sorted, exact zeros dropped.
+class Accumulator {
+ public:
+  explicit Accumulator(int dimension) {
+    if (static_cast<int>(sum_.size()) < dimension) {
+      sum_.assign(dimension, 0.0);
+      seen_.assign(dimension, 0);
     }
+    dimension_ = dimension;
+    touched_.clear();
   }
-  // drop exact zeros (e.g. fractional values of 0) so the result stays sparse
-  std::size_t k = 0;
-  for (std::size_t j = 0; j < v.index.size(); ++j)
-    if (v.value[j] != 0.0) {
-      v.index[k] = v.index[j];
-      v.value[k] = v.value[j];
-      ++k;
+  void add(int i, double x) {
+    if (!seen_[i]) {
+      seen_[i] = 1;
+      touched_.push_back(i);
     }
-  v.index.resize(k);
-  v.value.resize(k);
-  return v;
-}
+    sum_[i] += x;
+  }
+  SparseVector take() {
+    // Few indices: sort them; many: a scan of the flags is cheaper and already in order.
+    if (touched_.size() * 16 < static_cast<std::size_t>(dimension_)) {
+      std::sort(touched_.begin(), touched_.end());
+    } else {
+      touched_.clear();
+      for (int i = 0; i < dimension_; ++i)
+        if (seen_[i]) touched_.push_back(i);
+    }
+    SparseVector v;
+    v.index.reserve(touched_.size());
+    v.value.reserve(touched_.size());
+    for (int i : touched_) {
+      if (sum_[i] != 0.0) {
+        v.index.push_back(i);
+        v.value.push_back(sum_[i]);
+      }
+      sum_[i] = 0.0;
+      seen_[i] = 0;
+    }
+    touched_.clear();
+    return v;
+  }
+
+ private:
+  // One buffer per thread, reused across calls: the learner calls psi in parallel.
+  static thread_local std::vector<double> sum_;
+  static thread_local std::vector<char> seen_;
+  static thread_local std::vector<int> touched_;
+  int dimension_ = 0;
+};
+thread_local std::vector<double> Accumulator::sum_;
+thread_local std::vector<char> Accumulator::seen_;
+thread_local std::vector<int> Accumulator::touched_;
 }  // namespace
 
 double SparseVector::dot(const std::vector<double>& w) const {
@@ -157,11 +188,11 @@ SparseVector FeatureMap::psi(const dataset::Video& v, const Labeling& y) const {
   detail::check_video(v, layout_);
   const Graph g = build_graph(v, options_);
   const auto labels = node_labels(g, y);
-  std::vector<std::pair<int, double>> entries;
+  Accumulator acc(offsets_.dimension);
   for (int u = 0; u < static_cast<int>(g.nodes.size()); ++u) {
     if (labels[u] < 0) continue;
     const auto t = detail::node_term(v, g, offsets_, layout_, u);
-    for (auto f : *t.bits) entries.emplace_back(t.index(labels[u], 0, f), 1.0);
+    for (auto f : *t.bits) acc.add(t.index(labels[u], 0, f), 1.0);
   }
   detail::Term terms[2];
   for (int e = 0; e < static_cast<int>(g.edges.size()); ++e) {
@@ -169,9 +200,9 @@ SparseVector FeatureMap::psi(const dataset::Video& v, const Labeling& y) const {
     if (la < 0 || lb < 0) continue;
     const int nt = detail::edge_terms(v, g, offsets_, layout_, e, terms);
     for (int k = 0; k < nt; ++k)
-      for (auto f : *terms[k].bits) entries.emplace_back(terms[k].index(la, lb, f), 1.0);
+      for (auto f : *terms[k].bits) acc.add(terms[k].index(la, lb, f), 1.0);
   }
-  return to_sparse(std::move(entries));
+  return acc.take();
 }
 
 SparseVector FeatureMap::psi(const dataset::Video& v, const FractionalLabeling& y) const {
@@ -183,13 +214,13 @@ SparseVector FeatureMap::psi(const dataset::Video& v, const FractionalLabeling& 
                                 std::to_string(y.edge.size()) + " edges, the graph " +
                                 std::to_string(g.nodes.size()) + " and " +
                                 std::to_string(g.edges.size()));
-  std::vector<std::pair<int, double>> entries;
+  Accumulator acc(offsets_.dimension);
   for (int u = 0; u < static_cast<int>(g.nodes.size()); ++u) {
     const auto t = detail::node_term(v, g, offsets_, layout_, u);
     for (int k = 0; k < g.nodes[u].num_labels; ++k) {
       const double x = y.node[u].at(k);
       if (x == 0.0) continue;
-      for (auto f : *t.bits) entries.emplace_back(t.index(k, 0, f), x);
+      for (auto f : *t.bits) acc.add(t.index(k, 0, f), x);
     }
   }
   detail::Term terms[2];
@@ -201,10 +232,10 @@ SparseVector FeatureMap::psi(const dataset::Video& v, const FractionalLabeling& 
         const double z = y.edge[e].at(la * kb + lb);
         if (z == 0.0) continue;
         for (int k = 0; k < nt; ++k)
-          for (auto f : *terms[k].bits) entries.emplace_back(terms[k].index(la, lb, f), z);
+          for (auto f : *terms[k].bits) acc.add(terms[k].index(la, lb, f), z);
       }
   }
-  return to_sparse(std::move(entries));
+  return acc.take();
 }
 
 }  // namespace afford::mrf
