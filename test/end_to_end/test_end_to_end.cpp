@@ -3,6 +3,8 @@
 // `afford` command line as a user runs it.
 #include <gtest/gtest.h>
 
+#include <afford_testing/run_command.hpp>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -20,22 +22,10 @@ using namespace afford;
 
 namespace {
 
-struct CommandResult {
-  int code;
-  std::string out;
-};
+using afford::testing::CommandResult;
 
 CommandResult run_afford(const std::string& args) {
-  const std::string cmd = std::string(AFFORD_BIN) + " " + args + " 2>&1";
-  CommandResult r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
 
 struct Pipeline : ::testing::Test {

@@ -2,6 +2,8 @@
 // the README's test command exactly, and the setup script knows what it installs.
 #include <gtest/gtest.h>
 
+#include <afford_testing/run_command.hpp>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -42,15 +44,9 @@ std::vector<std::string> package_names() {
 }
 
 std::string run(const std::string& cmd, int* code) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+  auto r = afford::testing::run_command(cmd);
+  *code = r.code;
+  return r.out;
 }
 
 TEST(Workspace, EveryPackageHasBuildOptionsInColconMeta) {

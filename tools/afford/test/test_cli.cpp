@@ -1,6 +1,8 @@
 // Runs the installed-to-be `afford` binary as a user would and checks what it prints.
 #include <gtest/gtest.h>
 
+#include <afford_testing/run_command.hpp>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -8,22 +10,10 @@
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-};
+using Run = afford::testing::CommandResult;
 
 Run run(const std::string& args) {
-  std::string cmd = std::string(AFFORD_BIN) + " " + args + " 2>&1";
-  Run r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
 
 TEST(AffordCli, VersionFlagPrintsVersion) {

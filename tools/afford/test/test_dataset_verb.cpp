@@ -7,26 +7,16 @@
 
 #include <gtest/gtest.h>
 
+#include <afford_testing/run_command.hpp>
+
 #include <afford_testing/cad120.hpp>
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = afford::testing::CommandResult;
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(AFFORD_BIN) + " " + args + " 2>&1";
-  Result r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
 
 bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }

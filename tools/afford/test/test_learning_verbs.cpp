@@ -2,6 +2,8 @@
 // arguments, damaged models, and labeling real videos with a saved model.
 #include <gtest/gtest.h>
 
+#include <afford_testing/run_command.hpp>
+
 #include <afford_testing/cad120.hpp>
 
 #include <array>
@@ -19,22 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-};
+using Run = afford::testing::CommandResult;
 
 Run run(const std::string& args) {
-  std::string cmd = std::string(AFFORD_BIN) + " " + args + " 2>&1";
-  Run r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
 
 struct TempDir {
