@@ -16,7 +16,8 @@ PACKAGES=(
   # second DDS vendor, for the cross-vendor interoperability test
   cyclonedds-dev cyclonedds-tools
   # math, vision, point clouds, optimisation, data files
-  libeigen3-dev libopencv-dev libpcl-dev libglpk-dev glpk-utils libmatio-dev libyaml-cpp-dev
+  libeigen3-dev libopencv-dev libpcl-dev libflann-dev libglpk-dev glpk-utils libmatio-dev zlib1g-dev
+  libyaml-cpp-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
