@@ -13,11 +13,12 @@ bool is_video_id(std::string_view id) {
   return true;
 }
 
-namespace {
-void check_id(std::string_view id, const TextPosition& at) {
+void require_video_id(std::string_view id, const TextPosition& at) {
   if (!is_video_id(id))
     throw ParseError(*at.file, at.line, "id", "expected a 10-digit video id, got '" + std::string(id) + "'");
 }
+
+namespace {
 void check_name(std::string_view s, const TextPosition& at, const std::string& field) {
   if (s.empty()) throw ParseError(*at.file, at.line, field, "empty");
 }
@@ -25,16 +26,10 @@ void check_name(std::string_view s, const TextPosition& at, const std::string& f
 
 std::vector<ActivityLabel> parse_activity_labels(std::string_view text, const std::filesystem::path& file) {
   std::vector<ActivityLabel> out;
-  LineCursor cur(text);
-  std::string_view line;
-  while (cur.next(line)) {
-    const TextPosition at{&file, cur.line_number()};
-    if (trim(line).empty() || trim(line) == "END") continue;
-    const auto f = split_fields(line);
-    if (f.size() < 3) throw ParseError(file, at.line, "", "expected id,activity,subject,1:object,..., got " +
-                                       std::to_string(f.size()) + " fields");
+  const RecordShape shape{"id,activity,subject,1:object,...", 3, RecordShape::kOpenEnded, true};
+  for_each_record(text, file, shape, [&](const std::vector<std::string_view>& f, const TextPosition& at) {
     ActivityLabel a;
-    check_id(f[0], at);
+    require_video_id(f[0], at);
     a.id = std::string(f[0]);
     check_name(f[1], at, "activity");
     a.activity = std::string(f[1]);
@@ -54,7 +49,7 @@ std::vector<ActivityLabel> parse_activity_labels(std::string_view text, const st
       a.object_types.emplace_back(type);
     }
     out.push_back(std::move(a));
-  }
+  });
   return out;
 }
 
@@ -79,16 +74,10 @@ void write_activity_labels(const std::vector<ActivityLabel>& labels, const std::
 
 std::vector<LabeledInterval> parse_labeling(std::string_view text, const std::filesystem::path& file) {
   std::vector<LabeledInterval> out;
-  LineCursor cur(text);
-  std::string_view line;
-  while (cur.next(line)) {
-    const TextPosition at{&file, cur.line_number()};
-    if (trim(line).empty() || trim(line) == "END") continue;
-    const auto f = split_fields(line);
-    if (f.size() < 4) throw ParseError(file, at.line, "", "expected id,start,end,subactivity,affordances..., got " +
-                                       std::to_string(f.size()) + " fields");
+  const RecordShape shape{"id,start,end,subactivity,affordances...", 4, RecordShape::kOpenEnded, true};
+  for_each_record(text, file, shape, [&](const std::vector<std::string_view>& f, const TextPosition& at) {
     LabeledInterval l;
-    check_id(f[0], at);
+    require_video_id(f[0], at);
     l.id = std::string(f[0]);
     l.start_frame = parse_int(f[1], at, "startFrame");
     l.end_frame = parse_int(f[2], at, "endFrame");
@@ -102,7 +91,7 @@ std::vector<LabeledInterval> parse_labeling(std::string_view text, const std::fi
       l.affordances.emplace_back(f[i]);
     }
     out.push_back(std::move(l));
-  }
+  });
   return out;
 }
 

@@ -7,14 +7,8 @@ namespace afford::raw {
 
 CentroidTrack parse_centroids(std::string_view text, const std::filesystem::path& file) {
   CentroidTrack out;
-  LineCursor cur(text);
-  std::string_view line;
-  while (cur.next(line)) {
-    const TextPosition at{&file, cur.line_number()};
-    if (trim(line).empty()) continue;
-    const auto f = split_fields(line);
-    if (f.size() != 5) throw ParseError(file, at.line, "", "expected frame,x,y,z,points, got " +
-                                        std::to_string(f.size()) + " fields");
+  const RecordShape shape{"frame,x,y,z,points", 5, 5};
+  for_each_record(text, file, shape, [&](const std::vector<std::string_view>& f, const TextPosition& at) {
     ObjectCentroid c;
     c.frame = parse_int(f[0], at, "frame");
     c.centroid = {parse_double(f[1], at, "x"), parse_double(f[2], at, "y"), parse_double(f[3], at, "z")};
@@ -23,7 +17,7 @@ CentroidTrack parse_centroids(std::string_view text, const std::filesystem::path
     if (!out.empty() && c.frame <= out.back().frame)
       throw ParseError(file, at.line, "frame", "frame numbers must increase");
     out.push_back(c);
-  }
+  });
   return out;
 }
 

@@ -16,15 +16,8 @@ int ObjectTrack::index_of(int frame) const {
 ObjectTrack parse_object_track(std::string_view text, const std::filesystem::path& file) {
   static const char* names[] = {"x1", "y1", "x2", "y2", "t1", "t2", "t3", "t4", "t5", "t6"};
   ObjectTrack t;
-  LineCursor cur(text);
-  std::string_view line;
-  while (cur.next(line)) {
-    const TextPosition at{&file, cur.line_number()};
-    if (trim(line).empty() || trim(line) == "END") continue;
-    const auto f = split_fields(line);
-    if (f.size() != 12)
-      throw ParseError(file, at.line, "", "expected 12 fields (frame, objId, x1, y1, x2, y2, t1..t6), got " +
-                       std::to_string(f.size()));
+  const RecordShape shape{"frame,objId,x1,y1,x2,y2,t1..t6", 12, 12, true};
+  for_each_record(text, file, shape, [&](const std::vector<std::string_view>& f, const TextPosition& at) {
     ObjectFrame o;
     o.frame = parse_int(f[0], at, "frame");
     o.object_id = parse_int(f[1], at, "objId");
@@ -33,7 +26,7 @@ ObjectTrack parse_object_track(std::string_view text, const std::filesystem::pat
     if (!t.frames.empty() && o.frame <= t.frames.back().frame)
       throw ParseError(file, at.line, "frame", "frame numbers must increase");
     t.frames.push_back(o);
-  }
+  });
   return t;
 }
 

@@ -15,8 +15,7 @@ std::vector<VideoSegmentation> parse_segmentation(std::string_view text, const s
     if (trim(line).empty()) continue;
     const auto parts = split_fields(line, ';');
     VideoSegmentation v;
-    if (!is_video_id(parts[0]))
-      throw ParseError(file, at.line, "id", "expected a 10-digit video id, got '" + std::string(parts[0]) + "'");
+    require_video_id(parts[0], at);
     v.id = std::string(parts[0]);
     if (parts.size() < 2) throw ParseError(file, at.line, "", "video " + v.id + " has no segments");
     for (std::size_t s = 1; s < parts.size(); ++s) {
@@ -65,16 +64,10 @@ void write_segmentation(const std::vector<VideoSegmentation>& videos, const std:
 
 std::vector<SegmentLabel> parse_segment_labels(std::string_view text, const std::filesystem::path& file) {
   std::vector<SegmentLabel> out;
-  LineCursor cur(text);
-  std::string_view line;
-  while (cur.next(line)) {
-    const TextPosition at{&file, cur.line_number()};
-    if (trim(line).empty()) continue;
-    const auto f = split_fields(line);
-    if (f.size() < 3) throw ParseError(file, at.line, "", "expected id,seg,subactivity,affordances..., got " +
-                                       std::to_string(f.size()) + " fields");
+  const RecordShape shape{"id,seg,subactivity,affordances...", 3};
+  for_each_record(text, file, shape, [&](const std::vector<std::string_view>& f, const TextPosition& at) {
     SegmentLabel l;
-    if (!is_video_id(f[0])) throw ParseError(file, at.line, "id", "expected a 10-digit video id, got '" + std::string(f[0]) + "'");
+    require_video_id(f[0], at);
     l.id = std::string(f[0]);
     l.segment = parse_int(f[1], at, "seg");
     if (l.segment < 1) throw ParseError(file, at.line, "seg", "segment numbers start at 1");
@@ -85,7 +78,7 @@ std::vector<SegmentLabel> parse_segment_labels(std::string_view text, const std:
       l.affordances.emplace_back(f[i]);
     }
     out.push_back(std::move(l));
-  }
+  });
   return out;
 }
 

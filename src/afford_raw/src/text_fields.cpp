@@ -83,4 +83,25 @@ bool LineCursor::next(std::string_view& line) {
   return true;
 }
 
+void for_each_record(std::string_view text, const std::filesystem::path& file, const RecordShape& shape,
+                     const std::function<void(const std::vector<std::string_view>&, const TextPosition&)>& on_record) {
+  LineCursor cur(text);
+  std::string_view line;
+  while (cur.next(line)) {
+    const TextPosition at{&file, cur.line_number()};
+    const auto trimmed = trim(line);
+    if (trimmed.empty() || (shape.end_marker && trimmed == "END")) continue;
+    const auto fields = split_fields(line);
+    const std::size_t n = fields.size();
+    if (n < shape.min_fields || n > shape.max_fields) {
+      const std::string expected =
+          shape.min_fields == shape.max_fields
+              ? std::to_string(shape.min_fields) + " fields (" + shape.layout + ")"
+              : "at least " + std::to_string(shape.min_fields) + " fields (" + shape.layout + ")";
+      throw ParseError(file, at.line, "", "expected " + expected + ", got " + std::to_string(n) + " fields");
+    }
+    on_record(fields, at);
+  }
+}
+
 }  // namespace afford::raw

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "afford_raw/text_fields.hpp"
+
 namespace afford::raw {
 
 struct ActivityLabel {
@@ -39,5 +41,7 @@ void write_labeling(const std::vector<LabeledInterval>& intervals, const std::fi
 
 // The 10-digit check the original code makes on video ids.
 bool is_video_id(std::string_view id);
+// ParseError at `at` (field "id") unless `id` is a video id.
+void require_video_id(std::string_view id, const TextPosition& at);
 
 }  // namespace afford::raw

@@ -2,7 +2,10 @@
 // ParseError that names the file, line and field instead of a silent 0.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,5 +47,20 @@ class LineCursor {
   std::size_t pos_ = 0;
   int line_ = 0;
 };
+
+// The shape of one record of a comma-separated file, for for_each_record.
+struct RecordShape {
+  static constexpr std::size_t kOpenEnded = std::numeric_limits<std::size_t>::max();
+  const char* layout;              // the fields as a user reads them, e.g. "frame,x,y,z,points"
+  std::size_t min_fields;
+  std::size_t max_fields = kOpenEnded;
+  bool end_marker = false;         // the authors' files may end with a line "END": skip it
+};
+
+// Calls on_record(fields, position) for every record of `text`: every line but blank ones (and
+// "END" when shape.end_marker), after checking its field count, so each reader states its shape
+// once and a short or long line is a ParseError naming the file, the line and the layout.
+void for_each_record(std::string_view text, const std::filesystem::path& file, const RecordShape& shape,
+                     const std::function<void(const std::vector<std::string_view>&, const TextPosition&)>& on_record);
 
 }  // namespace afford::raw
