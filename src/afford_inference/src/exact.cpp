@@ -3,23 +3,31 @@
 // segment).
 //
 // 1. MPLP (Globerson & Jaakkola 2007) block-coordinate descent on the pairwise LP dual gives a
-//    reparametrisation: score(y) = sum_u b_u(y_u) + sum_e t_e(y_a, y_b) with every t_e <= 0 and
-//    max t_e = 0, so U = sum_u max b_u bounds the MAP. Argmax decodings polished by ICM give the
-//    incumbent L. U - L <= tolerance proves the incumbent optimal (typical for trained weights).
-// 2. Otherwise a segment-level bound and exact search: with C_s(x) = the reparametrised score of
-//    segment s's joint state x (its node beliefs and intra-segment edges, maximised exactly by
-//    branch and bound over the <= 6 nodes), U' = sum_s max C_s is a tighter bound, and only the
-//    joint states with C_s(x) >= max C_s - (U' - L) can belong to a labeling that beats L. Those
-//    are enumerated (branch and bound again) and a Viterbi pass over them with the temporal
-//    terms finds the best labeling among them: the MAP, proven. If the candidate lists would
-//    exceed a memory cap the engine returns the incumbent with the bound U', certified = false.
+//    reparametrisation: score(y) = const + sum_u b_u(y_u) + sum_e t_e(y_a, y_b) with every
+//    t_e <= 0, so U = const + sum_u max b_u bounds the MAP. Argmax decodings polished by ICM give
+//    the incumbent L. U - L <= tolerance proves the incumbent optimal.
+// 2. Otherwise the segment bound: C_s(x) = the reparametrised score of segment s's joint state x
+//    (node beliefs + intra-segment edges; the temporal terms are <= 0 and left out), maximised
+//    exactly by branch and bound over the <= 6 nodes: U' = const + sum_s max C_s <= U, because
+//    the clique is solved exactly where the LP relaxes its cycles.
+// 3. Exact search: a labeling y scores at most U' - sum_s (max C_s - C_s(y_s)), so if every
+//    segment's state lies within `slack` of its maximum, the best such labeling (a Viterbi pass
+//    over those candidate states with the temporal terms) is compared with U' - slack: any
+//    labeling with a state outside the lists scores below it. The slack grows from (U'-L)/16
+//    (a cheap Viterbi that usually finds the optimum, improving L) up to U' - L (complete); the
+//    first slack with L >= U' - slack proves L optimal. States that cannot reach L given the
+//    best Viterbi value of the previous segment are never enumerated, and each state's best
+//    predecessor is found by branch and bound over a trie of the previous states.
+//    Candidate lists over a per-stage cap send the engine back to more MPLP sweeps (a tighter
+//    reparametrisation, shorter lists); past the last cap or the time limit it returns the
+//    incumbent with the bound, certified = false.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
-#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,6 +39,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxLabels = 12;
+constexpr int kMaxClique = 8;                        // nodes per segment
 constexpr std::size_t kMaxCandidates = 8'000'000;   // joint states kept over the whole video
 
 struct Problem {
@@ -131,8 +140,6 @@ struct Clique {
   std::vector<int> nodes;                       // graph node ids
   struct LocalEdge { int e, i, j; };            // graph edge e, local i = its end a, j = end b
   std::vector<LocalEdge> edges;
-  // [later end] -> (index in edges, the earlier end); search assigns nodes in local order
-  std::vector<std::vector<std::pair<int, int>>> back;
 };
 
 struct Candidate {
@@ -140,104 +147,196 @@ struct Candidate {
   double value;         // C_s(x)
 };
 
+// Branch and bound over one clique's joint states. Nodes are assigned in local order; acc_[d][j]
+// holds, for every node j >= d, its belief plus the terms of its edges to the nodes already
+// assigned, so sum_j max acc_[d][j] bounds the unassigned part (edges among unassigned nodes are
+// <= 0 and dropped). Labels are tried best first, so the loop stops at the first that cannot
+// reach the target.
 class CliqueSearch {
  public:
-  // t_e with the earlier node's label `early` and the later node's label `late`
-  double term(int le, int early, int late) const {
-    const auto& E = c_.edges[le];
-    return E.i < E.j ? P_.t(E.e, early, late) : P_.t(E.e, late, early);
-  }
-  CliqueSearch(const Problem& P, const Clique& c) : P_(P), c_(c) {
-    const int m = static_cast<int>(c.nodes.size());
-    order_.resize(m);
-    for (int i = 0; i < m; ++i) {
-      auto& o = order_[i];
+  CliqueSearch(const Problem& P, const Clique& c) : m_(static_cast<int>(c.nodes.size())) {
+    for (int i = 0; i < m_; ++i) {
       const int u = c.nodes[i];
-      o.resize(P.K[u]);
-      std::iota(o.begin(), o.end(), 0);
-      std::sort(o.begin(), o.end(), [&](int x, int y) { return P.belief[u][x] > P.belief[u][y]; });
+      K_[i] = P.K[u];
+      for (int k = 0; k < K_[i]; ++k) acc_[0][i][k] = P.belief[u][k];
     }
-    x_.assign(m, 0);
+    for (const auto& E : c.edges) {
+      const int lo = std::min(E.i, E.j), hi = std::max(E.i, E.j);
+      auto& tab = table_[lo][hi];
+      tab.assign(static_cast<std::size_t>(K_[lo]) * K_[hi], 0.0);
+      for (int x = 0; x < K_[lo]; ++x)
+        for (int y = 0; y < K_[hi]; ++y)
+          tab[x * K_[hi] + y] = E.i < E.j ? P.t(E.e, x, y) : P.t(E.e, y, x);
+    }
   }
-  double maximum() {
-    best_ = -kInf;
+  // max over joint states of C_s; `floor`: a value known to be reached (prunes from the start)
+  double maximum(double floor = -kInf) {
     collect_ = nullptr;
-    threshold_ = -kInf;
+    best_ = floor;
     dfs(0, 0.0);
     return best_;
   }
   // All states with C_s(x) >= threshold; false if more than `cap`.
   bool enumerate(double threshold, std::size_t cap, std::vector<Candidate>& out) {
     collect_ = &out;
-    threshold_ = threshold;
+    best_ = threshold;
     cap_ = cap;
     overflow_ = false;
-    best_ = kInf;   // unused in this mode
     dfs(0, 0.0);
     return !overflow_;
   }
-  std::uint32_t encode(const std::vector<int>& x) const {
-    std::uint32_t code = 0;
-    for (int i = static_cast<int>(x.size()) - 1; i >= 0; --i)
-      code = code * static_cast<std::uint32_t>(P_.K[c_.nodes[i]]) + static_cast<std::uint32_t>(x[i]);
-    return code;
+  // C_s of a given joint state (local order)
+  double value(const int* x) const {
+    double v = 0;
+    for (int i = 0; i < m_; ++i) {
+      v += acc_[0][i][x[i]];
+      for (int j = i + 1; j < m_; ++j)
+        if (!table_[i][j].empty()) v += table_[i][j][x[i] * K_[j] + x[j]];
+    }
+    return v;
   }
 
  private:
-  // upper bound of the unassigned nodes given the assigned ones (edges between unassigned
-  // nodes are <= 0 and dropped)
-  double rest(int depth) const {
-    double r = 0;
-    const int m = static_cast<int>(c_.nodes.size());
-    for (int j = depth; j < m; ++j) {
-      const int u = c_.nodes[j];
-      double best = -kInf;
-      for (int k = 0; k < P_.K[u]; ++k) {
-        double v = P_.belief[u][k];
-        for (const auto& [le, i] : c_.back[j])
-          if (i < depth) v += term(le, x_[i], k);
-        best = std::max(best, v);
-      }
-      r += best;
-    }
-    return r;
-  }
-  void dfs(int depth, double partial) {
+  using Row = std::array<double, kMaxLabels>;
+  static double row_max(const Row& r, int K) { return *std::max_element(r.begin(), r.begin() + K); }
+
+  void dfs(int d, double partial) {
     if (overflow_) return;
-    const int m = static_cast<int>(c_.nodes.size());
-    if (depth == m) {
+    if (d == m_) {
       if (collect_) {
-        if (partial >= threshold_) {
-          if (collect_->size() >= cap_) {
-            overflow_ = true;
-            return;
-          }
-          collect_->push_back({encode(x_), partial});
+        if (collect_->size() >= cap_) {
+          overflow_ = true;
+          return;
         }
+        std::uint32_t code = 0;
+        for (int i = m_ - 1; i >= 0; --i)
+          code = code * static_cast<std::uint32_t>(K_[i]) + static_cast<std::uint32_t>(x_[i]);
+        collect_->push_back({code, partial});
       } else if (partial > best_) {
         best_ = partial;
       }
       return;
     }
-    const double need = collect_ ? threshold_ : best_;
-    const int u = c_.nodes[depth];
-    for (int k : order_[depth]) {
-      double v = partial + P_.belief[u][k];
-      for (const auto& [le, i] : c_.back[depth]) v += term(le, x_[i], k);
-      x_[depth] = k;
-      if (v + rest(depth + 1) < (collect_ ? need : best_)) continue;
-      dfs(depth + 1, v);
+    const Row& own = acc_[d][d];
+    std::array<int, kMaxLabels> order;
+    std::iota(order.begin(), order.begin() + K_[d], 0);
+    std::sort(order.begin(), order.begin() + K_[d], [&](int x, int y) { return own[x] > own[y]; });
+    double loose = 0;   // bound of the later nodes ignoring the label chosen here
+    for (int j = d + 1; j < m_; ++j) loose += row_max(acc_[d][j], K_[j]);
+    for (int q = 0; q < K_[d]; ++q) {
+      const int k = order[q];
+      const double v = partial + own[k];
+      // collecting keeps states >= threshold; maximising needs states > the best so far
+      if (collect_ ? v + loose < best_ : v + loose <= best_) break;
+      double rest = 0;
+      for (int j = d + 1; j < m_; ++j) {
+        Row& nxt = acc_[d + 1][j];
+        const Row& cur = acc_[d][j];
+        const auto& tab = table_[d][j];
+        if (tab.empty()) {
+          nxt = cur;
+        } else {
+          const double* t = tab.data() + k * K_[j];
+          for (int l = 0; l < K_[j]; ++l) nxt[l] = cur[l] + t[l];
+        }
+        rest += row_max(nxt, K_[j]);
+      }
+      if (collect_ ? v + rest < best_ : v + rest <= best_) continue;
+      x_[d] = k;
+      dfs(d + 1, v);
     }
   }
 
-  const Problem& P_;
-  const Clique& c_;
-  std::vector<std::vector<int>> order_;
-  std::vector<int> x_;
-  double best_ = -kInf, threshold_ = -kInf;
+  int m_;
+  std::array<int, kMaxClique> K_{}, x_{};
+  std::array<std::array<Row, kMaxClique>, kMaxClique + 1> acc_{};
+  std::array<std::array<std::vector<double>, kMaxClique>, kMaxClique> table_;
+  double best_ = -kInf;
   std::vector<Candidate>* collect_ = nullptr;
   std::size_t cap_ = 0;
   bool overflow_ = false;
+};
+
+// The previous segment's surviving states as a trie over their labels (local order), each trie
+// node holding the best Viterbi value below it. The best predecessor of a state is found by
+// branch and bound down the trie: the temporal terms of the labels fixed so far are exact, those
+// of the nodes below are bounded by their maxima, so a subtree is skipped when even that bound
+// cannot beat the best predecessor found.
+class Predecessors {
+ public:
+  using Labels = std::array<int, kMaxClique>;
+  using Terms = std::array<std::array<double, kMaxLabels>, kMaxClique>;
+
+  void build(int m, const std::vector<Labels>& x, const std::vector<double>& v) {
+    m_ = m;
+    x_ = &x;
+    v_ = &v;
+    nodes_.clear();
+    child_.clear();
+    order_.resize(x.size());
+    std::iota(order_.begin(), order_.end(), 0);
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+      return std::lexicographical_compare(x[a].begin(), x[a].begin() + m, x[b].begin(), x[b].begin() + m);
+    });
+    root_ = make(0, static_cast<int>(order_.size()), 0, -1);
+  }
+  double top() const { return nodes_[root_].best; }
+  // max over the states q of V(q) + sum_i tau[i][q_i] (and which q); rest[d] = sum over
+  // i >= d of max_l tau[i][l]
+  std::pair<double, int> best(const Terms& tau, const std::array<double, kMaxClique + 1>& rest) const {
+    double best = -kInf;
+    int arg = -1;
+    search(root_, 0, 0.0, tau, rest, best, arg);
+    return {best, arg};
+  }
+
+ private:
+  struct Node { double best; int label, first, count, state; };
+
+  int make(int lo, int hi, int d, int label) {
+    if (d == m_) {   // candidate states are distinct: one state per leaf
+      nodes_.push_back({(*v_)[order_[lo]], label, 0, 0, order_[lo]});
+      return static_cast<int>(nodes_.size()) - 1;
+    }
+    std::vector<int> kids;
+    for (int a = lo; a < hi;) {
+      const int l = (*x_)[order_[a]][d];
+      int b = a;
+      while (b < hi && (*x_)[order_[b]][d] == l) ++b;
+      kids.push_back(make(a, b, d + 1, l));
+      a = b;
+    }
+    std::sort(kids.begin(), kids.end(), [&](int a, int b) { return nodes_[a].best > nodes_[b].best; });
+    nodes_.push_back({nodes_[kids[0]].best, label, static_cast<int>(child_.size()),
+                      static_cast<int>(kids.size()), -1});
+    child_.insert(child_.end(), kids.begin(), kids.end());
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+  void search(int node, int d, double acc, const Terms& tau,
+              const std::array<double, kMaxClique + 1>& rest, double& best, int& arg) const {
+    const Node& n = nodes_[node];
+    if (d == m_) {
+      if (n.best + acc > best) {
+        best = n.best + acc;
+        arg = n.state;
+      }
+      return;
+    }
+    for (int c = n.first; c < n.first + n.count; ++c) {
+      const Node& ch = nodes_[child_[c]];
+      if (ch.best + acc + rest[d] <= best) break;   // children sorted by best; tau <= rest
+      const double a2 = acc + tau[d][ch.label];
+      if (ch.best + a2 + rest[d + 1] <= best) continue;
+      search(child_[c], d + 1, a2, tau, rest, best, arg);
+    }
+  }
+
+  int m_ = 0, root_ = 0;
+  const std::vector<Labels>* x_ = nullptr;
+  const std::vector<double>* v_ = nullptr;
+  std::vector<int> order_;
+  std::vector<Node> nodes_;
+  std::vector<int> child_;
 };
 
 class Exact final : public Engine {
@@ -251,7 +350,6 @@ class Exact final : public Engine {
     const auto& g = p.graph;
     const int E = static_cast<int>(g.edges.size());
     const double tol = certificate_tolerance(p);
-    Result r;
 
     std::vector<int> best_x(P.num_nodes, 0);
     for (int u = 0; u < P.num_nodes; ++u)
@@ -260,8 +358,7 @@ class Exact final : public Engine {
     P.polish(best_x);
     double lb = mrf::score(p, best_x);
     double ub = kInf;
-    auto try_decode = [&] {
-      auto x = P.decode();
+    auto offer = [&](std::vector<int> x) {
       P.polish(x);
       const double s = mrf::score(p, x);
       if (s > lb) {
@@ -269,7 +366,7 @@ class Exact final : public Engine {
         best_x = std::move(x);
       }
     };
-    // 2. segment cliques
+    // segment cliques
     const int S = g.num_segments;
     std::vector<Clique> cl(S);
     std::vector<int> local(P.num_nodes, -1);
@@ -277,23 +374,17 @@ class Exact final : public Engine {
       auto& c = cl[g.nodes[u].segment];
       local[u] = static_cast<int>(c.nodes.size());
       c.nodes.push_back(u);
+      if (static_cast<int>(c.nodes.size()) > kMaxClique)
+        throw std::invalid_argument("exact: segment " + std::to_string(g.nodes[u].segment) +
+                                    " has more than " + std::to_string(kMaxClique) + " nodes");
     }
-    for (auto& c : cl) c.back.assign(c.nodes.size(), {});
     struct Temporal { int e, i, j; };     // local i in s-1, local j in s
     std::vector<std::vector<Temporal>> temporal(S);
     for (int e = 0; e < E; ++e) {
       const int A = g.edges[e].a, B = g.edges[e].b;
       const int sa = g.nodes[A].segment, sb = g.nodes[B].segment;
-      if (sa == sb) {
-        auto& c = cl[sa];
-        const int i = local[A], j = local[B];
-        c.edges.push_back({e, i, j});
-        // dfs assigns nodes in local order; register the edge at its later end
-        if (i < j) c.back[j].push_back({static_cast<int>(c.edges.size()) - 1, i});
-        else c.back[i].push_back({static_cast<int>(c.edges.size()) - 1, j});
-      } else {
-        temporal[sb].push_back({e, local[A], local[B]});
-      }
+      if (sa == sb) cl[sa].edges.push_back({e, local[A], local[B]});
+      else temporal[sb].push_back({e, local[A], local[B]});
     }
     // 1. MPLP sweeps, alternating direction
     int sweeps = 0;
@@ -305,7 +396,7 @@ class Exact final : public Engine {
         else
           for (int e = E - 1; e >= 0; --e) P.update(e);
         ub = P.bound();
-        try_decode();
+        if (sweeps < 4 || sweeps % 4 == 3) offer(P.decode());   // ICM costs about a sweep
         if (ub - lb <= tol) return;
         if (prev - ub < 1e-9 * std::max(1.0, std::fabs(ub)) && sweeps >= 4) return;   // converged
         prev = ub;
@@ -313,84 +404,96 @@ class Exact final : public Engine {
       }
       if (E == 0) ub = P.bound();
     };
-    // 2. the segment-level bound and search with the current reparametrisation; nullopt when
-    // the candidate states would exceed `cap`
-    auto segment_stage = [&](std::size_t cap) -> std::optional<Result> {
-      const std::string mplp = std::to_string(sweeps) + " MPLP sweeps";
-      std::vector<double> cmax(S);
+
+    // 2. segment bound: cmax[s] = max C_s with the current reparametrisation
+    std::vector<double> cmax(S), suffix(S + 1, 0.0);
+    auto segment_bound = [&] {
       double useg = p.constant;
+      std::array<int, kMaxClique> xl{};
       for (int s = 0; s < S; ++s) {
         CliqueSearch cs(P, cl[s]);
-        cmax[s] = cs.maximum();
+        for (std::size_t i = 0; i < cl[s].nodes.size(); ++i) xl[i] = best_x[cl[s].nodes[i]];
+        cmax[s] = cs.maximum(cs.value(xl.data()));   // the incumbent's state is reached
         useg += cmax[s];
       }
-      ub = std::min(ub, useg);
-      if (ub - lb <= tol) return finish(p, best_x, lb, lb, true, "optimal (segment certificate, " + mplp + ")", clock);
-
-      const double slack = ub - lb + tol;
-      std::vector<std::vector<Candidate>> cand(S);
-      std::size_t total = 0;
-      for (int s = 0; s < S; ++s) {
-        CliqueSearch cs(P, cl[s]);
-        if (!cs.enumerate(cmax[s] - slack, cap - total, cand[s]))
-          return std::nullopt;
-        total += cand[s].size();
-      }
-      // 3. Viterbi over the candidates; suffix[s] bounds the segments after s
-      std::vector<double> suffix(S + 1, 0.0);
       for (int s = S - 1; s >= 0; --s) suffix[s] = suffix[s + 1] + cmax[s];
-      std::vector<std::vector<double>> V(S);
-      std::vector<std::vector<int>> from(S);
-      auto decode_code = [&](int s, std::uint32_t code, std::vector<int>& x) {
-        x.resize(cl[s].nodes.size());
-        for (std::size_t i = 0; i < x.size(); ++i) {
+      return useg;
+    };
+    // 3. Viterbi over the candidate states of every segment, those within `slack` of its
+    // maximum, with the temporal terms: the best labeling made of them is offered as incumbent.
+    // A state is enumerated only if it can still lead to the incumbent's score: its value plus
+    // the best Viterbi value of the previous segment plus the segment maxima after it. false when
+    // the states would exceed `cap` in all; `total`: how many there were.
+    auto viterbi = [&](double slack, std::size_t cap, std::size_t& total) {
+      std::vector<std::vector<Candidate>> cand(S);
+      total = 0;
+      double top = 0;   // best Viterbi value so far
+      auto decode_code = [&](int s, std::uint32_t code, std::array<int, kMaxClique>& x) {
+        for (std::size_t i = 0; i < cl[s].nodes.size(); ++i) {
           const auto k = static_cast<std::uint32_t>(P.K[cl[s].nodes[i]]);
           x[i] = static_cast<int>(code % k);
           code /= k;
         }
       };
       const double need = lb - p.constant - tol;   // a labeling must reach this to matter
-      std::vector<int> xs, xp;
+      std::vector<std::vector<double>> V(S);
+      std::vector<std::vector<int>> from(S);
+      std::array<int, kMaxClique> xs{};
+      std::vector<std::array<int, kMaxClique>> prev_x;
+      std::vector<double> prev_v;
+      std::vector<int> prev_id;
+      Predecessors pred;
+      Predecessors::Terms tau{};
+      std::array<double, kMaxClique + 1> rest{};
       for (int s = 0; s < S; ++s) {
-        auto& cs = cand[s];
+        {
+          CliqueSearch search(P, cl[s]);
+          const double threshold = std::max(cmax[s] - slack, need - top - suffix[s + 1]);
+          if (!search.enumerate(threshold, cap - total, cand[s])) return false;
+          total += cand[s].size();
+        }
+        const auto& cs = cand[s];
         V[s].assign(cs.size(), -kInf);
         from[s].assign(cs.size(), -1);
         if (s == 0) {
-          for (std::size_t k = 0; k < cs.size(); ++k) V[0][k] = cs[k].value;
-        } else {
-          // previous states sorted by value, so the scan stops once nothing can beat the best
-          std::vector<int> prev_order;
-          for (std::size_t k = 0; k < cand[s - 1].size(); ++k)
-            if (V[s - 1][k] > -kInf) prev_order.push_back(static_cast<int>(k));
-          std::sort(prev_order.begin(), prev_order.end(),
-                    [&](int x, int y) { return V[s - 1][x] > V[s - 1][y]; });
-          std::vector<std::vector<int>> prev_x(prev_order.size());
-          for (std::size_t q = 0; q < prev_order.size(); ++q)
-            decode_code(s - 1, cand[s - 1][prev_order[q]].code, prev_x[q]);
-          for (std::size_t k = 0; k < cs.size(); ++k) {
-            decode_code(s, cs[k].code, xs);
-            double best = -kInf;
-            int arg = -1;
-            for (std::size_t q = 0; q < prev_order.size(); ++q) {
-              const double vp = V[s - 1][prev_order[q]];
-              if (vp <= best) break;   // temporal terms are <= 0
-              double v = vp;
-              for (const auto& t : temporal[s]) v += P.t(t.e, prev_x[q][t.i], xs[t.j]);
-              if (v > best) {
-                best = v;
-                arg = prev_order[q];
-              }
-            }
-            if (arg < 0) continue;
-            const double total_v = best + cs[k].value;
-            if (total_v + suffix[s + 1] < need) continue;   // cannot beat the incumbent
-            V[s][k] = total_v;
-            from[s][k] = arg;
-          }
-        }
-        if (s == 0)
           for (std::size_t k = 0; k < cs.size(); ++k)
-            if (V[0][k] + suffix[1] < need) V[0][k] = -kInf;
+            if (cs[k].value + suffix[1] >= need) V[0][k] = cs[k].value;
+          top = cs.empty() ? -kInf : std::max_element(V[0].begin(), V[0].end())[0];
+          if (top == -kInf) return true;
+          continue;
+        }
+        prev_x.clear();
+        prev_v.clear();
+        prev_id.clear();
+        for (std::size_t k = 0; k < cand[s - 1].size(); ++k)
+          if (V[s - 1][k] > -kInf) {
+            prev_x.emplace_back();
+            decode_code(s - 1, cand[s - 1][k].code, prev_x.back());
+            prev_v.push_back(V[s - 1][k]);
+            prev_id.push_back(static_cast<int>(k));
+          }
+        const int mp = static_cast<int>(cl[s - 1].nodes.size());
+        pred.build(mp, prev_x, prev_v);
+        for (std::size_t k = 0; k < cs.size(); ++k) {
+          if (top + cs[k].value + suffix[s + 1] < need) continue;
+          decode_code(s, cs[k].code, xs);
+          // tau[i][l]: the temporal term between label l of the previous segment's node i and
+          // this state; rest[d] bounds the terms of nodes >= d
+          for (int i = 0; i < mp; ++i) std::fill(tau[i].begin(), tau[i].begin() + P.K[cl[s - 1].nodes[i]], 0.0);
+          for (const auto& t : temporal[s])
+            for (int l = 0; l < P.K[cl[s - 1].nodes[t.i]]; ++l) tau[t.i][l] = P.t(t.e, l, xs[t.j]);
+          rest[mp] = 0;
+          for (int i = mp - 1; i >= 0; --i)
+            rest[i] = rest[i + 1] + *std::max_element(tau[i].begin(), tau[i].begin() + P.K[cl[s - 1].nodes[i]]);
+          if (top + rest[0] + cs[k].value + suffix[s + 1] < need) continue;
+          const auto [best, arg] = pred.best(tau, rest);
+          const double total_v = best + cs[k].value;
+          if (arg < 0 || total_v + suffix[s + 1] < need) continue;   // cannot beat the incumbent
+          V[s][k] = total_v;
+          from[s][k] = prev_id[arg];
+        }
+        top = V[s].empty() ? -kInf : *std::max_element(V[s].begin(), V[s].end());
+        if (top == -kInf) return true;   // nothing in the lists reaches the incumbent
       }
       int arg = -1;
       double best = -kInf;
@@ -400,38 +503,54 @@ class Exact final : public Engine {
             best = V[S - 1][k];
             arg = static_cast<int>(k);
           }
-      if (arg >= 0) {
-        std::vector<int> x(P.num_nodes);
-        for (int s = S - 1; s >= 0; --s) {
-          decode_code(s, cand[s][arg].code, xs);
-          for (std::size_t i = 0; i < xs.size(); ++i) x[cl[s].nodes[i]] = xs[i];
-          arg = from[s][arg];
-        }
-        const double sc = mrf::score(p, x);
-        if (sc > lb) {
-          lb = sc;
-          best_x = std::move(x);
-        }
+      if (arg < 0) return true;
+      std::vector<int> x(P.num_nodes);
+      for (int s = S - 1; s >= 0; --s) {
+        decode_code(s, cand[s][arg].code, xs);
+        for (std::size_t i = 0; i < cl[s].nodes.size(); ++i) x[cl[s].nodes[i]] = xs[i];
+        arg = from[s][arg];
       }
-      return finish(p, best_x, lb, lb, true,
-                    "optimal (segment search, " + mplp + ", " + std::to_string(total) +
-                        " candidate states)",
-                    clock);
+      offer(std::move(x));
+      return true;
     };
 
-    // More sweeps tighten the reparametrisation; the segment stage usually needs only a few.
-    const int schedule[] = {3, 10, 30, 100, 300};
-    const std::size_t caps[] = {20'000, 200'000, 1'000'000, 4'000'000, kMaxCandidates};
-    for (int i = 0; i < 5; ++i) {
-      run_sweeps(schedule[i]);
+    // More sweeps tighten the reparametrisation and so shrink the candidate lists; the cap
+    // grows with the sweeps so that an overflowing enumeration costs about what the next
+    // sweeps cost. Within a stage the slack grows from a fraction of the gap: the Viterbi over
+    // the few best states of every segment usually finds the optimum (a better incumbent), and
+    // every labeling outside the lists scores below U' - slack, so incumbent >= U' - slack
+    // proves it optimal.
+    const int schedule[] = {3, 10, 30, 100, 300, 1000, 3000};
+    const std::size_t caps[] = {2'000, 5'000, 20'000, 50'000, 200'000, 1'000'000, kMaxCandidates};
+    std::size_t last_total = 0;
+    for (int stage = 0; stage < 7; ++stage) {
+      run_sweeps(schedule[stage]);
+      const std::string mplp = std::to_string(sweeps) + " MPLP sweeps";
       if (ub - lb <= tol)
-        return finish(p, best_x, lb, lb, true,
-                      "optimal (LP certificate, " + std::to_string(sweeps) + " MPLP sweeps)", clock);
-      if (auto r = segment_stage(caps[i])) return *r;
+        return finish(p, best_x, lb, lb, true, "optimal (LP certificate, " + mplp + ")", clock);
+      const double useg = segment_bound();
+      ub = std::min(ub, useg);
+      if (ub - lb <= tol)
+        return finish(p, best_x, lb, lb, true, "optimal (segment certificate, " + mplp + ")", clock);
+      double slack = (useg - lb) / 16;
+      while (true) {
+        slack = std::min(slack, useg - lb + tol);
+        if (!viterbi(slack, caps[stage], last_total)) break;
+        if (lb >= useg - slack - tol)
+          return finish(p, best_x, lb, lb, true,
+                        "optimal (segment search, " + mplp + ", " + std::to_string(last_total) +
+                            " candidate states)",
+                        clock);
+        slack *= 4;
+        if (clock.seconds() > o_.time_limit_seconds) break;
+      }
       if (clock.seconds() > o_.time_limit_seconds) break;
     }
+    const bool late = clock.seconds() > o_.time_limit_seconds;
     return finish(p, best_x, lb, ub, false,
-                  "not certified: too many candidate states (gap " + std::to_string(ub - lb) + ")",
+                  std::string("not certified: ") +
+                      (late ? "time limit" : "too many candidate states") + " (gap " +
+                      std::to_string(ub - lb) + ")",
                   clock);
   }
 

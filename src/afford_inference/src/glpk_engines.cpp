@@ -114,6 +114,26 @@ std::vector<std::vector<double>> node_values(const Model& m, bool from_mip) {
   return x;
 }
 
+// The simplex, quiet (GLPK's terminal output is per thread), under a time limit.
+int solve_lp(Model& m, double seconds) {
+  glp_term_out(GLP_OFF);
+  glp_smcp smcp;
+  glp_init_smcp(&smcp);
+  smcp.msg_lev = GLP_MSG_OFF;
+  smcp.tm_lim = ms(seconds);
+  return glp_simplex(m.prob.get(), &smcp);
+}
+
+// A result without a labeling (every node -1) when the LP itself did not finish.
+Result no_labeling(const mrf::Potentials& p, std::string status, const Stopwatch& clock) {
+  Result r;
+  r.status = std::move(status);
+  r.labeling = mrf::labeling_from_nodes(p.graph, std::vector<int>(p.graph.nodes.size(), -1));
+  r.score = mrf::score(p, r.labeling);
+  r.seconds = clock.seconds();
+  return r;
+}
+
 std::string percent(double gap) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3g%%", gap * 100.0);
@@ -127,23 +147,15 @@ class GlpkMip final : public Engine {
 
   Result solve(const mrf::Potentials& p) const override {
     Stopwatch clock;
-    glp_term_out(GLP_OFF);   // per-thread GLPK environment: quiet
     Model m = build(p, true);
     Result r;
     std::mt19937 rng(o_.seed);
-    glp_smcp smcp;
-    glp_init_smcp(&smcp);
-    smcp.msg_lev = GLP_MSG_OFF;
-    smcp.tm_lim = ms(o_.time_limit_seconds);
-    const int lp_ret = glp_simplex(m.prob.get(), &smcp);
-    if (lp_ret != 0 || glp_get_status(m.prob.get()) != GLP_OPT) {
-      r.status = lp_ret == GLP_ETMLIM ? std::string("time limit before the LP relaxation finished: no labeling")
-                                      : "LP relaxation failed (glp_simplex " + std::to_string(lp_ret) + ")";
-      r.seconds = clock.seconds();
-      r.labeling = mrf::labeling_from_nodes(p.graph, std::vector<int>(p.graph.nodes.size(), -1));
-      r.score = mrf::score(p, r.labeling);
-      return r;
-    }
+    const int lp_ret = solve_lp(m, o_.time_limit_seconds);
+    if (lp_ret != 0 || glp_get_status(m.prob.get()) != GLP_OPT)
+      return no_labeling(p, lp_ret == GLP_ETMLIM
+                                ? std::string("time limit before the LP relaxation finished: no labeling")
+                                : "LP relaxation failed (glp_simplex " + std::to_string(lp_ret) + ")",
+                         clock);
     const double lp_bound = glp_get_obj_val(m.prob.get());
     glp_iocp iocp;
     glp_init_iocp(&iocp);
@@ -185,22 +197,12 @@ class GlpkLp final : public Engine {
 
   Result solve(const mrf::Potentials& p) const override {
     Stopwatch clock;
-    glp_term_out(GLP_OFF);
     Model m = build(p, false);
     Result r;
     std::mt19937 rng(o_.seed);
-    glp_smcp smcp;
-    glp_init_smcp(&smcp);
-    smcp.msg_lev = GLP_MSG_OFF;
-    smcp.tm_lim = ms(o_.time_limit_seconds);
-    const int ret = glp_simplex(m.prob.get(), &smcp);
-    if (ret != 0 || glp_get_status(m.prob.get()) != GLP_OPT) {
-      r.status = "LP failed (glp_simplex " + std::to_string(ret) + ")";
-      r.labeling = mrf::labeling_from_nodes(p.graph, std::vector<int>(p.graph.nodes.size(), -1));
-      r.score = mrf::score(p, r.labeling);
-      r.seconds = clock.seconds();
-      return r;
-    }
+    const int ret = solve_lp(m, o_.time_limit_seconds);
+    if (ret != 0 || glp_get_status(m.prob.get()) != GLP_OPT)
+      return no_labeling(p, "LP failed (glp_simplex " + std::to_string(ret) + ")", clock);
     auto x = node_values(m, false);
     const bool integral = is_one_hot(x);
     r.relaxed = relaxed_from_nodes(p, x);

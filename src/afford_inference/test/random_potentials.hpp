@@ -17,4 +17,9 @@ mrf::Potentials random_potentials(std::mt19937& rng, int num_objects, int num_se
 // Brute-force MAP over every labeling: the best score and one labeling reaching it.
 double brute_force_map(const mrf::Potentials&, std::vector<int>* best = nullptr);
 
+// MAP by dynamic programming over every joint state of every segment (edges may only join a
+// segment to itself or to the next one): exact like brute_force_map, but linear in the number
+// of segments, so long chains with few nodes per segment can be checked.
+double chain_dp_map(const mrf::Potentials&);
+
 }  // namespace afford::inference::testing

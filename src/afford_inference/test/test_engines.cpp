@@ -14,6 +14,7 @@ namespace afford::inference {
 namespace {
 
 using testing::brute_force_map;
+using testing::chain_dp_map;
 using testing::random_potentials;
 
 double tol(double x) { return 1e-7 * (1 + std::fabs(x)); }
@@ -105,6 +106,52 @@ TEST(Engines, LossAugmentedAgreeWithBruteForce) {
     EXPECT_NEAR(exact->solve(p).score, map, tol(map));
     EXPECT_NEAR(glpk->solve(p).score, map, tol(map));
     EXPECT_GE(qpbo->solve(p).bound, map - tol(map));
+  }
+}
+
+// Long chains (too many labelings to enumerate) against the segment-state dynamic program,
+// with temporal edges as strong as the node terms and stronger: the pairwise LP is loose there,
+// so these run the segment search (candidate lists, Viterbi over them), not just a certificate.
+TEST(Engines, ExactAgreesWithChainDynamicProgramOnLongChains) {
+  std::mt19937 rng(4321);
+  const auto exact = make_engine("exact");
+  int searched = 0, runs = 0;
+  for (double edge_sd : {0.3, 1.0, 3.0})
+    for (const auto& [n, S] : {std::pair{1, 8}, {2, 4}, {1, 12}})
+      for (const auto& o : {mrf::ModelOptions::full(), mrf::ModelOptions::no_object_object(),
+                            mrf::ModelOptions::object_only()}) {
+        const auto p = random_potentials(rng, n, S, o, 1.0, edge_sd);
+        const double map = chain_dp_map(p);
+        const auto r = exact->solve(p);
+        const std::string what = o.name() + " n=" + std::to_string(n) + " S=" + std::to_string(S) +
+                                 " edge sd " + std::to_string(edge_sd);
+        ASSERT_TRUE(r.certified) << what << ": " << r.status;
+        EXPECT_NEAR(r.score, map, tol(map)) << what;
+        EXPECT_NEAR(mrf::score(p, r.labeling), map, tol(map)) << what;
+        searched += r.status.find("segment search") != std::string::npos;
+        ++runs;
+      }
+  EXPECT_EQ(runs, 27);
+  EXPECT_GE(searched, 5) << "too few problems needed the segment search";
+}
+
+// The chain DP itself against enumeration, so the test above rests on something checked.
+TEST(Engines, ChainDynamicProgramMatchesBruteForce) {
+  std::mt19937 rng(17);
+  for (int rep = 0; rep < 4; ++rep) {
+    const auto p = random_potentials(rng, 1, 3, mrf::ModelOptions::full(), 1.0, 2.0);
+    EXPECT_NEAR(chain_dp_map(p), brute_force_map(p), 1e-9);
+  }
+}
+
+TEST(Engines, ExactRefusesASegmentWithTooManyNodes) {
+  std::mt19937 rng(3);
+  const auto p = random_potentials(rng, 8, 1, mrf::ModelOptions::full(), 1.0, 0.1);
+  try {
+    make_engine("exact")->solve(p);
+    FAIL() << "9 nodes in one segment accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("segment 0"), std::string::npos) << e.what();
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -150,9 +151,11 @@ void run(const Options& opt) {
                              : ds.videos.size();
   std::cout << "bench inference: " << ds.source << ", " << nv << " videos, " << weights_note
             << ", time limit " << opt.time_limit << " s\n";
-  std::vector<std::vector<double>> secs(engines.size());
+  // wall-clock (the engines' own timing) and this process's CPU time: on a loaded machine the
+  // wall time of a millisecond solve is mostly waiting, its CPU time is the work
+  std::vector<std::vector<double>> secs(engines.size()), cpu(engines.size());
   std::vector<int> certified(engines.size(), 0);
-  std::vector<double> ratios;   // glpk / exact per video
+  std::vector<double> ratios, cpu_ratios;   // glpk / exact per video
   const int ie = static_cast<int>(std::find(names.begin(), names.end(), "exact") - names.begin());
   const int ig = static_cast<int>(std::find(names.begin(), names.end(), "glpk") - names.begin());
   const bool compare = ie < static_cast<int>(names.size()) && ig < static_cast<int>(names.size());
@@ -163,20 +166,23 @@ void run(const Options& opt) {
     const mrf::Potentials p = mrf::build_potentials(v, fm, w);
     std::vector<inference::Result> res;
     for (std::size_t e = 0; e < engines.size(); ++e) {
+      const std::clock_t c0 = std::clock();
       res.push_back(engines[e]->solve(p));
+      cpu[e].push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
       secs[e].push_back(res.back().seconds);
       certified[e] += res.back().certified;
     }
     std::fprintf(stderr, "[%zu/%zu] %s n=%d S=%zu", k + 1, nv, v.id.c_str(), v.num_objects,
                  v.segments.size());
     for (std::size_t e = 0; e < engines.size(); ++e)
-      std::fprintf(stderr, "  %s %.3f ms [%s]", names[e].c_str(), res[e].seconds * 1e3,
-                   res[e].status.c_str());
+      std::fprintf(stderr, "  %s %.3f ms (cpu %.3f) [%s]", names[e].c_str(), res[e].seconds * 1e3,
+                   cpu[e].back() * 1e3, res[e].status.c_str());
     std::fprintf(stderr, "\n");
     if (compare) {
       const auto& a = res[ie];
       const auto& b = res[ig];
       ratios.push_back(b.seconds / std::max(a.seconds, 1e-9));
+      cpu_ratios.push_back(cpu[ig].back() / std::max(cpu[ie].back(), 1e-6));   // clock() ticks 1 us
       const double tol = 1e-6 * (1 + std::fabs(b.score));
       std::string problem;
       if (!a.certified) problem = "exact not certified (" + a.status + ")";
@@ -192,22 +198,31 @@ void run(const Options& opt) {
     }
   }
   std::printf("\n%zu videos, %d segments\n", nv, segments);
-  std::printf("%-8s %12s %12s %12s %12s %10s\n", "engine", "median ms", "p90 ms", "max ms",
-              "mean ms", "certified");
-  for (std::size_t e = 0; e < engines.size(); ++e) {
-    double mean = 0;
-    for (double s : secs[e]) mean += s;
-    mean /= std::max<std::size_t>(1, secs[e].size());
-    std::printf("%-8s %12.3f %12.3f %12.3f %12.3f %6d/%zu\n", names[e].c_str(),
-                1e3 * quantile(secs[e], 0.5), 1e3 * quantile(secs[e], 0.9),
-                1e3 * quantile(secs[e], 1.0), 1e3 * mean, certified[e], secs[e].size());
-  }
+  auto table = [&](const char* what, const std::vector<std::vector<double>>& t) {
+    std::printf("%s\n%-8s %12s %12s %12s %12s %10s\n", what, "engine", "median ms", "p90 ms",
+                "max ms", "mean ms", "certified");
+    for (std::size_t e = 0; e < engines.size(); ++e) {
+      double mean = 0;
+      for (double s : t[e]) mean += s;
+      mean /= std::max<std::size_t>(1, t[e].size());
+      std::printf("%-8s %12.3f %12.3f %12.3f %12.3f %6d/%zu\n", names[e].c_str(),
+                  1e3 * quantile(t[e], 0.5), 1e3 * quantile(t[e], 0.9), 1e3 * quantile(t[e], 1.0),
+                  1e3 * mean, certified[e], t[e].size());
+    }
+  };
+  auto ratio_lines = [&](const char* what, const std::vector<std::vector<double>>& t,
+                         const std::vector<double>& r) {
+    std::printf("ratio glpk/exact%s: %.0fx\n", what, quantile(r, 0.5));
+    std::printf("ratio glpk/exact%s worst case (smallest per-video ratio): %.0fx\n", what,
+                *std::min_element(r.begin(), r.end()));
+    std::printf("ratio glpk/exact%s of the max times: %.0fx\n", what,
+                quantile(t[ig], 1.0) / std::max(quantile(t[ie], 1.0), 1e-9));
+  };
+  table("wall-clock time per video:", secs);
+  table("CPU time per video (this process):", cpu);
   if (compare && !ratios.empty()) {
-    std::printf("ratio glpk/exact: %.0fx\n", quantile(ratios, 0.5));
-    std::printf("ratio glpk/exact worst case (smallest per-video ratio): %.0fx\n",
-                *std::min_element(ratios.begin(), ratios.end()));
-    std::printf("ratio glpk/exact of the max times: %.0fx\n",
-                quantile(secs[ig], 1.0) / std::max(quantile(secs[ie], 1.0), 1e-9));
+    ratio_lines("", secs, ratios);
+    ratio_lines(" (CPU time)", cpu, cpu_ratios);
     if (mismatches == 0)
       std::printf("same score on every video: yes (%zu videos)\n", ratios.size());
     else
@@ -222,7 +237,8 @@ void add_bench_inference(CLI::App& root) {
       "Time the MAP inference engines on every video of a features folder.\n"
       "Same potentials for every engine; prints per engine the time per video (median, p90,\n"
       "max, mean), 'ratio glpk/exact: <N>x' (median over videos of the per-video ratio, both\n"
-      "measured in this run), the worst-case ratio, and whether exact and glpk reach the same\n"
+      "measured in this run), the worst-case ratio, the same for CPU time (clock(): on a loaded\n"
+      "machine the wall time of a short solve is mostly waiting), and whether exact and glpk reach the same\n"
       "score on every video (mismatches are listed).\n"
       "Weights: --model FILE, a model written by `afford train` (full variant) or a plain text\n"
       "file with one weight per line (107,020 for the full model on the released features;\n"
