@@ -1,6 +1,8 @@
 // Two processes: this one pings, a forked child echoes. For each message kind and each layer:
 //  latency   = half the round trip of one message at a time (median, p99 over N);
-//  throughput = echoed messages per second with `window` messages in flight.
+//  throughput = echoed messages per second with `window` messages in flight (median round).
+// The layers take turns in `rounds` rounds (alternating order) and each layer's samples are pooled,
+// so a load burst on a shared machine does not land on one layer only.
 // Both layers use the same DDS QoS (reliable, keep last, synchronous writer, 200 ms heartbeat,
 // realloc history memory) and the same transports (the runtime's default: shared memory + UDP on
 // loopback), so the difference is the framework: type wrapper, executor, callbacks, copies.
@@ -110,23 +112,6 @@ struct PlainEcho : dds::DataReaderListener {
   }
 };
 
-template <class T>
-struct PlainCounter : dds::DataReaderListener {
-  std::mutex m;
-  std::condition_variable cv;
-  long received = 0;
-  void on_data_available(dds::DataReader* r) override {
-    T msg;
-    dds::SampleInfo si;
-    while (r->take_next_sample(&msg, &si) == ReturnCode_t::RETCODE_OK) {
-      if (!si.valid_data) continue;
-      std::lock_guard<std::mutex> lock(m);
-      ++received;
-      cv.notify_all();
-    }
-  }
-};
-
 // --- child: echo both layers until SIGTERM ------------------------------------------------
 
 [[noreturn]] void child_main(int domain, int parent) {
@@ -177,57 +162,7 @@ struct PlainCounter : dds::DataReaderListener {
 
 // --- parent: the measurements -------------------------------------------------------------
 
-struct Stats {
-  double median_us, p99_us, msgs_per_s;
-};
-
-// send(i) publishes message i; received() is the echo count so far; wait(n, deadline) waits.
-Stats measure(int n, int window, const std::function<void()>& send,
-              const std::function<long()>& received,
-              const std::function<bool(long, Clock::time_point)>& wait_for) {
-  // Warm up (allocations, discovery of the reply path). Discovery is not symmetric: the echo's
-  // writer may match our reader a little after our side matched, and an echo sent before that
-  // is lost (volatile), so resend until ten echoes came back.
-  const auto warm_until = Clock::now() + std::chrono::seconds(10);
-  for (int i = 0; i < 10;) {
-    const long target = received() + 1;
-    send();
-    if (wait_for(target, Clock::now() + std::chrono::milliseconds(200))) {
-      ++i;
-    } else if (Clock::now() > warm_until) {
-      throw std::runtime_error("no echo within 10 s (is the echo process up?)");
-    }
-  }
-  // Late echoes of resent warm-up messages must not count as replies below.
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  std::vector<double> lat;
-  lat.reserve(n);
-  for (int i = 0; i < n; ++i) {
-    const long target = received() + 1;
-    const auto t0 = Clock::now();
-    send();
-    if (!wait_for(target, t0 + std::chrono::seconds(5))) throw std::runtime_error("echo lost");
-    lat.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / 2);
-  }
-  std::sort(lat.begin(), lat.end());
-  Stats s{lat[lat.size() / 2], lat[std::min(lat.size() - 1, lat.size() * 99 / 100)], 0};
-  // Throughput: keep `window` in flight.
-  const long base = received();
-  const auto t0 = Clock::now();
-  long sent = 0;
-  while (received() - base < n) {
-    while (sent < n && sent - (received() - base) < window) {
-      send();
-      ++sent;
-    }
-    if (!wait_for(base + std::min<long>(n, received() - base + 1), Clock::now() + std::chrono::seconds(5))) {
-      throw std::runtime_error("echo lost during the throughput run");
-    }
-  }
-  s.msgs_per_s = n / std::chrono::duration<double>(Clock::now() - t0).count();
-  return s;
-}
-
+// Echoes received so far on one channel, and a wait for the n-th.
 struct Counter {
   std::mutex m;
   std::condition_variable cv;
@@ -248,62 +183,169 @@ struct Counter {
 };
 
 template <class T>
-Stats run_framework(const std::shared_ptr<Node>& node, const std::string& kind, int parent,
-                    const T& msg, int n, int window, bool listener_thread) {
-  Counter c;
-  const std::string layer = listener_thread ? "fwl" : "fw";
-  SubscriptionOptions so;
-  so.on_listener_thread = listener_thread;
-  auto pub = node->create_publisher<T>(topic(layer, kind, "ping", parent), kQoS);
-  auto sub = node->create_subscription<T>(topic(layer, kind, "pong", parent), kQoS,
-                                          std::function<void(const T&)>([&](const T&) { c.hit(); }), so);
-  SingleThreadedExecutor exec(node->context());
-  exec.add_node(node);
-  std::thread spinner([&] { exec.spin(); });
+struct PlainCounter : dds::DataReaderListener {
+  Counter counter;
+  void on_data_available(dds::DataReader* r) override {
+    T msg;
+    dds::SampleInfo si;
+    while (r->take_next_sample(&msg, &si) == ReturnCode_t::RETCODE_OK) {
+      if (si.valid_data) counter.hit();
+    }
+  }
+};
+
+// One layer's ping path for one message kind: send() publishes, `echoes` counts what came back.
+struct Channel {
+  std::string layer;
+  std::function<void()> send;
+  Counter* echoes = nullptr;
+  std::vector<double> latency_us;  // pooled over the rounds
+  std::vector<double> round_rates;  // messages per second, one per round
+};
+
+void wait_matched(const std::function<bool()>& matched) {
   const auto until = Clock::now() + std::chrono::seconds(10);
-  while ((pub->subscription_count() == 0 || sub->publisher_count() == 0) && Clock::now() < until) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  Stats s;
-  try {
-    s = measure(n, window, [&] { pub->publish(msg); }, [&] { return c.get(); },
-                [&](long t, Clock::time_point u) { return c.wait(t, u); });
-  } catch (...) {
-    exec.cancel();
-    spinner.join();
-    throw;
-  }
-  exec.cancel();
-  spinner.join();
-  exec.remove_node(node);
-  return s;
+  while (!matched() && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
 }
 
-template <class T, class PubSub>
-Stats run_plain(Plain& plain, const std::string& kind, const std::string& type, int parent,
-                const T& msg, int n, int window) {
-  (void)sizeof(PubSub);
-  PlainCounter<T> c;
-  auto* w = plain.writer(topic("dds", kind, "ping", parent), type);
-  auto* r = plain.reader(topic("dds", kind, "pong", parent), type, &c);
-  const auto until = Clock::now() + std::chrono::seconds(10);
-  dds::PublicationMatchedStatus ps;
-  dds::SubscriptionMatchedStatus ss;
-  do {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    w->get_publication_matched_status(ps);
-    r->get_subscription_matched_status(ss);
-  } while ((ps.current_count == 0 || ss.current_count == 0) && Clock::now() < until);
-  return measure(
-      n, window, [&] { w->write(const_cast<T*>(&msg)); },
-      [&] {
-        std::lock_guard<std::mutex> lock(c.m);
-        return c.received;
-      },
-      [&](long t, Clock::time_point u) {
-        std::unique_lock<std::mutex> lock(c.m);
-        return c.cv.wait_until(lock, u, [&] { return c.received >= t; });
-      });
+// Allocations and discovery of the reply path. Discovery is not symmetric: the echo's writer may
+// match our reader a little after our side matched, and an echo sent before that is lost
+// (volatile), so resend until ten echoes came back.
+void warm_up(Channel& c) {
+  const auto warm_until = Clock::now() + std::chrono::seconds(10);
+  for (int i = 0; i < 10;) {
+    const long target = c.echoes->get() + 1;
+    c.send();
+    if (c.echoes->wait(target, Clock::now() + std::chrono::milliseconds(200))) {
+      ++i;
+    } else if (Clock::now() > warm_until) {
+      throw std::runtime_error(c.layer + ": no echo within 10 s (is the echo process up?)");
+    }
+  }
+}
+
+// One message at a time; latency = half the round trip.
+void latency_round(Channel& c, int n) {
+  for (int i = 0; i < n; ++i) {
+    const long target = c.echoes->get() + 1;
+    const auto t0 = Clock::now();
+    c.send();
+    if (!c.echoes->wait(target, t0 + std::chrono::seconds(5))) {
+      throw std::runtime_error(c.layer + ": echo lost (no reply within 5 s)");
+    }
+    c.latency_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / 2);
+  }
+}
+
+// `window` messages in flight until n came back.
+void throughput_round(Channel& c, int n, int window) {
+  const long base = c.echoes->get();
+  const auto t0 = Clock::now();
+  long sent = 0;
+  while (c.echoes->get() - base < n) {
+    while (sent < n && sent - (c.echoes->get() - base) < window) {
+      c.send();
+      ++sent;
+    }
+    const long next = base + std::min<long>(n, c.echoes->get() - base + 1);
+    if (!c.echoes->wait(next, Clock::now() + std::chrono::seconds(5))) {
+      throw std::runtime_error(c.layer + ": echo lost during the throughput run");
+    }
+  }
+  c.round_rates.push_back(n / std::chrono::duration<double>(Clock::now() - t0).count());
+}
+
+// The layers take turns, `rounds` times, in alternating order, so that load changes on a shared
+// machine hit every layer alike instead of whichever ran during a burst.
+void measure(std::vector<Channel>& channels, int n, int window, int rounds) {
+  for (auto& c : channels) warm_up(c);
+  // Late echoes of resent warm-up messages must not count as replies below.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const int per_round = std::max(1, n / rounds);
+  for (int r = 0; r < rounds; ++r) {
+    std::vector<Channel*> order;
+    for (auto& c : channels) order.push_back(&c);
+    if (r % 2) std::reverse(order.begin(), order.end());
+    for (auto* c : order) latency_round(*c, per_round);
+    for (auto* c : order) throughput_round(*c, per_round, window);
+  }
+}
+
+Row summarize(const std::string& message, Channel& c, double bytes) {
+  auto& lat = c.latency_us;
+  std::sort(lat.begin(), lat.end());
+  Row row;
+  row.message = message;
+  row.layer = c.layer;
+  row.median_us = lat[lat.size() / 2];
+  row.p99_us = lat[std::min(lat.size() - 1, lat.size() * 99 / 100)];
+  // The median round: a round hit by a load burst on a shared machine does not move it.
+  auto& rates = c.round_rates;
+  std::sort(rates.begin(), rates.end());
+  row.msgs_per_s = rates[rates.size() / 2];
+  row.mb_per_s = row.msgs_per_s * bytes / 1e6;
+  return row;
+}
+
+// The framework's ping side of one layer: publisher, subscription counting echoes.
+template <class T>
+struct FrameworkPath {
+  Counter echoes;
+  std::shared_ptr<Publisher<T>> pub;
+  std::shared_ptr<Subscription<T>> sub;
+  FrameworkPath(Node& node, const std::string& layer, const std::string& kind, int parent,
+                bool listener_thread) {
+    SubscriptionOptions so;
+    so.on_listener_thread = listener_thread;
+    pub = node.create_publisher<T>(topic(layer, kind, "ping", parent), kQoS);
+    sub = node.create_subscription<T>(topic(layer, kind, "pong", parent), kQoS,
+                                      std::function<void(const T&)>([this](const T&) { echoes.hit(); }), so);
+  }
+  bool matched() const { return pub->subscription_count() > 0 && sub->publisher_count() > 0; }
+};
+
+template <class T>
+struct PlainPath {
+  PlainCounter<T> listener;
+  dds::DataWriter* writer;
+  dds::DataReader* reader;
+  PlainPath(Plain& plain, const std::string& kind, const std::string& type, int parent)
+      : writer(plain.writer(topic("dds", kind, "ping", parent), type)),
+        reader(plain.reader(topic("dds", kind, "pong", parent), type, &listener)) {}
+  ~PlainPath() { reader->set_listener(nullptr); }
+  bool matched() const {
+    dds::PublicationMatchedStatus ps;
+    dds::SubscriptionMatchedStatus ss;
+    writer->get_publication_matched_status(ps);
+    reader->get_subscription_matched_status(ss);
+    return ps.current_count > 0 && ss.current_count > 0;
+  }
+};
+
+// Plain Fast DDS, the framework's default (executor) path and its listener-thread path for one
+// message kind, measured in turns.
+template <class T>
+std::vector<Row> run_kind(const std::shared_ptr<Node>& node, Plain& plain, const std::string& message,
+                          const std::string& kind, const std::string& type, int parent, const T& msg,
+                          double bytes, int n, const Options& o) {
+  PlainPath<T> dds_path(plain, kind, type, parent);
+  FrameworkPath<T> fw(*node, "fw", kind, parent, false);
+  FrameworkPath<T> fwl(*node, "fwl", kind, parent, true);
+  wait_matched([&] { return dds_path.matched() && fw.matched() && fwl.matched(); });
+  std::vector<Channel> ch(3);
+  ch[0].layer = "plain Fast DDS";
+  ch[0].send = [&] { dds_path.writer->write(const_cast<T*>(&msg)); };
+  ch[0].echoes = &dds_path.listener.counter;
+  ch[1].layer = "afford_runtime (default: executor)";
+  ch[1].send = [&] { fw.pub->publish(msg); };
+  ch[1].echoes = &fw.echoes;
+  ch[2].layer = "afford_runtime, listener thread";
+  ch[2].send = [&] { fwl.pub->publish(msg); };
+  ch[2].echoes = &fwl.echoes;
+  measure(ch, n, o.window, o.rounds);
+  std::vector<Row> rows;
+  for (auto& c : ch) rows.push_back(summarize(message, c, bytes));
+  return rows;
 }
 
 }  // namespace
@@ -342,29 +384,26 @@ std::vector<Row> run(const Options& o, std::ostream& out) {
     auto ctx = Context::create(co);
     auto node = std::make_shared<Node>(ctx, "bench_ping");
     Plain plain(domain);
-    auto note = [&](const std::string& what) {
-      if (o.progress) out << "  measuring " << what << " ..." << std::endl;
-    };
-    auto add = [&](const std::string& m, const std::string& l, const Stats& s, double bytes) {
-      rows.push_back({m, l, s.median_us, s.p99_us, s.msgs_per_s, s.msgs_per_s * bytes / 1e6});
-    };
-    // Plain first, then the framework in its two delivery modes, per message kind.
-    note("100 B, plain Fast DDS");
-    add("100 B", "plain Fast DDS",
-        run_plain<String, std_msgs::msg::StringPubSubType>(plain, "small", "std_msgs::msg::dds_::String_", parent, small, o.small_round_trips, o.window),
-        small_bytes);
-    note("100 B, afford_runtime (executor)");
-    add("100 B", "afford_runtime, executor", run_framework(node, "small", parent, small, o.small_round_trips, o.window, false), small_bytes);
-    note("100 B, afford_runtime (listener thread)");
-    add("100 B", "afford_runtime, listener thread", run_framework(node, "small", parent, small, o.small_round_trips, o.window, true), small_bytes);
-    note("640x480 RGB-D, plain Fast DDS");
-    add("640x480 RGB-D", "plain Fast DDS",
-        run_plain<Image, sensor_msgs::msg::ImagePubSubType>(plain, "image", "sensor_msgs::msg::dds_::Image_", parent, image, o.image_round_trips, o.window),
-        image_bytes);
-    note("640x480 RGB-D, afford_runtime (executor)");
-    add("640x480 RGB-D", "afford_runtime, executor", run_framework(node, "image", parent, image, o.image_round_trips, o.window, false), image_bytes);
-    note("640x480 RGB-D, afford_runtime (listener thread)");
-    add("640x480 RGB-D", "afford_runtime, listener thread", run_framework(node, "image", parent, image, o.image_round_trips, o.window, true), image_bytes);
+    // Components spin an executor: so does the framework's ping side, all through the run.
+    SingleThreadedExecutor exec(ctx);
+    exec.add_node(node);
+    std::thread spinner([&] { exec.spin(); });
+    struct StopSpinner {
+      Executor& exec;
+      std::thread& t;
+      ~StopSpinner() {
+        exec.cancel();
+        t.join();
+      }
+    } stop_spinner{exec, spinner};
+    if (o.progress) out << "  measuring 100 B (" << o.rounds << " rounds) ..." << std::endl;
+    for (auto& r : run_kind(node, plain, "100 B", "small", "std_msgs::msg::dds_::String_", parent,
+                            small, small_bytes, o.small_round_trips, o))
+      rows.push_back(r);
+    if (o.progress) out << "  measuring 640x480 RGB-D (" << o.rounds << " rounds) ..." << std::endl;
+    for (auto& r : run_kind(node, plain, "640x480 RGB-D", "image", "sensor_msgs::msg::dds_::Image_",
+                            parent, image, image_bytes, o.image_round_trips, o))
+      rows.push_back(r);
   } catch (...) {
     stop_child();
     throw;
@@ -385,7 +424,7 @@ std::vector<Row> run(const Options& o, std::ostream& out) {
       const auto& f = rows[i + k];
       out << f.message << ", " << f.layer << " / plain: median latency x" << f.median_us / d.median_us
           << ", p99 x" << f.p99_us / d.p99_us << ", throughput x" << d.msgs_per_s / f.msgs_per_s
-          << " (1.000 = no overhead; goal < 1.10)\n";
+          << " (plain / framework; 1.000 = no overhead; goal < 1.10)\n";
     }
   }
   return rows;

@@ -7,15 +7,21 @@
 #include "afford_runtime/context.hpp"
 #include "afford_runtime/node.hpp"
 #include "afford_runtime/waitable.hpp"
+#include "dispatch.hpp"
 
 namespace afford::runtime {
 
 using Clock = std::chrono::steady_clock;
 
 Executor::Executor(std::shared_ptr<Context> ctx, size_t threads)
-    : ctx_(std::move(ctx)), threads_(threads == 0 ? 1 : threads) {}
+    : ctx_(std::move(ctx)),
+      threads_(threads == 0 ? 1 : threads),
+      gate_(std::make_shared<detail::DispatchGate>(static_cast<int>(threads_), ctx_->wake())) {}
 
-Executor::~Executor() { cancel(); }
+Executor::~Executor() {
+  cancel();
+  gate_->close_and_drain();
+}
 
 MultiThreadedExecutor::MultiThreadedExecutor(std::shared_ptr<Context> ctx, size_t threads)
     : Executor(std::move(ctx),
@@ -28,6 +34,9 @@ void Executor::add_node(std::shared_ptr<Node> node) {
 }
 
 void Executor::remove_node(const std::shared_ptr<Node>& node) {
+  std::vector<std::shared_ptr<Waitable>> ws;
+  node->collect_waitables(ws);
+  for (auto& w : ws) w->clear_dispatch_gate(gate_.get());
   std::lock_guard<std::mutex> lock(nodes_mutex_);
   nodes_.erase(std::remove_if(nodes_.begin(), nodes_.end(),
                               [&](const std::weak_ptr<Node>& w) {
@@ -47,23 +56,45 @@ std::vector<std::shared_ptr<Waitable>> Executor::collect() {
   }
   std::vector<std::shared_ptr<Waitable>> out;
   for (auto& n : nodes) n->collect_waitables(out);
+  for (auto& w : out) w->set_dispatch_gate(gate_);
   return out;
 }
 
-bool Executor::run_ready(bool just_one) {
+bool Executor::run_ready(bool just_one, bool* blocked) {
   bool ran = false;
   for (auto& w : collect()) {
     if (cancelled_ || !ctx_->ok()) break;
+    if (!gate_->try_enter_worker()) {
+      // In-place deliveries hold every slot: register, then look once more, so the one that
+      // frees a slot either is seen here or wakes us (DispatchGate::leave()).
+      gate_->add_waiter();
+      if (!gate_->try_enter_worker()) {
+        if (blocked) {
+          *blocked = true;  // the caller waits, then removes the waiter
+        } else {
+          gate_->remove_waiter();
+        }
+        break;
+      }
+      gate_->remove_waiter();
+    }
+    struct Slot {
+      detail::DispatchGate& gate;
+      ~Slot() { gate.leave_worker(); }
+    } slot{*gate_};
     CallbackGroup& g = w->group();
     std::unique_lock<std::mutex> exclusive(g.mutex(), std::defer_lock);
     if (g.type() == CallbackGroup::Type::MutuallyExclusive && !exclusive.try_lock()) continue;
     auto job = w->take_work();
     if (!job) continue;
-    try {
-      job();
-    } catch (const std::exception& e) {
-      // A throwing callback must not take the component down with it.
-      Logger("afford.executor").error(std::string("callback threw: ") + e.what());
+    {
+      detail::CallbackScope scope;
+      try {
+        job();
+      } catch (const std::exception& e) {
+        // A throwing callback must not take the component down with it.
+        Logger("afford.executor").error(std::string("callback threw: ") + e.what());
+      }
     }
     if (exclusive.owns_lock()) exclusive.unlock();
     ran = true;
@@ -84,14 +115,25 @@ Clock::time_point Executor::next_wake(Clock::time_point cap) {
   return wake;
 }
 
+void Executor::wait_for_work(uint64_t generation, bool blocked, Clock::time_point cap) {
+  // Wake at the next timer, on data/shutdown/a freed slot, and at least every 100 ms.
+  ctx_->wake().wait(generation, next_wake(std::min(cap, Clock::now() + std::chrono::milliseconds(100))));
+  if (blocked) gate_->remove_waiter();
+}
+
 void Executor::worker(const std::function<bool()>& done, Clock::time_point until) {
   while (!cancelled_ && ctx_->ok() && !(done && done())) {
     const auto gen = ctx_->wake().generation();
-    if (run_ready(false)) continue;
-    const auto now = Clock::now();
-    if (now >= until) break;
-    // Wake at the next timer, on data/shutdown, and at least every 100 ms.
-    ctx_->wake().wait(gen, next_wake(std::min(until, now + std::chrono::milliseconds(100))));
+    bool blocked = false;
+    if (run_ready(false, &blocked)) {
+      if (blocked) gate_->remove_waiter();
+      continue;
+    }
+    if (Clock::now() >= until) {
+      if (blocked) gate_->remove_waiter();
+      break;
+    }
+    wait_for_work(gen, blocked, until);
   }
 }
 
@@ -101,10 +143,12 @@ void Executor::spin() {
     throw std::runtime_error("executor is already spinning");
   }
   cancelled_ = false;
+  gate_->open();
   std::vector<std::thread> pool;
   for (size_t i = 1; i < threads_; ++i) pool.emplace_back([this] { worker({}, Clock::time_point::max()); });
   worker({}, Clock::time_point::max());
   for (auto& t : pool) t.join();
+  gate_->close_and_drain();
   spinning_--;
 }
 
@@ -114,10 +158,13 @@ bool Executor::spin_once(std::chrono::nanoseconds timeout) {
   const auto until = Clock::now() + timeout;
   while (!cancelled_ && ctx_->ok()) {
     const auto gen = ctx_->wake().generation();
-    if (run_ready(true)) return true;
-    const auto now = Clock::now();
-    if (now >= until) return false;
-    ctx_->wake().wait(gen, next_wake(std::min(until, now + std::chrono::milliseconds(100))));
+    bool blocked = false;
+    const bool ran = run_ready(true, &blocked);
+    if (ran || Clock::now() >= until) {
+      if (blocked) gate_->remove_waiter();
+      return ran;
+    }
+    wait_for_work(gen, blocked, until);
   }
   return false;
 }
@@ -134,6 +181,7 @@ bool Executor::spin_until(const std::function<bool()>& done, std::chrono::nanose
 
 void Executor::cancel() {
   cancelled_ = true;
+  gate_->close();
   ctx_->wake().notify();
 }
 

@@ -1,5 +1,6 @@
 // The DDS side of Publisher<T> and Subscription<T>.
 #include <chrono>
+#include <thread>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -16,6 +17,7 @@
 #include "afford_runtime/subscription.hpp"
 #include "dds_qos.hpp"
 #include "dds_util.hpp"
+#include "dispatch.hpp"
 
 namespace afford::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -63,6 +65,34 @@ std::string dds_name_for(const std::string& fq_topic, const QoS& qos) {
   return dds_topic_name("rt", fq_topic);
 }
 
+// What a DataWriter and a DataReader are made the same way from: the topic (acquired), the
+// entity QoS (a Fast DDS profile, or `qos` translated), the entity, its graph entry. On failure
+// the topic is released and the error names the topic or profile. `profile(name, q)` looks a
+// profile up; `create(topic, q)` makes the entity.
+template <class EntityQos, class Profile, class Create>
+auto create_endpoint(Context& ctx, const std::string& dds_name, const TypeInfo& type,
+                     const QoS& qos, EntityQos q, const char* kind, Profile profile, Create create,
+                     dds::Topic*& topic) {
+  topic = ctx.acquire_topic(dds_name, type);
+  if (!qos.fastdds_profile.empty()) {
+    if (profile(qos.fastdds_profile, q) != ReturnCode_t::RETCODE_OK) {
+      ctx.release_topic(topic);
+      throw std::runtime_error(std::string("no Fast DDS data_") + kind + " profile '" +
+                               qos.fastdds_profile + "' is loaded (FASTRTPS_DEFAULT_PROFILES_FILE)");
+    }
+  } else {
+    detail::to_dds(qos, q);
+  }
+  auto* entity = create(topic, q);
+  if (!entity) {
+    ctx.release_topic(topic);
+    throw std::runtime_error(std::string("cannot create a Data") + (kind[0] == 'w' ? "Writer" : "Reader") +
+                             " on '" + dds_name + "'");
+  }
+  ctx.graph().add_endpoint(local_endpoint(dds_name, type.dds_name, entity->guid(), kind[0] == 'w', q));
+  return entity;
+}
+
 }  // namespace
 
 // --- publisher ----------------------------------------------------------------------------
@@ -102,25 +132,14 @@ PublisherBase::PublisherBase(std::shared_ptr<Context> ctx, const std::string& fq
   impl_->ctx = std::move(ctx);
   impl_->options = std::move(options);
   impl_->dds_name = dds_name_for(fq_topic, qos);
-  impl_->topic = impl_->ctx->acquire_topic(impl_->dds_name, type);
-  dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
   auto* pub = impl_->ctx->dds_publisher();
-  if (!qos.fastdds_profile.empty()) {
-    if (pub->get_datawriter_qos_from_profile(qos.fastdds_profile, wq) != ReturnCode_t::RETCODE_OK) {
-      impl_->ctx->release_topic(impl_->topic);
-      throw std::runtime_error("no Fast DDS data_writer profile '" + qos.fastdds_profile +
-                               "' is loaded (FASTRTPS_DEFAULT_PROFILES_FILE)");
-    }
-  } else {
-    detail::to_dds(qos, wq);
-  }
-  impl_->writer = pub->create_datawriter(impl_->topic, wq, impl_.get(), dds::StatusMask::all());
-  if (!impl_->writer) {
-    impl_->ctx->release_topic(impl_->topic);
-    throw std::runtime_error("cannot create a DataWriter on '" + impl_->dds_name + "'");
-  }
-  impl_->ctx->graph().add_endpoint(
-      local_endpoint(impl_->dds_name, type.dds_name, impl_->writer->guid(), true, wq));
+  impl_->writer = create_endpoint(
+      *impl_->ctx, impl_->dds_name, type, qos, dds::DATAWRITER_QOS_DEFAULT, "writer",
+      [pub](const std::string& name, dds::DataWriterQos& q) { return pub->get_datawriter_qos_from_profile(name, q); },
+      [pub, this](dds::Topic* t, const dds::DataWriterQos& q) {
+        return pub->create_datawriter(t, q, impl_.get(), dds::StatusMask::all());
+      },
+      impl_->topic);
 }
 
 PublisherBase::~PublisherBase() {
@@ -176,10 +195,49 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
     if (options.on_listener_thread) {
       std::lock_guard<std::mutex> lock(drain_mutex);
       if (!detached) SubscriptionImplAccess::drain(*owner);
-    } else {
+    } else if (!deliver_in_place()) {
       notified = true;
       ctx->wake().notify();
     }
+  }
+  // The executor's in-place delivery (dispatch.hpp): runs the callback on this thread when the
+  // spinning executor has a free slot and the group is free; false: queue for the executor.
+  bool deliver_in_place() {
+    if (options.executor_thread_only || detail::in_callback() || !ctx->ok()) return false;
+    std::shared_ptr<Waitable> self;  // like an executor job, keep the subscription alive
+    {
+      std::lock_guard<std::mutex> lock(drain_mutex);
+      if (detached) return false;
+      self = owner->weak_from_this().lock();
+    }
+    if (!self) return false;
+    bool delivered = false;
+    if (auto gate = self->dispatch_gate(); gate && gate->try_enter_in_place()) {
+      CallbackGroup& g = self->group();
+      std::unique_lock<std::mutex> exclusive(g.mutex(), std::defer_lock);
+      if (g.type() == CallbackGroup::Type::Reentrant || exclusive.try_lock()) {
+        detail::CallbackScope scope;
+        try {
+          SubscriptionImplAccess::drain(*owner);
+        } catch (const std::exception& e) {
+          // As in the executor: a throwing callback must not take the process down. Samples
+          // still in the reader go to the executor.
+          Logger("afford.executor").error(std::string("callback threw: ") + e.what());
+          notified = true;
+          ctx->wake().notify();
+        }
+        delivered = true;
+      }
+      if (exclusive.owns_lock()) exclusive.unlock();
+      gate->leave_in_place();
+    }
+    // If the callback dropped the last other reference, the subscription dies here, inside
+    // this reader's listener: ~SubscriptionBase sees the marker and defers deleting the reader.
+    const void*& marker = detail::listener_in_progress();
+    marker = this;
+    self.reset();
+    marker = nullptr;
+    return delivered;
   }
   void on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus& s) override {
     emit(deadline(QoSEvent::Kind::RequestedDeadlineMissed, s.total_count, s.total_count_change));
@@ -212,51 +270,65 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> ctx, const std::stri
   impl_->options = std::move(options);
   impl_->owner = this;
   impl_->dds_name = dds_name_for(fq_topic, qos);
-  impl_->topic = impl_->ctx->acquire_topic(impl_->dds_name, type);
-  dds::DataReaderQos rq = dds::DATAREADER_QOS_DEFAULT;
   auto* sub = impl_->ctx->dds_subscriber();
-  if (!qos.fastdds_profile.empty()) {
-    if (sub->get_datareader_qos_from_profile(qos.fastdds_profile, rq) != ReturnCode_t::RETCODE_OK) {
-      impl_->ctx->release_topic(impl_->topic);
-      throw std::runtime_error("no Fast DDS data_reader profile '" + qos.fastdds_profile +
-                               "' is loaded (FASTRTPS_DEFAULT_PROFILES_FILE)");
-    }
-  } else {
-    detail::to_dds(qos, rq);
-  }
-  impl_->reader = sub->create_datareader(impl_->topic, rq, impl_.get(), dds::StatusMask::all());
-  if (!impl_->reader) {
-    impl_->ctx->release_topic(impl_->topic);
-    throw std::runtime_error("cannot create a DataReader on '" + impl_->dds_name + "'");
-  }
-  impl_->ctx->graph().add_endpoint(
-      local_endpoint(impl_->dds_name, type.dds_name, impl_->reader->guid(), false, rq));
+  impl_->reader = create_endpoint(
+      *impl_->ctx, impl_->dds_name, type, qos, dds::DATAREADER_QOS_DEFAULT, "reader",
+      [sub](const std::string& name, dds::DataReaderQos& q) { return sub->get_datareader_qos_from_profile(name, q); },
+      [sub, this](dds::Topic* t, const dds::DataReaderQos& q) {
+        return sub->create_datareader(t, q, impl_.get(), dds::StatusMask::all());
+      },
+      impl_->topic);
 }
 
 SubscriptionBase::~SubscriptionBase() {
   impl_->ctx->graph().remove_endpoint(detail::gid_string(impl_->reader->guid()));
+  if (detail::listener_in_progress() == impl_.get()) {
+    // Destroyed inside this reader's own listener (an in-place callback dropped the last
+    // reference): Fast DDS cannot remove a listener or delete a reader from that listener, so
+    // another thread does it once the listener has returned. `detached` keeps the listener
+    // from touching this object meanwhile; the Impl (the listener) lives until then.
+    std::thread([impl = std::shared_ptr<Impl>(std::move(impl_))] {
+      impl->reader->set_listener(nullptr);
+      impl->ctx->dds_subscriber()->delete_datareader(impl->reader);
+      impl->ctx->release_topic(impl->topic);
+    }).detach();
+    return;
+  }
   impl_->reader->set_listener(nullptr);
   impl_->ctx->dds_subscriber()->delete_datareader(impl_->reader);
   impl_->ctx->release_topic(impl_->topic);
 }
 
+// Lock order: Fast DDS calls on_data_available holding the reader's own mutex, and the listener
+// then takes drain_mutex. So no other thread may call into the reader (take, set_listener)
+// while it holds drain_mutex: attach() once drained under drain_mutex, and a listener delivering
+// a transient-local sample at that moment (intra-process, from another context's writer thread)
+// deadlocked with it; that was the sporadic hang of the two-context tests (LargeMessages,
+// Graph) on a loaded machine, seen in gdb as attach() in take() and the writer's thread in
+// on_data_available.
 void SubscriptionBase::attach() {
   {
     std::lock_guard<std::mutex> lock(impl_->drain_mutex);
     impl_->detached = false;
   }
   if (impl_->options.on_listener_thread) {
-    std::lock_guard<std::mutex> lock(impl_->drain_mutex);
-    drain();  // what arrived before attach()
+    // What arrived before attach(), outside drain_mutex (see above); a listener may deliver at
+    // the same time, which listener-thread callbacks must allow (they are thread-safe).
+    drain();
   } else {
     impl_->ctx->wake().notify();
   }
 }
 
 void SubscriptionBase::detach() {
-  std::lock_guard<std::mutex> lock(impl_->drain_mutex);
-  impl_->detached = true;
-  impl_->reader->set_listener(nullptr);
+  {
+    // Waits for a listener-thread delivery in progress; later ones see `detached`.
+    std::lock_guard<std::mutex> lock(impl_->drain_mutex);
+    impl_->detached = true;
+  }
+  // Not under drain_mutex (lock order above), and not from inside this reader's own listener
+  // (see ~SubscriptionBase).
+  if (detail::listener_in_progress() != impl_.get()) impl_->reader->set_listener(nullptr);
 }
 
 const std::string& SubscriptionBase::dds_topic_name() const { return impl_->dds_name; }

@@ -17,6 +17,7 @@
 
 #include "afford_runtime/executor.hpp"
 #include "afford_runtime/node.hpp"
+#include "test_watchdog.hpp"
 
 AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
 AFFORD_RUNTIME_SERVICE(std_srvs, Trigger)

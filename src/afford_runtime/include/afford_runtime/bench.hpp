@@ -15,13 +15,14 @@ struct Options {
   int small_round_trips = 2000;
   int image_round_trips = 200;
   int window = 8;          // messages in flight for the throughput runs
+  int rounds = 20;         // the layers take turns this many times; samples are pooled
   int domain_id = -1;      // -1: $ROS_DOMAIN_ID
   bool progress = true;
 };
 
 struct Row {
   std::string message;  // "100 B" or "640x480 RGB-D"
-  std::string layer;    // "plain Fast DDS", "afford_runtime, executor", "afford_runtime, listener thread"
+  std::string layer;    // "plain Fast DDS", "afford_runtime (default: executor)", "afford_runtime, listener thread"
   double median_us = 0, p99_us = 0;  // one-way latency (round trip / 2)
   double msgs_per_s = 0, mb_per_s = 0;
 };

@@ -3,6 +3,13 @@
 // MutuallyExclusive group runs one callback at a time, a Reentrant group any number).
 // spin() returns after cancel() or context shutdown (SIGINT/SIGTERM), once callbacks in flight
 // have finished.
+//
+// Threading contract (README, "Threads"): while spin() runs, a subscription's callback runs in
+// place on the Fast DDS thread that received the sample when one of the executor's callback
+// slots (threads) and the subscription's MutuallyExclusive group are free; otherwise the sample
+// waits for an executor thread. Either way at most thread_count() callbacks of this executor run
+// at once and a MutuallyExclusive group runs one at a time. spin_some/spin_once/spin_until run
+// everything on the calling thread(s).
 #pragma once
 
 #include <atomic>
@@ -18,6 +25,9 @@ namespace afford::runtime {
 class Context;
 class Node;
 class Waitable;
+namespace detail {
+class DispatchGate;
+}
 
 class Executor {
  public:
@@ -47,8 +57,10 @@ class Executor {
 
  private:
   std::vector<std::shared_ptr<Waitable>> collect();
-  // Runs at most one job of each ready waitable; true if anything ran.
-  bool run_ready(bool just_one);
+  // Runs at most one job of each ready waitable; true if anything ran. `*blocked`: stopped
+  // because in-place deliveries held every callback slot (the caller is a registered waiter).
+  bool run_ready(bool just_one, bool* blocked = nullptr);
+  void wait_for_work(uint64_t generation, bool blocked, std::chrono::steady_clock::time_point cap);
   std::chrono::steady_clock::time_point next_wake(std::chrono::steady_clock::time_point cap);
   void worker(const std::function<bool()>& done, std::chrono::steady_clock::time_point until);
 
@@ -58,6 +70,7 @@ class Executor {
   std::vector<std::weak_ptr<Node>> nodes_;
   std::atomic<bool> cancelled_{false};
   std::atomic<int> spinning_{0};
+  std::shared_ptr<detail::DispatchGate> gate_;
 };
 
 class SingleThreadedExecutor : public Executor {

@@ -26,6 +26,11 @@ struct SubscriptionOptions {
   // Run the callback on Fast DDS's listener thread as samples arrive, without an executor
   // (graph bookkeeping, command-line tools). The callback must be quick and thread-safe.
   bool on_listener_thread = false;
+  // Never run the callback in place on the Fast DDS thread that received the sample, always on
+  // an executor thread (executor.hpp): for a callback that blocks on DDS traffic, such as a
+  // blocking Client::call() or a KEEP_ALL writer waiting for acknowledgements, which would
+  // otherwise stall the very thread that receives the reply.
+  bool executor_thread_only = false;
 };
 
 class SubscriptionBase : public Waitable {
@@ -49,9 +54,8 @@ class SubscriptionBase : public Waitable {
   // Stops listener-thread delivery; derived classes call it first thing in their destructor.
   void detach();
   friend struct SubscriptionImplAccess;
-  // Listener-thread delivery: take and call back in place. No job owns a reference to the
-  // subscription here, so its last reference is never dropped inside the DDS callback (which
-  // would destroy the reader from its own listener and deadlock on detach()).
+  // Takes every sample there is and calls back in place (listener-thread delivery, and the
+  // executor's in-place delivery, which holds a reference for the duration: see pubsub.cpp).
   void drain() { deliver_in_place(); }
   virtual void deliver_in_place() = 0;
 
@@ -88,7 +92,7 @@ class Subscription : public SubscriptionBase {
   void deliver_in_place() override {
     T msg;
     MessageInfo info;
-    while (take_raw(&msg, &info)) {
+    while (take_raw(&msg, &info, false)) {
       cb_(msg, info);
       msg = T();
     }

@@ -9,6 +9,10 @@
 
 namespace afford::runtime {
 
+namespace detail {
+class DispatchGate;  // dispatch.hpp (internal)
+}
+
 // rclcpp's callback groups: callbacks of a MutuallyExclusive group never run at the same time;
 // those of a Reentrant group may run in parallel (in a multi-threaded executor).
 class CallbackGroup {
@@ -39,8 +43,25 @@ class Waitable : public std::enable_shared_from_this<Waitable> {
   }
   CallbackGroup& group() const { return *group_; }
 
+  // The executor spinning this waitable (set when it collects it, cleared by remove_node()):
+  // lets a subscription run its callback in place on the middleware thread (dispatch.hpp).
+  void set_dispatch_gate(const std::shared_ptr<detail::DispatchGate>& gate) {
+    std::lock_guard<std::mutex> lock(gate_mutex_);
+    if (gate_ != gate) gate_ = gate;
+  }
+  void clear_dispatch_gate(const detail::DispatchGate* gate) {
+    std::lock_guard<std::mutex> lock(gate_mutex_);
+    if (gate_.get() == gate) gate_.reset();
+  }
+  std::shared_ptr<detail::DispatchGate> dispatch_gate() const {
+    std::lock_guard<std::mutex> lock(gate_mutex_);
+    return gate_;
+  }
+
  private:
   std::shared_ptr<CallbackGroup> group_;
+  mutable std::mutex gate_mutex_;
+  std::shared_ptr<detail::DispatchGate> gate_;
 };
 
 }  // namespace afford::runtime

@@ -20,6 +20,7 @@ void add_bench_runtime(CLI::App& root) {
   cmd->add_option("--small", o.small_round_trips, "Round trips of the 100-byte message")->check(CLI::PositiveNumber);
   cmd->add_option("--images", o.image_round_trips, "Round trips of the image")->check(CLI::PositiveNumber);
   cmd->add_option("--window", o.window, "Messages in flight in the throughput runs")->check(CLI::Range(1, 15));
+  cmd->add_option("--rounds", o.rounds, "The layers take turns this many times (samples pooled)")->check(CLI::PositiveNumber);
   cmd->add_option("--domain", o.domain_id, "DDS domain (default: $ROS_DOMAIN_ID)");
   cmd->callback([] {
     try {
