@@ -110,11 +110,21 @@ std::vector<std::string> Node::writer_gids() const {
 }
 
 void Node::on_entity_created(const std::string& gid, bool writer) {
+  if (writer) {
+    on_entities_created({}, {gid});
+  } else {
+    on_entities_created({gid}, {});
+  }
+}
+
+void Node::on_entities_created(const std::vector<std::string>& readers,
+                               const std::vector<std::string>& writers) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    (writer ? writer_gids_ : reader_gids_).push_back(gid);
+    reader_gids_.insert(reader_gids_.end(), readers.begin(), readers.end());
+    writer_gids_.insert(writer_gids_.end(), writers.begin(), writers.end());
   }
-  announcer_->publish();
+  if (announcer_) announcer_->publish();
 }
 
 QoS Node::qos_with_overrides(const std::string& fq_topic, const std::string& kind, QoS qos) {

@@ -68,19 +68,18 @@ struct Endpoints {
       close();
       throw std::runtime_error("cannot create the DDS endpoints of service '" + fq_name + "'");
     }
-    auto ep = [&](dds::DataWriter* w, dds::DataReader* r) {
+    auto ep = [&](const dds::TopicDescription& t, const GUID_t& g, bool is_writer) {
       EndpointInfo e;
-      e.dds_topic = w ? w->get_topic()->get_name() : r->get_topicdescription()->get_name();
-      e.dds_type = w ? w->get_topic()->get_type_name() : r->get_topicdescription()->get_type_name();
-      const GUID_t& g = w ? w->guid() : r->guid();
+      e.dds_topic = t.get_name();
+      e.dds_type = t.get_type_name();
       e.gid = detail::gid_string(g);
       e.participant_gid = detail::participant_gid_string(g.guidPrefix);
-      e.is_writer = w != nullptr;
+      e.is_writer = is_writer;
       e.local = true;
       return e;
     };
-    ctx->graph().add_endpoint(ep(writer, nullptr));
-    ctx->graph().add_endpoint(ep(nullptr, reader));
+    ctx->graph().add_endpoint(ep(*writer->get_topic(), writer->guid(), true));
+    ctx->graph().add_endpoint(ep(*reader->get_topicdescription(), reader->guid(), false));
   }
 
   void close() {
@@ -181,6 +180,9 @@ ServiceBase::ServiceBase(std::shared_ptr<Context> ctx, const std::string& fq_nam
 
 ServiceBase::~ServiceBase() { impl_->ep.close(); }
 
+std::string ServiceBase::request_reader_gid() const { return detail::gid_string(impl_->ep.reader->guid()); }
+std::string ServiceBase::reply_writer_gid() const { return detail::gid_string(impl_->ep.writer->guid()); }
+
 uint64_t ServiceBase::dropped_count() const { return impl_->dropped.load(); }
 
 bool ServiceBase::take_request(void* request, RequestId* id) {
@@ -252,6 +254,9 @@ void ClientBase::stop() {
   impl_->stopped = true;
   if (impl_->ep.reader) impl_->ep.reader->set_listener(nullptr);
 }
+
+std::string ClientBase::request_writer_gid() const { return detail::gid_string(impl_->ep.writer->guid()); }
+std::string ClientBase::reply_reader_gid() const { return detail::gid_string(impl_->ep.reader->guid()); }
 
 bool ClientBase::service_is_ready() const {
   dds::PublicationMatchedStatus ps;

@@ -3,7 +3,10 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <condition_variable>
 #include <cstdio>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -16,21 +19,10 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <std_msgs/msg/Bool.h>
-#include <std_msgs/msg/BoolPubSubTypes.h>
-#include <std_msgs/msg/Header.h>
-#include <std_msgs/msg/HeaderPubSubTypes.h>
-#include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
-#include <std_srvs/srv/Trigger.h>
-#include <std_srvs/srv/TriggerPubSubTypes.h>
 
 #include "afford_runtime/node.hpp"
 #include "afford_runtime/ros_types.hpp"
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-AFFORD_RUNTIME_SERVICE(std_srvs, Trigger)
+#include "idl_codec.hpp"
 
 namespace afford::runtime::tools {
 namespace dds = eprosima::fastdds::dds;
@@ -126,8 +118,8 @@ NodeDetails node_info(Session& s, const std::string& fq_node) {
     (e.is_writer ? d.publishers : d.subscribers)
         .emplace_back(ros_name_from_dds(e.dds_topic), ros_type_from_dds(e.dds_type));
   }
-  // Services are matched by name: rmw_fastrtps's nodes do not list service endpoints per node
-  // in every distribution, and ours do not yet either.
+  // Services are matched by name: a stock ROS 2 node lists its service endpoints in
+  // ros_discovery_info (ours do too), but names work for both and for older announcers.
   for (const auto& [name, types] : s.ctx->graph().service_names_and_types()) {
     if (name.rfind(fq_node + "/", 0) == 0) d.services.emplace_back(name, types.empty() ? "" : types[0]);
   }
@@ -147,14 +139,23 @@ class RawType : public dds::TopicDataType {
     auto_fill_type_information(false);
     auto_fill_type_object(false);
   }
-  bool serialize(void*, eprosima::fastrtps::rtps::SerializedPayload_t*) override { return false; }
+  // The sample is the CDR bytes with their encapsulation header, written as they are.
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* p) override {
+    const auto& in = *static_cast<const std::vector<uint8_t>*>(data);
+    if (in.size() < 4 || in.size() > p->max_size) return false;
+    std::copy(in.begin(), in.end(), p->data);
+    p->length = static_cast<uint32_t>(in.size());
+    p->encapsulation = in[1] == 0x01 ? CDR_LE : CDR_BE;
+    return true;
+  }
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* p, void* data) override {
     auto& out = *static_cast<std::vector<uint8_t>*>(data);
     out.assign(p->data, p->data + p->length);
     return true;
   }
-  std::function<uint32_t()> getSerializedSizeProvider(void*) override {
-    return [] { return 0u; };
+  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
+    const auto size = static_cast<uint32_t>(static_cast<std::vector<uint8_t>*>(data)->size());
+    return [size] { return size; };
   }
   void* createData() override { return new std::vector<uint8_t>(); }
   void deleteData(void* d) override { delete static_cast<std::vector<uint8_t>*>(d); }
@@ -222,50 +223,130 @@ RawSubscription::~RawSubscription() {
 
 namespace {
 
-template <class T, class PubSub>
-bool decode(const std::vector<uint8_t>& cdr, T& out) {
-  eprosima::fastrtps::rtps::SerializedPayload_t p(static_cast<uint32_t>(cdr.size()));
-  std::copy(cdr.begin(), cdr.end(), p.data);
-  p.length = static_cast<uint32_t>(cdr.size());
-  PubSub ps;
-  try {
-    return ps.deserialize(&p, &out);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 std::string quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
 
+// "pkg/msg/Name" -> "pkg::msg::dds_::Name_" (rmw's DDS type names).
+std::string dds_type_name(const std::string& ros_type) {
+  const size_t a = ros_type.find('/'), b = ros_type.rfind('/');
+  return ros_type.substr(0, a) + "::" + ros_type.substr(a + 1, b - a - 1) + "::dds_::" +
+         ros_type.substr(b + 1) + "_";
+}
+
+// "pkg/<sub>/Name" with the expected sub-folder, else an error naming the argument.
+void check_type_name(const std::string& ros_type, const std::string& sub, const std::string& example) {
+  const size_t a = ros_type.find('/'), b = ros_type.rfind('/');
+  if (a == std::string::npos || a == b || a == 0 || b + 1 == ros_type.size() ||
+      ros_type.substr(a + 1, b - a - 1) != sub) {
+    throw std::runtime_error("'" + ros_type + "' is not a " + (sub == "msg" ? "message" : "service") +
+                             " type name like " + example);
+  }
+}
+
+YAML::Node parse_yaml(const std::string& yaml, const std::string& what) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml.empty() ? "{}" : yaml);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(what + " '" + yaml + "' is not YAML: " + e.what());
+  }
+  if (!doc.IsMap() && !doc.IsNull()) {
+    throw std::runtime_error(what + " '" + yaml + "' must be a map like \"{field: value}\"");
+  }
+  return doc;
+}
+
+// YAML for one type, with the type named in any error.
+std::vector<uint8_t> encode(const std::string& ros_type, const std::string& yaml, const std::string& what) {
+  auto& reg = idl::Registry::from_environment();
+  const idl::Struct& type = reg.get(ros_type);
+  try {
+    return idl::from_yaml(reg, type, parse_yaml(yaml, what));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(what + " '" + yaml + "' does not fit " + ros_type + ": " + e.what());
+  }
+}
+
+TypeInfo raw_type_info(const std::string& ros_type) {
+  const std::string dds = dds_type_name(ros_type);
+  return TypeInfo{dds, ros_type, [dds] { return std::make_unique<RawType>(dds); }};
+}
+
+// The raw type must be what this participant knows the name as: a typed registration (the
+// session's own entities) would be handed byte vectors it cannot serialize.
+void register_raw(Session& s, const TypeInfo& t) {
+  auto* p = s.ctx->participant();
+  static std::mutex m;
+  static std::set<std::pair<const void*, std::string>> raw;  // (participant, type) registered raw
+  std::lock_guard<std::mutex> lock(m);
+  if (p->find_type(t.dds_name).get()) {
+    if (!raw.count({p, t.dds_name})) throw std::runtime_error("this session already uses " + t.ros_name + " with its own type");
+    return;
+  }
+  if (dds::TypeSupport(make_safe_type(t.make()).release()).register_type(p, t.dds_name) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot register type " + t.ros_name);
+  }
+  raw.insert({p, t.dds_name});
+}
+
+class RawPublisher : public PublisherBase {
+ public:
+  using PublisherBase::PublisherBase;
+  bool publish(std::vector<uint8_t>& cdr) { return write_raw(&cdr); }
+};
+
+// A client for any service type: requests and replies are CDR bytes; one call at a time.
+class RawClient : public ClientBase {
+ public:
+  RawClient(std::shared_ptr<Context> ctx, const std::string& name, const TypeInfo& req, const TypeInfo& resp)
+      : ClientBase(std::move(ctx), name, req, resp, QoS::services()) {}
+  ~RawClient() override { stop(); }
+
+  std::optional<std::vector<uint8_t>> call(std::vector<uint8_t> request, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(pending_mutex_);  // send_raw wants it held (see ClientBase)
+    reply_.reset();
+    pending_ = send_raw(&request);
+    if (pending_ < 0) throw std::runtime_error("cannot send the request to '" + service_name() + "'");
+    cv_.wait_for(lock, timeout, [&] { return reply_.has_value(); });
+    pending_ = -1;
+    return std::move(reply_);
+  }
+
+ protected:
+  void on_replies() override {
+    std::vector<uint8_t> r;
+    int64_t seq = 0;
+    while (take_reply(&r, &seq)) {
+      std::lock_guard<std::mutex> lock(pending_mutex_);
+      if (seq == pending_) {
+        reply_ = std::move(r);
+        cv_.notify_all();
+      }
+      r.clear();
+    }
+  }
+
+ private:
+  std::condition_variable cv_;
+  int64_t pending_ = -1;
+  std::optional<std::vector<uint8_t>> reply_;
+};
+
 }  // namespace
 
 std::string format_sample(const std::string& ros_type, const std::vector<uint8_t>& cdr) {
-  std::ostringstream os;
-  if (ros_type == "std_msgs/msg/String") {
-    std_msgs::msg::String m;
-    if (decode<std_msgs::msg::String, std_msgs::msg::StringPubSubType>(cdr, m)) {
-      os << "data: " << quote(m.data()) << "\n";
-      return os.str();
-    }
-  } else if (ros_type == "std_msgs/msg/Bool") {
-    std_msgs::msg::Bool m;
-    if (decode<std_msgs::msg::Bool, std_msgs::msg::BoolPubSubType>(cdr, m)) {
-      os << "data: " << (m.data() ? "true" : "false") << "\n";
-      return os.str();
-    }
-  } else if (ros_type == "std_msgs/msg/Header") {
-    std_msgs::msg::Header m;
-    if (decode<std_msgs::msg::Header, std_msgs::msg::HeaderPubSubType>(cdr, m)) {
-      os << "stamp:\n  sec: " << m.stamp().sec() << "\n  nanosec: " << m.stamp().nanosec()
-         << "\nframe_id: " << quote(m.frame_id()) << "\n";
-      return os.str();
-    }
+  std::string why;
+  try {
+    auto& reg = idl::Registry::from_environment();
+    return idl::to_yaml(reg, reg.get(ros_type), cdr);
+  } catch (const std::runtime_error& e) {
+    why = e.what();
   }
-  os << "# " << ros_type << ": " << cdr.size() << " bytes of CDR (no pretty printer for this type)\n";
+  std::ostringstream os;
+  os << "# " << ros_type << ": " << cdr.size() << " bytes of CDR, not decoded (" << why << ")\n";
   char b[4];
   for (size_t i = 0; i < cdr.size() && i < 64; ++i) {
     std::snprintf(b, sizeof b, "%02x", cdr[i]);
@@ -276,56 +357,56 @@ std::string format_sample(const std::string& ros_type, const std::vector<uint8_t
   return os.str();
 }
 
+std::vector<uint8_t> encode_message(const std::string& ros_type, const std::string& yaml) {
+  return encode(ros_type, yaml, "message");
+}
+
 int publish(Session& s, const std::string& name, const std::string& ros_type,
             const std::string& yaml, int times, double rate_hz) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(yaml.empty() ? "{}" : yaml);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("message '" + yaml + "' is not YAML: " + e.what());
+  check_type_name(ros_type, "msg", "std_msgs/msg/String");
+  std::vector<uint8_t> cdr = encode(ros_type, yaml, "message");
+  const TypeInfo t = raw_type_info(ros_type);
+  register_raw(s, t);
+  RawPublisher pub(s.ctx, s.node->resolve_name(name), t, QoS(), {});
+  const auto until = std::chrono::steady_clock::now() + 2s;
+  while (pub.subscription_count() == 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(20ms);
   }
-  if (!doc.IsMap() && !doc.IsNull()) throw std::runtime_error("message '" + yaml + "' must be a map like {data: ...}");
-  auto wait_and_send = [&](auto pub, auto msg) {
-    const auto until = std::chrono::steady_clock::now() + 2s;
-    while (pub->subscription_count() == 0 && std::chrono::steady_clock::now() < until) {
-      std::this_thread::sleep_for(20ms);
-    }
-    int sent = 0;
-    for (int i = 0; times <= 0 || i < times; ++i) {
-      if (!s.ctx->ok()) break;
-      sent += pub->publish(msg) ? 1 : 0;
-      if (times > 0 && i + 1 == times) break;
-      std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / (rate_hz > 0 ? rate_hz : 1.0)));
-    }
-    return sent;
-  };
-  try {
-    if (ros_type == "std_msgs/msg/String") {
-      std_msgs::msg::String m;
-      if (doc["data"]) m.data(doc["data"].as<std::string>());
-      return wait_and_send(s.node->create_publisher<std_msgs::msg::String>(name, QoS()), m);
-    }
-    if (ros_type == "std_msgs/msg/Bool") {
-      std_msgs::msg::Bool m;
-      if (doc["data"]) m.data(doc["data"].as<bool>());
-      return wait_and_send(s.node->create_publisher<std_msgs::msg::Bool>(name, QoS()), m);
-    }
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("message '" + yaml + "' does not fit " + ros_type + ": " + e.what());
+  int sent = 0;
+  for (int i = 0; times <= 0 || i < times; ++i) {
+    if (!s.ctx->ok()) break;
+    sent += pub.publish(cdr) ? 1 : 0;
+    if (times > 0 && i + 1 == times) break;
+    std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / (rate_hz > 0 ? rate_hz : 1.0)));
   }
-  throw std::runtime_error("publishing " + ros_type +
-                           " is not supported (supported: std_msgs/msg/String, std_msgs/msg/Bool)");
+  return sent;
+}
+
+std::string call_service(Session& s, const std::string& name, const std::string& srv_type,
+                         const std::string& yaml, std::chrono::milliseconds timeout) {
+  check_type_name(srv_type, "srv", "std_srvs/srv/Trigger");
+  const std::string req_type = srv_type + "_Request", resp_type = srv_type + "_Response";
+  std::vector<uint8_t> request = encode(req_type, yaml, "request");
+  auto& reg = idl::Registry::from_environment();
+  const idl::Struct& resp = reg.get(resp_type);  // before the call: a missing IDL fails fast
+  const TypeInfo rq = raw_type_info(req_type), rs = raw_type_info(resp_type);
+  register_raw(s, rq);
+  register_raw(s, rs);
+  RawClient client(s.ctx, s.node->resolve_name(name), rq, rs);
+  if (!client.wait_for_service(timeout)) {
+    throw std::runtime_error("service '" + client.service_name() + "' is not available");
+  }
+  auto reply = client.call(std::move(request), timeout);
+  if (!reply) throw std::runtime_error("no reply from '" + client.service_name() + "' within the timeout");
+  try {
+    return idl::to_yaml(reg, resp, *reply);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("the reply from '" + client.service_name() + "' is not a " + resp_type + ": " + e.what());
+  }
 }
 
 std::string call_trigger(Session& s, const std::string& name, std::chrono::milliseconds timeout) {
-  auto client = s.node->create_client<std_srvs::srv::Trigger>(name);
-  if (!client->wait_for_service(timeout)) {
-    throw std::runtime_error("service '" + client->service_name() + "' is not available");
-  }
-  auto r = client->call(std_srvs::srv::Trigger::Request(), timeout);
-  if (!r) throw std::runtime_error("no reply from '" + client->service_name() + "' within the timeout");
-  return std::string("success: ") + (r->success() ? "true" : "false") + "\nmessage: " +
-         quote(r->message()) + "\n";
+  return call_service(s, name, "std_srvs/srv/Trigger", "", timeout);
 }
 
 namespace {

@@ -1,6 +1,8 @@
 // Publish/subscribe between real participants: every ROS 2 QoS profile, incompatible QoS
 // reported on both sides, deadline missed reported, transient-local late joiners, a 640x480
-// RGB-D-sized image, parameter QoS overrides.
+// RGB-D-sized image, parameter QoS overrides, the graph (services' endpoints announced as rmw_fastrtps does).
+#include <algorithm>
+
 #include <sensor_msgs/msg/Image.h>
 #include <sensor_msgs/msg/ImagePubSubTypes.h>
 
@@ -214,4 +216,18 @@ TEST(Graph, SeesRemoteTopicsTypesAndNodes) {
     return s.count("/gr/graph_talker/get_parameters") &&
            s["/gr/graph_talker/get_parameters"][0] == "rcl_interfaces/srv/GetParameters";
   }));
+  // As rmw_fastrtps announces them: a service's request reader and reply writer are among its
+  // node's readers and writers in ros_discovery_info.
+  auto announced = [&](const std::string& dds_topic, bool writer) {
+    for (const auto& n : ctx_b->graph().nodes()) {
+      if (n.fully_qualified_name() != "/gr/graph_talker") continue;
+      const auto& gids = writer ? n.writer_gids : n.reader_gids;
+      for (const auto& e : ctx_b->graph().endpoints_of(dds_topic)) {
+        if (e.is_writer == writer && std::find(gids.begin(), gids.end(), e.gid) != gids.end()) return true;
+      }
+    }
+    return false;
+  };
+  EXPECT_TRUE(wait_until([&] { return announced("rq/gr/graph_talker/get_parametersRequest", false); }));
+  EXPECT_TRUE(wait_until([&] { return announced("rr/gr/graph_talker/get_parametersReply", true); }));
 }

@@ -1,14 +1,27 @@
 // The back end of `afford topic|service|param|node` against a live node in another participant:
 // graph listings, raw echo with YAML formatting, publishing from YAML, Trigger calls, and the
-// parameter list/get/set/dump round trip including a rejected value.
+// parameter list/get/set/dump round trip including a rejected value, and echo/pub/call of
+// types the CLI has no code for (the IDL-driven codec).
+#include <optional>
+
+#include <sensor_msgs/msg/CameraInfo.h>
+#include <sensor_msgs/msg/CameraInfoPubSubTypes.h>
+#include <sensor_msgs/msg/Image.h>
+#include <sensor_msgs/msg/ImagePubSubTypes.h>
+
 #include "afford_runtime/tools.hpp"
 #include "test_support.hpp"
+
+AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
+AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
 
 namespace {
 constexpr int kDomain = 68;
+// The CLI finds IDL files through the environment; here, the source tree's interfaces/.
+const bool kIdlPath = [] { return setenv("AFFORD_IDL_PATH", AFFORD_INTERFACES_DIR, 1) == 0; }();
 
 struct Target {
   std::shared_ptr<Context> ctx = make_context(kDomain);
@@ -104,4 +117,72 @@ TEST(Tools, GraphParametersEchoPublishAndCall) {
   EXPECT_EQ(tools::dump_parameters(s, fqn),
             fqn + ":\n  ros__parameters:\n    camera:\n      frame: 'cam'\n    level: 7\n");
   EXPECT_THROW(tools::list_parameters(s, "/no_such_node"), std::runtime_error);
+}
+
+TEST(Tools, AnyInterfaceTypeEchoPublishAndCall) {
+  ASSERT_TRUE(kIdlPath);
+  setenv("ROS_DOMAIN_ID", std::to_string(kDomain).c_str(), 1);
+  Target t;
+  const std::string fqn = t.node->get_fully_qualified_name();
+  std::mutex m;
+  std::optional<sensor_msgs::msg::CameraInfo> info;
+  auto info_sub = t.node->create_subscription<sensor_msgs::msg::CameraInfo>(
+      "~/camera_info", QoS(), std::function<void(const sensor_msgs::msg::CameraInfo&)>([&](const sensor_msgs::msg::CameraInfo& c) {
+        std::lock_guard<std::mutex> lock(m);
+        info = c;
+      }));
+  auto image_pub = t.node->create_publisher<sensor_msgs::msg::Image>("~/image", QoS());
+  sensor_msgs::msg::Image img;
+  img.width(4);
+  img.height(2);
+  img.encoding("rgb8");
+  for (uint8_t i = 0; i < 24; ++i) img.data().push_back(i);
+  auto image_timer = t.node->create_wall_timer(20ms, [&] { image_pub->publish(img); });
+  auto s = tools::open_session(std::chrono::milliseconds(800));
+
+  // pub: YAML -> a typed subscriber of another participant gets exactly those values.
+  ASSERT_EQ(tools::publish(s, fqn + "/camera_info", "sensor_msgs/msg/CameraInfo",
+                           "{header: {frame_id: cam}, width: 640, d: [0.5], k: [1, 0, 0, 0, 2, 0, 0, 0, 1]}", 3, 20),
+            3);
+  ASSERT_TRUE(wait_until([&] {
+    std::lock_guard<std::mutex> lock(m);
+    return info.has_value();
+  }));
+  {
+    std::lock_guard<std::mutex> lock(m);
+    EXPECT_EQ(info->header().frame_id(), "cam");
+    EXPECT_EQ(info->width(), 640u);
+    EXPECT_EQ(info->d(), std::vector<double>{0.5});
+    EXPECT_EQ(info->k()[4], 2.0);
+  }
+  try {
+    tools::publish(s, fqn + "/camera_info", "sensor_msgs/msg/CameraInfo", "{widht: 640}", 1, 1);
+    ADD_FAILURE() << "a misspelt field was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'widht' is not a field"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(tools::publish(s, fqn + "/camera_info", "sensor_msgs/CameraInfo", "{}", 1, 1), std::runtime_error);
+
+  // echo: a typed publisher's Image, printed field by field.
+  std::string echoed;
+  {
+    tools::RawSubscription raw(s, fqn + "/image", [&](const std::vector<uint8_t>& cdr) {
+      std::lock_guard<std::mutex> lock(m);
+      echoed = tools::format_sample("sensor_msgs/msg/Image", cdr);
+    });
+    ASSERT_TRUE(wait_until([&] {
+      std::lock_guard<std::mutex> lock(m);
+      return !echoed.empty();
+    }));
+  }
+  EXPECT_NE(echoed.find("height: 2\nwidth: 4\nencoding: 'rgb8'\n"), std::string::npos) << echoed;
+  EXPECT_NE(echoed.find("data:\n- 0\n- 1\n- 2\n"), std::string::npos) << echoed;
+
+  // call: an rcl_interfaces service with a YAML request, the reply as YAML.
+  const std::string reply = tools::call_service(s, fqn + "/get_parameters", "rcl_interfaces/srv/GetParameters",
+                                                "{names: [level]}", 3000ms);
+  EXPECT_NE(reply.find("values:\n- type: 2\n"), std::string::npos) << reply;
+  EXPECT_NE(reply.find("  integer_value: 3\n"), std::string::npos) << reply;
+  EXPECT_THROW(tools::call_service(s, fqn + "/get_parameters", "rcl_interfaces/srv/GetParameters", "{name: x}", 1000ms),
+               std::runtime_error);
 }

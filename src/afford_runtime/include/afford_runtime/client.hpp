@@ -32,6 +32,9 @@ class ClientBase {
   // A server's request reader and reply writer are both matched.
   bool service_is_ready() const;
   bool wait_for_service(std::chrono::nanoseconds timeout) const;
+  // GUIDs of the request writer and the reply reader (for ros_discovery_info, as rmw_fastrtps).
+  std::string request_writer_gid() const;
+  std::string reply_reader_gid() const;
 
  protected:
   // Writes the request; returns its sequence number, or -1 when the write failed. Called with

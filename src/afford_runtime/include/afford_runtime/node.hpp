@@ -96,13 +96,17 @@ class Node : public std::enable_shared_from_this<Node> {
     auto s = std::make_shared<Service<Srv>>(ctx_, resolve_name(name), std::move(cb), qos,
                                             group ? group : default_group_);
     add_waitable(s);
+    // rmw_fastrtps announces a service's request reader and reply writer as the node's own.
+    on_entities_created({s->request_reader_gid()}, {s->reply_writer_gid()});
     return s;
   }
 
   template <class Srv>
   std::shared_ptr<Client<Srv>> create_client(const std::string& name,
                                              const QoS& qos = QoS::services()) {
-    return std::make_shared<Client<Srv>>(ctx_, resolve_name(name), qos);
+    auto c = std::make_shared<Client<Srv>>(ctx_, resolve_name(name), qos);
+    on_entities_created({c->reply_reader_gid()}, {c->request_writer_gid()});
+    return c;
   }
 
   std::shared_ptr<CallbackGroup> create_callback_group(CallbackGroup::Type type);
@@ -141,6 +145,8 @@ class Node : public std::enable_shared_from_this<Node> {
  protected:
   // Called for each reader/writer this node creates (graph announcement).
   void on_entity_created(const std::string& gid, bool writer);
+  // Several at once, announced once (a service's or client's pair).
+  void on_entities_created(const std::vector<std::string>& readers, const std::vector<std::string>& writers);
 
  private:
   template <class T>

@@ -30,6 +30,10 @@ class ServiceBase : public Waitable {
   ~ServiceBase() override;
   const std::string& service_name() const { return name_; }
   uint64_t dropped_count() const;  // malformed requests
+  // GUIDs (32 hex digits) of the request reader and the reply writer, which rmw_fastrtps lists
+  // among the node's readers and writers in ros_discovery_info.
+  std::string request_reader_gid() const;
+  std::string reply_writer_gid() const;
 
  protected:
   bool take_request(void* request, RequestId* id);

@@ -63,16 +63,28 @@ class RawSubscription {
   std::string ros_type_;
 };
 
-// YAML text for the types the CLI knows (std_msgs String/Bool/Header, builtin_interfaces Time);
-// for others a size and hex dump of the CDR bytes.
+// Any type of the interface packages, generically: the type's IDL (installed as
+// share/<pkg>/<msg|srv>/<Name>.idl; AFFORD_IDL_PATH adds folders laid out <pkg>/msg/<Name>.idl)
+// drives a CDR codec (idl_codec.hpp), so no type needs code of its own.
+
+// The sample as ROS 2-style YAML; a size and hex dump, with the reason, when the type's IDL
+// cannot be found or the bytes do not fit it.
 std::string format_sample(const std::string& ros_type, const std::vector<uint8_t>& cdr);
 
-// Publishes `yaml` ("{data: hello}") as `ros_type` (std_msgs/msg/String or std_msgs/msg/Bool)
-// `times` times at `rate_hz`, after waiting up to 2 s for a subscriber. Returns how many were sent.
+// The CDR bytes of `yaml` ("{data: hello}"; absent fields are zero) as `ros_type`; throws
+// std::runtime_error naming the field and the problem.
+std::vector<uint8_t> encode_message(const std::string& ros_type, const std::string& yaml);
+
+// Publishes `yaml` as `ros_type` (e.g. geometry_msgs/msg/Pose) `times` times at `rate_hz`, after
+// waiting up to 2 s for a subscriber. Returns how many were sent.
 int publish(Session& s, const std::string& name, const std::string& ros_type,
             const std::string& yaml, int times, double rate_hz);
 
-// Calls a std_srvs/srv/Trigger service; returns "success: true\nmessage: ..." or throws.
+// Calls service `name` of type `srv_type` (e.g. rcl_interfaces/srv/GetParameters) with the
+// request `yaml`; returns the reply as YAML or throws (no server, no reply, bad request).
+std::string call_service(Session& s, const std::string& name, const std::string& srv_type,
+                         const std::string& yaml, std::chrono::milliseconds timeout);
+// call_service for std_srvs/srv/Trigger (kept for existing callers).
 std::string call_trigger(Session& s, const std::string& name, std::chrono::milliseconds timeout);
 
 // Parameters of a remote node through its rcl_interfaces services.

@@ -4,28 +4,27 @@
 #include <afford_runtime/tools.hpp>
 
 #include "verb_registry.hpp"
+#include "verbs/guarded.hpp"
 
 namespace {
 
 namespace rt = afford::runtime::tools;
-using afford::cli::ExitError;
+using afford::cli::guarded;
 
 void add_node(CLI::App& root) {
   auto* node = root.add_subcommand("node", "List nodes of the ROS graph and what they use");
   node->require_subcommand(1);
   node->add_subcommand("list", "List the nodes (afford and ROS 2 alike)")->callback([] {
-    try {
+    guarded([] {
       auto s = rt::open_session();
       for (const auto& n : rt::nodes(s)) std::cout << n.fully_qualified_name() << "\n";
-    } catch (const std::exception& e) {
-      throw ExitError{1, e.what()};
-    }
+    });
   });
   auto* info = node->add_subcommand("info", "Publishers, subscribers and services of one node");
   static std::string name;
   info->add_option("node", name, "Node, e.g. /camera")->required();
   info->callback([] {
-    try {
+    guarded([] {
       auto s = rt::open_session();
       const auto d = rt::node_info(s, name.empty() || name[0] != '/' ? "/" + name : name);
       auto print = [](const char* title, const auto& list) {
@@ -36,9 +35,7 @@ void add_node(CLI::App& root) {
       print("Subscribers", d.subscribers);
       print("Publishers", d.publishers);
       print("Service Servers", d.services);
-    } catch (const std::exception& e) {
-      throw ExitError{1, e.what()};
-    }
+    });
   });
 }
 

@@ -5,24 +5,15 @@
 #include <afford_runtime/tools.hpp>
 
 #include "verb_registry.hpp"
+#include "verbs/guarded.hpp"
 
 namespace {
 
 namespace rt = afford::runtime::tools;
 using afford::cli::ExitError;
+using afford::cli::guarded;
 
 std::string fq(const std::string& node) { return node.empty() || node[0] != '/' ? "/" + node : node; }
-
-template <class F>
-void guarded(F&& f) {
-  try {
-    f();
-  } catch (const ExitError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ExitError{1, e.what()};
-  }
-}
 
 void add_param(CLI::App& root) {
   auto* param = root.add_subcommand("param", "Read and change the parameters of a running node");

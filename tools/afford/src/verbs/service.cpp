@@ -4,11 +4,12 @@
 #include <afford_runtime/tools.hpp>
 
 #include "verb_registry.hpp"
+#include "verbs/guarded.hpp"
 
 namespace {
 
 namespace rt = afford::runtime::tools;
-using afford::cli::ExitError;
+using afford::cli::guarded;
 
 void add_service(CLI::App& root) {
   auto* service = root.add_subcommand("service", "List and call services of the ROS graph");
@@ -18,35 +19,29 @@ void add_service(CLI::App& root) {
   static bool show_types = false;
   list->add_flag("-t,--show-types", show_types, "Also print each service's type");
   list->callback([] {
-    try {
+    guarded([] {
       auto s = rt::open_session();
       for (const auto& [name, types] : rt::services(s)) {
         std::cout << name;
         if (show_types && !types.empty()) std::cout << " [" << types[0] << "]";
         std::cout << "\n";
       }
-    } catch (const std::exception& e) {
-      throw ExitError{1, e.what()};
-    }
+    });
   });
 
-  auto* call = service->add_subcommand("call", "Call a service and print the reply (std_srvs/srv/Trigger)");
+  auto* call = service->add_subcommand(
+      "call", "Call a service of any interface type with a YAML request and print the reply");
   static std::string name, type, values;
   static double timeout = 5;
   call->add_option("service", name, "Service name, e.g. /camera/calibrate")->required();
-  call->add_option("type", type, "Service type: std_srvs/srv/Trigger")->required();
-  call->add_option("values", values, "Request as YAML (Trigger has no fields)");
-  call->add_option("--timeout", timeout, "Seconds to wait for the server and for the reply");
+  call->add_option("type", type, "Service type, e.g. std_srvs/srv/Trigger or rcl_interfaces/srv/GetParameters")->required();
+  call->add_option("values", values, "Request as YAML, e.g. \"{names: [rate]}\" (absent fields are zero)");
+  call->add_option("--timeout", timeout, "Seconds to wait for the server and for the reply")->check(CLI::PositiveNumber);
   call->callback([] {
-    if (type != "std_srvs/srv/Trigger") {
-      throw ExitError{2, "calling " + type + " is not supported (supported: std_srvs/srv/Trigger)"};
-    }
-    try {
+    guarded([] {
       auto s = rt::open_session(std::chrono::milliseconds(300));
-      std::cout << rt::call_trigger(s, name, std::chrono::milliseconds(static_cast<int>(timeout * 1000)));
-    } catch (const std::exception& e) {
-      throw ExitError{1, e.what()};
-    }
+      std::cout << rt::call_service(s, name, type, values, std::chrono::milliseconds(static_cast<int>(timeout * 1000)));
+    });
   });
 }
 

@@ -9,22 +9,13 @@
 #include <afford_runtime/tools.hpp>
 
 #include "verb_registry.hpp"
+#include "verbs/guarded.hpp"
 
 namespace {
 
 namespace rt = afford::runtime::tools;
 using afford::cli::ExitError;
-
-template <class F>
-void guarded(F&& f) {
-  try {
-    f();
-  } catch (const ExitError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ExitError{1, e.what()};
-  }
-}
+using afford::cli::guarded;
 
 void add_topic(CLI::App& root) {
   auto* topic = root.add_subcommand(
@@ -74,8 +65,8 @@ void add_topic(CLI::App& root) {
     });
   });
 
-  auto* echo = topic->add_subcommand("echo", "Print the messages published on a topic (YAML for "
-                                             "known types, a hex dump otherwise)");
+  auto* echo = topic->add_subcommand("echo", "Print the messages published on a topic as YAML "
+                                             "(any type with an installed IDL)");
   static std::string echo_name;
   static int echo_count = 0;
   static double echo_timeout = 0;
@@ -142,13 +133,13 @@ void add_topic(CLI::App& root) {
     });
   });
 
-  auto* pub = topic->add_subcommand("pub", "Publish a message (std_msgs/msg/String or Bool) given as YAML");
+  auto* pub = topic->add_subcommand("pub", "Publish a message of any interface type given as YAML");
   static std::string pub_name, pub_type, pub_yaml;
   static int pub_times = 1;
   static double pub_rate = 1;
   pub->add_option("topic", pub_name, "Topic name")->required();
   pub->add_option("type", pub_type, "Message type, e.g. std_msgs/msg/String")->required();
-  pub->add_option("values", pub_yaml, "The message as YAML, e.g. \"{data: hello}\"");
+  pub->add_option("values", pub_yaml, "The message as YAML, e.g. \"{data: hello}\" (absent fields are zero)");
   pub->add_option("-t,--times", pub_times, "How many to send (0: until Ctrl-C)");
   pub->add_option("-r,--rate", pub_rate, "Messages per second");
   pub->callback([] {
