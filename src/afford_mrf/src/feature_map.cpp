@@ -21,55 +21,62 @@ constexpr int K2 = dataset::kNumSubActivities;
 // sorting pairs here. The result comes out sorted, exact zeros dropped.
 class Accumulator {
  public:
-  explicit Accumulator(int dimension) {
-    if (static_cast<int>(sum_.size()) < dimension) {
-      sum_.assign(dimension, 0.0);
-      seen_.assign(dimension, 0);
+  explicit Accumulator(int dimension) : b_(buffers()) {
+    if (static_cast<int>(b_.sum.size()) < dimension) {
+      b_.sum.assign(dimension, 0.0);
+      b_.seen.assign(dimension, 0);
     }
     dimension_ = dimension;
-    touched_.clear();
+    b_.touched.clear();
   }
   void add(int i, double x) {
-    if (!seen_[i]) {
-      seen_[i] = 1;
-      touched_.push_back(i);
+    if (!b_.seen[i]) {
+      b_.seen[i] = 1;
+      b_.touched.push_back(i);
     }
-    sum_[i] += x;
+    b_.sum[i] += x;
   }
   SparseVector take() {
+    auto& touched = b_.touched;
     // Few indices: sort them; many: a scan of the flags is cheaper and already in order.
-    if (touched_.size() * 16 < static_cast<std::size_t>(dimension_)) {
-      std::sort(touched_.begin(), touched_.end());
+    if (touched.size() * 16 < static_cast<std::size_t>(dimension_)) {
+      std::sort(touched.begin(), touched.end());
     } else {
-      touched_.clear();
+      touched.clear();
       for (int i = 0; i < dimension_; ++i)
-        if (seen_[i]) touched_.push_back(i);
+        if (b_.seen[i]) touched.push_back(i);
     }
     SparseVector v;
-    v.index.reserve(touched_.size());
-    v.value.reserve(touched_.size());
-    for (int i : touched_) {
-      if (sum_[i] != 0.0) {
+    v.index.reserve(touched.size());
+    v.value.reserve(touched.size());
+    for (int i : touched) {
+      if (b_.sum[i] != 0.0) {
         v.index.push_back(i);
-        v.value.push_back(sum_[i]);
+        v.value.push_back(b_.sum[i]);
       }
-      sum_[i] = 0.0;
-      seen_[i] = 0;
+      b_.sum[i] = 0.0;
+      b_.seen[i] = 0;
     }
-    touched_.clear();
+    touched.clear();
     return v;
   }
 
  private:
-  // One buffer per thread, reused across calls: the learner calls psi in parallel.
-  static thread_local std::vector<double> sum_;
-  static thread_local std::vector<char> seen_;
-  static thread_local std::vector<int> touched_;
+  // One buffer per thread, reused across calls: the learner calls psi in parallel. Looked up
+  // once per Accumulator: a thread_local access from a shared library costs a __tls_get_addr
+  // call, which add() used to make for every contribution.
+  struct Buffers {
+    std::vector<double> sum;
+    std::vector<char> seen;
+    std::vector<int> touched;
+  };
+  static Buffers& buffers() {
+    static thread_local Buffers b;
+    return b;
+  }
+  Buffers& b_;
   int dimension_ = 0;
 };
-thread_local std::vector<double> Accumulator::sum_;
-thread_local std::vector<char> Accumulator::seen_;
-thread_local std::vector<int> Accumulator::touched_;
 }  // namespace
 
 double SparseVector::dot(const std::vector<double>& w) const {

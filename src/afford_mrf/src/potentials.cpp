@@ -3,17 +3,26 @@
 #include <stdexcept>
 #include <string>
 
+#include "afford_dataset/labels.hpp"
 #include "afford_mrf/loss.hpp"
 #include "blocks.hpp"
 
 namespace afford::mrf {
 
-Potentials build_potentials(const dataset::Video& v, const FeatureMap& fm,
-                            const std::vector<double>& w) {
+namespace {
+
+void check_weights(const FeatureMap& fm, const std::vector<double>& w) {
   if (static_cast<int>(w.size()) != fm.dimension())
     throw std::invalid_argument("weights have " + std::to_string(w.size()) +
                                 " entries, the feature map (" + fm.options().name() + ") " +
                                 std::to_string(fm.dimension()));
+}
+
+}  // namespace
+
+Potentials build_potentials(const dataset::Video& v, const FeatureMap& fm,
+                            const std::vector<double>& w) {
+  check_weights(fm, w);
   detail::check_video(v, fm.layout());
   Potentials p;
   p.graph = build_graph(v, fm.options());
@@ -45,6 +54,68 @@ Potentials build_potentials(const dataset::Video& v, const FeatureMap& fm,
           for (auto f : *terms[k].bits) s += wl[f];
           tab[la * kb + lb] += s;
         }
+  }
+  return p;
+}
+
+TransposedWeights::TransposedWeights(const FeatureMap& fm, std::vector<double> w)
+    : fm_(fm), w_(std::move(w)) {
+  check_weights(fm, w_);
+  t_.assign(w_.size(), 0.0);
+  const auto& o = fm.offsets();
+  const auto& L = fm.layout();
+  constexpr int K1 = dataset::kNumAffordances, K2 = dataset::kNumSubActivities;
+  // (offset, label combinations, features) of every block: w[base + c*F + f] -> t[base + f*P + c]
+  const int blocks[6][3] = {{o.object_node, K1, L.object_node},
+                            {o.sub_activity_node, K2, L.sub_activity_node},
+                            {o.object_object, K1 * K1, L.object_object},
+                            {o.object_sub_activity, K1 * K2, L.object_sub_activity},
+                            {o.temporal_object, K1 * K1, L.temporal_object},
+                            {o.temporal_sub_activity, K2 * K2, L.temporal_sub_activity}};
+  for (const auto& [base, P, F] : blocks) {
+    if (base < 0) continue;
+    for (int c = 0; c < P; ++c)
+      for (int f = 0; f < F; ++f) t_[base + f * P + c] = w_[base + c * F + f];
+  }
+}
+
+Potentials build_potentials(const dataset::Video& v, const TransposedWeights& tw) {
+  const FeatureMap& fm = tw.feature_map();
+  detail::check_video(v, fm.layout());
+  Potentials p;
+  p.graph = build_graph(v, fm.options());
+  const Graph& g = p.graph;
+  const double* t = tw.transposed().data();
+  p.unary.resize(g.nodes.size());
+  for (int u = 0; u < static_cast<int>(g.nodes.size()); ++u) {
+    const auto term = detail::node_term(v, g, fm.offsets(), fm.layout(), u);
+    const int P = g.nodes[u].num_labels;
+    auto& row = p.unary[u];
+    row.assign(P, 0.0);
+    for (auto f : *term.bits) {
+      const double* r = t + term.base + static_cast<std::size_t>(f) * P;
+      for (int k = 0; k < P; ++k) row[k] += r[k];
+    }
+  }
+  p.pairwise.resize(g.edges.size());
+  detail::Term terms[2];
+  std::vector<double> sum;
+  for (int e = 0; e < static_cast<int>(g.edges.size()); ++e) {
+    const int ka = g.nodes[g.edges[e].a].num_labels, kb = g.nodes[g.edges[e].b].num_labels;
+    const int P = ka * kb;  // the block's label combinations (index la*stride_a + lb*stride_b)
+    auto& tab = p.pairwise[e];
+    tab.assign(static_cast<std::size_t>(P), 0.0);
+    const int nt = detail::edge_terms(v, g, fm.offsets(), fm.layout(), e, terms);
+    for (int k = 0; k < nt; ++k) {
+      sum.assign(P, 0.0);
+      for (auto f : *terms[k].bits) {
+        const double* r = t + terms[k].base + static_cast<std::size_t>(f) * P;
+        for (int c = 0; c < P; ++c) sum[c] += r[c];
+      }
+      for (int la = 0; la < ka; ++la)
+        for (int lb = 0; lb < kb; ++lb)
+          tab[la * kb + lb] += sum[la * terms[k].stride_a + lb * terms[k].stride_b];
+    }
   }
   return p;
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/loss.hpp"
@@ -83,6 +84,33 @@ TEST(Potentials, WrongWeightCountIsAnError) {
   const FeatureMap fm(dataset::FeatureLayout{}, ModelOptions::full());
   const dataset::Video v = testing::synthetic_video(rng, 1, 2);
   EXPECT_THROW(build_potentials(v, fm, std::vector<double>(10)), std::invalid_argument);
+}
+
+// The feature-major path builds the same tables, bit for bit, for every model variant: the
+// learner's oracle uses it, the labeling path the plain one.
+TEST(Potentials, TransposedWeightsGiveIdenticalTables) {
+  std::mt19937 rng(21);
+  for (const auto& o : {ModelOptions::full(), ModelOptions::nodes_only(), ModelOptions::object_only(),
+                        ModelOptions::sub_activity_only(), ModelOptions::no_temporal(),
+                        ModelOptions::no_object_object()}) {
+    const FeatureMap fm(dataset::FeatureLayout{}, o);
+    const auto w = random_weights(rng, fm.dimension());
+    const TransposedWeights tw(fm, w);
+    EXPECT_EQ(tw.weights(), w);
+    for (int trial = 0; trial < 3; ++trial) {
+      const dataset::Video v = testing::synthetic_video(rng, 1 + 2 * trial, 2 + trial);
+      const Potentials plain = build_potentials(v, fm, w);
+      const Potentials fast = build_potentials(v, tw);
+      EXPECT_EQ(fast.unary, plain.unary) << o.name();
+      EXPECT_EQ(fast.pairwise, plain.pairwise) << o.name();
+    }
+  }
+}
+
+TEST(Potentials, TransposedWeightsRejectWrongDimension) {
+  const FeatureMap fm(dataset::FeatureLayout{}, ModelOptions::full());
+  EXPECT_THROW(TransposedWeights(fm, std::vector<double>(fm.dimension() - 1, 0.0)),
+               std::invalid_argument);
 }
 
 }  // namespace

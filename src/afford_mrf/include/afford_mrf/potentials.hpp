@@ -23,6 +23,26 @@ struct Potentials {
 // w must have fm.dimension() entries (std::invalid_argument otherwise).
 Potentials build_potentials(const dataset::Video&, const FeatureMap&, const std::vector<double>& w);
 
+// w with every block stored feature-major: the weights of all label combinations of one feature
+// next to each other. A node's or edge's table is then a sum of one contiguous row per set bit
+// instead of one strided sum per label combination (144 for an object pair), which is where
+// building potentials spent its time. Built once per w and shared by every video (the learner's
+// oracle builds all training videos' potentials for each w). Same dimension checks as above.
+class TransposedWeights {
+ public:
+  TransposedWeights(const FeatureMap&, std::vector<double> w);
+  const std::vector<double>& weights() const { return w_; }          // w as given
+  const std::vector<double>& transposed() const { return t_; }
+  const FeatureMap& feature_map() const { return fm_; }
+
+ private:
+  const FeatureMap& fm_;
+  std::vector<double> w_, t_;
+};
+
+// The same tables as build_potentials(video, fm, w), bit for bit (the sums run in the same order).
+Potentials build_potentials(const dataset::Video&, const TransposedWeights&);
+
 // Margin rescaling: afterwards score(P, y) = w·Psi(x,y) + Delta(truth, y) for every y (Delta of
 // loss.hpp, restricted to the nodes P has). Unlabelled true nodes get nothing.
 void add_loss_augmentation(Potentials&, const dataset::Video&, const Labeling& truth);
