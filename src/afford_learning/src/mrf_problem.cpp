@@ -27,9 +27,17 @@ SparseVector MrfProblem::psi_truth(int i) const {
   return to_learning(feature_map_.psi(*videos_[i], truth_[i]));
 }
 
+std::shared_ptr<const mrf::TransposedWeights> MrfProblem::weights_for(
+    const std::vector<double>& w) const {
+  std::lock_guard<std::mutex> lock(weights_mutex_);
+  if (!weights_ || weights_->weights() != w)
+    weights_ = std::make_shared<const mrf::TransposedWeights>(feature_map_, w);
+  return weights_;
+}
+
 Separation MrfProblem::separate(int i, const std::vector<double>& w) const {
   const auto& video = *videos_[i];
-  auto potentials = mrf::build_potentials(video, feature_map_, w);
+  auto potentials = mrf::build_potentials(video, *weights_for(w));
   mrf::add_loss_augmentation(potentials, video, truth_[i]);
   const auto result = oracle_->solve(potentials);
   Separation s;

@@ -44,8 +44,10 @@ void WorkingSetQP::recompute_gradient() {
 long WorkingSetQP::solve(double tolerance, long max_steps) {
   const int k = size();
   long steps = 0;
+  // sum(alpha), kept up to date by the steps (recomputed where an alpha is snapped to 0).
+  double mass = std::accumulate(alpha_.begin(), alpha_.end(), 0.0);
   for (; steps < max_steps; ++steps) {
-    const double free_mass = std::max(0.0, C_ - std::accumulate(alpha_.begin(), alpha_.end(), 0.0));
+    const double free_mass = std::max(0.0, C_ - mass);
     int up = -1;
     double g_up = 0.0;
     int down = -1;
@@ -67,9 +69,22 @@ long WorkingSetQP::solve(double tolerance, long max_steps) {
       alpha_[down] -= t;
       if (alpha_[down] < 1e-300 || t == available) alpha_[down] = 0.0;
     }
-    for (int j = 0; j < k; ++j) grad_[j] -= t * (G(j, up) - G(j, down));
-    // Rounding drifts the incremental gradient; refresh it now and then.
-    if (steps % 1000 == 999) recompute_gradient();
+    if (up >= 0 && down >= 0) {
+      const double* gu = G_[up].data();
+      const double* gd = G_[down].data();
+      for (int j = 0; j < k; ++j) grad_[j] -= t * (gu[j] - gd[j]);
+    } else {
+      const double* g1 = G_[up >= 0 ? up : down].data();
+      const double s = up >= 0 ? t : -t;
+      for (int j = 0; j < k; ++j) grad_[j] -= s * g1[j];
+    }
+    // Rounding drifts the incremental gradient and the mass; refresh them now and then.
+    if (steps % 1000 == 999 || (down >= 0 && alpha_[down] == 0.0)) {
+      mass = std::accumulate(alpha_.begin(), alpha_.end(), 0.0);
+      if (steps % 1000 == 999) recompute_gradient();
+    } else {
+      mass += (up >= 0 ? t : 0.0) - (down >= 0 ? t : 0.0);
+    }
   }
   recompute_gradient();
   return steps;
@@ -80,6 +95,12 @@ double WorkingSetQP::dual_objective() const {
   double d = 0.0;
   for (int j = 0; j < size(); ++j) d += 0.5 * alpha_[j] * (b_[j] + grad_[j]);
   return d;
+}
+
+double WorkingSetQP::linear_term() const {
+  double s = 0.0;
+  for (int j = 0; j < size(); ++j) s += alpha_[j] * b_[j];
+  return s;
 }
 
 double WorkingSetQP::slack() const {

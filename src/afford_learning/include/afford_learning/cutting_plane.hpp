@@ -48,6 +48,12 @@ struct CuttingPlaneResult {
   double primal = 0, dual = 0, slack = 0;
   long oracle_calls = 0;
   double seconds = 0;
+  // Where the wall time went (seconds): oracle rounds (separations and their products with the
+  // working set), cache scans, new planes (forming a, its products with the cached separations),
+  // the working-set QP, and forming w for the oracle.
+  struct Split {
+    double oracle = 0, products = 0, cache = 0, plane = 0, qp = 0, w = 0;
+  } split;
   std::vector<IterationRecord> history;
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "afford_learning/structured_problem.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/labeling.hpp"
+#include "afford_mrf/potentials.hpp"
 
 namespace afford::learning {
 
@@ -35,6 +37,11 @@ class MrfProblem : public StructuredProblem {
   std::vector<mrf::Labeling> truth_;  // restricted to the node kinds the model has
   const mrf::FeatureMap& feature_map_;
   std::shared_ptr<const inference::Engine> oracle_;
+  // The learner asks for all videos under one w, then moves on: the feature-major copy of the
+  // last w is kept (and rebuilt when a call brings another w).
+  std::shared_ptr<const mrf::TransposedWeights> weights_for(const std::vector<double>& w) const;
+  mutable std::mutex weights_mutex_;
+  mutable std::shared_ptr<const mrf::TransposedWeights> weights_;
 };
 
 // MAP labels of one video under w (engine "exact" by default); nodes the model lacks are -1.

@@ -30,6 +30,8 @@ class WorkingSetQP {
   int size() const { return static_cast<int>(b_.size()); }
   const std::vector<double>& alpha() const { return alpha_; }
   double dual_objective() const;
+  // sum_j alpha_j b_j (so |w|^2 = alpha' G alpha = 2 (linear_term - dual_objective)).
+  double linear_term() const;
   // max(0, max_j b_j - w . a_j) at the current alpha: the slack xi of the working-set primal.
   double slack() const;
   double gram(int j, int k) const { return G_[j][k]; }
