@@ -569,12 +569,16 @@ Registry& Registry::from_environment() {
 
 void Registry::load(const std::string& pkg, const std::string& sub, const std::string& file,
                     const std::string& wanted) {
-  std::string searched;
+  std::string package_dir;  // the first <root>/<pkg>/<sub> that exists: named in the error
+  size_t searched = 0;
   for (std::string root : roots_) {
     if (const size_t star = root.find('*'); star != std::string::npos) root.replace(star, 1, pkg);
-    const std::string path = root + "/" + pkg + "/" + sub + "/" + file + ".idl";
+    const std::string dir = root + "/" + pkg + "/" + sub;
+    const std::string path = dir + "/" + file + ".idl";
     if (!file_exists(path)) {
-      searched += (searched.empty() ? "" : ", ") + root;
+      struct stat st {};
+      if (package_dir.empty() && ::stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) package_dir = dir;
+      ++searched;
       continue;
     }
     std::ifstream in(path);
@@ -587,8 +591,11 @@ void Registry::load(const std::string& pkg, const std::string& sub, const std::s
     if (!structs_.count(wanted)) throw std::runtime_error(path + " does not define " + wanted);
     return;
   }
-  throw std::runtime_error("no IDL for " + pkg + "/" + sub + "/" + file + " (looked for " + pkg + "/" +
-                           sub + "/" + file + ".idl under: " + (searched.empty() ? "no folders; set AFFORD_IDL_PATH or source install/setup.bash" : searched) + ")");
+  const std::string what = "no IDL for " + pkg + "/" + sub + "/" + file;
+  if (!package_dir.empty()) throw std::runtime_error(what + ": " + package_dir + " has no " + file + ".idl");
+  throw std::runtime_error(what + (searched == 0 ? ": no folders to look in; source install/setup.bash or set AFFORD_IDL_PATH"
+                                                 : ": package " + pkg + " not found in " + std::to_string(searched) +
+                                                       " folders (AFFORD_IDL_PATH, the colcon/ament/cmake prefixes)"));
 }
 
 const Struct& Registry::get(const std::string& type) {

@@ -188,7 +188,13 @@ TEST(IdlCodec, BadInputIsRefusedNamingTheField) {
     reg.get("std_msgs/msg/NoSuchType");
     ADD_FAILURE() << "no error for a missing type";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("std_msgs/msg/NoSuchType.idl"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("std_msgs/msg has no NoSuchType.idl"), std::string::npos) << e.what();
+  }
+  try {
+    reg.get("no_such_pkg/msg/T");
+    ADD_FAILURE() << "no error for a missing package";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("package no_such_pkg not found"), std::string::npos) << e.what();
   }
   // Truncated bytes are refused, not read past the end.
   auto bytes = from(reg, "std_msgs/msg/Header", "{frame_id: abcdef}");

@@ -120,9 +120,16 @@ TEST(CycloneInterop, StringBothWays) {
   // afford -> Cyclone
   std_msgs::msg::String hello;
   hello.data("from afford");
-  ASSERT_TRUE(pub->publish(hello));
   std::string at_cyclone;
+  // Matching is not symmetric: our writer may match the Cyclone reader before that reader has
+  // matched our writer, and a volatile reader drops what came before its match (one in four
+  // runs on a loaded machine). So publish until a copy arrives.
+  auto next_send = std::chrono::steady_clock::now();
   ASSERT_TRUE(wait_until([&] {
+    if (std::chrono::steady_clock::now() >= next_send) {
+      EXPECT_TRUE(pub->publish(hello));
+      next_send = std::chrono::steady_clock::now() + 200ms;
+    }
     void* samples[1] = {nullptr};
     dds_sample_info_t info;
     const int n = dds_take(reader, samples, &info, 1, 1);
@@ -166,7 +173,7 @@ TEST(CycloneInterop, NestedHeaderFromCycloneArrivesIntact) {
   ASSERT_TRUE(wait_until([&] {
     dds_publication_matched_status_t st;
     dds_get_publication_matched_status(writer, &st);
-    return st.current_count == 1;
+    return st.current_count == 1 && sub->publisher_count() == 1;  // matched both ways
   }));
   std_msgs_msg_dds__Header_ h;
   h.stamp.sec = 1700000000;
