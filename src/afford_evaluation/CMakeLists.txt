@@ -17,6 +17,8 @@ afford_library(afford_evaluation
 
 # `bench_evaluate`: wall time and peak memory of the full 4-fold training + evaluation.
 afford_executable(bench_evaluate SOURCES bench/bench_evaluate.cpp LIBRARIES afford_evaluation)
+# `bench_activity`: high-level classifier variants on the saved fold models (README table).
+afford_executable(bench_activity SOURCES bench/bench_activity.cpp LIBRARIES afford_evaluation)
 
 afford_add_gtest(test_afford_evaluation
   SOURCES test/test_metrics.cpp test/test_results.cpp

@@ -34,7 +34,7 @@ int most_frequent(const std::vector<long>& counts) {
 }
 
 // The high-level accuracy on `test` of an activity SVM trained on the predictions for the training
-// and held-out videos together.
+// and held-out videos together (the SSVM's own training videos are labelled almost cleanly).
 double activity_trained_on_all(const learning::MrfModel& model, const std::vector<const Video*>& train,
                                const std::vector<const Video*>& held_out,
                                const std::vector<const Video*>& test,
@@ -43,23 +43,19 @@ double activity_trained_on_all(const learning::MrfModel& model, const std::vecto
   std::vector<const Video*> all = train;
   all.insert(all.end(), held_out.begin(), held_out.end());
   const auto labels = learning::label_videos(model, all, opt.engine, opt.jobs);
-  std::vector<std::vector<double>> x;
-  std::vector<int> y;
+  std::vector<learning::ActivityExample> examples;
   for (std::size_t i = 0; i < all.size(); ++i)
-    if (all[i]->activity >= 0) {
-      x.push_back(learning::activity_features(labels[i].sub_activity, labels[i].affordance,
-                                              all[i]->occlusion));
-      y.push_back(all[i]->activity);
-    }
-  if (x.empty()) return -1;
-  const auto clf = learning::train_activity_classifier(x, y);
+    if (all[i]->activity >= 0)
+      examples.push_back({labels[i].sub_activity, labels[i].affordance, all[i]->occlusion,
+                          all[i]->activity, all[i]->subject});
+  if (examples.empty()) return -1;
+  const auto clf = learning::train_activity_classifier(examples, examples);
   int right = 0, total = 0;
   for (std::size_t j = 0; j < test.size(); ++j)
     if (test[j]->activity >= 0) {
       ++total;
-      right += clf.predict(learning::activity_features(test_labels[j].sub_activity,
-                                                       test_labels[j].affordance,
-                                                       test[j]->occlusion)) == test[j]->activity;
+      right += clf.classify(test_labels[j].sub_activity, test_labels[j].affordance,
+                            test[j]->occlusion) == test[j]->activity;
     }
   return total ? static_cast<double>(right) / total : -1;
 }
@@ -156,7 +152,10 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
       auto model = learning::train_model(data, train, held_out, row.options, to, opt.segmentation);
       fr.iterations = model.iterations;
       fr.converged = model.converged;
-      if (model.activity) fr.activity_C = model.activity->C;
+      if (model.activity) {
+        fr.activity_C = model.activity->C;
+        fr.activity_features = model.activity->features.describe();
+      }
       predicted = learning::label_videos(model, test, opt.engine, opt.jobs);
       for (std::size_t i = 0; i < test.size(); ++i)
         predicted_activity[i] = learning::classify_activity(model, *test[i], predicted[i]);
@@ -202,7 +201,7 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
         if (fr.scores[t]) *opt.log << kTaskNames[t] << " " << 100.0 * fr.scores[t]->micro_p << "  ";
       if (!row.max_class)
         *opt.log << "[" << fr.iterations << " SSVM iterations"
-                 << (fr.converged ? "" : ", NOT converged") << ", activity C " << fr.activity_C
+                 << (fr.converged ? "" : ", NOT converged") << ", activity C " << fr.activity_C << " on " << fr.activity_features
                  << ", " << fr.train_seconds << " s]";
       if (fr.high_level_all_training >= 0)
         *opt.log << " [high-level with the activity SVM trained on all " << train.size() + held_out.size()

@@ -142,7 +142,7 @@ void save_model(const MrfModel& m, const std::filesystem::path& file) {
       const auto& a = *m.activity;
       out << "activity_classifier C=" << number(a.C) << " loo_accuracy=" << number(a.loo_accuracy)
           << " classes=" << a.svm.num_classes() << " features=" << a.svm.num_features()
-          << " bias=" << a.svm.bias() << "\n";
+          << " bias=" << a.svm.bias() << " feature_set=" << a.features.describe() << "\n";
       out << "activity_weights";
       for (double v : a.svm.weights()) out << " " << number(v);
       out << "\n";
@@ -247,19 +247,28 @@ MrfModel load_model(const std::filesystem::path& file) {
   }
   const auto act = r.field("activity_classifier");
   if (act != "none") {
-    const auto v = keyed(r, act, {"C", "loo_accuracy", "classes", "features", "bias"},
-                         "activity_classifier");
+    // Files without feature_set= (before the activity feature options) used fractions + the 10
+    // occlusion chunks.
+    const bool legacy = words(act).size() == 5;
+    std::vector<std::string> keys = {"C", "loo_accuracy", "classes", "features", "bias"};
+    if (!legacy) keys.push_back("feature_set");
+    const auto v = keyed(r, act, keys, "activity_classifier");
     ActivityClassifier a;
     a.C = r.parse<double>(v[0], "activity C");
     a.loo_accuracy = r.parse<double>(v[1], "activity loo_accuracy");
     const int classes = r.parse<int>(v[2], "activity classes");
     const int features = r.parse<int>(v[3], "activity features");
     const bool bias = v[4] == "1";
-    if (classes != dataset::kNumActivities || features != activity_feature_count())
+    try {
+      a.features = ActivityFeatureOptions::parse(legacy ? "frac,occ=10" : v[5]);
+    } catch (const std::invalid_argument& e) {
+      r.fail(e.what());
+    }
+    if (classes != dataset::kNumActivities || features != activity_feature_count(a.features))
       r.fail("activity classifier has " + std::to_string(classes) + " classes x " +
-             std::to_string(features) + " features; this build uses " +
-             std::to_string(dataset::kNumActivities) + " x " +
-             std::to_string(activity_feature_count()));
+             std::to_string(features) + " features; its feature set " + a.features.describe() +
+             " has " + std::to_string(dataset::kNumActivities) + " x " +
+             std::to_string(activity_feature_count(a.features)));
     std::vector<double> w;
     for (const auto& s : words(r.field("activity_weights"))) w.push_back(r.parse<double>(s, "activity weight"));
     const std::size_t want = static_cast<std::size_t>(classes) * (features + (bias ? 1 : 0));

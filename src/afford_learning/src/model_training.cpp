@@ -46,19 +46,18 @@ MrfModel train_model(const dataset::Dataset& data, const std::vector<const datas
   m.primal = res.primal;
   m.dual = res.dual;
 
+  // The activity classifier trains on predictions for videos the SSVM did not see, grouped by
+  // subject for the choice of its feature set and C (activity_classifier.hpp).
   std::vector<const dataset::Video*> with_activity;
   for (const auto* v : held_out)
     if (v->activity >= 0) with_activity.push_back(v);
   if (!with_activity.empty()) {
     const auto labels = label_videos(m, with_activity, to.engine, to.jobs);
-    std::vector<std::vector<double>> x;
-    std::vector<int> y;
-    for (std::size_t i = 0; i < with_activity.size(); ++i) {
-      x.push_back(activity_features(labels[i].sub_activity, labels[i].affordance,
-                                    with_activity[i]->occlusion));
-      y.push_back(with_activity[i]->activity);
-    }
-    m.activity = train_activity_classifier(x, y);
+    std::vector<ActivityExample> examples;
+    for (std::size_t i = 0; i < with_activity.size(); ++i)
+      examples.push_back({labels[i].sub_activity, labels[i].affordance, with_activity[i]->occlusion,
+                          with_activity[i]->activity, with_activity[i]->subject});
+    m.activity = train_activity_classifier(examples, examples);
   }
   return m;
 }
@@ -84,8 +83,7 @@ std::vector<mrf::Labeling> label_videos(const MrfModel& model,
 int classify_activity(const MrfModel& model, const dataset::Video& video,
                       const mrf::Labeling& labels) {
   if (!model.activity) return dataset::kUnlabeled;
-  return model.activity->predict(
-      activity_features(labels.sub_activity, labels.affordance, video.occlusion));
+  return model.activity->classify(labels.sub_activity, labels.affordance, video.occlusion);
 }
 
 }  // namespace afford::learning

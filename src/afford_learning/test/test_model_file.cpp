@@ -52,14 +52,17 @@ MrfModel trained_model(const dataset::Dataset& data) {
   m.features_source = data.source;
   std::vector<std::vector<double>> x;
   std::vector<int> y;
+  // A feature set other than the default: the file must say which one the weights read.
+  const auto features = ActivityFeatureOptions::parse("frac,chunks=2,bigrams,occ=5");
   for (int i = 0; i < 20; ++i) {
-    x.push_back(std::vector<double>(activity_feature_count(), 0.0));
+    x.push_back(std::vector<double>(activity_feature_count(features), 0.0));
     x.back()[i % 10] = 1.0;
     y.push_back(i % 10);
   }
   ActivityTrainingOptions ao;
   ao.C_grid = {1.0};
   m.activity = train_activity_classifier(x, y, ao);
+  m.activity->features = features;
   return m;
 }
 
@@ -100,6 +103,7 @@ TEST(ModelFile, ReloadsExactlyAndPredictsTheSame) {
   EXPECT_EQ(back.iterations, m.iterations);
   ASSERT_TRUE(back.activity.has_value());
   EXPECT_EQ(back.activity->svm.weights(), m.activity->svm.weights());
+  EXPECT_EQ(back.activity->features, m.activity->features);
   mrf::FeatureMap fm(m.layout, m.options), fm_back(back.layout, back.options);
   auto exact = inference::make_engine("exact");
   for (const auto& v : data.videos) {
