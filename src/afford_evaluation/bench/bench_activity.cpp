@@ -1,13 +1,14 @@
 // Experiments on the high-level activity classifier without retraining any SSVM: each fold's saved
 // full model (afford evaluate's models/) labels every video once (exact MAP), then every
-// combination of activity features x training set x multiclass formulation x standardisation is
+// combination of activity features x training set x formulation (Crammer-Singer, one-vs-rest,
+// an RBF kernel approximated by random Fourier features) x standardisation is
 // trained and scored per fold. The test subject is only ever scored: C is chosen by
 // leave-one-subject-out over the 3 training subjects, validated on their held-out (cvfold)
 // predictions, as at test time.
 //
 //   bench_activity [FEATURES_FOLDER] [--models DIR] [--folds DIR] [--jobs N]
 //       [--features "frac,occ=10;frac,chunks=2,occ=10"] [--train cvfold,gt,gt+cvfold,...]
-//       [--multiclass cs,ovr] [--standardize 0,1] [--C 0.01,0.1,...] [--confusion] [--errors]
+//       [--multiclass cs,ovr,rbfG] [--standardize 0,1] [--C 0.01,0.1,...] [--confusion] [--errors]
 //
 // Training sets (all from the 3 training subjects): cvfold = predictions for their 30 cvfold
 // videos (the SSVM never saw them); all-pred = those plus the SSVM's own predictions for its 63
@@ -18,6 +19,8 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -56,6 +59,39 @@ std::vector<double> features_of(const dataset::Video& v, const mrf::Labeling& y,
                                 const ActivityFeatureOptions& o) {
   return learning::activity_features(y.sub_activity, y.affordance, v.occlusion, o);
 }
+
+// Random Fourier features (Rahimi & Recht 2007) of the standardised features: a linear SVM on
+// them approximates an RBF-kernel SVM, exp(-gamma |x - y|^2), gamma = factor / dimension.
+struct RandomFourier {
+  std::vector<double> mean, sd, b;
+  std::vector<std::vector<double>> w;
+  RandomFourier(const std::vector<std::vector<double>>& rows, double factor, int D = 1000) {
+    const std::size_t d = rows[0].size();
+    mean.assign(d, 0.0);
+    sd.assign(d, 0.0);
+    for (const auto& r : rows)
+      for (std::size_t f = 0; f < d; ++f) mean[f] += r[f] / rows.size();
+    for (const auto& r : rows)
+      for (std::size_t f = 0; f < d; ++f) sd[f] += (r[f] - mean[f]) * (r[f] - mean[f]) / rows.size();
+    for (auto& s : sd) s = s > 1e-18 ? std::sqrt(s) : 1.0;
+    std::mt19937 rng(12345);
+    std::normal_distribution<double> g(0.0, std::sqrt(2.0 * factor / d));
+    std::uniform_real_distribution<double> u(0.0, 2 * M_PI);
+    w.assign(D, std::vector<double>(d));
+    for (auto& row : w)
+      for (auto& v : row) v = g(rng);
+    for (int k = 0; k < D; ++k) b.push_back(u(rng));
+  }
+  std::vector<double> operator()(const std::vector<double>& x) const {
+    std::vector<double> z(w.size());
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      double t = b[k];
+      for (std::size_t f = 0; f < x.size(); ++f) t += w[k][f] * (x[f] - mean[f]) / sd[f];
+      z[k] = std::sqrt(2.0 / w.size()) * std::cos(t);
+    }
+    return z;
+  }
+};
 
 double mean(const std::vector<double>& v) {
   double s = 0;
@@ -96,7 +132,7 @@ int main(int argc, char** argv) {
     else if (a == "--help" || a == "-h") {
       std::cout << "bench_activity [FEATURES_FOLDER] [--models DIR] [--folds DIR] [--jobs N] "
                    "[--features F1;F2] [--train cvfold,all-pred,gt,gt+cvfold,gt+all-pred] "
-                   "[--multiclass cs,ovr] [--standardize 0,1] [--C c1,c2,...] [--confusion] [--errors]\n";
+                   "[--multiclass cs,ovr,rbfG] [--standardize 0,1] [--C c1,c2,...] [--confusion] [--errors]\n";
       return 0;
     } else features = a;
   }
@@ -179,11 +215,20 @@ int main(int argc, char** argv) {
                   train.add(pred, v.activity, v.subject);
                 if (f.role[i] == Role::held_out) val.add(pred, v.activity, v.subject);
               }
+              // "rbfG": Crammer-Singer on random Fourier features, gamma = G / dimension.
+              std::optional<RandomFourier> rff;
+              if (mc.rfind("rbf", 0) == 0) {
+                rff.emplace(train.x, std::stod(mc.substr(3)));
+                for (auto* set : {&train, &val})
+                  for (auto& r : set->x) r = (*rff)(r);
+                to.standardize = false;
+              }
+              auto map = [&](std::vector<double> x) { return rff ? (*rff)(x) : x; };
               const auto clf = learning::train_activity_classifier(train, val, to);
               int right = 0, right_gt = 0;
               for (auto i : test) {
                 const auto& v = *f.videos[i];
-                const int p = clf.predict(features_of(v, f.predicted[i], fo));
+                const int p = clf.predict(map(features_of(v, f.predicted[i], fo)));
                 right += p == v.activity;
                 if (errors && p != v.activity) {
                   // How good were the labels the classifier saw for the videos it got wrong?
@@ -194,7 +239,7 @@ int main(int argc, char** argv) {
                     for (int o = 0; o < v.num_objects; ++o, ++aff_n)
                       aff_ok += f.predicted[i].affordance[s][o] == truth.affordance[s][o];
                   }
-                  const auto gt_pred = clf.predict(features_of(v, truth, fo));
+                  const auto gt_pred = clf.predict(map(features_of(v, truth, fo)));
                   std::fprintf(stderr, "  fold %d %s true %s predicted %s (from GT labels: %s); sub-activities %d/%zu, affordances %d/%d right\n",
                                k + 1, v.id.c_str(), std::string(dataset::kActivityNames[v.activity]).c_str(),
                                std::string(dataset::kActivityNames[p]).c_str(),
@@ -202,7 +247,7 @@ int main(int argc, char** argv) {
                                v.segments.size(), aff_ok, aff_n);
                 }
                 ++conf[p][v.activity];
-                right_gt += clf.predict(features_of(v, mrf::truth_of(v), fo)) == v.activity;
+                right_gt += clf.predict(map(features_of(v, mrf::truth_of(v), fo))) == v.activity;
               }
               acc.push_back(100.0 * right / test.size());
               inner.push_back(100.0 * clf.loo_accuracy);
