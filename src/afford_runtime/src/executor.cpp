@@ -34,9 +34,9 @@ void Executor::add_node(std::shared_ptr<Node> node) {
 }
 
 void Executor::remove_node(const std::shared_ptr<Node>& node) {
-  std::vector<std::shared_ptr<Waitable>> ws;
-  node->collect_waitables(ws);
-  for (auto& w : ws) w->clear_dispatch_gate(gate_.get());
+  // Under nodes_mutex_, which collect() holds while it stamps: once this returns, the node's
+  // subscriptions no longer run in place for this executor.
+  std::vector<std::shared_ptr<Waitable>> ws;  // released after the lock, as in collect()
   std::lock_guard<std::mutex> lock(nodes_mutex_);
   nodes_.erase(std::remove_if(nodes_.begin(), nodes_.end(),
                               [&](const std::weak_ptr<Node>& w) {
@@ -44,17 +44,17 @@ void Executor::remove_node(const std::shared_ptr<Node>& node) {
                                 return !n || n == node;
                               }),
                nodes_.end());
+  node->collect_waitables(ws);
+  for (auto& w : ws) w->clear_dispatch_gate(gate_.get());
 }
 
 std::vector<std::shared_ptr<Waitable>> Executor::collect() {
-  std::vector<std::shared_ptr<Node>> nodes;
-  {
-    std::lock_guard<std::mutex> lock(nodes_mutex_);
-    for (auto& w : nodes_) {
-      if (auto n = w.lock()) nodes.push_back(std::move(n));
-    }
-  }
+  std::vector<std::shared_ptr<Node>> nodes;  // released after the lock: ~Node must not run under it
   std::vector<std::shared_ptr<Waitable>> out;
+  std::lock_guard<std::mutex> lock(nodes_mutex_);
+  for (auto& w : nodes_) {
+    if (auto n = w.lock()) nodes.push_back(std::move(n));
+  }
   for (auto& n : nodes) n->collect_waitables(out);
   for (auto& w : out) w->set_dispatch_gate(gate_);
   return out;
