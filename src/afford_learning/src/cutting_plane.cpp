@@ -69,15 +69,52 @@ class PlaneStore {
   }
   void release(int slot) { free_.push_back(slot); }
   const double* row(std::size_t f) const { return m_.data() + f * capacity_; }
-  // out[s] = Psi . (plane in slot s), for every slot (free ones hold stale numbers).
-  void products(const SparseVector& psi, std::vector<double>& out) const {
-    out.assign(capacity_, 0.0);
-    double* o = out.data();
-    for (std::size_t k = 0; k < psi.index.size(); ++k) {
-      const double v = psi.value[k];
-      const double* r = row(psi.index[k]);
-      for (int s = 0; s < capacity_; ++s) o[s] += v * r[s];
+  // out[u * capacity + s] = Psi_u . (plane in slot s) for the separations entries[which[u]],
+  // every slot (free ones give stale numbers). The separations of one oracle round share most
+  // of their indices, so the products run feature by feature: each store row is read once for
+  // all of them (memory traffic was the cost). Fixed feature slices, reduced in slice order:
+  // the sums do not depend on the thread count.
+  template <class EntryT>
+  std::vector<double> products(const std::vector<EntryT>& entries, const std::vector<int>& which,
+                               ParallelFor& pool) const {
+    const std::size_t m = which.size(), cap = capacity_;
+    std::vector<double> out(m * cap, 0.0);
+    if (m == 0 || cap == 0) return out;
+    // The separations' entries bucketed by feature (counting sort): (separation, value).
+    std::vector<int> start(dim_ + 1, 0);
+    for (int u : which)
+      for (int f : entries[u].sep.psi.index) ++start[f + 1];
+    for (int f = 0; f < dim_; ++f) start[f + 1] += start[f];
+    std::vector<int> who(start.back());
+    std::vector<double> val(start.back());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t u = 0; u < m; ++u) {
+      const auto& psi = entries[which[u]].sep.psi;
+      for (std::size_t k = 0; k < psi.index.size(); ++k) {
+        const int at = fill[psi.index[k]]++;
+        who[at] = static_cast<int>(u);
+        val[at] = psi.value[k];
+      }
     }
+    constexpr int kSlices = 16;
+    std::vector<std::vector<double>> part(kSlices);
+    pool.run(kSlices, [&](int sl) {
+      auto& p = part[sl];
+      p.assign(m * cap, 0.0);
+      const int lo = static_cast<int>(static_cast<long>(dim_) * sl / kSlices);
+      const int hi = static_cast<int>(static_cast<long>(dim_) * (sl + 1) / kSlices);
+      for (int f = lo; f < hi; ++f) {
+        const double* r = row(f);
+        for (int at = start[f]; at < start[f + 1]; ++at) {
+          double* o = p.data() + static_cast<std::size_t>(who[at]) * cap;
+          const double v = val[at];
+          for (std::size_t s = 0; s < cap; ++s) o[s] += v * r[s];
+        }
+      }
+    });
+    for (const auto& p : part)
+      for (std::size_t x = 0; x < out.size(); ++x) out[x] += p[x];
+    return out;
   }
 
  private:
@@ -137,13 +174,14 @@ CuttingPlaneResult train_cutting_plane(const StructuredProblem& problem,
   PlaneStore store(dim);
   std::vector<std::vector<Entry>> cache(n);  // oldest first, at most cache_size each
   std::vector<Entry> fresh(n);               // this round's oracle answers
-  std::vector<const Entry*> chosen(n);       // the separation each example adds to the plane
+  std::vector<const Entry*> chosen(n);
+  std::vector<char> known_in_cache(n, 0);       // the separation each example adds to the plane
   // Oracle calls in decreasing order of their last duration, so that the longest videos start
   // first and the threads finish together (results are still stored and summed by index).
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::vector<double> oracle_seconds(n, 0.0), oracle_total(n, 0.0),
-      products_total(n, 0.0);  // thread-seconds per example, for the time split
+  std::vector<double> oracle_seconds(n, 0.0), oracle_total(n, 0.0);  // per example, for the time split
+  double products_seconds = 0.0;
   bool try_cache = false;
   // The QP is solved far below eps so that the outer stopping test is about the cutting planes.
   const double qp_tol = opt.qp_tolerance * opt.epsilon * opt.C;
@@ -201,16 +239,22 @@ CuttingPlaneResult train_cutting_plane(const StructuredProblem& problem,
         const auto known = std::find_if(cache[i].begin(), cache[i].end(), [&](const Entry& e) {
           return same_separation(e.sep, fresh[i].sep);
         });
-        if (known != cache[i].end()) {
-          fresh[i].dots = known->dots;
-        } else {
-          thread_local std::vector<double> by_slot;
-          store.products(fresh[i].sep.psi, by_slot);
-          fresh[i].dots.resize(k);
-          for (int j = 0; j < k; ++j) fresh[i].dots[j] = by_slot[planes.slot[j]];
-        }
-        products_total[i] += seconds_since(start) - oracle_seconds[i];
+        known_in_cache[i] = known != cache[i].end();
+        if (known_in_cache[i]) fresh[i].dots = known->dots;
       });
+      {
+        const auto t = Clock::now();
+        std::vector<int> unknown;
+        for (int i = 0; i < n; ++i)
+          if (!known_in_cache[i]) unknown.push_back(i);
+        const auto by_slot = store.products(fresh, unknown, pool);
+        for (std::size_t u = 0; u < unknown.size(); ++u) {
+          auto& dots = fresh[unknown[u]].dots;
+          dots.resize(k);
+          for (int j = 0; j < k; ++j) dots[j] = by_slot[u * store.capacity() + planes.slot[j]];
+        }
+        products_seconds += seconds_since(t);
+      }
       res.oracle_calls += n;
       res.split.oracle += seconds_since(tick);
       std::stable_sort(order.begin(), order.end(),
@@ -326,12 +370,11 @@ CuttingPlaneResult train_cutting_plane(const StructuredProblem& problem,
                   << " oracle calls, " << res.seconds << " s\n";
   if (opt.progress) {
     const double calls = std::accumulate(oracle_total.begin(), oracle_total.end(), 0.0);
-    const double products = std::accumulate(products_total.begin(), products_total.end(), 0.0);
     char line[300];
     std::snprintf(line, sizeof line,
-                  "  time split (s): oracle rounds %.1f (separate %.1f, products %.1f thread-s), cache "
+                  "  time split (s): oracle rounds %.1f (separate %.1f thread-s; products %.1f), cache "
                   "scans %.1f, new planes %.1f, QP %.1f, forming w %.1f\n",
-                  res.split.oracle, calls, products, res.split.cache, res.split.plane, res.split.qp,
+                  res.split.oracle, calls, products_seconds, res.split.cache, res.split.plane, res.split.qp,
                   res.split.w);
     *opt.progress << line;
   }
