@@ -1,11 +1,21 @@
 // Benchmark of the full 4-fold training + evaluation (SSVM training with the QPBO oracle, exact
 // MAP labeling, high-level classifier, metrics) on a features folder: wall time and peak memory
-// (getrusage), printed as ratios to the goals (2 minutes, 1 GiB on 2 cores) and to the max-class
-// baseline measured in the same run (the cost of reading the data and running the protocol
-// without any learning).
+// (getrusage ru_maxrss), printed as ratios to the goals (2 minutes, 1 GiB on 2 cores, issue 7)
+// and to the max-class baseline measured in the same run (the cost of reading the data and
+// running the protocol without any learning). The settings default to `afford evaluate`'s
+// (constraint cache 5, cap 20000 planes), so it times the main job's full-model row:
 //
-//   bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR]
+//   build/afford_evaluation/bench_evaluate ../shared/cad120/features/groundtruth --jobs 2
+//
+// It also prints the load average before and after (the machine is shared: timings are only
+// comparable under similar load) and each fold's training + labeling time and SSVM iterations.
+//
+//   bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose]
+//                  [--cache 5] [--max-iterations 20000]
 #include <sys/resource.h>
+
+#include <cstdio>
+#include <cstdlib>
 
 #include <chrono>
 #include <cstring>
@@ -26,6 +36,14 @@ double peak_rss_mib() {
   return u.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+std::string load_average() {
+  double l[3] = {0, 0, 0};
+  if (getloadavg(l, 3) != 3) return "unknown";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f", l[0], l[1], l[2]);
+  return buf;
+}
+
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -36,7 +54,7 @@ int main(int argc, char** argv) {
   std::string features = evaluation::default_features_folder().string(), rows = "full", folds;
   int jobs = 2;
   bool verbose = false;
-  int cache = 0, max_iterations = 2000;
+  int cache = 5, max_iterations = 20000;  // as `afford evaluate`
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--rows" && i + 1 < argc) rows = argv[++i];
@@ -46,7 +64,7 @@ int main(int argc, char** argv) {
     else if (a == "--cache" && i + 1 < argc) cache = std::stoi(argv[++i]);
     else if (a == "--max-iterations" && i + 1 < argc) max_iterations = std::stoi(argv[++i]);
     else if (a == "--help" || a == "-h") {
-      std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose] [--cache N] [--max-iterations N]\n";
+      std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose] [--cache 5] [--max-iterations 20000]\n";
       return 0;
     } else features = a;
   }
@@ -56,6 +74,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    const std::string load_before = load_average();
     const double t0 = now_s();
     const auto data = dataset::read_features(features);
     const auto fl = dataset::read_folds(folds_dir, data);
@@ -82,6 +101,15 @@ int main(int argc, char** argv) {
     std::printf("  read + 4-fold train + evaluate       %8.2f s   = %.2fx the baseline, %.2fx the 120 s goal\n",
                 t_eval, t_eval / t_base, t_eval / 120.0);
     std::printf("  peak memory (getrusage)   %8.1f MiB = %.2fx the 1024 MiB goal\n", rss, rss / 1024.0);
+    for (std::size_t r = 1; r < results.size(); ++r)
+      for (std::size_t k = 0; k < results[r].folds.size(); ++k) {
+        const auto& f = results[r].folds[k];
+        std::printf("  %s fold %zu: train + label %.1f s, %d SSVM iterations%s\n",
+                    results[r].key.c_str(), k + 1, f.train_seconds, f.iterations,
+                    f.converged ? "" : " (NOT converged)");
+      }
+    std::printf("  load average (1, 5, 15 min) before %s, after %s; cache %d, cap %d\n",
+                load_before.c_str(), load_average().c_str(), cache, max_iterations);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_evaluate: " << e.what() << "\n";
