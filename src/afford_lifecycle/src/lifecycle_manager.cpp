@@ -54,8 +54,9 @@ class ManagedNodeClient {
     if (!r) return std::nullopt;
     return r->success();
   }
-  std::optional<uint8_t> get_state(std::chrono::nanoseconds timeout) {
-    if (!get->wait_for_service(std::max<std::chrono::nanoseconds>(timeout, kDiscoveryWait))) return std::nullopt;
+  std::optional<uint8_t> get_state(std::chrono::nanoseconds timeout,
+                                   std::chrono::nanoseconds discovery = kDiscoveryWait) {
+    if (!get->wait_for_service(std::max<std::chrono::nanoseconds>(timeout, discovery))) return std::nullopt;
     auto r = get->call(srvs::GetState_Request(), timeout);
     if (!r) return std::nullopt;
     return r->current_state().id();
@@ -71,6 +72,7 @@ LifecycleManager::LifecycleManager(std::shared_ptr<runtime::Context> ctx, const 
   autostart_ = declare_parameter<bool>("autostart", false);
   bond_timeout_ = std::chrono::duration<double>(declare_parameter<double>("bond_timeout", 4.0));
   service_timeout_ = std::chrono::duration<double>(declare_parameter<double>("service_timeout", 5.0));
+  discovery_timeout_ = std::chrono::duration<double>(declare_parameter<double>("discovery_timeout", 20.0));
   attempt_respawn_ = declare_parameter<bool>("attempt_respawn_reconnection", true);
   respawn_max_ = std::chrono::duration<double>(declare_parameter<double>("bond_respawn_max_duration", 10.0));
   for (const auto& n : node_names_) {
@@ -132,7 +134,7 @@ bool LifecycleManager::run(Command c) {
   switch (c) {
     case Command::Startup:
       get_logger().info("Starting managed nodes bringup...");
-      ok = change_all(kConfigure, false) && change_all(kActivate, false);
+      ok = wait_for_nodes() && change_all(kConfigure, false) && change_all(kActivate, false);
       active_ = ok;
       get_logger().info(ok ? "Managed nodes are active" : "Failed to bring up all requested nodes. Aborting bringup.");
       return ok;
@@ -163,6 +165,27 @@ bool LifecycleManager::run(Command c) {
       return ok;
   }
   return false;
+}
+
+bool LifecycleManager::wait_for_nodes() {
+  // All nodes at once: their services are discovered in parallel, so the wait is the slowest
+  // node's, not the sum (the manager may start together with the containers that load them).
+  const auto start = std::chrono::steady_clock::now();
+  const auto until = start + ns(discovery_timeout_);
+  auto left = [&] { return std::max<std::chrono::nanoseconds>(until - std::chrono::steady_clock::now(), 0ns); };
+  for (const auto& n : node_names_) {
+    auto& c = *clients_.at(n);
+    if (!c.change->wait_for_service(left()) || !c.get->wait_for_service(left())) {
+      get_logger().error("Managed node " + n + " offers no " + n + "/change_state and " + n +
+                         "/get_state after " + std::to_string(discovery_timeout_.count()) +
+                         " s (discovery_timeout); is it running?");
+      return false;
+    }
+  }
+  const auto took = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start);
+  get_logger().info("Found the lifecycle services of all " + std::to_string(node_names_.size()) +
+                    " managed nodes after " + std::to_string(static_cast<int>(took.count())) + " ms");
+  return true;
 }
 
 bool LifecycleManager::change_all(uint8_t transition, bool hard) {

@@ -1,13 +1,16 @@
 // LifecycleManager against real LifecycleNodes: bring-up in node_names order and tear-down in
 // reverse, manage_nodes and is_active over DDS, a timed-out transition verified by get_state,
-// and a managed process killed with SIGKILL: the bond breaks within bond_timeout, the set is
-// reset, and the respawned process is brought back up.
+// a manager started before its nodes (it waits up to discovery_timeout), and a managed process
+// killed with SIGKILL: the bond breaks within bond_timeout, the set is reset, and the respawned
+// process is brought back up.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <mutex>
+#include <thread>
 
 #include "afford_lifecycle/lifecycle_manager.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
@@ -62,11 +65,12 @@ class Recorder : public LifecycleNode {
 std::string tag() { return std::to_string(getpid()); }
 
 afford::runtime::NodeOptions manager_options(const std::vector<std::string>& names, double bond_timeout,
-                                             double service_timeout = 2.0) {
+                                             double service_timeout = 2.0, double discovery_timeout = 10.0) {
   afford::runtime::NodeOptions o;
   o.parameter_overrides["node_names"] = names;
   o.parameter_overrides["bond_timeout"] = bond_timeout;
   o.parameter_overrides["service_timeout"] = service_timeout;
+  o.parameter_overrides["discovery_timeout"] = discovery_timeout;
   o.parameter_overrides["bond_respawn_max_duration"] = 10.0;
   return o;
 }
@@ -167,12 +171,43 @@ TEST(LifecycleManager, TimedOutTransitionThatWasReachedIsNotAFailure) {
   EXPECT_EQ(node->get_current_state().id, state::kInactive);
 }
 
-TEST(LifecycleManager, UnreachableNodeFailsStartup) {
+TEST(LifecycleManager, UnreachableNodeFailsStartupAfterDiscoveryTimeout) {
   auto mctx = make_context(kDomain);
+  constexpr double kDiscoveryTimeout = 0.5;
   auto manager = std::make_shared<Manager>(mctx, "manager_missing_" + tag(),
-                                           manager_options({"nobody_" + tag()}, 0.0, 0.2));
+                                           manager_options({"nobody_" + tag()}, 0.0, 0.2, kDiscoveryTimeout));
+  const auto t0 = std::chrono::steady_clock::now();
   EXPECT_FALSE(manager->startup());
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(manager->is_active());
+  EXPECT_GE(took, kDiscoveryTimeout);  // it did wait for the node to appear
+  EXPECT_LT(took, kDiscoveryTimeout + 5.0);
+}
+
+TEST(LifecycleManager, StartupWaitsForNodesThatAppearLater) {
+  // As under `afford launch`, the manager starts before the container has loaded its nodes.
+  Journal j;
+  const std::vector<std::string> names = {"late1_" + tag(), "late2_" + tag()};
+  auto mctx = make_context(kDomain);
+  auto manager = std::make_shared<Manager>(mctx, "manager_late_" + tag(), manager_options(names, 2.0));
+  std::atomic<bool> ok{false};
+  std::thread starter([&] { ok = manager->startup(); });
+  std::this_thread::sleep_for(300ms);
+  auto nodes_ctx = make_context(kDomain);
+  Spinner spin(nodes_ctx);
+  std::vector<std::shared_ptr<Recorder>> nodes;
+  for (const auto& n : names) {
+    nodes.push_back(std::make_shared<Recorder>(nodes_ctx, n, j));
+    spin.add(nodes.back());
+  }
+  spin.start();
+  starter.join();
+  EXPECT_TRUE(ok);
+  for (auto& n : nodes) EXPECT_EQ(n->get_current_state().id, state::kActive);
+  const std::vector<std::string> want = {"configure " + names[0], "configure " + names[1],
+                                         "activate " + names[0], "activate " + names[1]};
+  EXPECT_EQ(j.get(), want);
+  manager.reset();  // its bonds go before the nodes they watch
 }
 
 TEST(LifecycleManager, SigkilledNodeBreaksItsBondAndTheSetIsResetThenRespawned) {

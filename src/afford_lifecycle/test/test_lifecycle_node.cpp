@@ -59,21 +59,25 @@ struct Fixture : ::testing::Test {
     spinner.add(node);
     spinner.start();
   }
+  // One client per service for the whole test: each new client would wait for discovery again
+  // (seconds on a loaded machine). Waits are long enough for a busy machine and always bounded.
+  std::shared_ptr<afford::runtime::Client<srvs::ChangeState>> change_client =
+      caller->create_client<srvs::ChangeState>("/" + name + "/change_state");
+  std::shared_ptr<afford::runtime::Client<srvs::GetState>> get_client =
+      caller->create_client<srvs::GetState>("/" + name + "/get_state");
   bool change(uint8_t id, const std::string& label = "") {
-    auto c = caller->create_client<srvs::ChangeState>("/" + name + "/change_state");
-    EXPECT_TRUE(c->wait_for_service(3s));
+    EXPECT_TRUE(change_client->wait_for_service(10s)) << "no " << change_client->service_name();
     srvs::ChangeState_Request req;
     req.transition().id(id);
     req.transition().label(label);
-    auto r = c->call(req, 3s);
-    EXPECT_TRUE(r.has_value());
+    auto r = change_client->call(req, 10s);
+    EXPECT_TRUE(r.has_value()) << "no reply from " << change_client->service_name();
     return r && r->success();
   }
   uint8_t remote_state() {
-    auto c = caller->create_client<srvs::GetState>("/" + name + "/get_state");
-    EXPECT_TRUE(c->wait_for_service(3s));
-    auto r = c->call(srvs::GetState_Request(), 3s);
-    EXPECT_TRUE(r.has_value());
+    EXPECT_TRUE(get_client->wait_for_service(10s)) << "no " << get_client->service_name();
+    auto r = get_client->call(srvs::GetState_Request(), 10s);
+    EXPECT_TRUE(r.has_value()) << "no reply from " << get_client->service_name();
     return r ? r->current_state().id() : 255;
   }
 };
@@ -98,16 +102,16 @@ TEST_F(Fixture, StateAndTransitionQueries) {
   auto states = caller->create_client<srvs::GetAvailableStates>("/" + name + "/get_available_states");
   auto avail = caller->create_client<srvs::GetAvailableTransitions>("/" + name + "/get_available_transitions");
   auto graph = caller->create_client<srvs::GetAvailableTransitions>("/" + name + "/get_transition_graph");
-  ASSERT_TRUE(states->wait_for_service(3s) && avail->wait_for_service(3s) && graph->wait_for_service(3s));
-  auto s = states->call(srvs::GetAvailableStates_Request(), 3s);
+  ASSERT_TRUE(states->wait_for_service(10s) && avail->wait_for_service(10s) && graph->wait_for_service(10s));
+  auto s = states->call(srvs::GetAvailableStates_Request(), 10s);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->available_states().size(), 10u);
-  auto a = avail->call(srvs::GetAvailableTransitions_Request(), 3s);
+  auto a = avail->call(srvs::GetAvailableTransitions_Request(), 10s);
   ASSERT_TRUE(a);
   std::set<int> ids;
   for (const auto& t : a->available_transitions()) ids.insert(t.transition().id());
   EXPECT_EQ(ids, (std::set<int>{1, 5}));  // configure, shutdown from Unconfigured
-  auto g = graph->call(srvs::GetAvailableTransitions_Request(), 3s);
+  auto g = graph->call(srvs::GetAvailableTransitions_Request(), 10s);
   ASSERT_TRUE(g);
   EXPECT_EQ(g->available_transitions().size(), 25u);
 }

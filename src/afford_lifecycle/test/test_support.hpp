@@ -1,5 +1,5 @@
 // Shared by the lifecycle tests: contexts on this binary's own domain, a spinning executor, and
-// a polling helper with a short deadline.
+// a polling helper with a bounded deadline (long enough for a loaded machine).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ inline std::shared_ptr<runtime::Context> make_context(int domain) {
   return runtime::Context::create(std::move(o));
 }
 
-inline bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout = 3000ms) {
+inline bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout = 10000ms) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!pred()) {
     if (std::chrono::steady_clock::now() > until) return false;

@@ -1,12 +1,16 @@
 // A lifecycle manager with nav2_lifecycle_manager's semantics:
 //   parameters  node_names (bring-up order), autostart (false), bond_timeout (4.0 s, 0 = no
 //               bonds), service_timeout (5.0 s), attempt_respawn_reconnection (true),
-//               bond_respawn_max_duration (10.0 s)
+//               bond_respawn_max_duration (10.0 s), discovery_timeout (20.0 s; not in nav2,
+//               whose manager waits for the nodes' services without a bound)
 //   services    ~/manage_nodes (nav2_msgs/ManageLifecycleNodes: STARTUP 0, PAUSE 1, RESUME 2,
 //               RESET 3, SHUTDOWN 4, CONFIGURE 5, CLEANUP 6), ~/is_active (std_srvs/Trigger)
-// Configure and activate go through node_names in order; deactivate, cleanup and shutdown in
-// reverse. A change_state call that times out is not a failure by itself: the manager asks
-// get_state and accepts the transition when the node reached the goal state.
+// STARTUP first waits, for all nodes at once, until every node's change_state and get_state
+// services are discovered (up to discovery_timeout), so the manager may be started together
+// with the processes and containers of its nodes. Configure and activate go through node_names
+// in order; deactivate, cleanup and shutdown in reverse. A change_state call that times out is
+// not a failure by itself: the manager asks get_state and accepts the transition when the node
+// reached the goal state.
 //
 // Supervision (as nav2's checkBondConnections): after ACTIVATE the manager forms a bond with the
 // node and waits up to bond_timeout for it. When a bond breaks (no heartbeat for bond_timeout;
@@ -63,6 +67,7 @@ class LifecycleManager : public runtime::Node {
 
  private:
   bool run(Command c);
+  bool wait_for_nodes();  // every node's lifecycle services discovered, within discovery_timeout
   bool change_all(uint8_t transition, bool hard);
   bool change_one(const std::string& node, uint8_t transition);
   void record(Event::Kind kind, const std::string& node, uint8_t transition = 0);
@@ -75,6 +80,7 @@ class LifecycleManager : public runtime::Node {
   bool autostart_ = false;
   std::chrono::duration<double> bond_timeout_{4.0};
   std::chrono::duration<double> service_timeout_{5.0};
+  std::chrono::duration<double> discovery_timeout_{20.0};
   bool attempt_respawn_ = true;
   std::chrono::duration<double> respawn_max_{10.0};
 
