@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <future>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -69,54 +70,101 @@ pid_t Launcher::spawn(Child& c) {
   return pid;
 }
 
-void Launcher::load_components(const ContainerSpec& c) {
+namespace {
+composition_interfaces::srv::LoadNode_Request load_request(const ContainerSpec& c, const ComponentSpec& comp) {
+  composition_interfaces::srv::LoadNode_Request req;
+  req.package_name(comp.package);
+  req.plugin_name(comp.plugin);
+  req.node_name(comp.name);
+  const std::string ns = comp.name_space.empty() ? c.name_space : comp.name_space;
+  req.node_namespace(ns);
+  for (const auto& [from, to] : comp.remaps) req.remap_rules().push_back(from + ":=" + to);
+  const std::string fqn = runtime::fully_qualified_node_name(ns, comp.name.empty() ? "x" : comp.name);
+  runtime::ParameterOverrides params;
+  for (const auto& f : comp.parameter_files)
+    for (auto& [k, v] : runtime::load_parameter_file(f, fqn)) params[k] = v;
+  for (const auto& [k, v] : comp.inline_parameters) params[k] = v;
+  for (const auto& [k, v] : params) {
+    rcl_interfaces::msg::Parameter p;
+    p.name(k);
+    p.value(runtime::to_msg(v));
+    req.parameters().push_back(p);
+  }
+  return req;
+}
+}  // namespace
+
+void Launcher::load_components() {
+  using LoadNode = composition_interfaces::srv::LoadNode;
+  constexpr auto kDiscovery = 20s, kReplies = 30s;
+  bool any = false;
+  for (const auto& c : d_.containers) any = any || !c.components.empty();
+  if (!any) return;
+  // Parameter files are read (and their errors reported) before anything is sent.
+  std::vector<std::vector<LoadNode::Request>> requests;
+  for (const auto& c : d_.containers) {
+    requests.emplace_back();
+    for (const auto& comp : c.components) requests.back().push_back(load_request(c, comp));
+  }
   runtime::Context::Options o;
   auto ctx = runtime::Context::create(o);
   runtime::NodeOptions no;
   no.start_parameter_services = false;
   no.start_parameter_event_publisher = false;
   auto node = std::make_shared<runtime::Node>(ctx, "launch_" + std::to_string(getpid()), no);
-  const std::string container = runtime::fully_qualified_node_name(c.name_space, c.name);
-  auto client = node->create_client<composition_interfaces::srv::LoadNode>(container + "/_container/load_node");
-  if (!client->wait_for_service(20s))
-    throw std::runtime_error("container " + container + " did not offer load_node within 20 s");
-  for (const auto& comp : c.components) {
-    composition_interfaces::srv::LoadNode_Request req;
-    req.package_name(comp.package);
-    req.plugin_name(comp.plugin);
-    req.node_name(comp.name);
-    const std::string ns = comp.name_space.empty() ? c.name_space : comp.name_space;
-    req.node_namespace(ns);
-    for (const auto& [from, to] : comp.remaps) req.remap_rules().push_back(from + ":=" + to);
-    const std::string fqn = runtime::fully_qualified_node_name(ns, comp.name.empty() ? "x" : comp.name);
-    runtime::ParameterOverrides params;
-    for (const auto& f : comp.parameter_files)
-      for (auto& [k, v] : runtime::load_parameter_file(f, fqn)) params[k] = v;
-    for (const auto& [k, v] : comp.inline_parameters) params[k] = v;
-    for (const auto& [k, v] : params) {
-      rcl_interfaces::msg::Parameter p;
-      p.name(k);
-      p.value(runtime::to_msg(v));
-      req.parameters().push_back(p);
+  std::vector<std::shared_ptr<runtime::Client<LoadNode>>> clients;
+  std::vector<std::string> names;
+  for (const auto& c : d_.containers) {
+    names.push_back(runtime::fully_qualified_node_name(c.name_space, c.name));
+    clients.push_back(node->create_client<LoadNode>(names.back() + "/_container/load_node"));
+  }
+  // All containers are discovered in parallel (one deadline), then every request is sent at
+  // once: a container serves its requests in the order sent (file order), and their round
+  // trips overlap instead of adding up.
+  const auto found_by = std::chrono::steady_clock::now() + kDiscovery;
+  for (size_t i = 0; i < clients.size(); ++i) {
+    if (d_.containers[i].components.empty()) continue;
+    const auto left = std::max<std::chrono::nanoseconds>(found_by - std::chrono::steady_clock::now(), 0ns);
+    if (!clients[i]->wait_for_service(left))
+      throw std::runtime_error("container " + names[i] + " did not offer load_node within " +
+                               std::to_string(kDiscovery.count()) + " s");
+  }
+  std::vector<std::vector<std::shared_future<LoadNode::Response>>> replies(clients.size());
+  for (size_t i = 0; i < clients.size(); ++i) {
+    for (size_t k = 0; k < requests[i].size(); ++k) {
+      int64_t seq = -1;
+      replies[i].push_back(clients[i]->async_send_request(requests[i][k], &seq));
+      if (seq < 0)
+        throw std::runtime_error("load_node of " + d_.containers[i].components[k].plugin + " into " +
+                                 names[i] + ": the request could not be sent");
     }
-    auto r = client->call(req, 30s);
-    if (!r) throw std::runtime_error("load_node of " + comp.plugin + " into " + container + ": no reply");
-    if (!r->success())
-      throw std::runtime_error("load_node of " + comp.plugin + " into " + container + ": " + r->error_message());
-    say("loaded " + comp.plugin + " as " + r->full_node_name() + " into " + container);
+  }
+  const auto answered_by = std::chrono::steady_clock::now() + kReplies;
+  for (size_t i = 0; i < clients.size(); ++i) {
+    for (size_t k = 0; k < replies[i].size(); ++k) {
+      const auto& comp = d_.containers[i].components[k];
+      const std::string what = "load_node of " + comp.plugin + " into " + names[i];
+      if (replies[i][k].wait_until(answered_by) != std::future_status::ready)
+        throw std::runtime_error(what + ": no reply within " + std::to_string(kReplies.count()) + " s");
+      const auto& r = replies[i][k].get();
+      if (!r.success()) throw std::runtime_error(what + ": " + r.error_message());
+      say("loaded " + comp.plugin + " as " + r.full_node_name() + " into " + names[i]);
+    }
   }
 }
 
 void Launcher::start(int domain_id) {
   if (domain_id >= 0) setenv("ROS_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
   try {
+    // Every process at once, as ros2 launch does: a lifecycle manager waits (discovery_timeout)
+    // until its nodes' services appear, so it need not wait for the components to be loaded,
+    // and the processes' start-up and discovery overlap.
     for (const auto& c : d_.containers) {
       Child ch{c.name, {find_executable("afford_component_container"), "--executor", c.executor,
                         "--ros-args", "-r", "__node:=" + c.name, "-r", "__ns:=" + c.name_space}};
       children_.push_back(ch);
       spawn(children_.back());
     }
-    for (const auto& c : d_.containers) load_components(c);
     for (const auto& p : d_.processes) {
       Child ch{p.name, p.cmd, -1, p.respawn};
       ch.argv[0] = find_executable(ch.argv[0]);
@@ -133,6 +181,7 @@ void Launcher::start(int domain_id) {
       children_.push_back(ch);
       spawn(children_.back());
     }
+    load_components();
   } catch (...) {
     stop();
     throw;

@@ -1,9 +1,10 @@
 // Runs a LaunchDescription: starts the containers, loads their components (LoadNode), starts the
 // lifecycle managers and plain processes, supervises them, and tears everything down.
 //
-// Order: containers first (each waits until its load_node service answers), then components in
-// file order, then plain processes, then managers (so the managed nodes exist when autostart
-// begins). Every child runs in its own process group. Tear-down (stop(), or SIGINT/SIGTERM to
+// Order: every process is started at once (containers, plain processes, lifecycle managers: a
+// manager waits for its nodes' services, see lifecycle_manager.hpp), then the components are
+// loaded: all containers are discovered in parallel and all LoadNode requests sent at once (a
+// container serves them in file order). Every child runs in its own process group. Tear-down (stop(), or SIGINT/SIGTERM to
 // the launcher) goes in reverse start order: SIGINT to each group, up to `grace` for it to exit,
 // then SIGKILL; no child is left behind. A child that exits on its own is reported; with
 // `respawn: true` a plain process is restarted.
@@ -48,7 +49,7 @@ class Launcher {
 
  private:
   pid_t spawn(Child& c);
-  void load_components(const ContainerSpec& c);
+  void load_components();  // all containers' components
   void say(const std::string& m) const;
 
   LaunchDescription d_;
