@@ -13,6 +13,11 @@
 // Training sets (all from the 3 training subjects): cvfold = predictions for their 30 cvfold
 // videos (the SSVM never saw them); all-pred = those plus the SSVM's own predictions for its 63
 // training videos; gt = ground-truth labels of all 93; gt+cvfold, gt+all-pred = unions.
+// With --inner DIR (models pair_AB.model, A < B, each an SSVM trained on the fold files of folds A
+// and B only): xsubj = each training subject's 31 videos labelled by the SSVM of the two other
+// training subjects (cross-subject errors, as the test subject's), C chosen by leave-one-subject-
+// out validated on those same rows; xsubj+cvfold adds the cvfold predictions (still validated on
+// the xsubj rows).
 // "test on GT" is a diagnostic (the test subject's true labels as features), never a method.
 #include <array>
 #include <cmath>
@@ -46,7 +51,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-enum class Role { train, held_out, test };
+enum class Role { train, held_out, test, cross };
 
 struct FoldData {
   int subject = 0;
@@ -110,7 +115,7 @@ double se(const std::vector<double>& v) {  // population SD / sqrt(n), as the me
 int main(int argc, char** argv) {
   std::string features = evaluation::default_features_folder().string(),
               models = "results/groundtruth/models", folds, feature_list = "frac,occ=10",
-              train_list = "cvfold", mc_list = "cs", std_list = "1", c_list;  // the library defaults
+              train_list = "cvfold", mc_list = "cs", std_list = "1", c_list, inner;  // the library defaults
   int jobs = 0;
   bool confusion = false, errors = false;
   for (int i = 1; i < argc; ++i) {
@@ -121,6 +126,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--models") models = next();
     else if (a == "--folds") folds = next();
+    else if (a == "--inner") inner = next();
     else if (a == "--jobs") jobs = std::stoi(next());
     else if (a == "--features") feature_list = next();
     else if (a == "--train") train_list = next();
@@ -130,8 +136,8 @@ int main(int argc, char** argv) {
     else if (a == "--confusion") confusion = true;
     else if (a == "--errors") errors = true;
     else if (a == "--help" || a == "-h") {
-      std::cout << "bench_activity [FEATURES_FOLDER] [--models DIR] [--folds DIR] [--jobs N] "
-                   "[--features F1;F2] [--train cvfold,all-pred,gt,gt+cvfold,gt+all-pred] "
+      std::cout << "bench_activity [FEATURES_FOLDER] [--models DIR] [--folds DIR] [--inner DIR] [--jobs N] "
+                   "[--features F1;F2] [--train cvfold,all-pred,gt,gt+cvfold,gt+all-pred,xsubj,xsubj+cvfold] "
                    "[--multiclass cs,ovr,rbfG] [--standardize 0,1] [--C c1,c2,...] [--confusion] [--errors]\n";
       return 0;
     } else features = a;
@@ -162,18 +168,40 @@ int main(int argc, char** argv) {
       add(fold.held_out, Role::held_out);
       add(fold.test(), Role::test);
       fd[k].predicted = learning::label_videos(model, fd[k].videos, "exact", jobs);
+      if (!inner.empty())
+        for (int j = 0; j < 4; ++j) {
+          if (j == k) continue;
+          // The SSVM of the two training subjects other than j labels all of subject j's videos.
+          std::string pair;
+          for (int o = 0; o < 4; ++o)
+            if (o != k && o != j) pair += std::to_string(o + 1);
+          const auto ifile = std::filesystem::path(inner) / ("pair_" + pair + ".model");
+          const auto im = learning::load_model(ifile);
+          learning::check_fits(im, data, ifile.string());
+          std::vector<const dataset::Video*> vj;
+          for (const auto* ids : {&fl.folds[j].fold, &fl.folds[j].cvfold})
+            for (const auto& id : *ids)
+              if (const auto* v = data.find(id); v && v->activity >= 0) vj.push_back(v);
+          auto pj = learning::label_videos(im, vj, "exact", jobs);
+          for (std::size_t i = 0; i < vj.size(); ++i) {
+            fd[k].videos.push_back(vj[i]);
+            fd[k].role.push_back(Role::cross);
+            fd[k].predicted.push_back(std::move(pj[i]));
+          }
+        }
       // Label accuracy per role: are the held-out predictions the activity SVM trains on as noisy
       // as the test subject's?
-      std::array<int, 3> right{}, total{};
+      std::array<int, 4> right{}, total{};
       for (std::size_t i = 0; i < fd[k].videos.size(); ++i) {
         const auto truth = mrf::truth_of(*fd[k].videos[i]);
         const int r = static_cast<int>(fd[k].role[i]);
         for (std::size_t s = 0; s < truth.sub_activity.size(); ++s, ++total[r])
           right[r] += truth.sub_activity[s] == fd[k].predicted[i].sub_activity[s];
       }
-      std::fprintf(stderr, "fold %d: labelled %zu videos with %s; sub-activity accuracy: SSVM training videos %.1f, held-out (cvfold) %.1f, test subject %.1f\n",
+      std::fprintf(stderr, "fold %d: labelled %zu videos with %s; sub-activity accuracy: SSVM training videos %.1f, held-out (cvfold) %.1f, test subject %.1f, cross-subject (--inner) %.1f\n",
                    k + 1, fd[k].videos.size(), file.string().c_str(), 100.0 * right[0] / total[0],
-                   100.0 * right[1] / total[1], 100.0 * right[2] / total[2]);
+                   100.0 * right[1] / total[1], 100.0 * right[2] / total[2],
+                   total[3] ? 100.0 * right[3] / total[3] : 0.0);
     }
 
     learning::ActivityTrainingOptions base;
@@ -198,7 +226,10 @@ int main(int argc, char** argv) {
             const bool gt = scheme.rfind("gt", 0) == 0;
             const bool cv = scheme == "cvfold" || scheme == "gt+cvfold" || scheme == "all-pred" || scheme == "gt+all-pred";
             const bool resub = scheme == "all-pred" || scheme == "gt+all-pred";
-            if (!gt && !cv) throw std::invalid_argument("unknown training set '" + scheme + "'");
+            const bool xs = scheme == "xsubj" || scheme == "xsubj+cvfold";
+            const bool xs_cv = scheme == "xsubj+cvfold";
+            if (xs && inner.empty()) throw std::invalid_argument("training set '" + scheme + "' needs --inner");
+            if (!gt && !cv && !xs) throw std::invalid_argument("unknown training set '" + scheme + "'");
             std::vector<double> acc, acc_gt, inner;
             std::string cs;
             std::vector<std::vector<int>> conf(dataset::kNumActivities, std::vector<int>(dataset::kNumActivities, 0));
@@ -210,6 +241,16 @@ int main(int argc, char** argv) {
                 const auto& v = *f.videos[i];
                 if (f.role[i] == Role::test) { test.push_back(i); continue; }
                 const auto pred = features_of(v, f.predicted[i], fo);
+                if (xs) {  // validated on the cross-subject rows only
+                  if (f.role[i] == Role::cross) {
+                    train.add(pred, v.activity, v.subject);
+                    val.add(pred, v.activity, v.subject);
+                  } else if (xs_cv && f.role[i] == Role::held_out) {
+                    train.add(pred, v.activity, v.subject);
+                  }
+                  continue;
+                }
+                if (f.role[i] == Role::cross) continue;
                 if (gt) train.add(features_of(v, mrf::truth_of(v), fo), v.activity, v.subject);
                 if ((cv && f.role[i] == Role::held_out) || (resub && f.role[i] == Role::train))
                   train.add(pred, v.activity, v.subject);

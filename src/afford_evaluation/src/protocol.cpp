@@ -108,6 +108,8 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
   to.jobs = opt.jobs;
   to.progress = opt.ssvm_progress ? opt.log : nullptr;
 
+  InnerModels inner(data, folds, row.options, to, opt.segmentation,
+                    opt.train_on_all_training_subject_videos, opt.log);
   for (int k = 0; k < 4; ++k) {
     const auto& fold = folds.folds[k];
     auto train_ids = fold.train;
@@ -149,7 +151,19 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
         predicted_activity[i] = most_frequent(act);
       }
     } else {
-      auto model = learning::train_model(data, train, held_out, row.options, to, opt.segmentation);
+      const bool cvfold_only = opt.activity_training == ActivityTraining::cvfold;
+      auto model = learning::train_model(data, train, cvfold_only ? held_out : std::vector<const Video*>{},
+                                         row.options, to, opt.segmentation);
+      if (!cvfold_only) {
+        std::vector<int> training_folds;
+        for (int o = 0; o < 4; ++o)
+          if (o != k) training_folds.push_back(o);
+        std::vector<learning::ActivityExample> cvfold;
+        if (opt.activity_training == ActivityTraining::cross_subject_and_cvfold)
+          cvfold = labelled_examples(model, held_out, opt.engine, opt.jobs);
+        model.activity = train_activity(opt.activity_training, inner, training_folds, cvfold,
+                                        opt.engine, opt.jobs);
+      }
       fr.iterations = model.iterations;
       fr.converged = model.converged;
       if (model.activity) {

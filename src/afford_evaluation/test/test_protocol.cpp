@@ -3,6 +3,9 @@
 // README).
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include <afford_testing/cad120.hpp>
 
 #include "afford_dataset/dataset.hpp"
@@ -65,6 +68,57 @@ TEST(Protocol, FullModelLearnsSyntheticLabels) {
   const auto object_only = evaluate_row(data, folds, select_rows("object_only")[0], opt);
   EXPECT_TRUE(object_only.has(kAffordance));
   EXPECT_FALSE(object_only.has(kSubActivity));
+}
+
+TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestSubject) {
+  auto data = learning::synthetic::make_dataset(24, 23, 0.1);
+  for (std::size_t i = 0; i < data.videos.size(); ++i) data.videos[i].subject = static_cast<int>(i / 6) + 1;
+  const auto folds = synthetic_folds(data);
+  learning::TrainOptions to;
+  to.C = 10.0;
+  to.jobs = 2;
+  InnerModels inner(data, folds, mrf::ModelOptions::full(), to, "synthetic");
+  auto ids_of = [&](int k) {
+    std::set<std::string> ids(folds.folds[k].fold.begin(), folds.folds[k].fold.end());
+    ids.insert(folds.folds[k].cvfold.begin(), folds.folds[k].cvfold.end());
+    return ids;
+  };
+  // Outer fold 1 (index 0) is the test subject: training folds 1, 2, 3.
+  const std::vector<int> training = {1, 2, 3};
+  const auto rows = cross_subject_examples(inner, training, "exact", 2);
+  std::map<int, int> per_subject;
+  for (const auto& r : rows) ++per_subject[r.group];
+  EXPECT_EQ(per_subject, (std::map<int, int>{{2, 6}, {3, 6}, {4, 6}}));  // every training video, once
+  EXPECT_EQ(inner.trained(), 3);
+  for (int j : training) {
+    std::vector<int> others;
+    for (int o : training)
+      if (o != j) others.push_back(o);
+    const auto& m = inner.model(others);
+    const std::set<std::string> seen(m.training_videos.begin(), m.training_videos.end());
+    EXPECT_EQ(seen.size(), 8u);  // the two other subjects' fold files
+    for (int excluded : {0, j})
+      for (const auto& id : ids_of(excluded)) EXPECT_EQ(seen.count(id), 0u) << "fold " << excluded + 1;
+  }
+  // Outer fold 2: the pair {3, 4} is shared with outer fold 1; two new pairs.
+  cross_subject_examples(inner, {0, 2, 3}, "exact", 2);
+  EXPECT_EQ(inner.trained(), 5);
+  EXPECT_THROW(cross_subject_examples(inner, {2}, "exact", 2), std::invalid_argument);
+  EXPECT_THROW(parse_activity_training("cross"), std::invalid_argument);
+  EXPECT_EQ(parse_activity_training(to_string(ActivityTraining::cross_subject_and_cvfold)),
+            ActivityTraining::cross_subject_and_cvfold);
+
+  // The protocol with cross-subject activity training: every fold has a high-level score.
+  ProtocolOptions opt;
+  opt.C = 10.0;
+  opt.jobs = 2;
+  opt.activity_training = ActivityTraining::cross_subject_and_cvfold;
+  const auto full = evaluate_row(data, folds, select_rows("full")[0], opt);
+  ASSERT_EQ(full.folds.size(), 4u);
+  for (const auto& f : full.folds) {
+    ASSERT_TRUE(f.scores[kHighLevel]);
+    EXPECT_GT(f.activity_C, 0.0);
+  }
 }
 
 TEST(Protocol, MaxClassOnRealGroundTruthFeatures) {

@@ -4,7 +4,9 @@
 //      (63 videos, as makefold.sh) or, as an option, on all their 93 videos;
 //   2. label the held-out videos (the other subjects' cvfold files, 30) and the test subject's 31
 //      videos with the exact MAP engine;
-//   3. train the high-level activity SVM on the held-out predictions, classify the test videos;
+//   3. train the high-level activity SVM on the held-out predictions (or, with
+//      ActivityTraining::cross_subject, on each training subject's videos labelled by an SSVM of
+//      the two other training subjects: cross_subject.hpp), classify the test videos;
 //   4. score affordances, sub-activities and high-level activities on the test subject.
 // Rows: the baselines and ablations of the paper's table (paper_rows()).
 #pragma once
@@ -16,6 +18,7 @@
 
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/video.hpp"
+#include "afford_evaluation/cross_subject.hpp"
 #include "afford_evaluation/results.hpp"
 #include "afford_mrf/model_options.hpp"
 
@@ -44,6 +47,8 @@ struct ProtocolOptions {
   int cache_size = 0;            // SSVM constraint cache (0 = plain 1-slack, as SVMstruct -w 3)
   int jobs = 0;                  // 0 = all cores
   bool compare_activity_training = false;  // also measure FoldResult::high_level_all_training
+  // cross_subject costs 6 more SSVM trainings per row (one per pair of subjects, shared by the folds).
+  ActivityTraining activity_training = ActivityTraining::cvfold;
   std::ostream* log = nullptr;   // progress lines
   bool ssvm_progress = false;    // one line per SSVM iteration in the log
   std::filesystem::path models_dir;  // save each fold's model here when set

@@ -21,7 +21,8 @@ using namespace afford;
 
 struct Args {
   std::string features = evaluation::default_features_folder().string();
-  std::string out, folds, rows = "all", oracle = "qpbo", engine = "exact", train_set = "folds";
+  std::string out, folds, rows = "all", oracle = "qpbo", engine = "exact", train_set = "folds",
+              activity_training = "cvfold";
   double C = 0.1, epsilon = 0.01;
   int jobs = 0, max_iterations = 20000, cache = 5;
   bool verbose = false, compare_activity = false;
@@ -59,6 +60,12 @@ void run(const Args& a, const std::string& command_line) {
   }
   if (a.train_set != "folds" && a.train_set != "all")
     throw cli::ExitError{2, "--train-set must be 'folds' (the authors' 63 videos) or 'all' (93)"};
+  evaluation::ActivityTraining activity_training{};
+  try {
+    activity_training = evaluation::parse_activity_training(a.activity_training);
+  } catch (const std::invalid_argument& e) {
+    throw cli::ExitError{2, std::string("--activity-training: ") + e.what()};
+  }
   std::string name = fs::weakly_canonical(fs::absolute(features)).filename().string();
   if (fs::is_regular_file(features)) name = fs::absolute(features).parent_path().filename().string();
   const fs::path out = a.out.empty() ? fs::path("results") / name : fs::path(a.out);
@@ -81,6 +88,7 @@ void run(const Args& a, const std::string& command_line) {
   opt.max_iterations = a.max_iterations;
   opt.cache_size = a.cache;
   opt.compare_activity_training = a.compare_activity;
+  opt.activity_training = activity_training;
   opt.jobs = a.jobs;
   opt.log = &std::cerr;
   opt.ssvm_progress = a.verbose;
@@ -166,12 +174,20 @@ void add_evaluate(CLI::App& root) {
   cmd->add_flag("--compare-activity-training", a->compare_activity,
                "also report (in the log) the high-level accuracy of an activity SVM trained on "
                "the predictions for all training-subject videos, not only the held-out ones");
+  cmd->add_option("--activity-training", a->activity_training,
+                  "rows of the high-level activity SVM: cvfold = the fold's SSVM labels the training\n"
+                  "subjects' cvfold videos (30; cleaner than a new subject's labels); cross-subject =\n"
+                  "each training subject's 31 videos labelled by an SSVM of the two other training\n"
+                  "subjects (costs 6 more SSVM trainings per row, on 42 videos each, shared by the\n"
+                  "folds); cross-subject+cvfold = both")
+      ->capture_default_str();
   cmd->add_flag("--verbose,-v", a->verbose, "print every SSVM iteration");
   cmd->callback([a] {
     run(*a, "afford evaluate " + a->features + (a->rows != "all" ? " --rows " + a->rows : "") +
                 (a->train_set != "folds" ? " --train-set " + a->train_set : "") +
                 (a->oracle != "qpbo" ? " --oracle " + a->oracle : "") +
-                (a->cache != 5 ? " --cache " + std::to_string(a->cache) : ""));
+                (a->cache != 5 ? " --cache " + std::to_string(a->cache) : "") +
+                (a->activity_training != "cvfold" ? " --activity-training " + a->activity_training : ""));
   });
 }
 

@@ -1,8 +1,11 @@
 // `afford train`: train one model (SSVM weights + high-level activity classifier) and save it.
+#include <algorithm>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "afford_dataset/dataset.hpp"
+#include "afford_evaluation/cross_subject.hpp"
 #include "afford_evaluation/data_location.hpp"
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/model_training.hpp"
@@ -16,7 +19,8 @@ using namespace afford;
 
 struct Args {
   std::string features = evaluation::default_features_folder().string();
-  std::string out = "model.txt", folds, variant = "full", oracle = "qpbo";
+  std::string out = "model.txt", folds, variant = "full", oracle = "qpbo", subjects,
+              activity_training = "cvfold";
   int fold = 0, jobs = 0, max_iterations = 20000, cache = 5;
   double C = 0.1, epsilon = 0.01;
   bool quiet = false;
@@ -42,26 +46,54 @@ void run(const Args& a) {
     throw cli::ExitError{2, std::string("--variant: ") + e.what()};
   }
   if (a.fold < 0 || a.fold > 4) throw cli::ExitError{2, "--fold must be 1..4 (or 0 for all subjects)"};
+  if (a.fold && !a.subjects.empty()) throw cli::ExitError{2, "--fold and --subjects exclude each other"};
+  evaluation::ActivityTraining activity_training{};
+  try {
+    activity_training = evaluation::parse_activity_training(a.activity_training);
+  } catch (const std::invalid_argument& e) {
+    throw cli::ExitError{2, std::string("--activity-training: ") + e.what()};
+  }
+  // The training folds (0..3): --subjects, all but --fold, or all four.
+  std::vector<int> training_folds;
+  if (!a.subjects.empty()) {
+    std::stringstream list(a.subjects);
+    for (std::string item; std::getline(list, item, ',');) {
+      int k = 0;
+      try {
+        std::size_t used = 0;
+        k = std::stoi(item, &used);
+        if (used != item.size()) k = 0;
+      } catch (const std::exception&) {
+      }
+      if (k < 1 || k > 4) throw cli::ExitError{2, "--subjects: '" + item + "' is not a fold number 1..4"};
+      if (std::find(training_folds.begin(), training_folds.end(), k - 1) != training_folds.end())
+        throw cli::ExitError{2, "--subjects: fold " + item + " is listed twice"};
+      training_folds.push_back(k - 1);
+    }
+    if (training_folds.empty()) throw cli::ExitError{2, "--subjects: no fold number given"};
+  } else {
+    for (int k = 0; k < 4; ++k)
+      if (k + 1 != a.fold) training_folds.push_back(k);
+  }
+  if (activity_training != evaluation::ActivityTraining::cvfold && training_folds.size() < 2)
+    throw cli::ExitError{2, "--activity-training " + a.activity_training + " needs at least 2 subjects"};
   const auto data = dataset::read_features(features);
   const auto folds = dataset::read_folds(folds_dir, data);
-  // One fold: its training set and held-out set. All: every subject's fold files for the SSVM and
-  // every cvfold file for the activity classifier (the same split, with no test subject).
+  // The SSVM trains on the training folds' fold files; the activity classifier on its predictions
+  // for their cvfold files (cvfold) or on cross-subject predictions (cross_subject.hpp).
   std::vector<std::string> train_ids, held_ids;
-  for (int k = 0; k < 4; ++k) {
+  for (int k : training_folds) {
     const auto& f = folds.folds[k];
-    if (a.fold) {
-      if (k + 1 != a.fold) continue;
-      train_ids = f.train;
-      held_ids = f.held_out;
-    } else {
-      train_ids.insert(train_ids.end(), f.fold.begin(), f.fold.end());
-      held_ids.insert(held_ids.end(), f.cvfold.begin(), f.cvfold.end());
-    }
+    train_ids.insert(train_ids.end(), f.fold.begin(), f.fold.end());
+    held_ids.insert(held_ids.end(), f.cvfold.begin(), f.cvfold.end());
   }
   const auto train = lookup(data, train_ids), held = lookup(data, held_ids);
   std::cerr << "afford train: " << options.name() << " model on " << train.size()
-            << " videos of " << features.string() << ", activity classifier on " << held.size()
-            << " held-out videos\n";
+            << " videos of " << features.string() << ", activity classifier on "
+            << (activity_training == evaluation::ActivityTraining::cvfold
+                    ? std::to_string(held.size()) + " held-out videos"
+                    : evaluation::to_string(activity_training) + " predictions")
+            << "\n";
   learning::TrainOptions to;
   to.C = a.C;
   to.epsilon = a.epsilon;
@@ -71,7 +103,16 @@ void run(const Args& a) {
   to.cache_size = a.cache;
   to.progress = a.quiet ? nullptr : &std::cerr;
   const std::string name = fs::weakly_canonical(fs::absolute(features)).filename().string();
-  const auto model = learning::train_model(data, train, held, options, to, name);
+  const bool cvfold = activity_training == evaluation::ActivityTraining::cvfold;
+  auto model = learning::train_model(data, train, cvfold ? held : decltype(held){}, options, to, name);
+  if (!cvfold) {
+    evaluation::InnerModels inner(data, folds, options, to, name, false, &std::cerr);
+    std::vector<learning::ActivityExample> cv;
+    if (activity_training == evaluation::ActivityTraining::cross_subject_and_cvfold)
+      cv = evaluation::labelled_examples(model, held, to.engine, to.jobs);
+    model.activity = evaluation::train_activity(activity_training, inner, training_folds, cv,
+                                                to.engine, to.jobs);
+  }
   learning::save_model(model, a.out);
   std::cout << "saved " << a.out << " (" << model.w.size() << " weights, " << model.iterations
             << " SSVM iterations" << (model.converged ? "" : ", NOT converged") << ")\n";
@@ -84,11 +125,20 @@ void add_train(CLI::App& root) {
       "Train a labeling model on a CAD-120 features folder and save it: the SSVM (1-slack cutting\n"
       "plane, C, epsilon, QPBO oracle) on the fold files of the training subjects, then the\n"
       "high-level activity SVM on its predictions for their cvfold (held-out) videos.\n"
-      "--fold K leaves subject K out, as one fold of `afford evaluate`; without it all four\n"
-      "subjects are used. The model file records the layout, labels, videos and settings.");
+      "--fold K leaves subject K out, as one fold of `afford evaluate`; --subjects picks any set;\n"
+      "without either all four subjects are used. The model file records the layout, labels, videos and settings.");
   cmd->add_option("FEATURES_FOLDER", a->features, "folder with CAD120.mat")->capture_default_str();
   cmd->add_option("--out,-o", a->out, "model file to write")->capture_default_str();
   cmd->add_option("--fold", a->fold, "leave out subject K (1..4); 0 = train on all subjects")
+      ->capture_default_str();
+  cmd->add_option("--subjects", a->subjects,
+                  "train on these folds only (comma list of fold numbers 1..4, e.g. 2,3); "
+                  "excludes --fold");
+  cmd->add_option("--activity-training", a->activity_training,
+                  "rows of the activity SVM: cvfold (the SSVM's predictions for the training "
+                  "subjects' cvfold videos), cross-subject (each training subject labelled by an SSVM "
+                  "of the other training subjects: one more SSVM training per subject), "
+                  "cross-subject+cvfold")
       ->capture_default_str();
   cmd->add_option("--folds", a->folds, "folder with the fold lists (default: FEATURES_FOLDER/../../folds)");
   cmd->add_option("--variant", a->variant,

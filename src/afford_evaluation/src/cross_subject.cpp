@@ -1,0 +1,118 @@
+#include "afford_evaluation/cross_subject.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+namespace afford::evaluation {
+namespace {
+
+unsigned mask_of(const std::vector<int>& fold_set) {
+  unsigned m = 0;
+  for (int k : fold_set) {
+    if (k < 0 || k > 3) throw std::invalid_argument("fold index " + std::to_string(k) + " is not 0..3");
+    m |= 1u << k;
+  }
+  return m;
+}
+
+}  // namespace
+
+ActivityTraining parse_activity_training(const std::string& name) {
+  if (name == "cvfold") return ActivityTraining::cvfold;
+  if (name == "cross-subject") return ActivityTraining::cross_subject;
+  if (name == "cross-subject+cvfold") return ActivityTraining::cross_subject_and_cvfold;
+  throw std::invalid_argument("unknown activity training '" + name +
+                              "' (known: cvfold, cross-subject, cross-subject+cvfold)");
+}
+
+std::string to_string(ActivityTraining t) {
+  switch (t) {
+    case ActivityTraining::cvfold: return "cvfold";
+    case ActivityTraining::cross_subject: return "cross-subject";
+    case ActivityTraining::cross_subject_and_cvfold: return "cross-subject+cvfold";
+  }
+  return "?";
+}
+
+InnerModels::InnerModels(const dataset::Dataset& data, const dataset::Folds& folds,
+                         mrf::ModelOptions options, learning::TrainOptions train_options,
+                         std::string segmentation, bool include_cvfold, std::ostream* log)
+    : data_(data), folds_(folds), options_(std::move(options)), train_options_(std::move(train_options)),
+      segmentation_(std::move(segmentation)), include_cvfold_(include_cvfold), log_(log) {}
+
+const learning::MrfModel& InnerModels::model(const std::vector<int>& fold_set) {
+  const unsigned m = mask_of(fold_set);
+  if (!m) throw std::invalid_argument("inner SSVM: no fold to train on");
+  if (const auto it = models_.find(m); it != models_.end()) return it->second;
+  std::vector<const dataset::Video*> train;
+  std::string names;
+  for (int k = 0; k < 4; ++k) {
+    if (!(m & (1u << k))) continue;
+    names += (names.empty() ? "" : ",") + std::to_string(k + 1);
+    for (const auto* ids : {&folds_.folds[k].fold, &folds_.folds[k].cvfold}) {
+      if (ids == &folds_.folds[k].cvfold && !include_cvfold_) continue;
+      for (const auto& id : *ids)
+        if (const auto* v = data_.find(id)) train.push_back(v);
+    }
+  }
+  if (train.empty()) throw std::runtime_error(data_.source + ": folds " + names + " have no videos to train an inner SSVM on");
+  if (log_) *log_ << "  inner SSVM on folds " << names << " (" << train.size() << " videos)\n" << std::flush;
+  return models_.emplace(m, learning::train_model(data_, train, {}, options_, train_options_, segmentation_))
+      .first->second;
+}
+
+std::vector<const dataset::Video*> subject_videos(const dataset::Dataset& data,
+                                                  const dataset::Folds& folds, int k) {
+  std::vector<const dataset::Video*> out;
+  for (const auto* ids : {&folds.folds[k].fold, &folds.folds[k].cvfold})
+    for (const auto& id : *ids)
+      if (const auto* v = data.find(id); v && v->activity >= 0) out.push_back(v);
+  return out;
+}
+
+std::vector<learning::ActivityExample> labelled_examples(const learning::MrfModel& model,
+                                                         const std::vector<const dataset::Video*>& videos,
+                                                         const std::string& engine, int jobs) {
+  std::vector<const dataset::Video*> known;
+  for (const auto* v : videos)
+    if (v->activity >= 0) known.push_back(v);
+  const auto labels = learning::label_videos(model, known, engine, jobs);
+  std::vector<learning::ActivityExample> out;
+  for (std::size_t i = 0; i < known.size(); ++i)
+    out.push_back({labels[i].sub_activity, labels[i].affordance, known[i]->occlusion,
+                   known[i]->activity, known[i]->subject});
+  return out;
+}
+
+std::vector<learning::ActivityExample> cross_subject_examples(InnerModels& inner,
+                                                              const std::vector<int>& training_folds,
+                                                              const std::string& engine, int jobs) {
+  if (training_folds.size() < 2)
+    throw std::invalid_argument("cross-subject activity training needs at least 2 training subjects");
+  const unsigned all = mask_of(training_folds);
+  std::vector<learning::ActivityExample> out;
+  for (int j : training_folds) {
+    std::vector<int> others;
+    for (int o = 0; o < 4; ++o)
+      if ((all & (1u << o)) && o != j) others.push_back(o);
+    auto rows = labelled_examples(inner.model(others), subject_videos(inner.data(), inner.folds(), j),
+                                  engine, jobs);
+    out.insert(out.end(), std::make_move_iterator(rows.begin()), std::make_move_iterator(rows.end()));
+  }
+  return out;
+}
+
+learning::ActivityClassifier train_activity(ActivityTraining training, InnerModels& inner,
+                                            const std::vector<int>& training_folds,
+                                            const std::vector<learning::ActivityExample>& cvfold,
+                                            const std::string& engine, int jobs) {
+  if (training == ActivityTraining::cvfold) return learning::train_activity_classifier(cvfold, cvfold);
+  const auto cross = cross_subject_examples(inner, training_folds, engine, jobs);
+  if (training == ActivityTraining::cross_subject) return learning::train_activity_classifier(cross, cross);
+  auto both = cross;
+  both.insert(both.end(), cvfold.begin(), cvfold.end());
+  // Validated on the cross-subject rows: those carry the errors of a new subject.
+  return learning::train_activity_classifier(both, cross);
+}
+
+}  // namespace afford::evaluation
