@@ -113,9 +113,11 @@ TEST_F(Pipeline, EvaluateBeatsMaxClassByFar) {
   ASSERT_EQ(run_afford("featurize " + (root / "rec").string() + " " + seg.string() + " -o " + feat.string() + " -q").code, 0);
   // Fold 1's folder has bins fitted without subject 1: its fold-1 result is the honest one.
   // The SSVM runs to convergence with the paper's C and epsilon (a capped run is not a fair test
-  // of the features); this is the slow part of the test, about 1 minute a fold on one core.
+  // of the features); this is the slow part of the test, about 1 minute a fold on one core. The
+  // activity SVM is trained on cvfold predictions: the cross-subject default would add 6 SSVM
+  // trainings, and only the node labels are checked here.
   const CommandResult r = run_afford("evaluate " + (feat / "fold1").string() + " --folds " + (root / "rec" / "folds").string() +
-                       " --out " + (root / "results").string() + " --rows full");
+                       " --out " + (root / "results").string() + " --rows full --activity-training cvfold");
   ASSERT_EQ(r.code, 0) << r.out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(fold 1 \(subject 1\): affordance ([0-9.]+)\s+sub-activity ([0-9.]+))")))

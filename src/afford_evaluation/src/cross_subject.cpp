@@ -102,17 +102,30 @@ std::vector<learning::ActivityExample> cross_subject_examples(InnerModels& inner
   return out;
 }
 
+learning::ActivityTrainingOptions cross_subject_activity_options() {
+  learning::ActivityTrainingOptions o;
+  o.feature_candidates.clear();
+  for (int chunks = 1; chunks <= 5; ++chunks) {
+    learning::ActivityFeatureOptions f;  // frac, occ=10
+    f.chunks = chunks;
+    o.feature_candidates.push_back(f);
+  }
+  return o;
+}
+
 learning::ActivityClassifier train_activity(ActivityTraining training, InnerModels& inner,
                                             const std::vector<int>& training_folds,
                                             const std::vector<learning::ActivityExample>& cvfold,
                                             const std::string& engine, int jobs) {
   if (training == ActivityTraining::cvfold) return learning::train_activity_classifier(cvfold, cvfold);
   const auto cross = cross_subject_examples(inner, training_folds, engine, jobs);
-  if (training == ActivityTraining::cross_subject) return learning::train_activity_classifier(cross, cross);
+  const auto options = cross_subject_activity_options();
+  if (training == ActivityTraining::cross_subject)
+    return learning::train_activity_classifier(cross, cross, options);
   auto both = cross;
   both.insert(both.end(), cvfold.begin(), cvfold.end());
   // Validated on the cross-subject rows: those carry the errors of a new subject.
-  return learning::train_activity_classifier(both, cross);
+  return learning::train_activity_classifier(both, cross, options);
 }
 
 }  // namespace afford::evaluation

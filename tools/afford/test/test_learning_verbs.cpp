@@ -95,3 +95,22 @@ TEST(LearningVerbs, LabelUsesASavedModelAndRefusesADamagedOne) {
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("9999999999"), std::string::npos) << unknown.out;
 }
+
+TEST(LearningVerbs, TrainAndEvaluateRejectBadSubjectSetsAndActivityTraining) {
+  AFFORD_REQUIRE_CAD120(features, "features/groundtruth");
+  const std::string train = "train " + features.string() + " -o /dev/null ";
+  const std::array<std::pair<const char*, const char*>, 4> cases = {{
+      {"--subjects 2,5", "'5' is not a fold number 1..4"},
+      {"--subjects 2,2", "fold 2 is listed twice"},
+      {"--subjects 2 --activity-training cross-subject", "needs at least 2 subjects"},
+      {"--fold 1 --subjects 2,3", "--fold and --subjects exclude each other"},
+  }};
+  for (const auto& [args, message] : cases) {
+    const auto r = run(train + args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << ": " << r.out;
+  }
+  const auto r = run("evaluate " + features.string() + " --activity-training bogus");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("unknown activity training 'bogus'"), std::string::npos) << r.out;
+}

@@ -74,6 +74,11 @@ std::vector<learning::ActivityExample> labelled_examples(const learning::MrfMode
                                                          const std::vector<const dataset::Video*>& videos,
                                                          const std::string& engine, int jobs);
 
+// The candidates of the cross-subject modes: frac,occ=10 with 1..5 chunks, chosen with C by the
+// leave-one-subject-out accuracy on the cross-subject rows. (The cvfold mode keeps the library's
+// fixed 3 chunks: its inner accuracy, 93-100 % on clean labels, does not tell the sets apart.)
+learning::ActivityTrainingOptions cross_subject_activity_options();
+
 // The activity classifier of `training` for a model trained on `training_folds`, given the main
 // model's predictions for their cvfold videos (`cvfold`, used by cvfold and
 // cross_subject_and_cvfold).

@@ -22,7 +22,7 @@ using namespace afford;
 struct Args {
   std::string features = evaluation::default_features_folder().string();
   std::string out, folds, rows = "all", oracle = "qpbo", engine = "exact", train_set = "folds",
-              activity_training = "cvfold";
+              activity_training = "cross-subject+cvfold";
   double C = 0.1, epsilon = 0.01;
   int jobs = 0, max_iterations = 20000, cache = 5;
   bool verbose = false, compare_activity = false;
@@ -141,7 +141,8 @@ void add_evaluate(CLI::App& root) {
       "evaluate",
       "Run the paper's evaluation on a CAD-120 features folder: for each of the 4 subjects, train\n"
       "the SSVM on the other three (1-slack cutting plane, QPBO oracle), label the test subject\n"
-      "with exact MAP inference, classify its high-level activities, and print the paper's table\n"
+      "with exact MAP inference, classify its high-level activities (activity SVM trained on\n"
+      "cross-subject predictions, see --activity-training), and print the paper's table\n"
       "(max class, SVM multiclass (nodes only), object only, sub-activity only, no temporal\n"
       "interactions, no object interactions, full model; micro P/R, macro P, macro R, mean ±\n"
       "standard error over folds), plus macro-F1 and segmental F1@{0.10,0.25,0.50}.\n"
@@ -176,10 +177,12 @@ void add_evaluate(CLI::App& root) {
                "the predictions for all training-subject videos, not only the held-out ones");
   cmd->add_option("--activity-training", a->activity_training,
                   "rows of the high-level activity SVM: cvfold = the fold's SSVM labels the training\n"
-                  "subjects' cvfold videos (30; cleaner than a new subject's labels); cross-subject =\n"
-                  "each training subject's 31 videos labelled by an SSVM of the two other training\n"
-                  "subjects (costs 6 more SSVM trainings per row, on 42 videos each, shared by the\n"
-                  "folds); cross-subject+cvfold = both")
+                  "subjects' cvfold videos (30; cleaner than a new subject's labels, 3 chunks);\n"
+                  "cross-subject = each training subject's 31 videos labelled by an SSVM of the two\n"
+                  "other training subjects, C and 1..5 chunks chosen by leave-one-subject-out on\n"
+                  "them; cross-subject+cvfold = both row sets (groundtruth: 87.9 against 79.8 for\n"
+                  "cvfold). The cross-subject modes cost 6 more SSVM trainings per row, on 42\n"
+                  "videos each (2 subjects), shared by the 4 folds: ~2.5-6 min each at -j 1")
       ->capture_default_str();
   cmd->add_flag("--verbose,-v", a->verbose, "print every SSVM iteration");
   cmd->callback([a] {
@@ -187,7 +190,7 @@ void add_evaluate(CLI::App& root) {
                 (a->train_set != "folds" ? " --train-set " + a->train_set : "") +
                 (a->oracle != "qpbo" ? " --oracle " + a->oracle : "") +
                 (a->cache != 5 ? " --cache " + std::to_string(a->cache) : "") +
-                (a->activity_training != "cvfold" ? " --activity-training " + a->activity_training : ""));
+                (a->activity_training != "cross-subject+cvfold" ? " --activity-training " + a->activity_training : ""));
   });
 }
 

@@ -20,7 +20,7 @@ using namespace afford;
 struct Args {
   std::string features = evaluation::default_features_folder().string();
   std::string out = "model.txt", folds, variant = "full", oracle = "qpbo", subjects,
-              activity_training = "cvfold";
+              activity_training = "cross-subject+cvfold";
   int fold = 0, jobs = 0, max_iterations = 20000, cache = 5;
   double C = 0.1, epsilon = 0.01;
   bool quiet = false;
@@ -124,7 +124,8 @@ void add_train(CLI::App& root) {
       "train",
       "Train a labeling model on a CAD-120 features folder and save it: the SSVM (1-slack cutting\n"
       "plane, C, epsilon, QPBO oracle) on the fold files of the training subjects, then the\n"
-      "high-level activity SVM on its predictions for their cvfold (held-out) videos.\n"
+      "high-level activity SVM on its predictions for their cvfold (held-out) videos and on each\n"
+      "training subject's videos labelled by an SSVM of the other subjects (--activity-training).\n"
       "--fold K leaves subject K out, as one fold of `afford evaluate`; --subjects picks any set;\n"
       "without either all four subjects are used. The model file records the layout, labels, videos and settings.");
   cmd->add_option("FEATURES_FOLDER", a->features, "folder with CAD120.mat")->capture_default_str();
@@ -137,8 +138,8 @@ void add_train(CLI::App& root) {
   cmd->add_option("--activity-training", a->activity_training,
                   "rows of the activity SVM: cvfold (the SSVM's predictions for the training "
                   "subjects' cvfold videos), cross-subject (each training subject labelled by an SSVM "
-                  "of the other training subjects: one more SSVM training per subject), "
-                  "cross-subject+cvfold")
+                  "of the other training subjects: one more SSVM training per subject, 3 with --fold, "
+                  "4 without), cross-subject+cvfold (both; as afford evaluate)")
       ->capture_default_str();
   cmd->add_option("--folds", a->folds, "folder with the fold lists (default: FEATURES_FOLDER/../../folds)");
   cmd->add_option("--variant", a->variant,
