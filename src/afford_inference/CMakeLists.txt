@@ -15,7 +15,7 @@ afford_library(afford_inference
 target_include_directories(afford_inference PRIVATE ${GLPK_INCLUDE_DIR} src)
 
 afford_add_gtest(test_afford_inference
-  SOURCES test/test_engines.cpp test/random_potentials.cpp
+  SOURCES test/test_engines.cpp test/test_max_flow.cpp test/random_potentials.cpp
   LIBRARIES afford_inference Threads::Threads)
 afford_add_gtest(test_afford_inference_real_data SOURCES test/test_real_data.cpp
   LIBRARIES afford_inference)

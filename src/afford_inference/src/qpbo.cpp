@@ -8,138 +8,87 @@
 // reachability, then weak persistencies by a 2-SAT pass over the residual graph's strongly
 // connected components (a component that holds both v and v', or reaches one that does, stays
 // 1/2). The result is a min cut, hence an optimal half-integral LP solution; edges by the 0.5 rule.
+// The strong persistencies are the same for every max flow, the weak ones are not: where the
+// residual graph leaves a literal and its mirror incomparable, Tarjan's numbering (hence the
+// residual arcs and their order) picks the side. So the max flow (max_flow.hpp) stays the same
+// Dinic, made cheaper but bit-identical, rather than another algorithm.
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <queue>
 #include <random>
 #include <vector>
 
 #include "engines.hpp"
+#include "max_flow.hpp"
 #include "relaxed.hpp"
 
 namespace afford::inference::detail {
 namespace {
 
-class MaxFlow {
- public:
-  explicit MaxFlow(int n) : adj_(n) {}
-  // arc u->v with capacity c; returns its index (its reverse is index+1)
-  int add(int u, int v, double c) {
-    adj_[u].push_back(static_cast<int>(to_.size()));
-    to_.push_back(v);
-    cap_.push_back(c);
-    flow_.push_back(0);
-    adj_[v].push_back(static_cast<int>(to_.size()));
-    to_.push_back(u);
-    cap_.push_back(0);
-    flow_.push_back(0);
-    return static_cast<int>(to_.size()) - 2;
-  }
-  double run(int s, int t, double eps) {  // Dinic
-    eps_ = eps;
-    double total = 0;
-    level_.resize(adj_.size());
-    it_.resize(adj_.size());
-    while (bfs(s, t)) {
-      std::fill(it_.begin(), it_.end(), 0);
-      while (true) {
-        const double f = dfs(s, t, std::numeric_limits<double>::infinity());
-        if (f <= eps_) break;
-        total += f;
-      }
-    }
-    return total;
-  }
-  double residual(int a) const { return cap_[a] - flow_[a]; }
-  double& flow(int a) { return flow_[a]; }
-  int to(int a) const { return to_[a]; }
-  const std::vector<int>& out(int u) const { return adj_[u]; }
-  int size() const { return static_cast<int>(adj_.size()); }
-
- private:
-  bool bfs(int s, int t) {
-    std::fill(level_.begin(), level_.end(), -1);
-    std::queue<int> q;
-    level_[s] = 0;
-    q.push(s);
-    while (!q.empty()) {
-      const int u = q.front();
-      q.pop();
-      for (int a : adj_[u])
-        if (level_[to_[a]] < 0 && residual(a) > eps_) {
-          level_[to_[a]] = level_[u] + 1;
-          q.push(to_[a]);
-        }
-    }
-    return level_[t] >= 0;
-  }
-  double dfs(int u, int t, double f) {
-    if (u == t) return f;
-    for (int& i = it_[u]; i < static_cast<int>(adj_[u].size()); ++i) {
-      const int a = adj_[u][i];
-      const int v = to_[a];
-      if (level_[v] != level_[u] + 1 || residual(a) <= eps_) continue;
-      const double d = dfs(v, t, std::min(f, residual(a)));
-      if (d > eps_) {
-        flow_[a] += d;
-        flow_[a ^ 1] -= d;
-        return d;
-      }
-    }
-    return 0;
-  }
-  std::vector<std::vector<int>> adj_;
-  std::vector<int> to_;
-  std::vector<double> cap_, flow_;
-  std::vector<int> level_, it_;
-  double eps_ = 0;
+// Buffers of one solve, kept per thread (solve() is const and may run on several threads), so
+// that the many small solves of SSVM training allocate nothing after the first few.
+struct Workspace {
+  MaxFlow mf;
+  std::vector<int> first, stack, sub_start, sub_to, comp, index, low, popped;
+  std::vector<double> a, x;
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<char> ok, reach, free_lit, on, self, tainted;
+  std::vector<std::pair<int, int>> call;
 };
 
-// Tarjan's SCC (iterative); components come out in reverse topological order (sinks first).
-std::vector<int> strongly_connected(const std::vector<std::vector<int>>& g, int& count) {
-  const int n = static_cast<int>(g.size());
-  std::vector<int> index(n, -1), low(n, 0), comp(n, -1), stack;
-  std::vector<char> on(n, 0);
-  std::vector<std::pair<int, std::size_t>> call;
-  int next = 0;
-  count = 0;
+// Tarjan's SCC (iterative) on the CSR graph (start, to); components come out in reverse
+// topological order (sinks first), numbered in ws.comp; ws.popped lists the nodes grouped by
+// component, in increasing component number. Returns the number of components.
+int strongly_connected(Workspace& ws, int n) {
+  const auto& start = ws.sub_start;
+  const auto& to = ws.sub_to;
+  ws.index.assign(n, -1);
+  ws.low.assign(n, 0);
+  ws.comp.assign(n, -1);
+  ws.on.assign(n, 0);
+  ws.stack.clear();
+  ws.call.clear();
+  ws.popped.clear();
+  int next = 0, count = 0;
   for (int r = 0; r < n; ++r) {
-    if (index[r] >= 0) continue;
-    call.push_back({r, 0});
-    index[r] = low[r] = next++;
-    stack.push_back(r);
-    on[r] = 1;
-    while (!call.empty()) {
-      auto& [u, i] = call.back();
-      if (i < g[u].size()) {
-        const int v = g[u][i++];
-        if (index[v] < 0) {
-          index[v] = low[v] = next++;
-          stack.push_back(v);
-          on[v] = 1;
-          call.push_back({v, 0});
-        } else if (on[v]) {
-          low[u] = std::min(low[u], index[v]);
+    if (ws.index[r] >= 0) continue;
+    ws.call.push_back({r, start[r]});
+    ws.index[r] = ws.low[r] = next++;
+    ws.stack.push_back(r);
+    ws.on[r] = 1;
+    while (!ws.call.empty()) {
+      auto& [u, i] = ws.call.back();
+      if (i < start[u + 1]) {
+        const int v = to[i++];
+        if (ws.index[v] < 0) {
+          ws.index[v] = ws.low[v] = next++;
+          ws.stack.push_back(v);
+          ws.on[v] = 1;
+          ws.call.push_back({v, start[v]});   // may reallocate: u, i are not used after this
+        } else if (ws.on[v]) {
+          ws.low[u] = std::min(ws.low[u], ws.index[v]);
         }
       } else {
         const int done = u;
-        call.pop_back();
-        if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
-        if (low[done] == index[done]) {
+        ws.call.pop_back();
+        if (!ws.call.empty()) {
+          const int p = ws.call.back().first;
+          ws.low[p] = std::min(ws.low[p], ws.low[done]);
+        }
+        if (ws.low[done] == ws.index[done]) {
           int w;
           do {
-            w = stack.back();
-            stack.pop_back();
-            on[w] = 0;
-            comp[w] = count;
+            w = ws.stack.back();
+            ws.stack.pop_back();
+            ws.on[w] = 0;
+            ws.comp[w] = count;
+            ws.popped.push_back(w);
           } while (w != done);
           ++count;
         }
       }
     }
   }
-  return comp;
+  return count;
 }
 
 class Qpbo final : public Engine {
@@ -151,7 +100,9 @@ class Qpbo final : public Engine {
     Stopwatch clock;
     const auto& g = p.graph;
     // variables
-    std::vector<int> first(g.nodes.size());
+    thread_local Workspace ws;
+    auto& first = ws.first;
+    first.resize(g.nodes.size());
     int N = 0;
     for (std::size_t u = 0; u < g.nodes.size(); ++u) {
       first[u] = N;
@@ -160,11 +111,14 @@ class Qpbo final : public Engine {
     const int S = 2 * N, T = 2 * N + 1;
     auto mirror = [&](int v) { return v < N ? v + N : (v < 2 * N ? v - N : (v == S ? T : S)); };
     // energy coefficients (minimisation)
-    std::vector<double> a(N, 0.0);
+    auto& a = ws.a;
+    a.assign(N, 0.0);
     for (std::size_t u = 0; u < g.nodes.size(); ++u)
       for (int k = 0; k < g.nodes[u].num_labels; ++k) a[first[u] + k] = -p.unary[u][k];
-    MaxFlow mf(2 * N + 2);
-    std::vector<std::pair<int, int>> pairs;   // mirrored arc pairs (for symmetrisation)
+    MaxFlow& mf = ws.mf;
+    mf.reset(2 * N + 2);
+    auto& pairs = ws.pairs;   // mirrored arc pairs (for symmetrisation)
+    pairs.clear();
     double scale = 0;
     auto add_pair = [&](int u, int v, double c) {
       if (c <= 0) return;
@@ -207,50 +161,61 @@ class Qpbo final : public Engine {
       mf.flow(y ^ 1) = -f;
     }
     const double reps = 1e-9 * std::max(1.0, scale);
-    std::vector<std::vector<int>> res(2 * N + 2);
-    for (int u = 0; u < 2 * N + 2; ++u)
-      for (int arc : mf.out(u))
-        if (mf.residual(arc) > reps) res[u].push_back(mf.to(arc));
+    const int num_arcs = mf.arcs();
+    auto& ok = ws.ok;   // arcs of the residual graph
+    ok.resize(num_arcs);
+    for (int arc = 0; arc < num_arcs; ++arc) ok[arc] = mf.residual(arc) > reps;
     // strong persistencies: residual reachability from the source
-    std::vector<char> reach(2 * N + 2, 0);
-    std::vector<int> q{S};
+    auto& reach = ws.reach;
+    reach.assign(2 * N + 2, 0);
+    auto& q = ws.stack;
+    q.assign(1, S);
     reach[S] = 1;
     while (!q.empty()) {
       const int u = q.back();
       q.pop_back();
-      for (int v : res[u])
-        if (!reach[v]) {
+      for (int i = mf.out_begin(u); i < mf.out_end(u); ++i) {
+        const int arc = mf.arc_at(i), v = mf.to(arc);
+        if (ok[arc] && !reach[v]) {
           reach[v] = 1;
           q.push_back(v);
         }
+      }
     }
-    std::vector<double> x(N, 0.5);
-    std::vector<char> free_lit(2 * N, 0);
+    auto& x = ws.x;
+    x.assign(N, 0.5);
+    auto& free_lit = ws.free_lit;
+    free_lit.assign(2 * N, 0);
     for (int v = 0; v < N; ++v) {
       if (reach[v]) x[v] = 0.0;
       else if (reach[v + N]) x[v] = 1.0;
       else free_lit[v] = free_lit[v + N] = 1;
     }
-    // weak persistencies: 2-SAT over the free literals' residual subgraph
-    std::vector<std::vector<int>> sub(2 * N);
-    for (int u = 0; u < 2 * N; ++u)
+    // weak persistencies: 2-SAT over the free literals' residual subgraph (CSR, arcs in the
+    // max-flow graph's order, which fixes Tarjan's component numbering)
+    ws.sub_start.assign(2 * N + 1, 0);
+    ws.sub_to.clear();
+    for (int u = 0; u < 2 * N; ++u) {
       if (free_lit[u])
-        for (int v : res[u])
-          if (v < 2 * N && free_lit[v]) sub[u].push_back(v);
-    int ncomp = 0;
-    const auto comp = strongly_connected(sub, ncomp);
-    std::vector<char> self(ncomp, 0), tainted(ncomp, 0);
+        for (int i = mf.out_begin(u); i < mf.out_end(u); ++i) {
+          const int arc = mf.arc_at(i), v = mf.to(arc);
+          if (ok[arc] && v < 2 * N && free_lit[v]) ws.sub_to.push_back(v);
+        }
+      ws.sub_start[u + 1] = static_cast<int>(ws.sub_to.size());
+    }
+    const int ncomp = strongly_connected(ws, 2 * N);
+    const auto& comp = ws.comp;
+    auto& self = ws.self;
+    auto& tainted = ws.tainted;
+    self.assign(ncomp, 0);
     for (int v = 0; v < N; ++v)
       if (free_lit[v] && comp[v] == comp[v + N]) self[comp[v]] = 1;
-    std::vector<std::vector<int>> members(ncomp);
-    for (int u = 0; u < 2 * N; ++u)
-      if (free_lit[u]) members[comp[u]].push_back(u);
-    for (int c = 0; c < ncomp; ++c) {   // successors have smaller numbers: already final
-      tainted[c] = self[c];
-      for (int u : members[c])
-        for (int v : sub[u])
-          if (tainted[comp[v]]) tainted[c] = 1;
-    }
+    // A component is tainted if it is self-contradictory or reaches one that is; successors
+    // have smaller numbers, and popped visits the components in increasing number.
+    tainted = self;
+    for (int u : ws.popped)
+      for (int i = ws.sub_start[u]; i < ws.sub_start[u + 1]; ++i)
+        if (tainted[comp[ws.sub_to[i]]]) tainted[comp[u]] = 1;
     for (int v = 0; v < N; ++v) {
       if (!free_lit[v]) continue;
       const int cv = comp[v], cm = comp[v + N];
