@@ -10,10 +10,12 @@
 // 1/2). The result is a min cut, hence an optimal half-integral LP solution; edges by the 0.5 rule.
 // The strong persistencies are the same for every max flow, the weak ones are not: where the
 // residual graph leaves a literal and its mirror incomparable, Tarjan's numbering (hence the
-// residual arcs and their order) picks the side. So the max flow (max_flow.hpp) stays the same
-// Dinic, made cheaper but bit-identical, rather than another algorithm.
+// residual arcs and their order) picks the side. The max flow is Boykov-Kolmogorov
+// (max_flow.hpp), as in Kolmogorov's QPBO that the authors used; until 2026-12 it was Dinic,
+// whose choice among such ties differs.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -100,7 +102,12 @@ class Qpbo final : public Engine {
     Stopwatch clock;
     const auto& g = p.graph;
     // variables
-    thread_local Workspace ws;
+    // On the heap, reached through one thread_local lookup: with the object itself thread_local
+    // the optimiser folded its address into MaxFlow's loops, a __tls_get_addr call per access in
+    // this position-independent library (7 % of SSVM training).
+    thread_local std::unique_ptr<Workspace> tls;
+    if (!tls) tls = std::make_unique<Workspace>();
+    Workspace& ws = *tls;
     auto& first = ws.first;
     first.resize(g.nodes.size());
     int N = 0;
