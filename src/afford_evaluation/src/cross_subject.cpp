@@ -118,7 +118,13 @@ learning::ActivityClassifier train_activity(ActivityTraining training, InnerMode
                                             const std::vector<learning::ActivityExample>& cvfold,
                                             const std::string& engine, int jobs) {
   if (training == ActivityTraining::cvfold) return learning::train_activity_classifier(cvfold, cvfold);
-  const auto cross = cross_subject_examples(inner, training_folds, engine, jobs);
+  return train_activity(training, cross_subject_examples(inner, training_folds, engine, jobs), cvfold);
+}
+
+learning::ActivityClassifier train_activity(ActivityTraining training,
+                                            const std::vector<learning::ActivityExample>& cross,
+                                            const std::vector<learning::ActivityExample>& cvfold) {
+  if (training == ActivityTraining::cvfold) return learning::train_activity_classifier(cvfold, cvfold);
   const auto options = cross_subject_activity_options();
   if (training == ActivityTraining::cross_subject)
     return learning::train_activity_classifier(cross, cross, options);

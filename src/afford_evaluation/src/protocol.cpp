@@ -10,6 +10,7 @@
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/activity_classifier.hpp"
 #include "afford_learning/model_training.hpp"
+#include "afford_learning/node_classifier.hpp"
 
 namespace afford::evaluation {
 namespace {
@@ -60,12 +61,57 @@ double activity_trained_on_all(const learning::MrfModel& model, const std::vecto
   return total ? static_cast<double>(right) / total : -1;
 }
 
+// The tuned per-node SVMs of the videos of `fold_set` (fold files only, as the SSVM's training
+// set), trained on first use and shared by the outer folds, as InnerModels does for SSVMs.
+class NodeClassifierCache {
+ public:
+  NodeClassifierCache(const dataset::Dataset& data, const dataset::Folds& folds, int jobs)
+      : data_(data), folds_(folds) {
+    options_.jobs = jobs;
+  }
+  const learning::NodeClassifiers& get(const std::vector<const Video*>& train, unsigned key) {
+    auto it = trained_.find(key);
+    if (it == trained_.end())
+      it = trained_.emplace(key, learning::train_node_classifiers(train, data_.layout, options_)).first;
+    return it->second;
+  }
+  // Fold j's activity examples labelled by the classifiers of the other folds of `training`.
+  std::vector<learning::ActivityExample> cross_subject(const std::vector<int>& training) {
+    std::vector<learning::ActivityExample> out;
+    for (int j : training) {
+      std::vector<const Video*> train;
+      unsigned key = 0;
+      for (int o : training)
+        if (o != j) {
+          key |= 1u << o;
+          for (const auto& id : folds_.folds[o].fold)
+            if (const auto* v = data_.find(id)) train.push_back(v);
+        }
+      const auto& clf = get(train, key);
+      for (const auto* v : subject_videos(data_, folds_, j))
+        out.push_back(example(clf, *v));
+    }
+    return out;
+  }
+  learning::ActivityExample example(const learning::NodeClassifiers& clf, const Video& v) const {
+    const auto y = learning::label_with_node_classifiers(clf, v, data_.layout);
+    return {y.sub_activity, y.affordance, v.occlusion, v.activity, v.subject};
+  }
+
+ private:
+  const dataset::Dataset& data_;
+  const dataset::Folds& folds_;
+  learning::NodeClassifierOptions options_;
+  std::map<unsigned, learning::NodeClassifiers> trained_;
+};
+
 }  // namespace
 
 std::vector<RowSpec> paper_rows() {
   using O = mrf::ModelOptions;
   return {{"max class", "max_class", true, O::full()},
           {"SVM multiclass (nodes only)", "nodes_only", false, O::nodes_only()},
+          {"SVM multiclass, C tuned (nodes only)", "nodes_only_tuned", false, O::nodes_only(), true},
           {"object only", "object_only", false, O::object_only()},
           {"sub-activity only", "sub_activity_only", false, O::sub_activity_only()},
           {"no temporal interactions", "no_temporal", false, O::no_temporal()},
@@ -110,6 +156,7 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
 
   InnerModels inner(data, folds, row.options, to, opt.segmentation,
                     opt.train_on_all_training_subject_videos, opt.log);
+  NodeClassifierCache node_classifiers(data, folds, opt.jobs);
   for (int k = 0; k < 4; ++k) {
     const auto& fold = folds.folds[k];
     auto train_ids = fold.train;
@@ -150,6 +197,31 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
         predicted[i] = std::move(y);
         predicted_activity[i] = most_frequent(act);
       }
+    } else if (row.node_classifier) {
+      std::vector<int> training_folds;
+      unsigned key = 0;
+      for (int o = 0; o < 4; ++o)
+        if (o != k) {
+          training_folds.push_back(o);
+          key |= 1u << o;
+        }
+      // The cache is keyed by the training folds' fold files; --train-set all adds the cvfold ones.
+      if (opt.train_on_all_training_subject_videos) key |= 1u << 8;
+      const auto& clf = node_classifiers.get(train, key);
+      fr.node_C = {clf.sub_activity_C, clf.affordance_C};
+      for (std::size_t i = 0; i < test.size(); ++i)
+        predicted[i] = learning::complete_labeling(*test[i], learning::label_with_node_classifiers(clf, *test[i], data.layout));
+      std::vector<learning::ActivityExample> cvfold, cross;
+      if (opt.activity_training != ActivityTraining::cross_subject)
+        for (const auto* v : held_out)
+          if (v->activity >= 0) cvfold.push_back(node_classifiers.example(clf, *v));
+      if (opt.activity_training != ActivityTraining::cvfold)
+        cross = node_classifiers.cross_subject(training_folds);
+      const auto activity = train_activity(opt.activity_training, cross, cvfold);
+      fr.activity_C = activity.C;
+      fr.activity_features = activity.features.describe();
+      for (std::size_t i = 0; i < test.size(); ++i)
+        predicted_activity[i] = activity.classify(predicted[i].sub_activity, predicted[i].affordance, test[i]->occlusion);
     } else {
       const bool cvfold_only = opt.activity_training == ActivityTraining::cvfold;
       auto model = learning::train_model(data, train, cvfold_only ? held_out : std::vector<const Video*>{},
@@ -213,7 +285,10 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
       *opt.log << "  " << row.name << ", fold " << k + 1 << " (subject " << fold.subject << "): ";
       for (int t = 0; t < 3; ++t)
         if (fr.scores[t]) *opt.log << kTaskNames[t] << " " << 100.0 * fr.scores[t]->micro_p << "  ";
-      if (!row.max_class)
+      if (row.node_classifier)
+        *opt.log << "[C " << fr.node_C[0] << " sub-activity, " << fr.node_C[1] << " affordance (leave-one-subject-out)"
+                 << ", activity C " << fr.activity_C << " on " << fr.activity_features << ", " << fr.train_seconds << " s]";
+      else if (!row.max_class)
         *opt.log << "[" << fr.iterations << " SSVM iterations"
                  << (fr.converged ? "" : ", NOT converged") << ", activity C " << fr.activity_C << " on " << fr.activity_features
                  << ", " << fr.train_seconds << " s]";

@@ -3,6 +3,7 @@
 // README).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -10,6 +11,7 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/protocol.hpp"
+#include "afford_learning/node_classifier.hpp"
 #include "afford_learning/testing/synthetic_videos.hpp"
 
 using namespace afford;
@@ -41,7 +43,7 @@ dataset::Folds synthetic_folds(const dataset::Dataset& d) {
 
 TEST(Protocol, RowsAndSelection) {
   const auto rows = paper_rows();
-  ASSERT_EQ(rows.size(), 7u);
+  ASSERT_EQ(rows.size(), 8u);
   EXPECT_EQ(rows.front().name, "max class");
   EXPECT_EQ(rows.back().name, "full model");
   EXPECT_EQ(select_rows("full,max_class").size(), 2u);
@@ -118,6 +120,56 @@ TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestS
   for (const auto& f : full.folds) {
     ASSERT_TRUE(f.scores[kHighLevel]);
     EXPECT_GT(f.activity_C, 0.0);
+  }
+}
+
+TEST(Protocol, TunedNodeClassifiersLearnSyntheticNodeLabels) {
+  // The node labels of the synthetic videos are carried by tell-tale node bits, so per-node SVMs
+  // learn them; the C of each must come from the grid, chosen on the training subjects.
+  auto data = learning::synthetic::make_dataset(24, 31, 0.1);
+  for (std::size_t i = 0; i < data.videos.size(); ++i) data.videos[i].subject = static_cast<int>(i / 6) + 1;
+  const auto folds = synthetic_folds(data);
+  ProtocolOptions opt;
+  opt.jobs = 2;
+  opt.activity_training = ActivityTraining::cross_subject_and_cvfold;
+  const auto row = select_rows("nodes_only_tuned");
+  ASSERT_EQ(row.size(), 1u);
+  ASSERT_TRUE(row[0].node_classifier);
+  const auto r = evaluate_row(data, folds, row[0], opt);
+  ASSERT_EQ(r.folds.size(), 4u);
+  const std::vector<double> grid = learning::NodeClassifierOptions{}.C_grid;
+  for (const auto& f : r.folds) {
+    ASSERT_TRUE(f.scores[kAffordance] && f.scores[kSubActivity] && f.scores[kHighLevel]);
+    // Chance is 1/12 and 1/10. Only ~36 sub-activity examples for 10 classes train each fold
+    // (the structured SVM above also has the object nodes' evidence through its edges).
+    EXPECT_GE(f.scores[kAffordance]->micro_p, 0.8);
+    EXPECT_GE(f.scores[kSubActivity]->micro_p, 0.6);
+    for (double C : f.node_C) EXPECT_NE(std::find(grid.begin(), grid.end(), C), grid.end()) << C;
+    EXPECT_GT(f.activity_C, 0.0);
+  }
+}
+
+TEST(Protocol, NodeClassifiersNeedTwoSubjectsAndLabels) {
+  auto data = learning::synthetic::make_dataset(6, 5, 0.1);
+  std::vector<const dataset::Video*> videos;
+  for (auto& v : data.videos) {
+    v.subject = 1;
+    videos.push_back(&v);
+  }
+  try {
+    learning::train_node_classifiers(videos, data.layout);
+    ADD_FAILURE() << "one subject accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fewer than two subjects"), std::string::npos) << e.what();
+  }
+  for (auto& v : data.videos)
+    for (auto& s : v.segments) s.sub_activity = dataset::kUnlabeled;
+  data.videos[0].subject = 3;
+  try {
+    learning::train_node_classifiers(videos, data.layout);
+    ADD_FAILURE() << "no labelled sub-activity accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no labelled sub-activity"), std::string::npos) << e.what();
   }
 }
 

@@ -87,4 +87,9 @@ learning::ActivityClassifier train_activity(ActivityTraining training, InnerMode
                                             const std::vector<learning::ActivityExample>& cvfold,
                                             const std::string& engine, int jobs);
 
+// The same from given rows: `cross` (the cross-subject rows; unused by cvfold) and `cvfold`.
+learning::ActivityClassifier train_activity(ActivityTraining training,
+                                            const std::vector<learning::ActivityExample>& cross,
+                                            const std::vector<learning::ActivityExample>& cvfold);
+
 }  // namespace afford::evaluation

@@ -29,13 +29,16 @@ struct RowSpec {
   std::string key;   // for --rows
   bool max_class = false;
   mrf::ModelOptions options;
+  // Per-node linear SVMs with C chosen on the training subjects (learning/node_classifier.hpp)
+  // instead of the structured SVM.
+  bool node_classifier = false;
 };
 
-// max class, SVM multiclass (nodes only), object only, sub-activity only, no temporal
-// interactions, no object interactions, full model.
+// max class, SVM multiclass (nodes only), SVM multiclass with C tuned (nodes only), object only,
+// sub-activity only, no temporal interactions, no object interactions, full model.
 std::vector<RowSpec> paper_rows();
-// "all" or a comma list of keys (max_class, nodes_only, object_only, sub_activity_only,
-// no_temporal, no_object_object, full); std::invalid_argument naming the known keys otherwise.
+// "all" or a comma list of keys (max_class, nodes_only, nodes_only_tuned, object_only,
+// sub_activity_only, no_temporal, no_object_object, full); std::invalid_argument naming the known keys otherwise.
 std::vector<RowSpec> select_rows(const std::string& list);
 
 struct ProtocolOptions {

@@ -29,6 +29,7 @@ struct FoldResult {
   bool converged = true;
   double train_seconds = 0;
   double activity_C = 0;
+  std::array<double, 2> node_C{};  // the tuned nodes-only row: C of the sub-activity, affordance SVMs
   std::string activity_features;  // the activity classifier's feature set (describe())
   // Diagnostic (ProtocolOptions::compare_activity_training): high-level micro accuracy when the
   // activity SVM is trained on the predictions for all training-subject videos (the SSVM's own

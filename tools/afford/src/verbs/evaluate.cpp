@@ -153,7 +153,7 @@ void add_evaluate(CLI::App& root) {
   cmd->add_option("--out", a->out, "output folder (default: ./results/<features folder name>)");
   cmd->add_option("--folds", a->folds, "folder with fold1-4.txt, cvfold1-4.txt (default: FEATURES_FOLDER/../../folds)");
   cmd->add_option("--rows", a->rows,
-                  "comma list of rows: max_class, nodes_only, object_only, sub_activity_only, "
+                  "comma list of rows: max_class, nodes_only, nodes_only_tuned (per-node linear SVMs, C by leave-one-subject-out on the training subjects), object_only, sub_activity_only, "
                   "no_temporal, no_object_object, full (default: all)")
       ->capture_default_str();
   cmd->add_option("--jobs,-j", a->jobs, "threads for oracle calls and labeling (0 = all cores)")
