@@ -3,7 +3,9 @@
 // (getrusage ru_maxrss), printed as ratios to the goals (2 minutes, 1 GiB on 2 cores, issue 7)
 // and to the max-class baseline measured in the same run (the cost of reading the data and
 // running the protocol without any learning). The settings default to `afford evaluate`'s
-// (constraint cache 5, cap 20000 planes), so it times the main job's full-model row:
+// (constraint cache 5, cap 20000 planes, cross-subject+cvfold activity rows: 6 pair SSVMs on
+// top of the 4 fold SSVMs), so it times the main job's full-model row; `--activity-training
+// cvfold` times the cheaper scheme (4 SSVMs):
 //
 //   build/afford_evaluation/bench_evaluate ../shared/cad120/features/groundtruth --jobs 2
 //
@@ -11,7 +13,7 @@
 // comparable under similar load) and each fold's training + labeling time and SSVM iterations.
 //
 //   bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose]
-//                  [--cache 5] [--max-iterations 20000]
+//                  [--cache 5] [--max-iterations 20000] [--activity-training cross-subject+cvfold]
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
   int jobs = 2;
   bool verbose = false;
   int cache = 5, max_iterations = 20000;  // as `afford evaluate`
+  std::string activity = "cross-subject+cvfold";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--rows" && i + 1 < argc) rows = argv[++i];
@@ -63,8 +66,10 @@ int main(int argc, char** argv) {
     else if (a == "--verbose") verbose = true;
     else if (a == "--cache" && i + 1 < argc) cache = std::stoi(argv[++i]);
     else if (a == "--max-iterations" && i + 1 < argc) max_iterations = std::stoi(argv[++i]);
+    else if (a == "--activity-training" && i + 1 < argc) activity = argv[++i];
     else if (a == "--help" || a == "-h") {
-      std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose] [--cache 5] [--max-iterations 20000]\n";
+      std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose] [--cache 5] "
+                   "[--max-iterations 20000] [--activity-training cvfold|cross-subject|cross-subject+cvfold]\n";
       return 0;
     } else features = a;
   }
@@ -83,6 +88,7 @@ int main(int argc, char** argv) {
     opt.jobs = jobs;
     opt.cache_size = cache;
     opt.max_iterations = max_iterations;
+    opt.activity_training = evaluation::parse_activity_training(activity);
     const double t1 = now_s();
     const auto base = evaluation::evaluate_row(data, fl, evaluation::select_rows("max_class")[0], opt);
     const double t_base = now_s() - t1 + t_read;
@@ -95,7 +101,8 @@ int main(int argc, char** argv) {
     const double t_eval = now_s() - t2 + t_read;
     const double rss = peak_rss_mib();
     evaluation::print_table(std::cout, results);
-    std::printf("\nbench evaluate (%s, rows %s, %d jobs):\n", features.c_str(), rows.c_str(), jobs);
+    std::printf("\nbench evaluate (%s, rows %s, %d jobs, activity rows %s):\n", features.c_str(), rows.c_str(),
+                jobs, activity.c_str());
     std::printf("  read features + folds     %8.2f s\n", t_read);
     std::printf("  baseline (read + max class, 4 folds) %8.2f s\n", t_base);
     std::printf("  read + 4-fold train + evaluate       %8.2f s   = %.2fx the baseline, %.2fx the 120 s goal\n",
