@@ -61,8 +61,10 @@ double activity_trained_on_all(const learning::MrfModel& model, const std::vecto
   return total ? static_cast<double>(right) / total : -1;
 }
 
-// The tuned per-node SVMs of the videos of `fold_set` (fold files only, as the SSVM's training
-// set), trained on first use and shared by the outer folds, as InnerModels does for SSVMs.
+// The tuned per-node SVMs of the nodes_only_tuned row, keyed by their training set (a bit per
+// fold), trained on first use and shared by the outer folds, as InnerModels does for SSVMs (the
+// cross-subject ones train on the fold files of their two subjects). No model files are written
+// for this row: `afford label` reads structured-SVM models only.
 class NodeClassifierCache {
  public:
   NodeClassifierCache(const dataset::Dataset& data, const dataset::Folds& folds, int jobs)

@@ -12,7 +12,8 @@
 // residual graph leaves a literal and its mirror incomparable, Tarjan's numbering (hence the
 // residual arcs and their order) picks the side. The max flow is Boykov-Kolmogorov
 // (max_flow.hpp), as in Kolmogorov's QPBO that the authors used; until 2026-12 it was Dinic,
-// whose choice among such ties differs.
+// whose choice among such ties may differ (on the ground truth, fold 1's SSVM came out
+// byte-identical with either).
 #include <algorithm>
 #include <cmath>
 #include <memory>
