@@ -211,6 +211,7 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
       if (opt.train_on_all_training_subject_videos) key |= 1u << 8;
       const auto& clf = node_classifiers.get(train, key);
       fr.node_C = {clf.sub_activity_C, clf.affordance_C};
+      fr.converged = clf.converged;
       for (std::size_t i = 0; i < test.size(); ++i)
         predicted[i] = learning::complete_labeling(*test[i], learning::label_with_node_classifiers(clf, *test[i], data.layout));
       std::vector<learning::ActivityExample> cvfold, cross;
@@ -289,6 +290,7 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
         if (fr.scores[t]) *opt.log << kTaskNames[t] << " " << 100.0 * fr.scores[t]->micro_p << "  ";
       if (row.node_classifier)
         *opt.log << "[C " << fr.node_C[0] << " sub-activity, " << fr.node_C[1] << " affordance (leave-one-subject-out)"
+                 << (fr.converged ? "" : ", NOT converged")
                  << ", activity C " << fr.activity_C << " on " << fr.activity_features << ", " << fr.train_seconds << " s]";
       else if (!row.max_class)
         *opt.log << "[" << fr.iterations << " SSVM iterations"

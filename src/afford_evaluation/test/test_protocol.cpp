@@ -145,8 +145,24 @@ TEST(Protocol, TunedNodeClassifiersLearnSyntheticNodeLabels) {
     EXPECT_GE(f.scores[kAffordance]->micro_p, 0.8);
     EXPECT_GE(f.scores[kSubActivity]->micro_p, 0.6);
     for (double C : f.node_C) EXPECT_NE(std::find(grid.begin(), grid.end(), C), grid.end()) << C;
+    EXPECT_TRUE(f.converged);
     EXPECT_GT(f.activity_C, 0.0);
   }
+}
+
+TEST(Protocol, NodeClassifiersReportAnIterationCap) {
+  auto data = learning::synthetic::make_dataset(12, 9, 0.1);
+  std::vector<const dataset::Video*> videos;
+  for (std::size_t i = 0; i < data.videos.size(); ++i) {
+    data.videos[i].subject = static_cast<int>(i % 2) + 1;
+    videos.push_back(&data.videos[i]);
+  }
+  learning::NodeClassifierOptions capped;
+  capped.C_grid = {10.0};
+  capped.max_iterations = 2;
+  EXPECT_FALSE(learning::train_node_classifiers(videos, data.layout, capped).converged);
+  capped.max_iterations = 20000;
+  EXPECT_TRUE(learning::train_node_classifiers(videos, data.layout, capped).converged);
 }
 
 TEST(Protocol, NodeClassifiersNeedTwoSubjectsAndLabels) {

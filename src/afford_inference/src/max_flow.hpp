@@ -5,8 +5,8 @@
 // (adopted) or freed. The trees survive the augmentations, so unlike Dinic it does not rescan the
 // whole graph once per phase: on qpbo's graphs, where every literal hangs off s or t, most paths
 // are found a few arcs from the trees (Dinic's breadth-first scans were half of SSVM training).
-// Adoption picks, among the valid parents, the one closest to its root (Kolmogorov's
-// timestamps). Any max flow gives qpbo the same cut value and strong persistencies; the weak
+// Adoption takes the first neighbour whose way up still reaches the root (checked with
+// Kolmogorov's timestamps; his closest-parent choice cost more here). Any max flow gives qpbo the same cut value and strong persistencies; the weak
 // ones follow the residual graph, so they may differ from another algorithm's on ties.
 //
 // Arcs are stored in pairs (an arc and its reverse of capacity 0, index ^ 1) and listed per node
@@ -186,25 +186,8 @@ class MaxFlow {
   void adopt() {
     for (std::size_t k = 0; k < orphans_.size(); ++k) {
       const int v = orphans_[k];
+      if (attach(v)) continue;
       const char tv = tree_[v];
-      int best = kNone, best_dist = 0;
-      for (int i = start_[v]; i < start_[v + 1]; ++i) {
-        const int a = order_[i];  // v -> u; the tree arc would be u -> v (source) or v -> u (sink)
-        const int u = to_[a];
-        if (tree_[u] != tv || tree_residual(tv, a ^ 1) <= eps_) continue;
-        const int d = root_distance(u);
-        if (d >= 0) {  // the first parent that leads to the root (the closest one cost more)
-          best = tv == kSource ? a ^ 1 : a;
-          best_dist = d;
-          break;
-        }
-      }
-      if (best != kNone) {
-        parent_[v] = best;
-        stamp_[v] = time_;
-        dist_[v] = best_dist + 1;
-        continue;
-      }
       for (int i = start_[v]; i < start_[v + 1]; ++i) {
         const int a = order_[i];
         const int u = to_[a];
@@ -216,6 +199,22 @@ class MaxFlow {
       parent_[v] = kNone;
     }
     orphans_.clear();
+  }
+  // Gives orphan v the first parent in its tree that leads to the root; false if none does.
+  bool attach(int v) {
+    const char tv = tree_[v];
+    for (int i = start_[v]; i < start_[v + 1]; ++i) {
+      const int a = order_[i];  // v -> u; the tree arc would be u -> v (source) or v -> u (sink)
+      const int u = to_[a];
+      if (tree_[u] != tv || tree_residual(tv, a ^ 1) <= eps_) continue;
+      const int d = root_distance(u);
+      if (d < 0) continue;
+      parent_[v] = tv == kSource ? a ^ 1 : a;
+      stamp_[v] = time_;
+      dist_[v] = d + 1;
+      return true;
+    }
+    return false;
   }
   // Distance from u to its tree's root along parent arcs, or -1 if the way up meets an orphan.
   // Nodes found valid are stamped with this round's time and their distance, so later orphans

@@ -45,7 +45,6 @@ class ReferenceDinic {
     }
     return total;
   }
-  double flow(int a) const { return flow_[a]; }
 
  private:
   double residual(int a) const { return cap_[a] - flow_[a]; }

@@ -82,9 +82,10 @@ int LinearMulticlass::predict(const std::vector<double>& x) const {
 
 LinearMulticlass train_multiclass(const std::vector<std::vector<double>>& x,
                                   const std::vector<int>& y, int num_classes,
-                                  const CuttingPlaneOptions& options, bool bias) {
+                                  const CuttingPlaneOptions& options, bool bias, bool* converged) {
   MulticlassProblem problem(x, y, num_classes, 1.0, bias);
   auto res = train_cutting_plane(problem, options);
+  if (converged) *converged = res.converged;
   const int d = x.empty() ? 0 : static_cast<int>(x[0].size());
   return LinearMulticlass(std::move(res.w), num_classes, d, bias);
 }

@@ -47,7 +47,7 @@ Examples affordance_examples(const std::vector<const dataset::Video*>& videos, i
 }
 
 LinearMulticlass train(const Examples& e, const std::vector<char>& use, int classes, double C,
-                       const NodeClassifierOptions& o) {
+                       const NodeClassifierOptions& o, bool& converged) {
   std::vector<std::vector<double>> x;
   std::vector<int> y;
   for (std::size_t i = 0; i < e.x.size(); ++i)
@@ -60,12 +60,16 @@ LinearMulticlass train(const Examples& e, const std::vector<char>& use, int clas
   cp.epsilon = o.epsilon;
   cp.jobs = o.jobs;
   cp.max_iterations = o.max_iterations;
-  return train_multiclass(x, y, classes, cp);
+  bool done = false;
+  auto clf = train_multiclass(x, y, classes, cp, true, &done);
+  converged = converged && done;
+  return clf;
 }
 
 // C by leave-one-subject-out accuracy (ties to the smaller C), then the classifier on all rows.
 LinearMulticlass tune_and_train(const Examples& e, int classes, const NodeClassifierOptions& o,
-                                const char* task, double& chosen_C, double& validation) {
+                                const char* task, double& chosen_C, double& validation,
+                                bool& converged) {
   if (e.x.empty()) throw std::invalid_argument(std::string("node classifier: no labelled ") + task + " node");
   if (o.C_grid.empty()) throw std::invalid_argument("node classifier: empty C grid");
   const std::set<int> subjects(e.subject.begin(), e.subject.end());
@@ -78,7 +82,7 @@ LinearMulticlass tune_and_train(const Examples& e, int classes, const NodeClassi
     for (int held : subjects) {
       std::vector<char> use(e.x.size());
       for (std::size_t i = 0; i < e.x.size(); ++i) use[i] = e.subject[i] != held;
-      const auto clf = train(e, use, classes, C, o);
+      const auto clf = train(e, use, classes, C, o, converged);
       for (std::size_t i = 0; i < e.x.size(); ++i)
         if (!use[i]) right += clf.predict(e.x[i]) == e.y[i];
     }
@@ -89,7 +93,7 @@ LinearMulticlass tune_and_train(const Examples& e, int classes, const NodeClassi
     }
   }
   validation = best;
-  return train(e, std::vector<char>(e.x.size(), 1), classes, chosen_C, o);
+  return train(e, std::vector<char>(e.x.size(), 1), classes, chosen_C, o, converged);
 }
 
 }  // namespace
@@ -100,10 +104,10 @@ NodeClassifiers train_node_classifiers(const std::vector<const dataset::Video*>&
   NodeClassifiers c;
   c.sub_activity = tune_and_train(sub_activity_examples(train, layout.sub_activity_node),
                                   dataset::kNumSubActivities, options, "sub-activity",
-                                  c.sub_activity_C, c.sub_activity_validation);
+                                  c.sub_activity_C, c.sub_activity_validation, c.converged);
   c.affordance = tune_and_train(affordance_examples(train, layout.object_node),
                                 dataset::kNumAffordances, options, "object",
-                                c.affordance_C, c.affordance_validation);
+                                c.affordance_C, c.affordance_validation, c.converged);
   return c;
 }
 

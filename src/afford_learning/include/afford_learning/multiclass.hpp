@@ -50,8 +50,10 @@ class LinearMulticlass {
   bool bias_ = true;
 };
 
+// `converged`, when given, receives whether the learner reached eps before its iteration cap.
 LinearMulticlass train_multiclass(const std::vector<std::vector<double>>& x,
                                   const std::vector<int>& y, int num_classes,
-                                  const CuttingPlaneOptions& options, bool bias = true);
+                                  const CuttingPlaneOptions& options, bool bias = true,
+                                  bool* converged = nullptr);
 
 }  // namespace afford::learning

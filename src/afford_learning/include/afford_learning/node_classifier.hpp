@@ -27,6 +27,8 @@ struct NodeClassifiers {
   double sub_activity_C = 0, affordance_C = 0;
   // Leave-one-subject-out accuracy (%) of the chosen C, per task.
   double sub_activity_validation = 0, affordance_validation = 0;
+  // Every training (the leave-one-subject-out ones included) reached eps before the cap.
+  bool converged = true;
 };
 
 // Trains both classifiers on the labelled nodes of `train`; std::invalid_argument when a task
