@@ -5,7 +5,8 @@ afford_interfaces(
   IDLS msg/Labels.idl msg/Skeleton.idl msg/ObjectDetection.idl msg/ObjectDetectionArray.idl
        msg/ObjectTrack.idl msg/ObjectTrackArray.idl msg/TemporalSegment.idl
        msg/ObjectAffordance.idl msg/SegmentLabels.idl msg/ActivityEstimate.idl
-       msg/ObjectConstraint.idl msg/AssistiveTask.idl
+       msg/ObjectConstraint.idl msg/AssistiveTask.idl msg/FeatureBits.idl
+       msg/SegmentFeatures.idl msg/LabelUpdate.idl
   DEPENDS geometry_msgs std_msgs
   # the hand-written header-only helpers (ROS name mapping, safe deserialization)
   INCLUDE_DIRS include)

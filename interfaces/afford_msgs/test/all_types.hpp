@@ -4,6 +4,8 @@
 
 #include <afford_msgs/msg/ActivityEstimatePubSubTypes.h>
 #include <afford_msgs/msg/AssistiveTaskPubSubTypes.h>
+#include <afford_msgs/msg/FeatureBitsPubSubTypes.h>
+#include <afford_msgs/msg/LabelUpdatePubSubTypes.h>
 #include <afford_msgs/msg/LabelsPubSubTypes.h>
 #include <afford_msgs/msg/ObjectAffordancePubSubTypes.h>
 #include <afford_msgs/msg/ObjectConstraintPubSubTypes.h>
@@ -11,6 +13,7 @@
 #include <afford_msgs/msg/ObjectDetectionArrayPubSubTypes.h>
 #include <afford_msgs/msg/ObjectTrackPubSubTypes.h>
 #include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
+#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 #include <afford_msgs/msg/SegmentLabelsPubSubTypes.h>
 #include <afford_msgs/msg/SkeletonPubSubTypes.h>
 #include <afford_msgs/msg/TemporalSegmentPubSubTypes.h>
@@ -77,6 +80,8 @@ template <class F>
 void for_each_interface_type(F&& f) {
   f(TypeTag<afford_msgs::msg::ActivityEstimatePubSubType>{}, "afford_msgs/msg/ActivityEstimate");
   f(TypeTag<afford_msgs::msg::AssistiveTaskPubSubType>{}, "afford_msgs/msg/AssistiveTask");
+  f(TypeTag<afford_msgs::msg::FeatureBitsPubSubType>{}, "afford_msgs/msg/FeatureBits");
+  f(TypeTag<afford_msgs::msg::LabelUpdatePubSubType>{}, "afford_msgs/msg/LabelUpdate");
   f(TypeTag<afford_msgs::msg::LabelsPubSubType>{}, "afford_msgs/msg/Labels");
   f(TypeTag<afford_msgs::msg::ObjectAffordancePubSubType>{}, "afford_msgs/msg/ObjectAffordance");
   f(TypeTag<afford_msgs::msg::ObjectConstraintPubSubType>{}, "afford_msgs/msg/ObjectConstraint");
@@ -84,6 +89,7 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<afford_msgs::msg::ObjectDetectionArrayPubSubType>{}, "afford_msgs/msg/ObjectDetectionArray");
   f(TypeTag<afford_msgs::msg::ObjectTrackPubSubType>{}, "afford_msgs/msg/ObjectTrack");
   f(TypeTag<afford_msgs::msg::ObjectTrackArrayPubSubType>{}, "afford_msgs/msg/ObjectTrackArray");
+  f(TypeTag<afford_msgs::msg::SegmentFeaturesPubSubType>{}, "afford_msgs/msg/SegmentFeatures");
   f(TypeTag<afford_msgs::msg::SegmentLabelsPubSubType>{}, "afford_msgs/msg/SegmentLabels");
   f(TypeTag<afford_msgs::msg::SkeletonPubSubType>{}, "afford_msgs/msg/Skeleton");
   f(TypeTag<afford_msgs::msg::TemporalSegmentPubSubType>{}, "afford_msgs/msg/TemporalSegment");
@@ -154,6 +160,6 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<tf2_msgs::msg::TFMessagePubSubType>{}, "tf2_msgs/msg/TFMessage");
 }
 
-inline constexpr int kNumInterfaceTypes = 77;
+inline constexpr int kNumInterfaceTypes = 80;
 
 }  // namespace afford::msgs::test
