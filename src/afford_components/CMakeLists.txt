@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.16)
+project(afford_components VERSION 0.1.0 LANGUAGES CXX)
+find_package(afford_cmake REQUIRED)
+# The pipeline's lifecycle components: thin adapters from the stage libraries to topics and
+# parameters. Each component is a shared library of its own, listed in the component index, so a
+# container loads only what a launch file names.
+afford_package(DEPENDS afford_runtime afford_lifecycle afford_composition afford_msgs std_msgs
+  afford_dataset afford_learning)
+
+# afford_pipeline_component(<target> CLASS <pkg::Class> SOURCES ... [LIBRARIES ...])
+function(afford_pipeline_component target)
+  cmake_parse_arguments(_PC "" "CLASS" "SOURCES;LIBRARIES" ${ARGN})
+  afford_library(${target} SOURCES ${_PC_SOURCES}
+    LIBRARIES afford_lifecycle::afford_lifecycle afford_composition::afford_composition
+      afford_msgs::afford_msgs ${_PC_LIBRARIES})
+  afford_register_components(${target} ${_PC_CLASS})
+endfunction()
+
+# --- sources: feature source, recording source ------------------------------------------------
+
+# --- labeling --------------------------------------------------------------------------------
+
+# --- activity --------------------------------------------------------------------------------
+
+# --- planner ---------------------------------------------------------------------------------
+
+# --- tests -----------------------------------------------------------------------------------
+
+afford_install_package()
