@@ -17,13 +17,32 @@ function(afford_pipeline_component target)
 endfunction()
 
 # --- sources: feature source, recording source ------------------------------------------------
+find_package(afford_streaming REQUIRED)
+# afford_msgs <-> dataset::Segment / streaming::Update, shared by FeatureSource and Labeling.
+afford_library(afford_components_segment_messages SOURCES src/segment_messages.cpp
+  LIBRARIES afford_msgs::afford_msgs afford_streaming::afford_streaming afford_dataset::afford_dataset)
+afford_pipeline_component(afford_feature_source_component CLASS afford_components::FeatureSource
+  SOURCES src/feature_source.cpp
+  LIBRARIES afford_components_segment_messages std_msgs::std_msgs afford_dataset::afford_dataset)
 
 # --- labeling --------------------------------------------------------------------------------
+afford_pipeline_component(afford_labeling_component CLASS afford_components::Labeling
+  SOURCES src/labeling.cpp
+  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf)
 
 # --- activity --------------------------------------------------------------------------------
 
 # --- planner ---------------------------------------------------------------------------------
 
 # --- tests -----------------------------------------------------------------------------------
+# streaming (feature source + labeling): DDS domains 110-119.
+afford_add_gtest(test_segment_messages SOURCES test/test_segment_messages.cpp
+  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf)
+afford_add_gtest(test_streamed_labeling SOURCES test/test_streamed_labeling.cpp
+  LIBRARIES afford_feature_source_component afford_labeling_component afford_components_segment_messages
+    afford_learning::afford_learning_mrf TIMEOUT 600)
+afford_add_gtest(test_labeling_faults SOURCES test/test_labeling_faults.cpp
+  LIBRARIES afford_labeling_component afford_components_segment_messages
+    afford_learning::afford_learning_mrf TIMEOUT 120)
 
 afford_install_package()

@@ -178,8 +178,11 @@ Update StreamLabeler::add(const std::string& id, int number, int num_objects,
                       "already labeled (" + std::to_string(observed) + " segments so far)");
   if (number > observed + 1)
     throw StreamError(Problem::out_of_order, id, number,
-                      "expected segment " + std::to_string(observed + 1) + "; segments " +
-                          std::to_string(observed + 1) + "-" + std::to_string(number - 1) + " missing");
+                      "expected segment " + std::to_string(observed + 1) + "; " +
+                          (number - 1 == observed + 1
+                               ? "segment " + std::to_string(observed + 1)
+                               : "segments " + std::to_string(observed + 1) + "-" + std::to_string(number - 1)) +
+                          " missing");
   if (num_objects != open.labeler.video().num_objects)
     throw StreamError(Problem::malformed, id, number,
                       std::to_string(num_objects) + " objects, the video's earlier segments have " +

@@ -74,7 +74,7 @@ PlaybackPlan make_plan(const dataset::Dataset& data, const PlanRequest& r) {
     pv.start_seconds = clock;
     pv.segments.resize(video->segments.size());
     const auto* labeled = r.labels ? r.labels->find(id) : nullptr;
-    if (!annotated_frames(labeled, pv)) {
+    if (!(r.annotated_segmentation && annotated_frames(labeled, pv))) {
       fallback_frames(labeled, pv);
       plan.notes.push_back(
           "video " + id + ": frames unknown, " +

@@ -57,8 +57,12 @@ struct PlanRequest {
   std::vector<std::string> video_ids;
   int subject = 0;                        // 1, 3, 4 or 5; 0 = not by subject
   std::filesystem::path folds_folder;     // needed for `subject`
-  // Frame ranges (label files); empty set = frames unknown for every video (fallback).
+  // The label files; null = frames unknown for every video (fallback of 30 frames a segment).
   const dataset::LabelSet* labels = nullptr;
+  // The features follow the annotated segments (the ground-truth segmentation): segment s takes
+  // the s-th annotated segment's frames. False for an automatic segmentation: the label files
+  // then only give each video's span for the fallback.
+  bool annotated_segmentation = true;
 };
 
 // Throws dataset::Error naming the input for an unknown video id, a subject the folds do not
