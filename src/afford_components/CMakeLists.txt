@@ -41,6 +41,8 @@ afford_add_gtest(test_segment_messages SOURCES test/test_segment_messages.cpp
 afford_add_gtest(test_streamed_labeling SOURCES test/test_streamed_labeling.cpp
   LIBRARIES afford_feature_source_component afford_labeling_component afford_components_segment_messages
     afford_learning::afford_learning_mrf TIMEOUT 600)
+afford_add_gtest(test_feature_source SOURCES test/test_feature_source.cpp
+  LIBRARIES afford_feature_source_component afford_components_segment_messages TIMEOUT 120)
 afford_add_gtest(test_labeling_faults SOURCES test/test_labeling_faults.cpp
   LIBRARIES afford_labeling_component afford_components_segment_messages
     afford_learning::afford_learning_mrf TIMEOUT 120)
