@@ -36,10 +36,6 @@ Labeling::Labeling(std::shared_ptr<afford::runtime::Context> ctx, const afford::
   declare_parameter<int64_t>("window", 0);
   declare_parameter<double>("video_timeout", 60.0);
   pub_ = create_lifecycle_publisher<afford_msgs::msg::LabelUpdate>("labels", QoS().keep_all().reliable());
-  sub_ = create_subscription<afford_msgs::msg::SegmentFeatures>(
-      "features", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
-          [this](const afford_msgs::msg::SegmentFeatures& m) { on_segment(m); }));
 }
 
 Labeling::~Labeling() {
@@ -77,6 +73,13 @@ Labeling::CallbackReturn Labeling::on_configure(const State&) {
 
 Labeling::CallbackReturn Labeling::on_activate(const State&) {
   inactive_logged_ = false;
+  // Subscribed only while Active: a source waiting for subscribers (FeatureSource's
+  // wait_for_subscribers) then starts only once segments will be labeled, whatever the bring-up
+  // order.
+  sub_ = create_subscription<afford_msgs::msg::SegmentFeatures>(
+      "features", QoS().keep_all().reliable(),
+      std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
+          [this](const afford_msgs::msg::SegmentFeatures& m) { on_segment(m); }));
   if (video_timeout_ > 0)
     idle_timer_ = create_wall_timer(std::chrono::milliseconds(500), [this] { drop_idle_videos(); });
   return CallbackReturn::SUCCESS;
@@ -85,6 +88,7 @@ Labeling::CallbackReturn Labeling::on_activate(const State&) {
 Labeling::CallbackReturn Labeling::on_deactivate(const State&) {
   if (idle_timer_) idle_timer_->cancel();
   idle_timer_.reset();
+  sub_.reset();
   return CallbackReturn::SUCCESS;
 }
 

@@ -10,13 +10,14 @@
 //   video_timeout  60.0     seconds without a segment after which an unfinished video is dropped
 //                           (0 = never)
 // Topics:
-//   features  afford_msgs/SegmentFeatures  subscribed, reliable, keep all
+//   features  afford_msgs/SegmentFeatures  subscribed while Active (so that a source waiting for
+//             subscribers starts only when segments will be labeled), reliable, keep all
 //   labels    afford_msgs/LabelUpdate      published while Active, reliable, keep all; forwards
 //             the occlusion features that come with a video's last segment
 // Bad input (a layout or sizes that do not fit the model, malformed contents, a segment out of
 // order or duplicated, a video that never ends) is dropped, counted per problem and logged with
-// the video id and the problem; the component stays Active. Segments that arrive while the node
-// is not Active are counted as `inactive` and dropped.
+// the video id and the problem; the component stays Active. A segment that still arrives while
+// the node leaves Active is counted as `inactive` and dropped.
 #pragma once
 
 #include <afford_msgs/msg/LabelUpdate.h>
