@@ -6,7 +6,8 @@
 //
 // Manual run with other models: AFFORD_STREAM_FOLD_MODELS=<folder with full_fold{1..4}.model>
 // runs FoldModelsOnEverySubject (each fold's model on its own test subject) and prints causal and
-// final accuracy beside the offline figures, and per-segment latency.
+// final accuracy beside the offline figures, and per-segment latency; AFFORD_STREAM_WINDOW=K
+// does the same with a window of K segments (equality then only where videos are at most K long).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -41,7 +42,7 @@ struct Outcome {
 
 // Streams `fold`'s test subject with `model_file` and checks everything a subscriber can check.
 Outcome stream_and_compare(const Data& d, const dataset::Fold& fold, const std::filesystem::path& model_file,
-                           int domain) {
+                           int domain, int window = 0) {
   const auto model = learning::load_model(model_file);
   std::vector<const dataset::Video*> videos;
   for (const auto& id : fold.test()) videos.push_back(d.data.find(id));
@@ -54,6 +55,7 @@ Outcome stream_and_compare(const Data& d, const dataset::Fold& fold, const std::
   s.folds = d.folds;
   s.annotations = d.annotations;
   s.subject = fold.subject;
+  s.window = window;
   s.expected_videos = videos.size();
   const auto run = afford_components::test::run_stream(s);
 
@@ -86,7 +88,10 @@ Outcome stream_and_compare(const Data& d, const dataset::Fold& fold, const std::
     const auto& v = *videos[i];
     const auto held = afford_components::test::held_labels(run.updates, v.id);
     const bool equal = held.sub_activity == offline[i].sub_activity && held.affordance == offline[i].affordance;
-    EXPECT_TRUE(equal) << "video " << v.id << ": streamed labels differ from offline labeling";
+    // A window shorter than the video need not reach the offline labels (online_labeler.hpp).
+    if (window == 0) {
+      EXPECT_TRUE(equal) << "video " << v.id << ": streamed labels differ from offline labeling";
+    }
     out.all_equal = out.all_equal && equal;
     for (std::size_t k = 0; k < v.segments.size(); ++k) out.offline.add(v.segments[k], offline[i].sub_activity[k], offline[i].affordance[k]);
     // The final update forwards the video's occlusion features.
@@ -97,8 +102,10 @@ Outcome stream_and_compare(const Data& d, const dataset::Fold& fold, const std::
   }
   out.causal = accuracy.causal_accuracy(videos);
   out.final = accuracy.final_accuracy(videos);
-  EXPECT_EQ(out.final.sub_activity_right, out.offline.sub_activity_right);
-  EXPECT_EQ(out.final.affordance_right, out.offline.affordance_right);
+  if (window == 0) {
+    EXPECT_EQ(out.final.sub_activity_right, out.offline.sub_activity_right);
+    EXPECT_EQ(out.final.affordance_right, out.offline.affordance_right);
+  }
   return out;
 }
 
@@ -145,10 +152,13 @@ TEST(StreamedLabeling, FoldModelsOnEverySubject) {
   const char* dir = std::getenv("AFFORD_STREAM_FOLD_MODELS");
   if (!dir || !*dir) GTEST_SKIP() << "manual run: set AFFORD_STREAM_FOLD_MODELS to a folder with full_fold{1..4}.model";
   REQUIRE_DATA(d);
+  const char* window_text = std::getenv("AFFORD_STREAM_WINDOW");
+  const int window = window_text ? std::atoi(window_text) : 0;
+  std::cout << "window " << window << (window == 0 ? " (whole video)" : " segments") << "\n";
   for (int k = 0; k < 4; ++k) {
     const auto file = std::filesystem::path(dir) / ("full_fold" + std::to_string(k + 1) + ".model");
     ASSERT_TRUE(std::filesystem::exists(file)) << file;
-    const auto outcome = stream_and_compare(d, d.fold_lists.folds[k], file, 111);
+    const auto outcome = stream_and_compare(d, d.fold_lists.folds[k], file, 111, window);
     print_row(d.fold_lists.folds[k].subject, outcome);
   }
 }

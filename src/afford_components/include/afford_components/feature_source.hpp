@@ -6,7 +6,8 @@
 //   features_folder      ../shared/cad120/features/groundtruth   folder with CAD120.mat (or a file)
 //   folds_folder         ../shared/cad120/folds                  for `subject`
 //   annotations_folder   ../shared/cad120/annotations            label files: frames and pace
-//   videos               []      video ids to play, in this order (wins over `subject`)
+//   videos               []      video ids to play, in this order (wins over `subject`); quote
+//                                them in YAML ("0510175431"), or they parse as numbers
 //   subject              0       1, 3, 4 or 5: that subject's 31 fold videos; 0 with no videos = all
 //   rate                 1.0     times the recording's pace; 0 = as fast as the consumers take them
 //   segmentation         ""      name sent with each segment; "" = the features folder's name.
