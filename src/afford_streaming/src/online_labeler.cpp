@@ -27,6 +27,19 @@ bool same_labels(const mrf::Labeling& a, int sa, const mrf::Labeling& b, int sb)
   return a.sub_activity[sa] == b.sub_activity[sb] && a.affordance[sa] == b.affordance[sb];
 }
 
+// The labels and scores of window segment `ws` (= video segment `s`).
+SegmentResult segment_result(const mrf::Potentials& p, const std::vector<std::vector<double>>& scores,
+                             const mrf::Labeling& y, int ws, int s) {
+  SegmentResult r;
+  r.segment = s;
+  r.sub_activity = y.sub_activity[ws];
+  r.affordances = y.affordance[ws];
+  if (const int node = p.graph.sub_activity_node[ws]; node >= 0) r.sub_activity_scores = scores[node];
+  for (const int node : p.graph.object_node[ws])
+    if (node >= 0) r.affordance_scores.push_back(scores[node]);
+  return r;
+}
+
 }  // namespace
 
 // --- LabelingModel ------------------------------------------------------------------------------
@@ -58,6 +71,16 @@ VideoLabeler::VideoLabeler(std::shared_ptr<const LabelingModel> model, std::stri
   video_.num_objects = num_objects;
 }
 
+mrf::Potentials VideoLabeler::window_potentials(int first) const {
+  const int n = segments_observed();
+  if (first == 0) return model_->potentials(video_);
+  mrf::Labeling fixed;
+  fixed.sub_activity = {labels_.sub_activity[first - 1]};
+  fixed.affordance = {labels_.affordance[first - 1]};
+  return condition_on_first_segment(model_->potentials(sub_video(video_, first - 1, n)), fixed,
+                                    sub_video(video_, first, n), model_->model().options);
+}
+
 Update VideoLabeler::add(dataset::Segment segment, std::optional<dataset::TemporalLink> link, bool last) {
   const int number = segments_observed() + 1;
   if (finished_)
@@ -84,16 +107,7 @@ Update VideoLabeler::add(dataset::Segment segment, std::optional<dataset::Tempor
   u.is_final = last;
   u.window_first = first;
   try {
-    mrf::Potentials p;
-    if (first == 0) {
-      p = model_->potentials(video_);
-    } else {
-      mrf::Labeling fixed;
-      fixed.sub_activity = {labels_.sub_activity[first - 1]};
-      fixed.affordance = {labels_.affordance[first - 1]};
-      p = condition_on_first_segment(model_->potentials(sub_video(video_, first - 1, n)), fixed,
-                                     sub_video(video_, first, n), model_->model().options);
-    }
+    const mrf::Potentials p = window_potentials(first);
     const auto t_solve = std::chrono::steady_clock::now();
     const auto result = model_->engine().solve(p);
     u.inference_seconds = seconds_since(t_solve);
@@ -114,15 +128,7 @@ Update VideoLabeler::add(dataset::Segment segment, std::optional<dataset::Tempor
       if (!is_new && same_labels(y, ws, labels_, s)) continue;
       next.sub_activity[s] = y.sub_activity[ws];
       next.affordance[s] = y.affordance[ws];
-      SegmentResult r;
-      r.segment = s;
-      r.sub_activity = y.sub_activity[ws];
-      r.affordances = y.affordance[ws];
-      if (const int node = p.graph.sub_activity_node[ws]; node >= 0) r.sub_activity_scores = scores[node];
-      if (p.graph.object_node[ws][0] >= 0)  // num_objects >= 1 (check_segment)
-        for (int o = 0; o < video_.num_objects; ++o)
-          r.affordance_scores.push_back(scores[p.graph.object_node[ws][o]]);
-      u.segments.push_back(std::move(r));
+      u.segments.push_back(segment_result(p, scores, y, ws, s));
     }
     labels_ = std::move(next);
   } catch (...) {

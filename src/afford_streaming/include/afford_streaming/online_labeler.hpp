@@ -110,6 +110,9 @@ class VideoLabeler {
   bool finished() const { return finished_; }
 
  private:
+  // The MRF of segments [first, n) (online_labeler.hpp, "Inference window").
+  mrf::Potentials window_potentials(int first) const;
+
   std::shared_ptr<const LabelingModel> model_;
   dataset::Video video_;
   mrf::Labeling labels_;
