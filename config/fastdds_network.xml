@@ -6,7 +6,8 @@
   memory between processes on the same host), like a stock ROS 2 node with Fast DDS. Keep
   ROS_DOMAIN_ID equal on every robot that should see each other. To restrict it to one NIC,
   add an <interfaceWhiteList> with that address to afford_udp_all; to reach robots where
-  multicast is blocked, list them under <initialPeersList>.
+  multicast is blocked, set ROS_STATIC_PEERS="host1;host2" (or list them under <initialPeersList>).
+  Each participant logs at start-up which profile it uses and where it listens.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

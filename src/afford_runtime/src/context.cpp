@@ -15,12 +15,11 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include "afford_runtime/graph.hpp"
 #include "afford_runtime/type_support.hpp"
 #include "dds_util.hpp"
+#include "participant_qos.hpp"
 
 namespace afford::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -237,19 +236,8 @@ Context::Context(Options options) : args_(parse_arguments(options.arguments)) {
   graph_ = std::make_unique<Graph>();
 
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  dds::DomainParticipantQos pqos;
-  if (factory->get_participant_qos_from_profile("afford_participant", pqos) != ReturnCode_t::RETCODE_OK) {
-    // Built-in default: this host only. Shared memory between processes, UDP on loopback for
-    // discovery and for peers that have no shared memory (other DDS vendors).
-    pqos = dds::PARTICIPANT_QOS_DEFAULT;
-    pqos.transport().use_builtin_transports = false;
-    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.emplace_back("127.0.0.1");
-    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
-    shm->segment_size(8 * 1024 * 1024);  // room for a few RGB-D frames in flight
-    pqos.transport().user_transports.push_back(shm);
-    pqos.transport().user_transports.push_back(udp);
-  }
+  ParticipantQosChoice choice = choose_participant_qos(read_discovery_environment());
+  dds::DomainParticipantQos& pqos = choice.qos;
   pqos.name(options.participant_name.empty() ? "afford_" + std::to_string(getpid())
                                              : options.participant_name);
   // rmw_fastrtps announces the security enclave in USER_DATA; ROS 2 tools read it.
@@ -267,6 +255,13 @@ Context::Context(Options options) : args_(parse_arguments(options.arguments)) {
     std::lock_guard<std::mutex> lock(g_listeners_mutex);
     g_listeners[this] = std::move(listener);
   }
+  // The line a user reads to find out why two robots do not see each other.
+  Logger log("afford.context");
+  for (const auto& w : choice.warnings) log.warn(w);
+  std::string line = "participant '" + pqos.name().to_string() + "' on domain " +
+                     std::to_string(domain_id_) + ": " + choice.source;
+  for (const auto& a : choice.applied) line += "; " + a;
+  log.info(line + "; " + describe_network(pqos, domain_id_));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");

@@ -2,9 +2,12 @@
 // command-line arguments (`--ros-args`), the wake-up signal executors wait on, and shutdown on
 // SIGINT/SIGTERM.
 //
-// Discovery stays on this host by default (shared memory + UDP on 127.0.0.1, ROS_DOMAIN_ID
-// honoured). The one setting that opens it to a robot network: point FASTRTPS_DEFAULT_PROFILES_FILE
-// at an XML file whose participant profile is named "afford_participant" (config/fastdds_network.xml).
+// Discovery stays on this host by default (shared memory + UDP on 127.0.0.1). The one setting that
+// opens it to a robot network: point FASTRTPS_DEFAULT_PROFILES_FILE at an XML file whose
+// participant profile is named "afford_participant" (config/fastdds_network.xml). ROS_DOMAIN_ID,
+// ROS_LOCALHOST_ONLY, ROS_AUTOMATIC_DISCOVERY_RANGE and ROS_STATIC_PEERS are honoured as
+// rmw_fastrtps honours them (src/participant_qos.hpp has the rules); the participant logs its
+// profile, interfaces and discovery at start-up.
 #pragma once
 
 #include <atomic>
