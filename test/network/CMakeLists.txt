@@ -33,7 +33,8 @@ add_dependencies(network_cyclone_types network_cyclone_idl_copies)
 afford_executable(cyclone_string_reader NO_INSTALL SOURCES test/cyclone_string_reader.cpp
   LIBRARIES network_cyclone_types CycloneDDS::ddsc)
 
-# Domains 100 (network profile) and 101 (default profile), inside namespaces of their own.
+# Domains 100 (network profile), 101 (default profile), 102 (static peers), inside namespaces
+# of their own.
 afford_add_gtest(test_two_hosts SOURCES test/test_two_hosts.cpp TIMEOUT 240
   DEFINITIONS "AFFORD_BIN=\"${AFFORD_BIN}\"" "AFFORD_REPO_ROOT=\"${_repo}\""
     "CYCLONE_READER_BIN=\"$<TARGET_FILE:cyclone_string_reader>\"")

@@ -7,6 +7,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -170,6 +171,9 @@ class NamespacedProcess {
     if (pid_ < 0) throw std::runtime_error("fork failed");
     if (pid_ == 0) {
       setpgid(0, 0);
+      // Should the test itself be killed, the command is told to stop (a launcher then stops
+      // its children); the next run's NamespacePair removes whatever is left.
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
       const int out = open(out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       const int err = open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       dup2(out, STDOUT_FILENO);

@@ -5,6 +5,7 @@
 //     state (`afford lifecycle get`), lists its parameters (`afford param list`), and a Cyclone DDS
 //     participant on n2 receives the samples too: all over UDP across the veth.
 //   - With the default profile, the talker still talks on n1 itself, and nothing reaches n2.
+//   - With no profile and ROS_STATIC_PEERS naming the other host on each, they connect too.
 // Skips with a message when namespaces cannot be made (not root, no `ip`).
 #include <gtest/gtest.h>
 
@@ -124,5 +125,21 @@ TEST_F(TwoHosts, WithTheDefaultProfileNothingLeavesTheTalkersHost) {
   const std::string log = launch.err();
   EXPECT_NE(log.find("built-in (this host only"), std::string::npos) << log;
   EXPECT_EQ(log.find("every interface"), std::string::npos) << log;
+  EXPECT_EQ(launch.stop(), 0) << launch.report();
+}
+
+// Jazzy's way without any XML file: each robot names the other in ROS_STATIC_PEERS. The built-in
+// default then opens UDPv4 to every interface and announces by unicast to the peer (no multicast).
+TEST_F(TwoHosts, StaticPeersAloneConnectTheHostsWithoutAProfile) {
+  auto env_a = environment(102, "");
+  env_a["ROS_STATIC_PEERS"] = kNames.b_ip;
+  auto env_b = environment(102, "");
+  env_b["ROS_STATIC_PEERS"] = kNames.a_ip;
+  auto& launch = start(kNames.a, {AFFORD_BIN, "launch", "bringup/talker_listener.yaml"}, env_a);
+  auto& echo = afford(kNames.b, {"topic", "echo", "/words", "-n", "2", "--timeout", "30"}, env_b, 60s);
+  ASSERT_EQ(echo.wait(0s), 0) << echo.report() << "\n" << launch.report();
+  EXPECT_EQ(count_of(echo.out(), "data: 'hello "), 2) << echo.report();
+  EXPECT_NE(echo.err().find("discovery: no multicast, announced to " + kNames.a_ip), std::string::npos)
+      << echo.report();
   EXPECT_EQ(launch.stop(), 0) << launch.report();
 }
