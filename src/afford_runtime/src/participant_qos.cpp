@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -171,13 +172,21 @@ ParticipantQosChoice choose_participant_qos(const DiscoveryEnvironment& env) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   ParticipantQosChoice out;
 
+  // Fast DDS's profiles are process-wide: remember which file gave ours, for later contexts.
+  static std::mutex mutex;
+  static std::string profile_origin;
+  std::lock_guard<std::mutex> lock(mutex);
+
   // Fast DDS asks for a named profile only after load_profiles(), which create_participant()
   // would call too late for us: load the files first, ourselves, so that a missing or broken
   // file is an error that names it rather than a silent fall back to this host.
-  std::string profile_from = has_afford_profile() ? "a file this program loaded" : "";
+  std::string profile_from;
+  if (has_afford_profile()) {
+    profile_from = profile_origin.empty() ? "a file this program loaded" : profile_origin;
+  }
   for (const auto& f : env.profile_files) {
     load_profile_file(f);
-    if (profile_from.empty() && has_afford_profile()) profile_from = f.path;
+    if (profile_from.empty() && has_afford_profile()) profile_from = profile_origin = f.path;
   }
   factory->load_profiles();  // Fast DDS's own step (the files above are parsed once only)
 

@@ -152,11 +152,15 @@ TEST(ParticipantQos, TheVariableAloneOpensTheNetworkAndTheLogSaysSo) {
       shm |= std::dynamic_pointer_cast<frtps::SharedMemTransportDescriptor>(t) != nullptr;
     }
     if (!shm) return std::string("no shared-memory transport");
-    return expect_udp(ctx, "");
+    if (auto e = expect_udp(ctx, ""); !e.empty()) return e;
+    return expect_udp(context(), "");  // a second context of the process: same profile
   });
   EXPECT_CHILD_PASSES(r);
-  // One line: which profile, from which file, and where it listens.
-  EXPECT_NE(r.log.find("profile 'afford_participant' from " + kNetworkXml), std::string::npos) << r.log;
+  // One line per participant: which profile, from which file, and where it listens.
+  const std::string from = "profile 'afford_participant' from " + kNetworkXml + ";";
+  size_t lines = 0;
+  for (size_t at = r.log.find(from); at != std::string::npos; at = r.log.find(from, at + 1)) ++lines;
+  EXPECT_EQ(lines, 2u) << "two contexts, two lines naming the file:\n" << r.log;
   EXPECT_NE(r.log.find("listens on shared memory + UDPv4 on every interface ("), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("discovery: multicast 239.255.0.1:" + std::to_string(7400 + 250 * kDomain)),
             std::string::npos) << r.log;
