@@ -23,7 +23,19 @@ endfunction()
 # --- activity --------------------------------------------------------------------------------
 
 # --- planner ---------------------------------------------------------------------------------
+# afford_components::Planner: labels + activity -> assist (afford_planning's decision).
+find_package(afford_planning REQUIRED)
+list(APPEND AFFORD_PACKAGE_DEPENDS afford_planning)
+afford_pipeline_component(afford_planner_component CLASS afford_components::Planner
+  SOURCES src/planner_component.cpp LIBRARIES afford_planning::afford_planning)
 
 # --- tests -----------------------------------------------------------------------------------
+# Planner: real DDS on domain 130 (the component loaded with dlopen, as a container does).
+afford_add_gtest(test_planner_component SOURCES test/test_planner_component.cpp
+  LIBRARIES afford_composition::afford_composition afford_lifecycle::afford_lifecycle
+    afford_msgs::afford_msgs afford_dataset::afford_dataset ${CMAKE_DL_LIBS} TIMEOUT 120
+  DEFINITIONS AFFORD_PLANNER_LIBRARY="$<TARGET_FILE:afford_planner_component>")
+afford_add_gtest(test_planner_ids SOURCES test/test_planner_ids.cpp
+  LIBRARIES afford_planning::afford_planning afford_msgs::afford_msgs)
 
 afford_install_package()

@@ -18,5 +18,6 @@
   <depend>afford_perception</depend>
   <depend>afford_segmentation</depend>
   <depend>afford_simulator</depend>
+  <depend>afford_planning</depend>
   <export><build_type>cmake</build_type></export>
 </package>
