@@ -58,4 +58,7 @@ afford_add_gtest(test_afford_dataset_verb SOURCES test/test_dataset_verb.cpp
 afford_add_gtest(test_afford_learning_verbs SOURCES test/test_learning_verbs.cpp
   LIBRARIES afford_learning::afford_learning_mrf
   DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
+afford_add_gtest(test_afford_plan_eval_verb SOURCES test/test_plan_eval_verb.cpp
+  LIBRARIES afford_learning::afford_learning_mrf afford_dataset::afford_dataset
+  DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
 afford_install_package()

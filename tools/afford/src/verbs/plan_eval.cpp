@@ -37,11 +37,6 @@ void run(const Args& a) {
       a.folds.empty() ? evaluation::default_folds_folder(features) : fs::path(a.folds);
   const fs::path annotations_dir =
       a.annotations.empty() ? folds_dir.parent_path() / "annotations" : fs::path(a.annotations);
-  if (const auto missing = evaluation::missing_data(features, folds_dir))
-    throw cli::ExitError{2, *missing};
-  if (!fs::is_directory(annotations_dir))
-    throw cli::ExitError{2, "no CAD-120 annotations at " + annotations_dir.string() +
-                                " (Subject*_annotations/<activity>/activityLabel.txt; --annotations)"};
   std::vector<fs::path> model_files;
   for (int k = 1; k <= 4; ++k) {
     model_files.push_back(fs::path(a.models) / (a.row + "_fold" + std::to_string(k) + ".model"));
@@ -51,6 +46,11 @@ void run(const Args& a) {
                                   "--row picks the row)"};
   }
   if (a.min_segments < 0) throw cli::ExitError{2, "--min-segments must be >= 0"};
+  if (const auto missing = evaluation::missing_data(features, folds_dir))
+    throw cli::ExitError{2, *missing};
+  if (!fs::is_directory(annotations_dir))
+    throw cli::ExitError{2, "no CAD-120 annotations at " + annotations_dir.string() +
+                                " (Subject*_annotations/<activity>/activityLabel.txt; --annotations)"};
 
   const auto data = dataset::read_features(features);
   const auto folds = dataset::read_folds(folds_dir, data);
