@@ -94,11 +94,11 @@ std::vector<std::string> check_object_slots(const std::vector<const dataset::Vid
   return problems;
 }
 
-std::vector<ObservedVideo> observe_test_subjects(const dataset::Dataset& data,
-                                                 const dataset::Folds& folds,
-                                                 const dataset::LabelSet& annotations,
-                                                 const std::vector<learning::MrfModel>& models,
-                                                 int jobs) {
+namespace {
+
+std::vector<std::vector<const dataset::Video*>> checked_test_videos(
+    const dataset::Dataset& data, const dataset::Folds& folds, const dataset::LabelSet& annotations,
+    const std::vector<learning::MrfModel>& models) {
   if (models.size() != folds.folds.size())
     throw std::invalid_argument("planning evaluation: " + std::to_string(models.size()) +
                                 " models for " + std::to_string(folds.folds.size()) + " folds");
@@ -123,7 +123,24 @@ std::vector<ObservedVideo> observe_test_subjects(const dataset::Dataset& data,
   }
   for (std::size_t k = 0; k < folds.folds.size(); ++k)
     learning::check_fits(models[k], data, "fold " + std::to_string(k + 1) + " model");
+  return tests;
+}
 
+std::vector<double> activity_scores(const learning::MrfModel& model, const mrf::Labeling& labels,
+                                    const std::vector<double>& occlusion) {
+  if (!model.activity) return {};
+  return model.activity->svm.scores(learning::activity_features(
+      labels.sub_activity, labels.affordance, occlusion, model.activity->features));
+}
+
+}  // namespace
+
+std::vector<ObservedVideo> observe_test_subjects(const dataset::Dataset& data,
+                                                 const dataset::Folds& folds,
+                                                 const dataset::LabelSet& annotations,
+                                                 const std::vector<learning::MrfModel>& models,
+                                                 int jobs) {
+  const auto tests = checked_test_videos(data, folds, annotations, models);
   std::vector<ObservedVideo> out;
   for (std::size_t k = 0; k < folds.folds.size(); ++k) {
     const auto& model = models[k];
@@ -134,11 +151,59 @@ std::vector<ObservedVideo> observe_test_subjects(const dataset::Dataset& data,
       o.video = test[i];
       o.object_types = annotations.find(test[i]->id)->object_types;
       o.predicted = std::move(labels[i]);
-      if (model.activity)
-        o.activity_scores = model.activity->svm.scores(learning::activity_features(
-            o.predicted.sub_activity, o.predicted.affordance, test[i]->occlusion,
-            model.activity->features));
+      o.activity_scores = activity_scores(model, o.predicted, test[i]->occlusion);
       out.push_back(std::move(o));
+    }
+  }
+  return out;
+}
+
+std::vector<OnlineDecision> decide_online(const dataset::Dataset& data, const dataset::Folds& folds,
+                                          const dataset::LabelSet& annotations,
+                                          const std::vector<learning::MrfModel>& models,
+                                          const DecisionOptions& options, int jobs) {
+  const auto tests = checked_test_videos(data, folds, annotations, models);
+  std::vector<OnlineDecision> out;
+  for (std::size_t k = 0; k < folds.folds.size(); ++k) {
+    const auto& model = models[k];
+    // Every prefix of every test video, as a video of its own.
+    std::vector<dataset::Video> prefixes;
+    for (const auto* v : tests[k])
+      for (std::size_t s = 1; s <= v->segments.size(); ++s) {
+        dataset::Video p;
+        p.id = v->id;
+        p.subject = v->subject;
+        p.activity = v->activity;
+        p.num_objects = v->num_objects;
+        p.segments.assign(v->segments.begin(), v->segments.begin() + s);
+        p.temporal.assign(v->temporal.begin(), v->temporal.begin() + (s - 1));
+        if (s == v->segments.size()) p.occlusion = v->occlusion;
+        prefixes.push_back(std::move(p));
+      }
+    std::vector<const dataset::Video*> pointers;
+    for (const auto& p : prefixes) pointers.push_back(&p);
+    const auto labels = learning::label_videos(model, pointers, "exact", jobs);
+    std::size_t at = 0;
+    for (const auto* v : tests[k]) {
+      const auto& types = annotations.find(v->id)->object_types;
+      OnlineDecision d;
+      d.video_id = v->id;
+      d.subject = v->subject;
+      d.activity = v->activity;
+      d.expected = response_to(v->activity);
+      d.segments = static_cast<int>(v->segments.size());
+      for (int s = 1; s <= d.segments; ++s, ++at) {
+        std::vector<ObjectView> objects;
+        for (int o = 0; o < v->num_objects && o < static_cast<int>(types.size()); ++o)
+          objects.push_back({static_cast<std::uint32_t>(o), types[o], tally_slot(labels[at], o)});
+        const auto p = plan({activity_scores(model, labels[at], prefixes[at].occlusion), s,
+                             s == d.segments},
+                            objects, options);
+        if (!p.act) continue;
+        if (p.task == d.expected && !d.first_act) d.first_act = s;
+        if (p.task != d.expected && !d.wrong_act) d.wrong_act = s;
+      }
+      out.push_back(d);
     }
   }
   return out;

@@ -87,6 +87,36 @@ void write_markdown(std::ostream& out, const PlanningEvaluation& e) {
   out << "\n";
 }
 
+void write_online_markdown(std::ostream& out, const std::vector<OnlineDecision>& decisions) {
+  struct Row {
+    int videos = 0, acted = 0, wrong = 0;
+    double seen = 0;  // sum over acted videos of first_act / segments
+  };
+  std::vector<Row> rows(dataset::kNumActivities);
+  for (const auto& d : decisions) {
+    if (d.activity < 0 || d.activity >= dataset::kNumActivities) continue;
+    auto& r = rows[d.activity];
+    ++r.videos;
+    if (d.first_act) {
+      ++r.acted;
+      r.seen += static_cast<double>(d.first_act) / d.segments;
+    }
+    r.wrong += d.wrong_act > 0;
+  }
+  out << "Online: plan() after every segment (labels and activity of the segments so far):\n\n"
+      << "| activity | expected task | videos | carried out | mean fraction of the video seen "
+         "when it was | a wrong task carried out at some segment |\n"
+      << "|---|---|---|---|---|---|\n";
+  for (int a = 0; a < dataset::kNumActivities; ++a) {
+    const auto& r = rows[a];
+    const Task expected = response_to(a);
+    out << "| " << dataset::kActivityNames[a] << " | " << task_name(expected) << " | " << r.videos
+        << " | " << (expected == Task::none ? std::string("-") : std::to_string(r.acted)) << " | "
+        << (r.acted ? num(r.seen / r.acted) : std::string("-")) << " | " << r.wrong << " |\n";
+  }
+  out << "\n";
+}
+
 void write_instances_csv(std::ostream& out, const PlanningEvaluation& e) {
   out << "video_id,subject,activity,slot,object_type,true_movable_object,true_upright_object,"
          "true_movable_video,true_upright_video,single_movable,single_upright,multi_movable,"

@@ -8,6 +8,7 @@
 #include <afford_testing/run_command.hpp>
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -31,14 +32,23 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-// Stand-in fold models: all-movable labels; `trained_on` goes into fold 2's training videos.
-void write_models(const fs::path& dir, const std::string& trained_on = "") {
+// Stand-in fold models: all-movable labels; `trained_on` goes into fold 2's training videos;
+// `meal_always`: an activity classifier that says having_meal (margin 1) for every video.
+void write_models(const fs::path& dir, const std::string& trained_on = "", bool meal_always = false) {
   for (int k = 1; k <= 4; ++k) {
     afford::learning::MrfModel m;
     m.w.assign(afford::mrf::FeatureMap(m.layout, m.options).dimension(), 0.0);
     m.w[0] = 1.0;  // object node feature 0 for class 0 ("movable")
     m.segmentation = "groundtruth";
     if (k == 2 && !trained_on.empty()) m.training_videos = {trained_on};
+    if (meal_always) {
+      afford::learning::ActivityClassifier c;
+      const int d = afford::learning::activity_feature_count(c.features);
+      std::vector<double> w(afford::dataset::kNumActivities * (d + 1), 0.0);
+      w[*afford::dataset::activity_index("having_meal") * (d + 1) + d] = 1.0;  // its bias
+      c.svm = afford::learning::LinearMulticlass(w, afford::dataset::kNumActivities, d, true);
+      m.activity = c;
+    }
     afford::learning::save_model(m, dir / ("full_fold" + std::to_string(k) + ".model"));
   }
 }
@@ -111,4 +121,48 @@ TEST(PlanEvalVerb, AllMovableModelsGiveKnownConstraints) {
   for (std::size_t i = 1; i < videos.size(); ++i)
     EXPECT_NE(videos[i].find(",none,0,activity_unknown,"), std::string::npos) << videos[i];
   EXPECT_TRUE(fs::is_regular_file(out / "planning.md"));
+}
+
+// Every video read as having meal, every object movable: clear the table is carried out on the
+// last segment of every video that shows a cup, bowl or plate (never before: it waits for the
+// end), and only there; right for the having-meal videos, wrong for the others.
+TEST(PlanEvalVerb, OnlineDecisionsWithAnAlwaysMealClassifier) {
+  AFFORD_REQUIRE_CAD120(features, "features/groundtruth/CAD120.mat");
+  AFFORD_REQUIRE_CAD120(annotations, "annotations");
+  TempDir tmp;
+  write_models(tmp.path, "", true);
+  const auto r = run("plan-eval " + tmp.path.string() + " " + features.parent_path().string() +
+                     " --online --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto labels = afford::dataset::read_label_files(annotations);
+  const auto data = afford::dataset::read_features(features.parent_path());
+  const auto folds = afford::dataset::read_folds(features.parent_path() / "../../folds", data);
+  std::map<std::string, int> videos, with_dish;
+  for (const auto& id : folds.all_ids()) {
+    const auto* lv = labels.find(id);
+    ASSERT_NE(lv, nullptr) << id;
+    const std::string activity(afford::dataset::kActivityNames[lv->activity]);
+    ++videos[activity];
+    bool dish = false;
+    for (const auto& t : lv->object_types) dish = dish || t == "cup" || t == "bowl" || t == "plate";
+    with_dish[activity] += dish;
+  }
+  for (const auto& [activity, n] : videos) {
+    const bool meal = activity == "having_meal";
+    // | activity | expected | videos | carried out | mean fraction | wrong |
+    std::ostringstream want;
+    if (meal)
+      want << "| having_meal | clear_table | " << n << " | " << with_dish[activity] << " | 1 | 0 |";
+    else
+      want << " | " << n << " | " << (activity == "making_cereal" || activity == "taking_medicine"
+                                          ? "0 | - | "
+                                          : "- | - | ")
+           << with_dish[activity] << " |";
+    const auto online = r.out.find("Online:");
+    ASSERT_NE(online, std::string::npos) << r.out;
+    const auto line_at = r.out.find("| " + activity + " |", online);
+    ASSERT_NE(line_at, std::string::npos) << activity;
+    const auto line = r.out.substr(line_at, r.out.find('\n', line_at) - line_at);
+    EXPECT_NE(line.find(want.str()), std::string::npos) << line << "\nwanted: " << want.str();
+  }
 }

@@ -109,6 +109,29 @@ struct TaskRow {
 };
 std::vector<TaskRow> task_table(const PlanningEvaluation&);
 
+// The decision as the pipeline makes it, after every segment: for each test video and each
+// prefix of s segments, the model labels the prefix alone (MAP over the segments so far), the
+// activity SVM scores it (no occlusion features before the last segment: the pipeline forwards
+// them with it), and plan() decides with the prefix's single-observation constraints.
+struct OnlineDecision {
+  std::string video_id;
+  int subject = 0;
+  int activity = -1;           // true
+  Task expected = Task::none;  // response_to(true activity)
+  int segments = 0;            // of the video
+  int first_act = 0;           // first prefix (segments) whose plan acts with the expected task; 0: never
+  int wrong_act = 0;           // first prefix whose plan acts with another task; 0: never
+};
+// Same checks as observe_test_subjects.
+std::vector<OnlineDecision> decide_online(const dataset::Dataset& data, const dataset::Folds& folds,
+                                          const dataset::LabelSet& annotations,
+                                          const std::vector<learning::MrfModel>& models,
+                                          const DecisionOptions& options = {}, int jobs = 0);
+
+// Per true activity: videos, videos where the expected task was carried out at some segment (and
+// the mean fraction of the video seen by then), videos where a wrong task was carried out.
+void write_online_markdown(std::ostream&, const std::vector<OnlineDecision>&);
+
 // The tables as Markdown (with the paper's figures beside ours), and the per-instance and
 // per-video results as CSV (one header line; booleans 0/1).
 void write_markdown(std::ostream&, const PlanningEvaluation&);

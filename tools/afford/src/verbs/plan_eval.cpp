@@ -22,6 +22,7 @@ struct Args {
   double min_margin = planning::DecisionOptions{}.min_margin;
   int min_segments = planning::DecisionOptions{}.min_segments;
   int jobs = 0;
+  bool online = false;
 };
 
 template <typename Write>
@@ -87,10 +88,18 @@ void run(const Args& a) {
             << " model per test subject (leave-one-subject-out), " << observed.size()
             << " videos, " << e.instances.size() << " object instances\n\n";
   planning::write_markdown(std::cout, e);
+  std::vector<planning::OnlineDecision> online;
+  if (a.online) {
+    online = planning::decide_online(data, folds, labels, models, options, a.jobs);
+    planning::write_online_markdown(std::cout, online);
+  }
   if (!a.out.empty()) {
     const fs::path out(a.out);
     fs::create_directories(out);
-    write_file(out / "planning.md", [&](std::ostream& f) { planning::write_markdown(f, e); });
+    write_file(out / "planning.md", [&](std::ostream& f) {
+      planning::write_markdown(f, e);
+      if (a.online) planning::write_online_markdown(f, online);
+    });
     write_file(out / "planning_instances.csv",
                [&](std::ostream& f) { planning::write_instances_csv(f, e); });
     write_file(out / "planning_videos.csv",
@@ -128,6 +137,10 @@ void add_plan_eval(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--min-segments", a->min_segments, "act only after this many segments")
       ->capture_default_str();
+  cmd->add_flag("--online", a->online,
+               "also decide after every segment, as the pipeline does (each prefix labelled and\n"
+               "classified on its own): when the expected task is first carried out, and whether a\n"
+               "wrong one ever is (about 10x the labeling)");
   cmd->add_option("--jobs,-j", a->jobs, "threads for labeling (0 = all cores)")
       ->capture_default_str();
   cmd->callback([a] { run(*a); });
