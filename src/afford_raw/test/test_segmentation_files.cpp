@@ -51,7 +51,8 @@ TEST(SegmentLabels, RoundTripAndMalformed) {
   EXPECT_THROW(parse_segment_labels("0123456789,1\n", "f"), ParseError);
 }
 
-// The shipped examples: 126 videos, 1,207 labelled segments (SPEC §2); the sampled file has one
+// The authors' shipped examples (feature_generation_pcl/Segmentation_labeling.txt and
+// Segmentation_sampled.txt): 126 videos, 1,207 labelled segments; the sampled file has one
 // extra dummy segment per video (the flush bug of mergeAndSampleSegments.pl).
 TEST(RealSegmentationFiles, ParseWithSpecCounts) {
   AFFORD_REQUIRE_CAD120(labeling, "segmentations/Segmentation_labeling.txt");
@@ -66,7 +67,7 @@ TEST(RealSegmentationFiles, ParseWithSpecCounts) {
   int eatable = 0;
   for (const auto& l : labels)
     for (const auto& a : l.affordances) eatable += a == "eatable";
-  EXPECT_EQ(eatable, 27);  // SPEC §5
+  EXPECT_EQ(eatable, 27);  // the affordance with no affmap index: afford_dataset/labels.hpp
   for (const auto& v : seg) {
     ASSERT_TRUE(per_video.count(v.id)) << v.id;
     EXPECT_EQ(static_cast<int>(v.segments.size()), per_video[v.id] + 1) << v.id;

@@ -58,7 +58,7 @@ TEST(Skeleton, RoundTripIsExact) {
 TEST(Skeleton, LineHas171ValuesAndEndsWithEnd) {
   const std::string text = format_skeleton(two_frames());
   const auto first = text.substr(0, text.find('\n'));
-  EXPECT_EQ(split_fields(first).size(), 171u);  // frame + 170 values = the 171 numbers of SPEC §1
+  EXPECT_EQ(split_fields(first).size(), 171u);  // frame + 170 values = the 171 numbers of skeleton.hpp
   EXPECT_EQ(text.substr(text.size() - 4), "END\n");
 }
 

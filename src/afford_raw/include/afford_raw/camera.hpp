@@ -1,4 +1,5 @@
-// The Kinect camera model of the released code (SPEC §1): 640x480, depth in mm, no distortion.
+// The Kinect camera model of the authors' code (extractObjectPointclouds.cpp and frame.cpp in
+// feature_generation/src): 640x480, depth in mm, no distortion.
 //   X = (u-320)*d*1.1147/640,  Y = d,  Z = (240-v)*d*0.8336/480   (Y forward, Z up)
 // i.e. fx = 574.15, fy = 575.82, cx = 320, cy = 240. World = T*[X Y Z 1]. Skeleton joints are
 // OpenNI (x right, y up, z away) and enter the camera frame with y and z swapped: (x, z, y).

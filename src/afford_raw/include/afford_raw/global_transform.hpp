@@ -1,4 +1,5 @@
-// `<id>_globalTransform.txt` (SPEC §1, pcl tree): 4 lines of 4 comma-separated numbers, a
+// `<id>_globalTransform.txt` (the text form the authors' feature_generation_pcl tree reads; their
+// ROS tree reads the same matrix from `<id>_globalTransform.bag`): 4 lines of 4 comma-separated numbers, a
 // row-major 4x4 homogeneous matrix taking camera coordinates (X right, Y forward, Z up, mm) to
 // world coordinates (the table frame: z up).
 #pragma once

@@ -1,5 +1,5 @@
-// The label files of a CAD-120 activity folder (SPEC §1, data README), as strings: this layer does
-// not map names to indices (afford_dataset/labels.hpp does), so no label is lost or guessed here.
+// The label files of a CAD-120 activity folder (the dataset's own format, as the authors' code and
+// the dataset README describe it), as strings: this layer does not map names to indices (afford_dataset/labels.hpp does), so no label is lost or guessed here.
 //   activityLabel.txt: `id,activity,subject,1:objType,2:objType,...` (trailing comma, no END)
 //   labeling.txt:      `id,startFrame,endFrame,subactivity,aff_obj1,aff_obj2,...` (inclusive
 //                      ranges, several videos per file; gaps and overlaps between consecutive

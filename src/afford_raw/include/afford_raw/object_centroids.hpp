@@ -3,7 +3,8 @@
 // objects/<id>_obj<k>.txt point indices). `objects/<id>_obj<k>_centroids.txt`, one line per frame:
 //   frame,x,y,z,points
 // with the centroid in world coordinates (mm) and the number of object points it came from. An
-// object with at most 10 points keeps centroid (0,0,0) (SPEC §1 fallback) and counts as occluded.
+// object with at most 10 points keeps centroid (0,0,0) (the authors' frame.cpp computes a centroid
+// only from more than 10 points) and counts as occluded. This header owns that fallback.
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The CAD-120 object annotation `<id>_obj<k>.txt` (SPEC §1): per frame exactly 12 fields,
+// The CAD-120 object annotation `<id>_obj<k>.txt` (as the authors' readData.cpp reads it): per frame exactly 12 fields,
 // `frame, objId, x1, y1, x2, y2, t1..t6`: the bounding box from the upper-left to the lower-right
 // pixel, and the SIFT tracker's 2-D transform relative to the previous frame, used raw in file
 // order (our simulator writes the row-major 2x3 affine a11,a12,tx,a21,a22,ty).

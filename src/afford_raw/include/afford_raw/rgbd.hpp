@@ -1,5 +1,5 @@
-// RGB-D frames in the two CAD-120 forms (SPEC §1):
-//  * the raw text grid `<id>_rgbd.txt` the released code reads: one line per frame, the frame
+// RGB-D frames in the two CAD-120 forms:
+//  * the raw text grid `<id>_rgbd.txt`, the only form the authors' code reads (readData.cpp): one line per frame, the frame
 //    number, then R,G,B,D for y = 0..479 (outer) and x = 0..639 (inner), D in mm;
 //  * the image release's PNG pairs `RGB_<frame>.png` (8-bit colour) and `Depth_<frame>.png`
 //    (16-bit depth in mm) in one folder.

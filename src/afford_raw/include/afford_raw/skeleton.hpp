@@ -1,4 +1,4 @@
-// The CAD-120 skeleton file `<id>.txt` (SPEC §1): one line per frame, the 1-based frame number,
+// The CAD-120 skeleton file `<id>.txt` (as the authors' readData.cpp reads it): one line per frame, the 1-based frame number,
 // 11 joints with a row-major 3x3 orientation, its confidence, x, y, z and a position confidence,
 // then 4 position-only joints (x, y, z, confidence): 171 numbers with the frame number, a trailing comma allowed; the
 // file ends with `END`. Units: mm, OpenNI camera coordinates (x right, y up, z away).
