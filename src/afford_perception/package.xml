@@ -2,7 +2,7 @@
 <package format="3">
   <name>afford_perception</name>
   <version>0.1.0</version>
-  <description>Object point clouds from CAD-120 RGB-D frames with PCL (SPEC §1 extractOPC): the table plane, the object's cluster inside its box, its centroid, the few-points fallback and the occlusion flag.</description>
+  <description>Object point clouds from CAD-120 RGB-D frames with PCL, after the authors' extractOPC (extractObjectPointclouds.cpp): the table plane, the object's cluster inside its box, its centroid, the few-points fallback and the occlusion flag.</description>
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>

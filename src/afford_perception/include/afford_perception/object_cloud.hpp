@@ -1,4 +1,7 @@
-// Object point clouds from one RGB-D frame (SPEC §1, extractOPC), with PCL:
+// Object point clouds from one RGB-D frame, with PCL, after the authors' extractOPC
+// (feature_generation/src/extractObjectPointclouds.cpp). The boxes are the annotated ones of
+// <id>_obj<k>.txt; the detectors and tracker of the paper's Section "Object Detection and
+// Tracking" are not part of this package:
 //  1. table: back-projected points with 550 < r < 2000 mm and -500 < z < 500 (camera frame),
 //     where r is the distance from the camera. The released code computed r = sqrt(x^2+y^2+z+z)
 //     (the "z+z" bug); we use sqrt(x^2+y^2+z^2). Instead of the code's region growing on 50-NN
