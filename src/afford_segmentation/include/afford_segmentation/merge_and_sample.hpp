@@ -1,4 +1,4 @@
-// mergeAndSampleSegments.pl (SPEC §2), without its dummy-segment bug:
+// The authors' mergeAndSampleSegments.pl (feature_generation/scripts), without its dummy-segment bug:
 //  1. a segment k >= 2 with fewer than `min_length` (4; the README says 3, the code 4) frames is
 //     appended to the nearest earlier surviving segment; a short first segment is prepended to
 //     the next one;

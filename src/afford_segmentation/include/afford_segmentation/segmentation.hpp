@@ -1,4 +1,5 @@
-// Temporal segmentation of a CAD-120 recording (SPEC §2; paper "Temporal Segmentation").
+// Temporal segmentation of a CAD-120 recording (paper, Section "Temporal Segmentation"; the
+// authors' segmentation_skel.cpp, "the code" below).
 // A segmentation is a list of segments, each the frame numbers (as in the skeleton file, 1-based)
 // it covers, in order.
 //
