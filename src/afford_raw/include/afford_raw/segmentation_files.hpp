@@ -1,4 +1,4 @@
-// The segmentation files of the authors' code: `segment` (segmentation_skel.cpp) writes
+// The segmentation files of the authors' code: `segment` (get_skel_segments.cpp with segmentation_skel.cpp) writes
 // Segmentation.txt, mergeAndSampleSegments.pl the other two:
 //   Segmentation.txt / Segmentation_sampled.txt: one line per video, `id;1:f,f,...;2:f,...;`
 //     (frame numbers as written: 1-based; segments numbered 1,2,... in order)
