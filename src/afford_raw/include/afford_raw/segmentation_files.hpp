@@ -1,5 +1,5 @@
-// The segmentation files of the authors' code: `segment` (get_skel_segments.cpp with segmentation_skel.cpp) writes
-// Segmentation.txt, mergeAndSampleSegments.pl the other two:
+// The segmentation files of the authors' code: their `segment` tool (get_skel_segments.cpp with
+// segmentation_skel.cpp) writes Segmentation.txt, mergeAndSampleSegments.pl the other two:
 //   Segmentation.txt / Segmentation_sampled.txt: one line per video, `id;1:f,f,...;2:f,...;`
 //     (frame numbers as written: 1-based; segments numbered 1,2,... in order)
 //   Segmentation_labeling.txt: `id,seg,subactivity,aff_obj1,aff_obj2,...`
