@@ -94,7 +94,7 @@ FrameData frame_data(const Recording& rec, int frame) {
     const int bi = rec.objects[o].index_of(frame);
     if (bi < 0) throw std::invalid_argument("video " + rec.id + ": object " + std::to_string(o + 1) + " has no line for frame " + std::to_string(frame));
     d.boxes.push_back(&rec.objects[o].frames[bi]);
-    V c = V::Zero();  // SPEC §1 fallback: no or too few points -> (0,0,0)
+    V c = V::Zero();  // no or too few points -> (0,0,0): afford_raw/object_centroids.hpp
     const auto& track = rec.centroids[o];
     const auto it = std::lower_bound(track.begin(), track.end(), frame,
                                      [](const raw::ObjectCentroid& a, int f) { return a.frame < f; });

@@ -1,4 +1,4 @@
-// getBinStumps (SPEC §3) on hand-made columns.
+// getBinStumps (binning.hpp states the algorithm) on hand-made columns.
 #include <gtest/gtest.h>
 
 #include <random>

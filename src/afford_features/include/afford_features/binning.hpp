@@ -1,5 +1,5 @@
-// Thermometer binning (SPEC §3, getBinStumps.m with 10 bins). Per raw column, over the rows it is
-// fitted on (1-based as in MATLAB):
+// Thermometer binning (the authors' getBinStumps.m with 10 bins; binfeats.m applies it). Per raw
+// column, over the rows it is fitted on (1-based as in MATLAB):
 //   sort the N values v; b = floor(N/11); pos = b; s1 = v[pos]
 //   for i = 2..10: j = first index with v[j] > s(i-1); none: the rest = s(i-1), stop;
 //     j <= pos + b: pos += b, s_i = v[pos];  else: pos = j, s_i = v[j], b = floor((N-pos)/(11-i)),

@@ -1,5 +1,6 @@
 // `afford featurize`: recordings + a segmentation folder -> a features folder in the released
-// CAD120.mat layout (and optionally the SPEC §4 text format).
+// CAD120.mat layout (and optionally the authors' per-segment text format:
+// afford_dataset/text_format.hpp).
 //
 // Bin thresholds (binning.hpp) are fitted, by default, on the training side of each
 // leave-one-subject-out fold only: for fold k (the k-th subject in ascending order, as in the
@@ -45,7 +46,7 @@ struct FeaturizeOptions {
   StumpFit fit = StumpFit::kTrainingSubjects;
   std::filesystem::path stumps;  // kGiven: folder with binStumps*.txt
   int test_subject = 0;          // kTrainingSubjects: 0 = one folder per fold
-  bool text_format = false;      // also write the SPEC §4 text format under <folder>/text
+  bool text_format = false;      // also write the text format (text_format.hpp) under <folder>/text
 };
 
 struct FeaturizeResult {

@@ -1,5 +1,7 @@
-// The six raw feature maps of the paper's Table 1 as the released code computes them (SPEC §3),
-// per segment of sampled frames f0..f(n-1). Conventions (SPEC §3 notation):
+// The six raw feature maps of the paper's Table 1 (Section "Features") as the authors' featgenSeg
+// computes them (featureGenerationForSegments.cpp with features.cpp for the per-frame node
+// features and features_multiFrame.cpp for the edge and temporal ones), per segment of sampled
+// frames f0..f(n-1). This header owns the column layout; conventions:
 //   m_a = floor(n/2) (node features), m_b = floor((n-1)/2) (edge and temporal features);
 //   c = object centroid (world mm); J = the 8 world joints (neck, torso, LS, LE, RS, RE, LH, RH:
 //   OpenNI with y/z swapped, times T); L = the same joints head-local; sq = squared distance;
