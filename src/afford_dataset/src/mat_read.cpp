@@ -243,7 +243,7 @@ Dataset read_mat(const std::filesystem::path& cad120_mat) {
   }
 
   // Layout: the released block sizes, or the paper's 1030-bit sub-activity block (40 body-pose
-  // quaternions more, SPEC §3); any other length is a wrong dimension.
+  // quaternions more: the paper's 1030, Section "Features"); any other length is a wrong dimension.
   const double fl = r.scalar("FEATURE_LENGTH"), tfl = r.scalar("TEMPORAL_FEATURE_LENGTH");
   const int released = r.layout.segment_length();
   if (fl != released && fl != released + 400)

@@ -1,6 +1,7 @@
-// SPEC §4 learner input files, both ways. Writing is dense (every index with its 0/1 value, as
-// format_svm_seg.pl does); reading accepts dense or sparse lines, objects in any order (the
-// original's Perl hash order), matched by objId. Every check names the file, video and line.
+// The authors' learner input files (text_format.hpp states the format), both ways. Writing is
+// dense (every index with its 0/1 value, as format_svm_seg.pl does); reading accepts dense or
+// sparse lines, objects in any order (the original's Perl hash order), matched by objId. Every
+// check names the file, video and line.
 #include "afford_dataset/text_format.hpp"
 
 #include <algorithm>

@@ -32,7 +32,7 @@ TEST(Labels, PaperNamesAndUnknownNames) {
   EXPECT_FALSE(ad::activity_index("").has_value());
 }
 
-// SPEC §5 numbers the classes; the tables must follow it.
+// The authors' classmap.txt / affmap.txt number the classes; the tables must follow them.
 TEST(Labels, SpecOrder) {
   EXPECT_EQ(ad::kSubActivityNames[0], "reaching");
   EXPECT_EQ(ad::kSubActivityNames[8], "null");

@@ -145,7 +145,7 @@ TEST(MatFile, SubjectsActivitiesAndOcclusion) {
     ASSERT_EQ(acts.size(), 10u) << "subject " << subject;
     for (const auto& [a, n] : acts) EXPECT_EQ(n, a == cereal ? 4 : 3) << "subject " << subject << " " << a;
   }
-  // 1204142055 is in Subject1 (SPEC §5 Folds).
+  // 1204142055 is in Subject1 (the authors' cvfold1.txt lists it with subject 1's videos).
   ASSERT_NE(ds.find("1204142055"), nullptr);
   EXPECT_EQ(ds.find("1204142055")->subject, 1);
 
@@ -270,7 +270,8 @@ TEST(Summary, GroundTruthCounts) {
   EXPECT_NE(out.str().find("segments   1194"), std::string::npos) << out.str();
 }
 
-// The paper's 1030-bit sub-activity block (SPEC §3): written and read back with its layout.
+// The paper's 1030-bit sub-activity block (Section "Features"): written and read back with its
+// layout.
 TEST(MatFile, RoundTripOfThePapersSkeletonBlock) {
   ad::Dataset ds;
   ds.layout.sub_activity_node = 1030;

@@ -1,6 +1,6 @@
-// The SPEC §4 text format: our writer and reader agree with each other and with the .mat reader
-// (the same Dataset for the same videos), and the reader takes what the original tools wrote:
-// objects in any order, absolute paths of another machine, sparse lines.
+// The authors' text format (text_format.hpp): our writer and reader agree with each other and
+// with the .mat reader (the same Dataset for the same videos), and the reader takes what the
+// original tools wrote: objects in any order, absolute paths of another machine, sparse lines.
 #include <fstream>
 #include <sstream>
 
@@ -54,7 +54,7 @@ TEST(TextFormat, MatAndTextGiveTheSameDataset) {
     EXPECT_TRUE(from_mat.videos[i] == back.videos[i]) << ds.videos[i].id;
 }
 
-// The files are what SPEC §4 describes, line by line, for a real 3-object video.
+// The files are what text_format.hpp describes, line by line, for a real 3-object video.
 TEST(TextFormat, WrittenFilesFollowSpec) {
   AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
   ad::Dataset ds = ad::read_mat(mat);

@@ -1,6 +1,7 @@
-// The one place that knows the binary feature layout of a CAD-120 segment (data README, SPEC §3,
-// §8): block sizes, the object-slot count, and the offsets of the blocks in the released 7530-bit
-// segment vector and 360-bit temporal vector.
+// The one place that knows the binary feature layout of a CAD-120 segment (the released CAD120.mat
+// and the paper's Section "Features"; 10 thermometer bits per raw feature, the raw features as
+// afford_features/raw_features.hpp lists them): block sizes, the object-slot count, and the offsets
+// of the blocks in the released 7530-bit segment vector and 360-bit temporal vector.
 #pragma once
 
 namespace afford::dataset {

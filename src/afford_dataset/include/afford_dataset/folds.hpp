@@ -1,5 +1,6 @@
-// The authors' leave-one-subject-out split (SPEC §5 "Folds", data README): fold{k}.txt (21 ids)
-// and cvfold{k}.txt (10 ids) per subject, k = 1..4. The evaluation protocol per fold k:
+// The authors' leave-one-subject-out split (their svm_struct_learning/foldfiles, combined by
+// scripts/makefold.sh): fold{k}.txt (21 ids) and cvfold{k}.txt (10 ids) per subject, k = 1..4.
+// The evaluation protocol per fold k (makefold.sh's test_k, train_k, cvtrain_k):
 //   test      = fold_k + cvfold_k        (the 31 videos of one subject)
 //   train     = the other subjects' fold files    (63 videos; what the SSVM is trained on)
 //   held_out  = the other subjects' cvfold files  (30 videos; for θ / the high-level SVM)

@@ -1,6 +1,6 @@
 // The label maps: the one place that knows the names and order of sub-activities, affordances
-// and high-level activities (SPEC §5; the order of labels/classmap.txt and labels/affmap.txt that
-// the released features use, 0-based here, 1-based in the files).
+// and high-level activities (the order of the authors' classmap.txt and affmap.txt, which the
+// released features and learner files use: 0-based here, 1-based in the files). This header owns it.
 #pragma once
 
 #include <array>
@@ -37,8 +37,9 @@ inline constexpr std::array<std::string_view, kNumActivities> kActivityShortName
     "bending", "cereal",    "cleaning", "eating", "medicine",
     "microwave", "placing", "stacking", "takeout", "unstacking"};
 
-// The affordance name of the shipped labels that has no index in affmap.txt (SPEC §5). Readers
-// map it to kUnlabeled (video.hpp) and report how often they did.
+// The affordance name of the shipped labels that has no index in affmap.txt (27 object-segments of
+// the authors' Segmentation_labeling.txt, all during "eating"; their format_svm_seg.pl has no number
+// to write for it). Readers map it to kUnlabeled (video.hpp) and report how often they did.
 inline constexpr std::string_view kEatable = "eatable";
 
 std::optional<int> sub_activity_index(std::string_view name);  // nullopt for an unknown name
