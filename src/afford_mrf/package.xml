@@ -2,7 +2,7 @@
 <package format="3">
   <name>afford_mrf</name>
   <version>0.1.0</version>
-  <description>The CAD-120 MRF of Koppula et al.: graph, joint feature map Psi (SPEC §5 block layout), normalised loss, ablation switches, per-video potentials.</description>
+  <description>The CAD-120 MRF of Koppula et al.: graph, joint feature map Psi (the block layout of the authors' svmstruct_mrf_act.py), normalised loss, ablation switches, per-video potentials.</description>
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>

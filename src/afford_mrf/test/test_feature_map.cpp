@@ -1,4 +1,4 @@
-// Psi layout (SPEC §5), dimensions, ablations, loss.
+// Psi layout (feature_map.hpp), dimensions, ablations, loss (loss.hpp).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -22,7 +22,7 @@ TEST(FeatureMap, ReleasedLayoutHasSpecDimension) {
 
 TEST(FeatureMap, AblationsDropTheirBlocks) {
   const dataset::FeatureLayout L;
-  // SPEC §5 block sizes: 2160, 6300, 28800, 48000, 5760, 16000
+  // feature_map.hpp's block sizes: 2160, 6300, 28800, 48000, 5760, 16000
   EXPECT_EQ(FeatureMap(L, ModelOptions::nodes_only()).dimension(), 2160 + 6300);
   EXPECT_EQ(FeatureMap(L, ModelOptions::object_only()).dimension(), 2160 + 28800 + 5760);
   EXPECT_EQ(FeatureMap(L, ModelOptions::sub_activity_only()).dimension(), 6300 + 16000);
@@ -34,7 +34,7 @@ TEST(FeatureMap, AblationsDropTheirBlocks) {
 }
 
 // Each block of Psi(x, truth) must hold exactly the bits of the video's features at the
-// position that SPEC §5 gives for the true labels: recomputed here from the Video directly.
+// position that feature_map.hpp gives for the true labels: recomputed here from the Video directly.
 TEST(FeatureMap, TrueLabelingPutsEachBitWhereSpecSays) {
   std::mt19937 rng(7);
   const dataset::Video v = testing::synthetic_video(rng, 3, 4);

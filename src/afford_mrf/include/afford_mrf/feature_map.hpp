@@ -1,5 +1,7 @@
-// The joint feature map Psi(x, y) of SPEC §5: the only place (with loss.hpp) that knows the
-// block layout. Blocks in SPEC order, each present only when the ModelOptions have it (an
+// The joint feature map Psi(x, y) of the paper's Section "Model" (the energy is w·Psi), laid out
+// as the authors' svmstruct_mrf_act.py lays it out: the only place (with loss.hpp) that knows the
+// block layout. Psi = X·y: each block is the feature vector times the label indicator(s) of its
+// node or edge, no bias. Blocks in the authors' order, each present only when the ModelOptions have it (an
 // ablated model has a shorter w with the remaining blocks in the same order):
 //   object node            k*180 + f                       (K1 = 12)
 //   sub-activity node      a*630 + f                       (K2 = 10)

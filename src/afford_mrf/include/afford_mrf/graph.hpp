@@ -5,11 +5,15 @@
 // sub-activity node (10 classes), each kind only if the model has it.
 // Edges, in this order:
 //   object_object          per segment, unordered pairs i < j (a = object i, b = object j);
-//                          its potential holds BOTH directed feature blocks (shared weights,
-//                          SPEC §7.8): theta(ka, kb) = w_oo[ka,kb]·phi_ij + w_oo[kb,ka]·phi_ji
+//                          its potential holds BOTH directed feature blocks with shared weights,
+//                          as in the authors' code (format_svm_seg.pl writes both directions,
+//                          svmstruct_mrf_act.py scores both with one weight block):
+//                          theta(ka, kb) = w_oo[ka,kb]·phi_ij + w_oo[kb,ka]·phi_ji
 //   object_sub_activity    per segment, per object (a = object, b = the sub-activity node)
 //   temporal_object        per segment s >= 1, per slot (a = slot in s-1, b = same slot in s):
-//                          matched by object slot (= objId), not SPEC §7.11's index reuse
+//                          matched by object slot (= objId). The authors' svmstruct_mrf_act.py
+//                          instead reused the object's index in segment s for segment s-1, which
+//                          pairs different objects when the file order differs (a Perl hash order)
 //   temporal_sub_activity  per segment s >= 1 (a = sub-activity of s-1, b = of s)
 #pragma once
 

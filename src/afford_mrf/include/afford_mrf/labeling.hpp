@@ -24,8 +24,10 @@ Labeling truth_of(const dataset::Video&, const ModelOptions&);
 //   node[u][k]            value of the indicator "node u has class k", in [0,1]
 //                         (0, 0.5 or 1 for QPBO; no sum-to-one: several or no classes may be on)
 //   edge[e][ka * Kb + kb] value of z = y_a,ka * y_b,kb for edge e = (a, b), Kb = classes of b;
-//                         SPEC §5 0.5 rule: the product, except 0.5*0.5 -> 0.5 when the edge's
-//                         coefficient for that pair is > 0, else 0.
+//                         the authors' QPBO oracle's rule (svmstruct_mrf_act.py; this header owns
+//                         it): the product, except 0.5*0.5 -> 0.5 when the edge's coefficient
+//                         for that pair is > 0, else 0. That gives the half-integral optimum of
+//                         the paper's LP relaxation (Section "Inference and Learning Algorithm").
 // An integral Labeling converts to the 0/1 FractionalLabeling of the same graph
 // (to_fractional in graph.hpp).
 struct FractionalLabeling {
