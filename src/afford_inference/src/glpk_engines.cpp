@@ -1,4 +1,4 @@
-// "glpk": the paper's MIP (SPEC §5) and "lp": the half-integral relaxation of training, both with
+// "glpk": the paper's MIP (engine.hpp) and "lp": the half-integral relaxation of training, both with
 // GLPK. One builder: node indicators x (binary with sum-to-one for the MIP, continuous without it
 // for the LP) and one continuous z per edge and label pair with a non-zero coefficient (a zero
 // coefficient z changes nothing), linearised by z <= x_a, z <= x_b, z >= x_a + x_b - 1.
@@ -171,7 +171,7 @@ class GlpkMip final : public Engine {
       r.certified = true;
       r.status = "optimal";
     } else {
-      // SPEC §5: at the time limit the LP values are kept (argmax of the relaxation)
+      // as the authors' code: at the time limit the LP values are kept (argmax of the relaxation)
       const auto labels = decode_argmax(node_values(m, false), rng);
       r.labeling = mrf::labeling_from_nodes(p.graph, labels);
       r.score = mrf::score(p, labels);

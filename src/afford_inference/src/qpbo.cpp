@@ -1,5 +1,6 @@
 // "qpbo": roof duality (Kolmogorov & Rother 2007; Boros & Hammer) for the relaxation used in
-// training (SPEC §5): one binary variable per (node, class), no sum-to-one, minimise
+// training (the authors' QPBO oracle in svmstruct_mrf_act.py): one binary variable per
+// (node, class), no sum-to-one, minimise
 //   E(x) = sum_v -theta_v x_v + sum_(v,w) -theta_vw x_v x_w.
 // The doubled graph has a node v (x_v = 0 on the source side) and its mirror v' (x_v = 1 on the
 // source side) per variable; every term becomes two mirrored arcs of half its cost. A max flow,

@@ -1,6 +1,6 @@
 // Internal helpers shared by the engines: decoding relaxed node values into a labeling (argmax
-// per node, seeded random ties, no prediction when the max is 0), the SPEC §5 0.5 rule for edge
-// values, and result bookkeeping.
+// per node, seeded random ties, no prediction when the max is 0: engine.hpp), the 0.5 rule for
+// edge values (afford_mrf/labeling.hpp), and result bookkeeping.
 #pragma once
 
 #include <chrono>

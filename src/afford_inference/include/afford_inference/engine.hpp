@@ -1,7 +1,12 @@
 // MAP inference on an mrf::Potentials: one interface, four engines.
 //   "exact"  certified MAP (dual bound + exact search), the default
-//   "glpk"   the paper's MIP (SPEC §5) with GLPK: binary nodes, continuous edges with the three
-//            linearisation constraints, sum-to-one per node; time cap, LP fallback with the gap
+//   "glpk"   the paper's MIP (Section "Inference and Learning Algorithm", "Inference") with GLPK:
+//            binary nodes, continuous edges with the three linearisation constraints, sum-to-one
+//            per node; simplex, then branch and bound under a time cap (300 s, the authors'
+//            tm_lim=300000 in svmstruct_mrf_act.py), and at the cap the LP values are kept (LP
+//            fallback, reported with the gap), as the authors' code does. Decoding: argmax per
+//            node, random among ties, no prediction for a node whose maximum is 0. This header
+//            owns these facts.
 //   "lp"     the half-integral LP relaxation of training (no sum-to-one), with GLPK
 //   "qpbo"   the same relaxation by roof duality (QPBO max-flow, weak persistencies, 0.5 rule)
 // Loss-augmented inference = any engine on Potentials after mrf::add_loss_augmentation.
@@ -30,7 +35,7 @@ struct Result {
 
 struct EngineOptions {
   double time_limit_seconds = 300;
-  unsigned seed = 0;         // tie-breaking of argmax decodings (glpk: SPEC's random ties)
+  unsigned seed = 0;         // tie-breaking of argmax decodings (glpk: the authors' random ties)
 };
 
 class Engine {
