@@ -1,4 +1,4 @@
-// Ray-cast RGB-D frames of a simulated scene through the camera model of SPEC §1: floor, back
+// Ray-cast RGB-D frames of a simulated scene through the camera model of afford_raw/camera.hpp: floor, back
 // wall, the table top, the objects as boxes and the person as spheres along the skeleton's bones.
 #pragma once
 
