@@ -72,7 +72,8 @@ TEST(Labels, UnknownIsOutsideEveryLabelRange) {
   EXPECT_GE(L::UNKNOWN, ds::kNumActivities);
 }
 
-// SPEC.md §1's joint table: 11 oriented joints 0..10, then the hands and feet P0..P3.
+// The joint order of the CAD-120 skeleton file (afford_raw/skeleton.hpp): 11 oriented joints 0..10,
+// then the hands and feet, position only.
 TEST(Labels, SkeletonJointIdsFollowTheCad120File) {
   namespace K = afford_msgs::msg::Skeleton_Constants;
   EXPECT_EQ(K::HEAD, 0);
