@@ -68,9 +68,9 @@ void add_featurize(CLI::App& root) {
   auto a = std::make_shared<Args>();
   auto* cmd = root.add_subcommand("featurize", "Compute the six binned feature maps of segmented recordings into CAD120.mat");
   cmd->footer(
-      "Compute the paper's six feature maps (SPEC §3) for every segment of SEGMENTATION (a folder\n"
+      "Compute the paper's six feature maps (Table 1) for every segment of SEGMENTATION (a folder\n"
       "written by `afford segment`) on the RECORDINGS, bin them into 10-level thermometer codes and\n"
-      "write CAD120.mat in the released layout (plus the SPEC §4 text format with --text).\n"
+      "write CAD120.mat in the released layout (plus, with --text, the authors' text format).\n"
       "Bin thresholds: --fit train (default) fits them on the training subjects of each\n"
       "leave-one-subject-out fold and writes OUT/fold<k>/ (CAD120.mat + binStumps*.txt) per fold,\n"
       "or only OUT/ for --test-subject; evaluate fold k on OUT/fold<k>. --fit all is the original's\n"
@@ -82,7 +82,7 @@ void add_featurize(CLI::App& root) {
   cmd->add_option("--stumps", a->stumps, "folder with binStumps*.txt to apply");
   cmd->add_option("--test-subject", a->test_subject, "fit on the other subjects and write one folder");
   cmd->add_option("--node", a->node, "sub-activity node bits: 630 (released) or 1030 (paper's 103 raw)")->capture_default_str();
-  cmd->add_flag("--text", a->text, "also write the SPEC §4 text format to <folder>/text");
+  cmd->add_flag("--text", a->text, "also write the authors' per-segment text format to <folder>/text");
   cmd->add_flag("--flt-min-bug", a->flt_min_bug, "edge max starts at FLT_MIN, as in the original code");
   cmd->add_flag("--no-rounding", a->no_rounding, "skip the 6-significant-digit rounding of the raw files");
   cmd->add_flag("--perceive", a->perceive,

@@ -69,8 +69,9 @@ void add_segment(CLI::App& root) {
       "The graph method follows the paper by default (median filter, Euclidean distances, every\n"
       "frame); --released-code gives the authors' code (minimum filter, squared distances, last\n"
       "frame dropped). Segments are cut every 50 frames, short ones (< 4 frames) merged, labelled\n"
-      "by the majority ground-truth interval and sampled (SPEC §2; no dummy segment). Writes\n"
-      "Segmentation.txt, Segmentation_labeling.txt and Segmentation_sampled.txt to --out.");
+      "by the majority ground-truth interval and sampled as the authors' mergeAndSampleSegments.pl\n"
+      "(without its dummy segment). Writes Segmentation.txt, Segmentation_labeling.txt and\n"
+      "Segmentation_sampled.txt to --out.");
   cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
   cmd->add_option("--out,-o", a->out, "output folder")->required();
   cmd->add_option("--method", a->method, "gt, uniform, m1 or m2")->capture_default_str();
