@@ -1,5 +1,5 @@
-// The ROS 2 name mapping of afford_msgs/ros_names.hpp against the examples of ROS2-CONVENTIONS.md
-// §g (rmw_fastrtps namespace_prefix.cpp, rmw_service.cpp, type_support_common.hpp).
+// The ROS 2 name mapping of afford_msgs/ros_names.hpp against the examples in its header (from
+// rmw_fastrtps namespace_prefix.cpp, rmw_service.cpp, type_support_common.hpp).
 #include <afford_msgs/ros_names.hpp>
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// ROS 2's mapping of names onto DDS (ROS2-CONVENTIONS.md §g; rmw_fastrtps namespace_prefix.cpp,
+// ROS 2's mapping of names onto DDS (rmw_fastrtps namespace_prefix.cpp,
 // rmw_service.cpp, type_support_common.hpp; design article 140_topic_and_service_name_mapping):
 //   topic   /robot1/cam/image          -> rt/robot1/cam/image
 //   service /node/get_parameters       -> rq/node/get_parametersRequest, rr/node/get_parametersReply
