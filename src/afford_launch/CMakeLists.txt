@@ -12,5 +12,6 @@ afford_executable(afford_launch_run SOURCES src/launch_main.cpp LIBRARIES afford
 set_target_properties(afford_launch_run PROPERTIES OUTPUT_NAME afford_launch)
 
 afford_add_gtest(test_launch_file SOURCES test/test_launch_file.cpp LIBRARIES afford_launch TIMEOUT 30)
+afford_add_gtest(test_on_exit SOURCES test/test_on_exit.cpp LIBRARIES afford_launch TIMEOUT 60)
 
 afford_install_package()

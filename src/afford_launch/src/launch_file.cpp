@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 namespace afford::launch {
@@ -76,9 +77,76 @@ ComponentSpec component(const YAML::Node& n, const std::string& file, const std:
   return c;
 }
 
+// Replaces every $(var name) in the scalars under `n` (in place).
+void substitute(YAML::Node n, const std::map<std::string, std::string>& values, const std::string& file,
+                const std::string& where) {
+  if (n.IsScalar()) {
+    std::string text = n.Scalar();
+    if (text.find("$(") == std::string::npos) return;
+    std::string out;
+    size_t pos = 0;
+    while (true) {
+      const size_t open = text.find("$(", pos);
+      if (open == std::string::npos) break;
+      const size_t close = text.find(')', open);
+      if (close == std::string::npos) fail(file, where, "unclosed substitution in '" + text + "'");
+      const std::string inner = text.substr(open + 2, close - open - 2);
+      if (inner.rfind("var ", 0) != 0)
+        fail(file, where, "unknown substitution '$(" + inner + ")' (only $(var name))");
+      const std::string name = inner.substr(4);
+      const auto v = values.find(name);
+      if (v == values.end()) fail(file, where, "$(var " + name + "): no launch argument '" + name + "' is declared");
+      out += text.substr(pos, open - pos) + v->second;
+      pos = close + 1;
+    }
+    n = out + text.substr(pos);
+  } else if (n.IsMap()) {
+    for (auto kv : n) substitute(kv.second, values, file, where);
+  } else if (n.IsSequence()) {
+    for (auto e : n) substitute(e, values, file, where);
+  }
+}
+
+// The `arg:` entities and the value of each (given, else its default).
+void read_arguments(const YAML::Node& list, const std::map<std::string, std::string>& given,
+                    const std::string& path, LaunchDescription& d) {
+  int i = 0;
+  for (const auto& entity : list) {
+    const std::string where = "launch[" + std::to_string(i++) + "]";
+    if (!entity.IsMap() || entity.size() != 1 || entity.begin()->first.as<std::string>() != "arg") continue;
+    const YAML::Node n = entity.begin()->second;
+    if (!n.IsMap()) fail(path, where, "arg must be a map");
+    ArgumentSpec a;
+    a.name = str(n, "name", path, where, true);
+    a.has_default = static_cast<bool>(n["default"]);
+    a.default_value = str(n, "default", path, where, false);
+    a.description = str(n, "description", path, where, false);
+    const auto g = given.find(a.name);
+    if (g != given.end()) d.argument_values[a.name] = g->second;
+    else if (a.has_default) d.argument_values[a.name] = a.default_value;
+    else fail(path, where, "launch argument '" + a.name + "' has no default: give it as " + a.name + ":=VALUE");
+    d.arguments.push_back(std::move(a));
+  }
+  for (const auto& [name, value] : given)
+    if (!d.argument_values.count(name))
+      fail(path, "arguments", "'" + name + ":=" + value + "' given, but the file declares no such argument");
+}
+
 }  // namespace
 
-LaunchDescription load_launch_file(const std::string& path) {
+std::map<std::string, std::string> parse_launch_arguments(const std::vector<std::string>& words) {
+  std::map<std::string, std::string> out;
+  for (const auto& w : words) {
+    const size_t eq = w.find(":=");
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("launch argument '" + w + "': expected name:=value");
+    out[w.substr(0, eq)] = w.substr(eq + 2);
+  }
+  return out;
+}
+
+LaunchDescription load_launch_file(const std::string& path,
+                                   const std::map<std::string, std::string>& arguments) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -91,14 +159,21 @@ LaunchDescription load_launch_file(const std::string& path) {
   d.path = path;
   const YAML::Node list = root["launch"];
   if (!list || !list.IsSequence()) fail(path, "top level", "expected a list under 'launch:'");
+  try {
+    read_arguments(list, arguments, path, d);
+  } catch (const YAML::Exception& e) {
+    fail(path, "arguments", e.what());
+  }
   int i = 0;
   for (const auto& entity : list) {
     const std::string where = "launch[" + std::to_string(i++) + "]";
     if (!entity.IsMap() || entity.size() != 1)
-      fail(path, where, "each entry is one of container:, lifecycle_manager:, process:");
+      fail(path, where, "each entry is one of container:, lifecycle_manager:, process:, arg:");
     const std::string kind = entity.begin()->first.as<std::string>();
-    const YAML::Node n = entity.begin()->second;
+    const YAML::Node n = YAML::Clone(entity.begin()->second);
     if (!n.IsMap()) fail(path, where, kind + " must be a map");
+    if (kind == "arg") continue;  // read above
+    substitute(n, d.argument_values, path, where);
     try {
       if (kind == "container") {
         ContainerSpec c;
@@ -128,9 +203,16 @@ LaunchDescription load_launch_file(const std::string& path) {
           fail(path, where, "'cmd' must be a non-empty list");
         for (const auto& a : n["cmd"]) p.cmd.push_back(a.as<std::string>());
         p.respawn = n["respawn"] && n["respawn"].as<bool>();
+        if (const auto on_exit = n["on_exit"]) {
+          const std::string action = on_exit.as<std::string>();
+          if (action != "shutdown")
+            fail(path, where, "on_exit '" + action + "': the only action is 'shutdown'");
+          if (p.respawn) fail(path, where, "on_exit: shutdown and respawn: true contradict each other");
+          p.shutdown_on_exit = true;
+        }
         d.processes.push_back(std::move(p));
       } else {
-        fail(path, where, "unknown entity '" + kind + "' (container, lifecycle_manager, process)");
+        fail(path, where, "unknown entity '" + kind + "' (container, lifecycle_manager, process, arg)");
       }
     } catch (const YAML::Exception& e) {
       fail(path, where, e.what());

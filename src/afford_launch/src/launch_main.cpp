@@ -1,9 +1,12 @@
-// afford_launch FILE [--domain N]: runs a YAML launch file until Ctrl-C (SIGINT) or SIGTERM,
-// then tears everything down (see launcher.hpp). `afford launch` is the same front end.
+// afford_launch FILE [--domain N] [name:=value ...]: runs a YAML launch file until Ctrl-C
+// (SIGINT), SIGTERM or the exit of an on_exit: shutdown process, then tears everything down (see
+// launcher.hpp) and exits with that process's status. `afford launch` is the same front end.
 #include <signal.h>
 
 #include <cstring>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "afford_launch/launcher.hpp"
 
@@ -16,15 +19,21 @@ extern "C" void on_signal(int) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::cout << "usage: afford_launch FILE [--domain N]\n"
+    std::cout << "usage: afford_launch FILE [--domain N] [name:=value ...]\n"
                  "Starts the containers, components, lifecycle managers and processes of a YAML\n"
                  "launch file, supervises them, and stops them all on Ctrl-C.\n";
     return argc < 2 ? 2 : 0;
   }
   int domain = -1;
-  if (argc >= 4 && !std::strcmp(argv[2], "--domain")) domain = std::atoi(argv[3]);
+  std::vector<std::string> words;
+  for (int i = 2; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--domain") && i + 1 < argc) domain = std::atoi(argv[++i]);
+    else words.push_back(argv[i]);
+  }
+  int code = 0;
   try {
-    afford::launch::Launcher l(afford::launch::load_launch_file(argv[1]));
+    afford::launch::Launcher l(
+        afford::launch::load_launch_file(argv[1], afford::launch::parse_launch_arguments(words)));
     g_launcher = &l;
     struct sigaction sa {};
     sa.sa_handler = on_signal;
@@ -33,10 +42,11 @@ int main(int argc, char** argv) {
     l.start(domain);
     l.supervise();
     l.stop();
+    code = l.exit_code();
     g_launcher = nullptr;
   } catch (const std::exception& e) {
     std::cerr << "afford_launch: " << e.what() << "\n";
     return 1;
   }
-  return 0;
+  return code;
 }

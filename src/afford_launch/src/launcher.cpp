@@ -166,7 +166,7 @@ void Launcher::start(int domain_id) {
       spawn(children_.back());
     }
     for (const auto& p : d_.processes) {
-      Child ch{p.name, p.cmd, -1, p.respawn};
+      Child ch{p.name, p.cmd, -1, p.respawn, p.shutdown_on_exit};
       ch.argv[0] = find_executable(ch.argv[0]);
       children_.push_back(ch);
       spawn(children_.back());
@@ -200,7 +200,12 @@ void Launcher::supervise() {
                           : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
                                                 : "stopped";
         say("process " + c.name + " [pid " + std::to_string(pid) + "] " + how);
-        if (c.respawn && !stop_) {
+        if (c.shutdown_on_exit && !stop_) {
+          exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
+          say(c.name + " has on_exit: shutdown: stopping the launch (exit status " +
+              std::to_string(exit_code_) + ")");
+          stop_ = true;
+        } else if (c.respawn && !stop_) {
           std::this_thread::sleep_for(500ms);
           spawn(c);
         }

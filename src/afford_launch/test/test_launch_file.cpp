@@ -101,3 +101,62 @@ TEST(LaunchFile, MalformedFilesNameTheFileAndTheEntity) {
   const auto no_cmd = t.write("nocmd.yaml", "launch:\n  - process: {name: p, cmd: []}\n");
   EXPECT_NE(error_of(no_cmd).find("'cmd'"), std::string::npos);
 }
+
+TEST(LaunchFile, OnExitShutdownIsReadAndOnlyShutdownIsAccepted) {
+  TempDir t;
+  const auto f = t.write("bringup/end.yaml",
+      "launch:\n  - process: {name: report, cmd: [\"true\"], on_exit: shutdown}\n"
+      "  - process: {name: other, cmd: [sleep, \"5\"]}\n");
+  const auto d = load_launch_file(f);
+  ASSERT_EQ(d.processes.size(), 2u);
+  EXPECT_TRUE(d.processes[0].shutdown_on_exit);
+  EXPECT_FALSE(d.processes[1].shutdown_on_exit);
+  const auto other = t.write("bringup/restart.yaml",
+      "launch:\n  - process: {name: p, cmd: [\"true\"], on_exit: restart}\n");
+  EXPECT_NE(error_of(other).find("on_exit 'restart'"), std::string::npos) << error_of(other);
+  const auto both = t.write("bringup/both.yaml",
+      "launch:\n  - process: {name: p, cmd: [\"true\"], on_exit: shutdown, respawn: true}\n");
+  EXPECT_NE(error_of(both).find("contradict"), std::string::npos) << error_of(both);
+}
+
+TEST(LaunchFile, ArgumentsAreSubstitutedWithDefaultsAndOverrides) {
+  TempDir t;
+  const auto f = t.write("bringup/args.yaml", R"yaml(launch:
+  - arg: {name: subject, default: "1", description: held-out subject}
+  - arg: {name: model}
+  - container:
+      name: box
+      namespace: /robot_$(var subject)
+      components:
+        - {package: p, plugin: q, name: n, parameters: [{model: "$(var model)", subject: "$(var subject)"}],
+           remaps: {features: features_$(var subject)}}
+  - process: {name: report, cmd: [afford, assist, report, --subject, "$(var subject)"]}
+)yaml");
+  const auto d = load_launch_file(f, {{"model", "/m/fold 1.model"}});
+  ASSERT_EQ(d.arguments.size(), 2u);
+  EXPECT_EQ(d.argument_values.at("subject"), "1");
+  EXPECT_EQ(d.containers.at(0).name_space, "/robot_1");
+  const auto& c = d.containers.at(0).components.at(0);
+  EXPECT_EQ(c.inline_parameters.at("model").get<std::string>(), "/m/fold 1.model");
+  EXPECT_EQ(c.inline_parameters.at("subject").get<int64_t>(), 1);
+  EXPECT_EQ(c.remaps.at(0).second, "features_1");
+  EXPECT_EQ(d.processes.at(0).cmd.back(), "1");
+  const auto three = load_launch_file(f, {{"model", "m"}, {"subject", "3"}});
+  EXPECT_EQ(three.containers.at(0).name_space, "/robot_3");
+  EXPECT_EQ(three.processes.at(0).cmd.back(), "3");
+
+  // Missing, undeclared and unknown arguments are errors naming them.
+  EXPECT_NE(error_of(f).find("'model' has no default"), std::string::npos) << error_of(f);
+  std::string e;
+  try {
+    load_launch_file(f, {{"model", "m"}, {"subjet", "3"}});
+  } catch (const std::exception& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("'subjet:=3' given"), std::string::npos) << e;
+  const auto unknown = t.write("bringup/unknown.yaml",
+      "launch:\n  - process: {name: p, cmd: [echo, \"$(var nope)\"]}\n");
+  EXPECT_NE(error_of(unknown).find("no launch argument 'nope'"), std::string::npos) << error_of(unknown);
+  EXPECT_EQ(afford::launch::parse_launch_arguments({"a:=1", "b:=x:=y"}).at("b"), "x:=y");
+  EXPECT_THROW(afford::launch::parse_launch_arguments({"subject=3"}), std::invalid_argument);
+}

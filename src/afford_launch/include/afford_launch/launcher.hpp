@@ -7,7 +7,8 @@
 // container serves them in file order). Every child runs in its own process group. Tear-down (stop(), or SIGINT/SIGTERM to
 // the launcher) goes in reverse start order: SIGINT to each group, up to `grace` for it to exit,
 // then SIGKILL; no child is left behind. A child that exits on its own is reported; with
-// `respawn: true` a plain process is restarted.
+// `respawn: true` a plain process is restarted; with `on_exit: shutdown` its exit ends
+// supervise() and exit_code() is its status (the launch then stops the rest as on Ctrl-C).
 #pragma once
 
 #include <sys/types.h>
@@ -33,6 +34,7 @@ class Launcher {
     std::vector<std::string> argv;
     pid_t pid = -1;
     bool respawn = false;
+    bool shutdown_on_exit = false;
   };
   explicit Launcher(LaunchDescription d, std::function<void(const std::string&)> log = {});
   ~Launcher();  // stop()
@@ -45,6 +47,9 @@ class Launcher {
   void request_stop() { stop_ = true; }
   bool stop_requested() const { return stop_; }
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(5000));
+  // The status the launch should end with: that of the on_exit: shutdown process that ended it
+  // (its exit code, or 128 + the signal that killed it), else 0.
+  int exit_code() const { return exit_code_; }
   const std::vector<Child>& children() const { return children_; }
 
  private:
@@ -56,6 +61,7 @@ class Launcher {
   std::function<void(const std::string&)> log_;
   std::vector<Child> children_;
   std::atomic<bool> stop_{false};
+  int exit_code_ = 0;
 };
 
 }  // namespace afford::launch
