@@ -21,9 +21,17 @@ endfunction()
 # --- labeling --------------------------------------------------------------------------------
 
 # --- activity --------------------------------------------------------------------------------
+find_package(afford_assist REQUIRED)
+afford_pipeline_component(afford_activity_component CLASS afford_components::Activity
+  SOURCES src/activity_component.cpp
+  LIBRARIES afford_assist::afford_assist afford_dataset::afford_dataset)
 
 # --- planner ---------------------------------------------------------------------------------
 
 # --- tests -----------------------------------------------------------------------------------
+# activity (domain 120): loads the component library (dlopen, as a container does).
+afford_add_gtest(test_activity_component SOURCES test/test_activity_component.cpp
+  LIBRARIES afford_activity_component afford_learning::afford_learning_mrf ${CMAKE_DL_LIBS} TIMEOUT 120
+  DEFINITIONS "AFFORD_ACTIVITY_LIBRARY=\"$<TARGET_FILE:afford_activity_component>\"")
 
 afford_install_package()

@@ -16,5 +16,6 @@
   <depend>afford_inference</depend>
   <depend>afford_streaming</depend>
   <depend>afford_planning</depend>
+  <depend>afford_assist</depend>
   <export><build_type>cmake</build_type></export>
 </package>
