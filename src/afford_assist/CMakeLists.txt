@@ -6,7 +6,7 @@ afford_package(DEPENDS afford_dataset afford_mrf afford_learning)
 # The assistive pipeline's DDS-free pieces: a streamed video's labeling, its activity so far, and
 # the scoring of a whole run (the components and `afford assist report` are adapters to these).
 afford_library(afford_assist
-  SOURCES src/streamed_labeling.cpp src/activity_estimate.cpp src/stream_report.cpp
+  SOURCES src/streamed_labeling.cpp src/activity_estimate.cpp src/stream_report.cpp src/segment_latency.cpp
   LIBRARIES afford_learning::afford_learning_mrf afford_mrf::afford_mrf afford_dataset::afford_dataset)
 
 afford_add_gtest(test_afford_assist

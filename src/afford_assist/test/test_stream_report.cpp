@@ -99,3 +99,25 @@ TEST(StreamReport, UnlabeledSegmentsCountAsWrongAndAVideoThatNeverEndsIsIncomple
   EXPECT_THROW(s.add_truth(truth("", 1, 0, {}, true, 1)), std::invalid_argument);
   EXPECT_THROW(s.add_truth(truth("A", 0, 0, {}, true, 1)), std::invalid_argument);
 }
+
+#include "afford_assist/segment_latency.hpp"
+
+TEST(SegmentLatency, PairsEndsPerSegmentKeepsFirstArrivalsAndTakesNearestRankPercentiles) {
+  SegmentLatency l;
+  for (int k = 1; k <= 100; ++k) {
+    l.published("v", k, 1'000'000'000LL * k);
+    l.labeled("v", k, 1'000'000'000LL * k + 1'000'000LL * k);  // k ms
+    l.labeled("v", k, 1'000'000'000LL * k + 900'000'000LL);    // a later relabel: ignored
+  }
+  l.planned("v", 1, 1'000'000'000LL + 5'000'000LL);
+  l.published("w", 1, 0);  // never labeled
+  EXPECT_EQ(l.segments_published(), 101u);
+  const auto p = percentiles(l.to_labels_ms());
+  EXPECT_EQ(p.count, 100u);
+  EXPECT_DOUBLE_EQ(p.p50_ms, 50.0);
+  EXPECT_DOUBLE_EQ(p.p99_ms, 99.0);
+  EXPECT_DOUBLE_EQ(p.max_ms, 100.0);
+  ASSERT_EQ(l.to_plan_ms().size(), 1u);
+  EXPECT_DOUBLE_EQ(l.to_plan_ms()[0], 5.0);
+  EXPECT_EQ(percentiles({}).count, 0u);
+}
