@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
-  afford_lifecycle afford_composition afford_launch)
+  afford_lifecycle afford_composition afford_launch afford_msgs std_msgs afford_assist)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
@@ -26,6 +26,8 @@ set(AFFORD_VERB_SOURCES
   src/verbs/service.cpp
   src/verbs/param.cpp
   src/verbs/node.cpp
+  src/verbs/assist_report.cpp
+  src/verbs/bench_pipeline.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle
@@ -41,6 +43,9 @@ set(AFFORD_VERB_LIBRARIES
   afford_simulator::afford_simulator
   afford_dataset::afford_dataset
   afford_inference::afford_inference
+  afford_assist::afford_assist
+  afford_msgs::afford_msgs
+  std_msgs::std_msgs
 )
 
 afford_executable(afford

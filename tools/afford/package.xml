@@ -18,5 +18,8 @@
   <depend>afford_perception</depend>
   <depend>afford_segmentation</depend>
   <depend>afford_simulator</depend>
+  <depend>afford_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>afford_assist</depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -1,5 +1,6 @@
-// `afford launch FILE`: runs a YAML launch file (see afford_launch/launch_file.hpp) until Ctrl-C,
-// then stops every process it started, in reverse order.
+// `afford launch FILE [name:=value ...]`: runs a YAML launch file (see
+// afford_launch/launch_file.hpp) until Ctrl-C or the exit of an on_exit: shutdown process, then
+// stops every process it started, in reverse order, and exits with that process's status.
 #include <signal.h>
 
 #include <iostream>
@@ -20,12 +21,14 @@ void add_launch(CLI::App& root) {
                 "launch file (bringup/*.yaml), supervise them, stop them all on Ctrl-C");
   auto file = std::make_shared<std::string>();
   auto domain = std::make_shared<int>(-1);
+  auto args = std::make_shared<std::vector<std::string>>();
   cmd->add_option("file", *file, "Launch file (YAML)")->required();
+  cmd->add_option("arguments", *args, "Launch arguments name:=value (the file's arg: entities)");
   cmd->add_option("--domain", *domain, "ROS_DOMAIN_ID for the launched processes (default: inherited)");
-  cmd->callback([file, domain] {
+  cmd->callback([file, domain, args] {
     afford::launch::LaunchDescription d;
     try {
-      d = afford::launch::load_launch_file(*file);
+      d = afford::launch::load_launch_file(*file, afford::launch::parse_launch_arguments(*args));
     } catch (const std::exception& e) {
       throw afford::cli::ExitError{2, e.what()};
     }
@@ -45,6 +48,7 @@ void add_launch(CLI::App& root) {
     l.supervise();
     l.stop();
     g_launcher = nullptr;
+    if (l.exit_code() != 0) throw afford::cli::ExitError{l.exit_code(), ""};
   });
 }
 

@@ -1,0 +1,161 @@
+// `afford assist report`: the summary of one run of the assistive pipeline. Subscribes `features`
+// (the ground truth they carry), `labels`, `activity`, `assist` and `stream_end` (relative names,
+// under --namespace), and once the stream is over (stream_end, and every video's last segment and
+// final plan, or --grace seconds after stream_end, or --timeout) prints per video the true and
+// estimated activity, the task planned (whether it acts and why) and the labeling accuracy of the
+// stream (causal: each segment's first label; final: after its last segment), then totals
+// (afford_assist/stream_report.hpp). Exit status 0 when every video was complete, 3 when the
+// report had to be printed without (listed under "incomplete"), 1 on an error.
+#include <afford_msgs/msg/ActivityEstimatePubSubTypes.h>
+#include <afford_msgs/msg/AssistiveTaskPubSubTypes.h>
+#include <afford_msgs/msg/LabelUpdatePubSubTypes.h>
+#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
+#include <std_msgs/msg/Bool.h>
+#include <std_msgs/msg/BoolPubSubTypes.h>
+
+#include <chrono>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "afford_assist/msg_conversions.hpp"
+#include "afford_runtime/node.hpp"
+#include "verb_registry.hpp"
+#include "verbs/guarded.hpp"
+
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, AssistiveTask)
+AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
+
+namespace {
+
+namespace rt = afford::runtime;
+namespace assist = afford::assist;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  std::string name_space = "/";
+  double timeout = 0;   // s, 0 = none
+  double grace = 30;    // s after stream_end
+  int domain = -1;
+};
+
+// Collects the run under one mutex (the callbacks run on Fast DDS's listener threads).
+class Collector {
+ public:
+  template <class F>
+  void add(const std::string& topic, F&& f) {
+    std::lock_guard<std::mutex> lock(m_);
+    try {
+      f(score_);
+    } catch (const std::exception& e) {
+      const std::string line = topic + ": " + e.what();
+      std::cerr << "[assist report] dropped: " << line << std::endl;
+      score_.add_rejected(line);
+    }
+  }
+  bool complete() {
+    std::lock_guard<std::mutex> lock(m_);
+    return score_.complete();
+  }
+  bool ended() {
+    std::lock_guard<std::mutex> lock(m_);
+    return score_.stream_ended();
+  }
+  assist::StreamReport report() {
+    std::lock_guard<std::mutex> lock(m_);
+    return score_.report();
+  }
+
+ private:
+  std::mutex m_;
+  assist::StreamScore score_;
+};
+
+int run(const Options& o) {
+  rt::Context::Options co;
+  co.domain_id = o.domain;
+  co.install_signal_handlers = true;  // SIGINT (the launch stopping): print what there is
+  auto ctx = rt::Context::create(co);
+  rt::NodeOptions no;
+  no.name_space = o.name_space;
+  no.start_parameter_services = false;
+  auto node = std::make_shared<rt::Node>(ctx, "assist_report", no);
+  Collector c;
+  rt::SubscriptionOptions so;
+  so.on_listener_thread = true;
+  const auto qos = rt::QoS(1000);
+  auto features = node->create_subscription<afford_msgs::msg::SegmentFeatures>(
+      "features", qos, std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
+          [&](const auto& m) { c.add("features", [&](auto& s) { s.add_truth(assist::truth_of(m)); }); }), so);
+  auto labels = node->create_subscription<afford_msgs::msg::LabelUpdate>(
+      "labels", qos, std::function<void(const afford_msgs::msg::LabelUpdate&)>(
+          [&](const auto& m) { c.add("labels", [&](auto& s) { s.add_labels(assist::view_of(m)); }); }), so);
+  auto activity = node->create_subscription<afford_msgs::msg::ActivityEstimate>(
+      "activity", qos, std::function<void(const afford_msgs::msg::ActivityEstimate&)>(
+          [&](const auto& m) { c.add("activity", [&](auto& s) { s.add_activity(assist::view_of(m)); }); }), so);
+  auto plans = node->create_subscription<afford_msgs::msg::AssistiveTask>(
+      "assist", qos, std::function<void(const afford_msgs::msg::AssistiveTask&)>(
+          [&](const auto& m) { c.add("assist", [&](auto& s) { s.add_plan(assist::view_of(m)); }); }), so);
+  auto end = node->create_subscription<std_msgs::msg::Bool>(
+      "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
+          [&](const auto& m) { if (m.data()) c.add("stream_end", [](auto& s) { s.end_stream(); }); }), so);
+  std::cerr << "[assist report] listening on " << features->topic_name() << ", " << labels->topic_name()
+            << ", " << activity->topic_name() << ", " << plans->topic_name() << ", " << end->topic_name()
+            << std::endl;
+
+  const auto start = Clock::now();
+  auto ended_at = Clock::time_point::max();
+  std::string why_stopped;
+  while (true) {
+    if (c.complete()) break;
+    const auto now = Clock::now();
+    if (ended_at == Clock::time_point::max() && c.ended()) ended_at = now;
+    if (now - ended_at > std::chrono::duration<double>(o.grace)) {
+      why_stopped = "stream_end came " + std::to_string(o.grace) + " s ago and the stream is still incomplete";
+      break;
+    }
+    if (o.timeout > 0 && now - start > std::chrono::duration<double>(o.timeout)) {
+      why_stopped = "timeout of " + std::to_string(o.timeout) + " s";
+      break;
+    }
+    if (!ctx->ok()) {
+      why_stopped = "interrupted";
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const auto r = c.report();
+  assist::write_report(std::cout, r);
+  std::cout.flush();
+  if (!why_stopped.empty()) std::cerr << "[assist report] report incomplete: " << why_stopped << std::endl;
+  const double s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::cerr << "[assist report] done after " << s << " s" << std::endl;
+  return why_stopped.empty() && r.incomplete.empty() ? 0 : 3;
+}
+
+void add_assist(CLI::App& root) {
+  auto* assist_cmd = root.add_subcommand("assist", "The assistive pipeline (bringup/assist.yaml)");
+  assist_cmd->require_subcommand(1);
+  auto* report = assist_cmd->add_subcommand(
+      "report", "Score a pipeline run from its topics (features, labels, activity, assist, "
+                "stream_end) and print it per video once the stream is over");
+  auto o = std::make_shared<Options>();
+  report->add_option("--namespace", o->name_space, "Namespace of the pipeline's topics (default /)");
+  report->add_option("--timeout", o->timeout, "Give up after this many seconds (0 = never, default)");
+  report->add_option("--grace", o->grace,
+                     "Seconds to wait after stream_end for the last plans (default 30)");
+  report->add_option("--domain", o->domain, "ROS_DOMAIN_ID (default: inherited)");
+  report->callback([o] {
+    afford::cli::guarded([&] {
+      const int code = run(*o);
+      if (code != 0) throw afford::cli::ExitError{code, ""};
+    });
+  });
+}
+
+AFFORD_REGISTER_VERB("assist", add_assist);
+
+}  // namespace

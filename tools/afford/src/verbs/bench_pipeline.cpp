@@ -1,0 +1,224 @@
+// `afford bench pipeline`: the assistive pipeline (bringup/assist.yaml, without its report
+// process) on the real features of one held-out subject, measured from outside: per segment, the
+// latency from the features' publication (DDS source timestamp) to the receipt of its first
+// labels and of its plan (p50/p99/max against the 10 ms goal), the peak RSS of the container
+// (VmHWM, against the 300 MB goal), the labeling stage's inference rate in video frames per second
+// beside the paper's, and the run's accuracy (afford_assist/stream_report.hpp). The paper's
+// 16.0 fps end to end is on RGB-D with feature computation; this path replays precomputed
+// features, so it is not comparable: the RGB-D figure waits for the perception component.
+#include <afford_msgs/msg/ActivityEstimatePubSubTypes.h>
+#include <afford_msgs/msg/AssistiveTaskPubSubTypes.h>
+#include <afford_msgs/msg/LabelUpdatePubSubTypes.h>
+#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
+#include <std_msgs/msg/Bool.h>
+#include <std_msgs/msg/BoolPubSubTypes.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "afford_assist/msg_conversions.hpp"
+#include "afford_assist/segment_latency.hpp"
+#include "afford_launch/launcher.hpp"
+#include "afford_runtime/node.hpp"
+#include "verb_registry.hpp"
+#include "verbs/bench.hpp"
+
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, AssistiveTask)
+AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
+
+namespace {
+
+namespace rt = afford::runtime;
+namespace assist = afford::assist;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kLatencyGoalMs = 10.0;
+constexpr double kRssGoalMb = 300.0;
+constexpr double kPaperInferenceFps = 74.9;  // paper: MIP inference, 2.93 GHz CPU
+constexpr double kPaperEndToEndFps = 16.0;   // paper: RGB-D, features included
+
+struct Options {
+  std::string launch_file = "bringup/assist.yaml";
+  std::string model;
+  int subject = 1;
+  int domain = -1;
+  double timeout = 1800;
+};
+
+// VmHWM of a process in MB (-1 when it cannot be read).
+double peak_rss_mb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0;
+      in >> kb;
+      return kb / 1024.0;
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return -1;
+}
+
+struct Run {
+  std::mutex m;
+  assist::StreamScore score;
+  assist::SegmentLatency latency;
+  std::map<std::pair<std::string, int>, int> frames;  // per segment
+  double inference_ms = 0;
+  long inferred_frames = 0;
+  long rejected = 0;
+  template <class F>
+  void add(F&& f) {
+    std::lock_guard<std::mutex> lock(m);
+    try {
+      f();
+    } catch (const std::exception& e) {
+      ++rejected;
+      std::cerr << "[bench pipeline] dropped: " << e.what() << std::endl;
+    }
+  }
+};
+
+void print_ratio(const char* what, const assist::Percentiles& p) {
+  std::printf("%-30s n = %4zu  p50 %8.3f ms  p99 %8.3f ms  max %8.3f ms  p99/goal %.3f (goal p99 < %.0f ms)\n",
+              what, p.count, p.p50_ms, p.p99_ms, p.max_ms, p.p99_ms / kLatencyGoalMs, kLatencyGoalMs);
+}
+
+void run(const Options& o) {
+  auto d = afford::launch::load_launch_file(
+      o.launch_file, {{"model", o.model}, {"subject", std::to_string(o.subject)}});
+  d.processes.clear();  // the bench is its own report
+  if (d.containers.empty()) throw std::runtime_error(o.launch_file + ": no container to measure");
+
+  rt::Context::Options co;
+  co.domain_id = o.domain;
+  auto ctx = rt::Context::create(co);
+  rt::NodeOptions no;
+  no.name_space = d.containers.front().name_space;
+  no.start_parameter_services = false;
+  auto node = std::make_shared<rt::Node>(ctx, "bench_pipeline", no);
+  Run r;
+  rt::SubscriptionOptions so;
+  so.on_listener_thread = true;
+  const auto qos = rt::QoS(1000);
+  using Features = afford_msgs::msg::SegmentFeatures;
+  using Labels = afford_msgs::msg::LabelUpdate;
+  using Task = afford_msgs::msg::AssistiveTask;
+  auto features = node->create_subscription<Features>("features", qos, rt::Subscription<Features>::Callback(
+      [&](const Features& m, const rt::MessageInfo& info) {
+        r.add([&] {
+          const auto& s = m.segment();
+          r.latency.published(s.video_id(), static_cast<int>(s.index()), info.source_timestamp_ns);
+          r.frames[{s.video_id(), static_cast<int>(s.index())}] =
+              static_cast<int>(s.end_frame()) - static_cast<int>(s.start_frame()) + 1;
+          r.score.add_truth(assist::truth_of(m));
+        });
+      }), so);
+  auto labels = node->create_subscription<Labels>("labels", qos, rt::Subscription<Labels>::Callback(
+      [&](const Labels& m, const rt::MessageInfo& info) {
+        r.add([&] {
+          r.latency.labeled(m.video_id(), static_cast<int>(m.new_segment()), info.received_timestamp_ns);
+          r.inference_ms += m.inference_ms();
+          const auto f = r.frames.find({m.video_id(), static_cast<int>(m.new_segment())});
+          if (f != r.frames.end()) r.inferred_frames += f->second;
+          r.score.add_labels(assist::view_of(m));
+        });
+      }), so);
+  auto tasks = node->create_subscription<Task>("assist", qos, rt::Subscription<Task>::Callback(
+      [&](const Task& m, const rt::MessageInfo& info) {
+        r.add([&] {
+          r.latency.planned(m.video_id(), static_cast<int>(m.segments_observed()), info.received_timestamp_ns);
+          r.score.add_plan(assist::view_of(m));
+        });
+      }), so);
+  auto activity = node->create_subscription<afford_msgs::msg::ActivityEstimate>(
+      "activity", qos, std::function<void(const afford_msgs::msg::ActivityEstimate&)>(
+          [&](const auto& m) { r.add([&] { r.score.add_activity(assist::view_of(m)); }); }), so);
+  auto end = node->create_subscription<std_msgs::msg::Bool>(
+      "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
+          [&](const auto& m) { if (m.data()) r.add([&] { r.score.end_stream(); }); }), so);
+
+  afford::launch::Launcher l(d, [](const std::string& m) { std::cerr << "[launch] " << m << "\n"; });
+  const auto t0 = Clock::now();
+  l.start(o.domain);
+  pid_t container = -1;
+  for (const auto& c : l.children())
+    if (c.name == d.containers.front().name) container = c.pid;
+  bool complete = false;
+  auto ended_at = Clock::time_point::max();
+  while (Clock::now() - t0 < std::chrono::duration<double>(o.timeout)) {
+    {
+      std::lock_guard<std::mutex> lock(r.m);
+      complete = r.score.complete();
+      if (r.score.stream_ended() && ended_at == Clock::time_point::max()) ended_at = Clock::now();
+    }
+    if (complete || Clock::now() - ended_at > std::chrono::seconds(30)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double rss = container > 0 ? peak_rss_mb(container) : -1;
+  l.stop();
+
+  std::lock_guard<std::mutex> lock(r.m);
+  const auto report = r.score.report();
+  std::printf("afford bench pipeline: %s, subject %d, model %s\n", o.launch_file.c_str(), o.subject, o.model.c_str());
+  std::printf("videos %zu, segments published %zu, %s, wall %.1f s (launch to last plan)\n",
+              report.videos.size(), r.latency.segments_published(),
+              complete ? "stream complete" : "STREAM INCOMPLETE", wall_s);
+  print_ratio("segment published -> labels", assist::percentiles(r.latency.to_labels_ms()));
+  print_ratio("segment published -> plan", assist::percentiles(r.latency.to_plan_ms()));
+  std::printf("%-30s %.1f MB  peak/goal %.3f (goal <= %.0f MB)\n", "container peak RSS (VmHWM)", rss,
+              rss / kRssGoalMb, kRssGoalMb);
+  if (r.inference_ms > 0) {
+    const double fps = static_cast<double>(r.inferred_frames) / (r.inference_ms / 1000.0);
+    std::printf("%-30s %.1f video frames per second of MAP inference (%ld frames, %.1f ms)  /paper %.2f "
+                "(paper: %.1f fps, MIP on whole videos, 2.93 GHz CPU)\n",
+                "labeling inference rate", fps, r.inferred_frames, r.inference_ms, fps / kPaperInferenceFps,
+                kPaperInferenceFps);
+  }
+  std::printf("end to end on RGB-D: not measured here. The paper's %.1f fps includes computing the features "
+              "from RGB-D frames; this pipeline replays precomputed features, so its rates are not "
+              "comparable. The RGB-D figure waits for the perception component.\n", kPaperEndToEndFps);
+  std::printf("accuracy of the run: activity %ld/%ld, sub-activity causal %.1f %% final %.1f %%, affordance "
+              "causal %.1f %% final %.1f %%; inputs rejected: %ld\n",
+              report.activity.correct, report.activity.total, 100 * report.sub_activity_causal.value(),
+              100 * report.sub_activity_final.value(), 100 * report.affordance_causal.value(),
+              100 * report.affordance_final.value(), r.rejected);
+  if (!complete) throw afford::cli::ExitError{3, "the stream did not complete within the timeout"};
+}
+
+void add_bench_pipeline(CLI::App& root) {
+  auto* cmd = afford::cli::bench_command(root)->add_subcommand(
+      "pipeline", "The assistive pipeline (bringup/assist.yaml) on one subject's real features: "
+                  "per-segment latency to labels and plan (goal p99 < 10 ms), container peak RSS "
+                  "(goal <= 300 MB), inference rate against the paper");
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--model", o->model, "Model file (afford train ... --fold K)")->required();
+  cmd->add_option("--subject", o->subject, "Held-out subject whose videos are replayed (1, 3, 4, 5)")
+      ->capture_default_str();
+  cmd->add_option("--launch", o->launch_file, "Launch file")->capture_default_str();
+  cmd->add_option("--domain", o->domain, "ROS_DOMAIN_ID (default: inherited)");
+  cmd->add_option("--timeout", o->timeout, "Give up after this many seconds")->capture_default_str();
+  cmd->callback([o] {
+    try {
+      run(*o);
+    } catch (const afford::cli::ExitError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw afford::cli::ExitError{1, std::string("bench pipeline: ") + e.what()};
+    }
+  });
+}
+
+AFFORD_REGISTER_VERB("bench pipeline", add_bench_pipeline);
+
+}  // namespace
