@@ -37,6 +37,11 @@ afford_pipeline_component(afford_activity_component CLASS afford_components::Act
   LIBRARIES afford_assist::afford_assist afford_dataset::afford_dataset)
 
 # --- planner ---------------------------------------------------------------------------------
+# afford_components::Planner: labels + activity -> assist (afford_planning's decision).
+find_package(afford_planning REQUIRED)
+list(APPEND AFFORD_PACKAGE_DEPENDS afford_planning)
+afford_pipeline_component(afford_planner_component CLASS afford_components::Planner
+  SOURCES src/planner_component.cpp LIBRARIES afford_planning::afford_planning)
 
 # --- tests -----------------------------------------------------------------------------------
 # activity (domain 120): loads the component library (dlopen, as a container does).
@@ -52,5 +57,12 @@ afford_add_gtest(test_streamed_labeling SOURCES test/test_streamed_labeling.cpp
 afford_add_gtest(test_labeling_faults SOURCES test/test_labeling_faults.cpp
   LIBRARIES afford_labeling_component afford_components_segment_messages
     afford_learning::afford_learning_mrf TIMEOUT 120)
+# Planner: real DDS on domain 130 (the component loaded with dlopen, as a container does).
+afford_add_gtest(test_planner_component SOURCES test/test_planner_component.cpp
+  LIBRARIES afford_composition::afford_composition afford_lifecycle::afford_lifecycle
+    afford_msgs::afford_msgs afford_dataset::afford_dataset ${CMAKE_DL_LIBS} TIMEOUT 120
+  DEFINITIONS AFFORD_PLANNER_LIBRARY="$<TARGET_FILE:afford_planner_component>")
+afford_add_gtest(test_planner_ids SOURCES test/test_planner_ids.cpp
+  LIBRARIES afford_planning::afford_planning afford_msgs::afford_msgs)
 
 afford_install_package()

@@ -21,5 +21,6 @@
   <depend>afford_msgs</depend>
   <depend>std_msgs</depend>
   <depend>afford_assist</depend>
+  <depend>afford_planning</depend>
   <export><build_type>cmake</build_type></export>
 </package>
