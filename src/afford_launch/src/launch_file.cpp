@@ -26,11 +26,21 @@ std::string str(const YAML::Node& n, const char* key, const std::string& file, c
   return v.as<std::string>();
 }
 
-runtime::ParameterValue value_of(const YAML::Node& v) {
+// YAML text of a parameter value that keeps quoted scalars quoted (an emitter would write
+// '0510175411' back plain, and it would be read as a number).
+std::string yaml_text(const YAML::Node& v) {
+  if (v.IsSequence()) {
+    std::string out = "[";
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + yaml_text(v[i]);
+    return out + "]";
+  }
   YAML::Emitter e;
-  e << YAML::Flow << v;
-  return runtime::parse_parameter_value(e.c_str());
+  if (v.IsScalar() && v.Tag() == "!") e << YAML::DoubleQuoted << v.Scalar();
+  else e << YAML::Flow << v;
+  return e.c_str();
 }
+
+runtime::ParameterValue value_of(const YAML::Node& v) { return runtime::parse_parameter_value(yaml_text(v)); }
 
 void flatten(const YAML::Node& map, const std::string& prefix, runtime::ParameterOverrides& out) {
   for (const auto& kv : map) {
@@ -77,6 +87,12 @@ ComponentSpec component(const YAML::Node& n, const std::string& file, const std:
   return c;
 }
 
+size_t open_count(const std::string& text) {
+  size_t n = 0;
+  for (size_t p = text.find("$("); p != std::string::npos; p = text.find("$(", p + 2)) ++n;
+  return n;
+}
+
 // Replaces every $(var name) in the scalars under `n` (in place).
 void substitute(YAML::Node n, const std::map<std::string, std::string>& values, const std::string& file,
                 const std::string& where) {
@@ -99,7 +115,23 @@ void substitute(YAML::Node n, const std::map<std::string, std::string>& values, 
       out += text.substr(pos, open - pos) + v->second;
       pos = close + 1;
     }
-    n = out + text.substr(pos);
+    const std::string value = out + text.substr(pos);
+    // A plain (unquoted) scalar that is one whole $(var x) takes the value as YAML, as ROS 2
+    // launch reads a LaunchConfiguration in parameters: "[a, b]" becomes a list, "3" a number.
+    const bool whole = open_count(text) == 1 && text.rfind("$(", 0) == 0 && text.back() == ')';
+    if (whole && n.Tag() == "?" && !value.empty()) {
+      try {
+        const YAML::Node parsed = YAML::Load(value);
+        if (parsed.IsSequence() || parsed.IsMap()) {
+          n = parsed;
+          return;
+        }
+      } catch (const YAML::Exception&) {
+      }
+    }
+    const bool quoted = n.Tag() == "!";
+    n = value;
+    if (quoted) n.SetTag("!");
   } else if (n.IsMap()) {
     for (auto kv : n) substitute(kv.second, values, file, where);
   } else if (n.IsSequence()) {

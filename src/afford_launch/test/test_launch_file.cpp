@@ -124,24 +124,31 @@ TEST(LaunchFile, ArgumentsAreSubstitutedWithDefaultsAndOverrides) {
   const auto f = t.write("bringup/args.yaml", R"yaml(launch:
   - arg: {name: subject, default: "1", description: held-out subject}
   - arg: {name: model}
+  - arg: {name: videos, default: "[]"}
   - container:
       name: box
       namespace: /robot_$(var subject)
       components:
-        - {package: p, plugin: q, name: n, parameters: [{model: "$(var model)", subject: "$(var subject)"}],
+        - {package: p, plugin: q, name: n, parameters: [{model: "$(var model)", subject: "$(var subject)", number: $(var subject), videos: $(var videos),
+                       ids: ['0510175411']}],
            remaps: {features: features_$(var subject)}}
   - process: {name: report, cmd: [afford, assist, report, --subject, "$(var subject)"]}
 )yaml");
   const auto d = load_launch_file(f, {{"model", "/m/fold 1.model"}});
-  ASSERT_EQ(d.arguments.size(), 2u);
+  ASSERT_EQ(d.arguments.size(), 3u);
   EXPECT_EQ(d.argument_values.at("subject"), "1");
   EXPECT_EQ(d.containers.at(0).name_space, "/robot_1");
   const auto& c = d.containers.at(0).components.at(0);
   EXPECT_EQ(c.inline_parameters.at("model").get<std::string>(), "/m/fold 1.model");
-  EXPECT_EQ(c.inline_parameters.at("subject").get<int64_t>(), 1);
+  EXPECT_EQ(c.inline_parameters.at("subject").get<std::string>(), "1") << "quoted: a string";
   EXPECT_EQ(c.remaps.at(0).second, "features_1");
+  EXPECT_TRUE(c.inline_parameters.at("videos").get<std::vector<std::string>>().empty());
+  EXPECT_EQ(c.inline_parameters.at("number").get<int64_t>(), 1) << "plain: typed";
+  EXPECT_EQ(c.inline_parameters.at("ids").get<std::vector<std::string>>(), (std::vector<std::string>{"0510175411"}));
   EXPECT_EQ(d.processes.at(0).cmd.back(), "1");
-  const auto three = load_launch_file(f, {{"model", "m"}, {"subject", "3"}});
+  const auto three = load_launch_file(f, {{"model", "m"}, {"subject", "3"}, {"videos", "['0510175411', '1204142616']"}});
+  EXPECT_EQ(three.containers.at(0).components.at(0).inline_parameters.at("videos").get<std::vector<std::string>>(),
+            (std::vector<std::string>{"0510175411", "1204142616"}));
   EXPECT_EQ(three.containers.at(0).name_space, "/robot_3");
   EXPECT_EQ(three.processes.at(0).cmd.back(), "3");
 
