@@ -47,6 +47,8 @@ constexpr double kPaperEndToEndFps = 16.0;   // paper: RGB-D, features included
 struct Options {
   std::string launch_file = "bringup/assist.yaml";
   std::string model;
+  std::string data = "../shared/cad120";
+  double rate = 10;
   int subject = 1;
   int domain = -1;
   double timeout = 1800;
@@ -95,7 +97,8 @@ void print_ratio(const char* what, const assist::Percentiles& p) {
 
 void run(const Options& o) {
   auto d = afford::launch::load_launch_file(
-      o.launch_file, {{"model", o.model}, {"subject", std::to_string(o.subject)}});
+      o.launch_file, {{"model", o.model}, {"subject", std::to_string(o.subject)}, {"data", o.data},
+                      {"rate", std::to_string(o.rate)}});
   d.processes.clear();  // the bench is its own report
   if (d.containers.empty()) throw std::runtime_error(o.launch_file + ": no container to measure");
 
@@ -170,7 +173,8 @@ void run(const Options& o) {
 
   std::lock_guard<std::mutex> lock(r.m);
   const auto report = r.score.report();
-  std::printf("afford bench pipeline: %s, subject %d, model %s\n", o.launch_file.c_str(), o.subject, o.model.c_str());
+  std::printf("afford bench pipeline: %s, subject %d, rate %g x the recording's pace, model %s\n",
+              o.launch_file.c_str(), o.subject, o.rate, o.model.c_str());
   std::printf("videos %zu, segments published %zu, %s, wall %.1f s (launch to last plan)\n",
               report.videos.size(), r.latency.segments_published(),
               complete ? "stream complete" : "STREAM INCOMPLETE", wall_s);
@@ -206,6 +210,10 @@ void add_bench_pipeline(CLI::App& root) {
   cmd->add_option("--subject", o->subject, "Held-out subject whose videos are replayed (1, 3, 4, 5)")
       ->capture_default_str();
   cmd->add_option("--launch", o->launch_file, "Launch file")->capture_default_str();
+  cmd->add_option("--data", o->data, "CAD-120 folder (features, folds, annotations)")->capture_default_str();
+  cmd->add_option("--rate", o->rate,
+                  "Times the recording's pace (0 = as fast as taken: then latency is mostly queueing)")
+      ->capture_default_str();
   cmd->add_option("--domain", o->domain, "ROS_DOMAIN_ID (default: inherited)");
   cmd->add_option("--timeout", o->timeout, "Give up after this many seconds")->capture_default_str();
   cmd->callback([o] {

@@ -1,0 +1,260 @@
+// What the pipeline tests share: the real `afford` binary and launch files, a cheap model trained
+// once per build folder (fold 1: subject 1 held out), a launch run as a child process with its
+// output captured, `afford lifecycle get`, and a plain Fast DDS participant (no afford runtime)
+// that reads or writes a topic under its ROS 2 DDS names.
+#pragma once
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "afford_testing/cad120.hpp"
+
+namespace afford::pipeline_testing {
+
+namespace fs = std::filesystem;
+namespace fdds = eprosima::fastdds::dds;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+inline bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t) {
+  const auto until = Clock::now() + t;
+  while (!p()) {
+    if (Clock::now() > until) return false;
+    std::this_thread::sleep_for(20ms);
+  }
+  return true;
+}
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs argv with stdout and stderr to `log`; returns the exit status (-1 when it could not run).
+inline int run(const std::vector<std::string>& argv, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> a;
+    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+    a.push_back(nullptr);
+    execv(a[0], a.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The groundtruth features folder, or "" when the real data is absent.
+inline fs::path features_folder() { return afford::testing::cad120_path("features/groundtruth"); }
+
+// A cheap fold-1 model (a minute of training), trained once per build folder and shared by
+// every test (a lock file keeps parallel test processes from training it twice).
+inline fs::path cheap_model() {
+  const fs::path model = fs::path(AFFORD_TEST_MODEL_DIR) / "assist_fold1_cheap.model";
+  const fs::path lock = model.string() + ".lock";
+  const int fd = open(lock.c_str(), O_CREAT | O_RDWR, 0644);
+  flock(fd, LOCK_EX);
+  if (!fs::exists(model)) {
+    const fs::path log = model.string() + ".train.log";
+    const int rc = run({AFFORD_BIN, "train", features_folder().string(), "--fold", "1", "--activity-training",
+                        "cvfold", "--max-iterations", "300", "-q", "-o", model.string() + ".part"},
+                       log);
+    if (rc == 0) fs::rename(model.string() + ".part", model);
+    else ADD_FAILURE() << "training the test model failed (" << rc << "):\n" << slurp(log);
+  }
+  flock(fd, LOCK_UN);
+  close(fd);
+  return model;
+}
+
+// `afford launch FILE args... --domain D` in its own process group; its output goes to a file.
+class LaunchRun {
+ public:
+  LaunchRun(const std::string& file, std::vector<std::string> args, int domain)
+      : log_(fs::temp_directory_path() / ("afford_pipeline_" + std::to_string(getpid()) + "_" +
+                                         std::to_string(domain) + ".log")) {
+    std::vector<std::string> argv{AFFORD_BIN, "launch", file};
+    argv.insert(argv.end(), args.begin(), args.end());
+    argv.push_back("--domain");
+    argv.push_back(std::to_string(domain));
+    pid_ = fork();
+    if (pid_ == 0) {
+      setpgid(0, 0);
+      const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      std::vector<char*> a;
+      for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+      a.push_back(nullptr);
+      execv(a[0], a.data());
+      _exit(127);
+    }
+    setpgid(pid_, pid_);
+  }
+  ~LaunchRun() {
+    if (pid_ > 0 && !exited_) {
+      kill(pid_, SIGINT);
+      if (!wait(20s)) {
+        kill(-pid_, SIGKILL);
+        waitpid(pid_, nullptr, 0);
+      }
+    }
+    std::error_code ec;
+    fs::remove(log_, ec);
+  }
+  // Waits for the launch to end by itself; false on timeout.
+  bool wait(std::chrono::milliseconds t) {
+    if (exited_) return true;
+    return wait_until([&] {
+      int st = 0;
+      if (waitpid(pid_, &st, WNOHANG) != pid_) return false;
+      exited_ = true;
+      status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      return true;
+    }, t);
+  }
+  void interrupt() { kill(pid_, SIGINT); }
+  int status() const { return status_; }
+  std::string output() const { return slurp(log_); }
+  // True once the output contains `text`.
+  bool wait_for_output(const std::string& text, std::chrono::milliseconds t) const {
+    return wait_until([&] { return output().find(text) != std::string::npos; }, t);
+  }
+  // The pid the launcher reported for `child` ("started <child> [pid N]"), or -1.
+  pid_t child_pid(const std::string& child) const {
+    const std::string out = output();
+    const std::string key = "started " + child + " [pid ";
+    const size_t at = out.find(key);
+    if (at == std::string::npos) return -1;
+    return static_cast<pid_t>(std::stol(out.substr(at + key.size())));
+  }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = -1;
+};
+
+// `afford lifecycle get NODE` in `domain`: e.g. "active [3]".
+inline std::string lifecycle_state(const std::string& node, int domain) {
+  const fs::path log = fs::temp_directory_path() / ("afford_pipeline_state_" + std::to_string(getpid()));
+  setenv("ROS_DOMAIN_ID", std::to_string(domain).c_str(), 1);
+  run({AFFORD_BIN, "lifecycle", "get", node}, log);
+  std::string s = slurp(log);
+  fs::remove(log);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+// A plain Fast DDS participant (its own, default QoS: UDP and shared memory, as any DDS program).
+class RawParticipant {
+ public:
+  explicit RawParticipant(int domain) {
+    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
+        domain, fdds::PARTICIPANT_QOS_DEFAULT);
+  }
+  ~RawParticipant() {
+    if (!participant_) return;
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  fdds::DomainParticipant* get() const { return participant_; }
+  // A reliable reader of `topic` (the DDS name, e.g. "rt/activity") with the given type support
+  // registered under `type_name` (e.g. "afford_msgs::msg::dds_::ActivityEstimate_").
+  fdds::DataReader* reader(const std::string& topic, fdds::TypeSupport type, const std::string& type_name) {
+    type.register_type(participant_, type_name);
+    auto* t = participant_->create_topic(topic, type_name, fdds::TOPIC_QOS_DEFAULT);
+    auto* sub = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+    q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    return sub->create_datareader(t, q);
+  }
+  fdds::DataWriter* writer(const std::string& topic, fdds::TypeSupport type, const std::string& type_name) {
+    type.register_type(participant_, type_name);
+    auto* t = participant_->create_topic(topic, type_name, fdds::TOPIC_QOS_DEFAULT);
+    auto* pub = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+    q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    q.history().depth = 50;
+    q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+    return pub->create_datawriter(t, q);
+  }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+};
+
+// Sends whatever bytes it is given under another type's DDS name (malformed CDR).
+using Bytes = std::vector<uint8_t>;
+class RawBytesType : public fdds::TopicDataType {
+ public:
+  RawBytesType() {
+    setName("raw_bytes");
+    m_typeSize = 65536;
+    m_isGetKeyDefined = false;
+    auto_fill_type_information(false);
+    auto_fill_type_object(false);
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* p) override {
+    const auto& b = *static_cast<Bytes*>(data);
+    if (b.size() > p->max_size) return false;
+    std::copy(b.begin(), b.end(), p->data);
+    p->length = static_cast<uint32_t>(b.size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
+    const auto n = static_cast<uint32_t>(static_cast<Bytes*>(data)->size());
+    return [n] { return n; };
+  }
+  void* createData() override { return new Bytes(); }
+  void deleteData(void* d) override { delete static_cast<Bytes*>(d); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+inline bool writer_matched(fdds::DataWriter* w) {
+  fdds::PublicationMatchedStatus st;
+  w->get_publication_matched_status(st);
+  return st.current_count > 0;
+}
+inline bool reader_matched(fdds::DataReader* r) {
+  fdds::SubscriptionMatchedStatus st;
+  r->get_subscription_matched_status(st);
+  return st.current_count > 0;
+}
+
+}  // namespace afford::pipeline_testing
