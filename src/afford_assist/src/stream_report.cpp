@@ -131,22 +131,24 @@ StreamReport StreamScore::report() const {
 }
 
 void write_report(std::ostream& out, const StreamReport& r) {
-  char line[512];
-  std::snprintf(line, sizeof line, "%-10s %4s %4s  %-20s %-20s %-4s  %-28s %s\n", "video", "subj", "segs",
-                "true activity", "estimated", "ok", "task (acts: why)", "sub-act causal/final  aff causal/final");
+  char line[1024];
+  // The task goes last: its reason is a sentence of any length.
+  std::snprintf(line, sizeof line, "%-10s %4s %4s  %-19s %-19s %-3s  %-13s  %-13s  %s\n", "video", "subj",
+                "segs", "true activity", "estimated", "ok", "sub-act c/f %", "afford c/f %",
+                "task: acts or waits, why");
   out << line;
   for (const auto& v : r.videos) {
-    std::string task = v.has_plan ? v.plan.description + (v.plan.act ? " (acts" : " (waits") +
-                                        (v.plan.reason.empty() ? "" : ": " + v.plan.reason) + ")"
+    std::string task = v.has_plan ? v.plan.description + (v.plan.act ? ": ACTS" : ": waits") +
+                                        (v.plan.reason.empty() ? "" : " (" + v.plan.reason + ")")
                                   : "(no plan)";
     if (v.has_plan && !v.plan.is_final) task += " [not final]";
     const std::string est = activity_name(v.estimated_activity) + (v.estimate_final ? "" : "*");
-    std::snprintf(line, sizeof line, "%-10s %4d %4d  %-20s %-20s %-4s  %-28s %5s / %5s  %5s / %5s\n",
-                  v.video_id.c_str(), v.subject, v.segments_truth, activity_name(v.true_activity).c_str(),
-                  est.c_str(),
+    const std::string sub = percent(v.sub_activity_causal) + " / " + percent(v.sub_activity_final);
+    const std::string aff = percent(v.affordance_causal) + " / " + percent(v.affordance_final);
+    std::snprintf(line, sizeof line, "%-10s %4d %4d  %-19s %-19s %-3s  %-13s  %-13s  %s\n", v.video_id.c_str(),
+                  v.subject, v.segments_truth, activity_name(v.true_activity).c_str(), est.c_str(),
                   v.true_activity < 0 ? "?" : v.true_activity == v.estimated_activity ? "yes" : "no",
-                  task.c_str(), percent(v.sub_activity_causal).c_str(), percent(v.sub_activity_final).c_str(),
-                  percent(v.affordance_causal).c_str(), percent(v.affordance_final).c_str());
+                  sub.c_str(), aff.c_str(), task.c_str());
     out << line;
   }
   out << "\nvideos: " << r.videos.size() << (r.stream_ended ? " (stream ended)" : " (stream_end not received)")
@@ -156,7 +158,8 @@ void write_report(std::ostream& out, const StreamReport& r) {
       << percent(r.sub_activity_final) << " % (" << r.sub_activity_final.total << " segments)"
       << "\naffordance accuracy:   causal " << percent(r.affordance_causal) << " %, final "
       << percent(r.affordance_final) << " % (" << r.affordance_final.total << " object-segments)"
-      << "\ntasks that act: " << r.acted << " of " << r.videos.size() << " videos\n";
+      << "\ntasks that act: " << r.acted << " of " << r.videos.size() << " videos"
+      << "\n(causal: each segment's first label, when it was the newest; final: after the video's last segment)\n";
   if (!r.incomplete.empty()) {
     out << "incomplete (" << r.incomplete.size() << "):\n";
     for (const auto& s : r.incomplete) out << "  " << s << "\n";

@@ -87,10 +87,13 @@ class Activity : public afford::lifecycle::LifecycleNode {
     if (get_current_state().id != afford::lifecycle::state::kActive || !classifier_) return;
     try {
       auto update = afford::assist::view_of(m);
-      Video& v = video(update.video_id);
-      afford::assist::StreamedLabeling next = v.labels;  // applied only if the estimate works
+      // Applied to a copy: a refused update leaves the video (or its absence) as it was.
+      const auto known = videos_.find(update.video_id);
+      afford::assist::StreamedLabeling next =
+          known != videos_.end() ? known->second.labels : afford::assist::StreamedLabeling(update.video_id);
       next.apply(update);
       const auto est = afford::assist::estimate_activity(*classifier_, next.current(), next.occlusion());
+      Video& v = video(update.video_id);
       v.labels = std::move(next);
       ActivityEstimate out;
       out.header(m.header());
@@ -108,7 +111,8 @@ class Activity : public afford::lifecycle::LifecycleNode {
     }
   }
 
-  // The video's state, most recently used; forgets the least recently used beyond max_videos.
+  // The video's state (created if new), now the most recently used; forgets the least recently
+  // used beyond max_videos.
   Video& video(const std::string& id) {
     auto it = videos_.find(id);
     if (it != videos_.end()) {

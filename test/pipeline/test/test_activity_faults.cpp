@@ -117,10 +117,10 @@ TEST(ActivityFaults, BadInputIsDroppedLoggedAndTheStageStaysActiveUntilKilled) {
   // Out of order, out of range, wrong object count; then videos that never end.
   labels->publish(update("bad_order", 3, false));
   labels->publish(update("bad_label", 1, false, 77));
+  for (int v = 0; v < 6; ++v) labels->publish(update("endless_" + std::to_string(v), 1, false));
+  // A good video, with a wrong object count on the way; it goes on and ends.
   labels->publish(update("good", 1, false));
   labels->publish(update("good", 2, false, 0, 2));  // 2 objects after 1
-  for (int v = 0; v < 6; ++v) labels->publish(update("endless_" + std::to_string(v), 1, false));
-  // The good video goes on and ends.
   labels->publish(update("good", 2, false, 1));
   labels->publish(update("good", 3, true, 6));
   ASSERT_TRUE(wait_until([&] {

@@ -30,7 +30,7 @@ std::vector<T> take_all(fdds::DataReader* r) {
   std::vector<T> out;
   T sample;
   fdds::SampleInfo info;
-  while (r->take_next_sample(&sample, &info) == fdds::ReturnCode_t::RETCODE_OK)
+  while (r->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
     if (info.valid_data) out.push_back(sample);
   return out;
 }
