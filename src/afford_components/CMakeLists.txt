@@ -31,6 +31,10 @@ afford_pipeline_component(afford_labeling_component CLASS afford_components::Lab
   LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf)
 
 # --- activity --------------------------------------------------------------------------------
+find_package(afford_assist REQUIRED)
+afford_pipeline_component(afford_activity_component CLASS afford_components::Activity
+  SOURCES src/activity_component.cpp
+  LIBRARIES afford_assist::afford_assist afford_dataset::afford_dataset)
 
 # --- planner ---------------------------------------------------------------------------------
 # afford_components::Planner: labels + activity -> assist (afford_planning's decision).
@@ -40,6 +44,10 @@ afford_pipeline_component(afford_planner_component CLASS afford_components::Plan
   SOURCES src/planner_component.cpp LIBRARIES afford_planning::afford_planning)
 
 # --- tests -----------------------------------------------------------------------------------
+# activity (domain 120): loads the component library (dlopen, as a container does).
+afford_add_gtest(test_activity_component SOURCES test/test_activity_component.cpp
+  LIBRARIES afford_activity_component afford_learning::afford_learning_mrf ${CMAKE_DL_LIBS} TIMEOUT 120
+  DEFINITIONS "AFFORD_ACTIVITY_LIBRARY=\"$<TARGET_FILE:afford_activity_component>\"")
 # streaming (feature source + labeling): DDS domains 110-119.
 afford_add_gtest(test_segment_messages SOURCES test/test_segment_messages.cpp
   LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf)
