@@ -11,7 +11,7 @@ afford_library(afford_evaluation_metrics
 target_include_directories(afford_evaluation_metrics SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 afford_library(afford_evaluation
-  SOURCES src/protocol.cpp src/cross_subject.cpp src/data_location.cpp
+  SOURCES src/protocol.cpp src/data_location.cpp
   LIBRARIES afford_evaluation_metrics afford_learning::afford_learning_mrf
             afford_dataset::afford_dataset afford_mrf::afford_mrf afford_inference::afford_inference)
 

@@ -12,7 +12,7 @@ afford_library(afford_learning
 # The CAD-120 side: the MRF as a learning problem, model files, the high-level activity SVM.
 afford_library(afford_learning_mrf
   SOURCES src/mrf_problem.cpp src/model_file.cpp src/activity_classifier.cpp src/model_training.cpp
-          src/node_classifier.cpp
+          src/node_classifier.cpp src/training_options.cpp src/cross_subject.cpp
   LIBRARIES afford_learning afford_mrf::afford_mrf afford_inference::afford_inference
             afford_dataset::afford_dataset)
 

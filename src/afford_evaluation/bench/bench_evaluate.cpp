@@ -3,8 +3,8 @@
 // (getrusage ru_maxrss), printed as ratios to the goals (2 minutes, 1 GiB on 2 cores, issue 7)
 // and to the max-class baseline measured in the same run (the cost of reading the data and
 // running the protocol without any learning). The settings default to `afford evaluate`'s
-// (constraint cache 5, cap 20000 planes, cross-subject+cvfold activity rows: 6 pair SSVMs on
-// top of the 4 fold SSVMs), so it times the main job's full-model row; `--activity-training
+// (learning::TrainOptions: constraint cache 5, cap 20000 planes, cross-subject+cvfold activity
+// rows: 6 pair SSVMs on top of the 4 fold SSVMs), so it times the main job's full-model row; `--activity-training
 // cvfold` times the cheaper scheme (4 SSVMs):
 //
 //   build/afford_evaluation/bench_evaluate ../shared/cad120/features/groundtruth --jobs 2
@@ -27,6 +27,7 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
 #include "afford_evaluation/protocol.hpp"
+#include "afford_learning/training_options.hpp"
 
 using namespace afford;
 
@@ -54,18 +55,18 @@ double now_s() {
 
 int main(int argc, char** argv) {
   std::string features = evaluation::default_features_folder().string(), rows = "full", folds;
-  int jobs = 2;
   bool verbose = false;
-  int cache = 5, max_iterations = 20000;  // as `afford evaluate`
-  std::string activity = "cross-subject+cvfold";
+  evaluation::ProtocolOptions opt;  // as `afford evaluate`, but 2 threads
+  opt.train.jobs = 2;
+  std::string activity = learning::to_string(opt.train.activity);
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--rows" && i + 1 < argc) rows = argv[++i];
-    else if (a == "--jobs" && i + 1 < argc) jobs = std::stoi(argv[++i]);
+    else if (a == "--jobs" && i + 1 < argc) opt.train.jobs = std::stoi(argv[++i]);
     else if (a == "--folds" && i + 1 < argc) folds = argv[++i];
     else if (a == "--verbose") verbose = true;
-    else if (a == "--cache" && i + 1 < argc) cache = std::stoi(argv[++i]);
-    else if (a == "--max-iterations" && i + 1 < argc) max_iterations = std::stoi(argv[++i]);
+    else if (a == "--cache" && i + 1 < argc) opt.train.ssvm.cache_size = std::stoi(argv[++i]);
+    else if (a == "--max-iterations" && i + 1 < argc) opt.train.ssvm.max_iterations = std::stoi(argv[++i]);
     else if (a == "--activity-training" && i + 1 < argc) activity = argv[++i];
     else if (a == "--help" || a == "-h") {
       std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose] [--cache 5] "
@@ -84,25 +85,21 @@ int main(int argc, char** argv) {
     const auto data = dataset::read_features(features);
     const auto fl = dataset::read_folds(folds_dir, data);
     const double t_read = now_s() - t0;
-    evaluation::ProtocolOptions opt;
-    opt.jobs = jobs;
-    opt.cache_size = cache;
-    opt.max_iterations = max_iterations;
-    opt.activity_training = evaluation::parse_activity_training(activity);
+    opt.train.activity = learning::parse_activity_training(activity);
     const double t1 = now_s();
     const auto base = evaluation::evaluate_row(data, fl, evaluation::select_rows("max_class")[0], opt);
     const double t_base = now_s() - t1 + t_read;
     std::vector<evaluation::RowResult> results{base};
     const double t2 = now_s();
-    opt.log = &std::cerr;
-    opt.ssvm_progress = verbose;
+    opt.train.log = &std::cerr;
+    opt.train.progress = verbose ? &std::cerr : nullptr;
     for (const auto& row : evaluation::select_rows(rows))
       results.push_back(evaluation::evaluate_row(data, fl, row, opt));
     const double t_eval = now_s() - t2 + t_read;
     const double rss = peak_rss_mib();
     evaluation::print_table(std::cout, results);
     std::printf("\nbench evaluate (%s, rows %s, %d jobs, activity rows %s):\n", features.c_str(), rows.c_str(),
-                jobs, activity.c_str());
+                opt.train.jobs, activity.c_str());
     std::printf("  read features + folds     %8.2f s\n", t_read);
     std::printf("  baseline (read + max class, 4 folds) %8.2f s\n", t_base);
     std::printf("  read + 4-fold train + evaluate       %8.2f s   = %.2fx the baseline, %.2fx the 120 s goal\n",
@@ -116,7 +113,8 @@ int main(int argc, char** argv) {
                     f.converged ? "" : " (NOT converged)");
       }
     std::printf("  load average (1, 5, 15 min) before %s, after %s; cache %d, cap %d\n",
-                load_before.c_str(), load_average().c_str(), cache, max_iterations);
+                load_before.c_str(), load_average().c_str(), opt.train.ssvm.cache_size,
+                opt.train.ssvm.max_iterations);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_evaluate: " << e.what() << "\n";

@@ -27,4 +27,9 @@ std::optional<std::string> missing_data(const fs::path& features, const fs::path
   return std::nullopt;
 }
 
+std::string segmentation_name(const fs::path& features) {
+  if (fs::is_regular_file(features)) return fs::absolute(features).parent_path().filename().string();
+  return fs::weakly_canonical(fs::absolute(features)).filename().string();
+}
+
 }  // namespace afford::evaluation

@@ -4,11 +4,13 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <stdexcept>
 
 #include "afford_dataset/labels.hpp"
-#include "afford_learning/model_file.hpp"
 #include "afford_learning/activity_classifier.hpp"
+#include "afford_learning/cross_subject.hpp"
+#include "afford_learning/model_file.hpp"
 #include "afford_learning/model_training.hpp"
 #include "afford_learning/node_classifier.hpp"
 
@@ -17,18 +19,42 @@ namespace {
 
 using dataset::Video;
 
-std::vector<const Video*> lookup(const dataset::Dataset& data, const std::vector<std::string>& ids,
-                                 std::ostream* log, const char* what, int fold) {
-  std::vector<const Video*> out;
-  for (const auto& id : ids) {
+using learning::ActivityTraining;
+
+// One outer fold's videos: the test subject's and what its models train on.
+struct FoldVideos {
+  int k = 0;                        // 0..3, the test subject's fold
+  std::vector<int> training_folds;  // the other three, ascending
+  learning::TrainingVideos training;
+  std::vector<const Video*> test;
+};
+
+FoldVideos fold_videos(const dataset::Dataset& data, const dataset::Folds& folds, int k,
+                       const ProtocolOptions& opt, bool log_training) {
+  FoldVideos f;
+  f.k = k;
+  for (int o = 0; o < 4; ++o)
+    if (o != k) f.training_folds.push_back(o);
+  f.training = learning::training_videos(data, folds, f.training_folds, opt.train.include_cvfold,
+                                         log_training ? opt.train.log : nullptr);
+  for (const auto& id : folds.folds[k].test()) {
     if (const auto* v = data.find(id))
-      out.push_back(v);
-    else if (log)
-      *log << "  fold " << fold << ": " << what << " video " << id << " is not in " << data.source
-           << ", skipped\n";
+      f.test.push_back(v);
+    else if (opt.train.log)
+      *opt.train.log << "  fold " << k + 1 << ": test video " << id << " is not in " << data.source
+                     << ", skipped\n";
   }
-  return out;
+  if (f.training.ssvm.empty() || f.test.empty())
+    throw std::runtime_error(data.source + ": fold " + std::to_string(k + 1) +
+                             " has no training or no test videos in this features folder");
+  return f;
 }
+
+// A row's output for the test videos of one fold.
+struct Predictions {
+  std::vector<mrf::Labeling> labels;
+  std::vector<int> activity;
+};
 
 int most_frequent(const std::vector<long>& counts) {
   return static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
@@ -43,7 +69,7 @@ double activity_trained_on_all(const learning::MrfModel& model, const std::vecto
                                const ProtocolOptions& opt) {
   std::vector<const Video*> all = train;
   all.insert(all.end(), held_out.begin(), held_out.end());
-  const auto labels = learning::label_videos(model, all, opt.engine, opt.jobs);
+  const auto labels = learning::label_videos(model, all, opt.train.engine, opt.train.jobs);
   std::vector<learning::ActivityExample> examples;
   for (std::size_t i = 0; i < all.size(); ++i)
     if (all[i]->activity >= 0)
@@ -90,7 +116,7 @@ class NodeClassifierCache {
             if (const auto* v = data_.find(id)) train.push_back(v);
         }
       const auto& clf = get(train, key);
-      for (const auto* v : subject_videos(data_, folds_, j))
+      for (const auto* v : learning::subject_videos(data_, folds_, j))
         out.push_back(example(clf, *v));
     }
     return out;
@@ -107,18 +133,150 @@ class NodeClassifierCache {
   std::map<unsigned, learning::NodeClassifiers> trained_;
 };
 
+Predictions predict_max_class(const FoldVideos& f) {
+  std::vector<long> aff(dataset::kNumAffordances, 0), sub(dataset::kNumSubActivities, 0),
+      act(dataset::kNumActivities, 0);
+  for (const auto* v : f.training.ssvm) {
+    for (const auto& s : v->segments) {
+      if (s.sub_activity >= 0) ++sub[s.sub_activity];
+      for (int o = 0; o < v->num_objects; ++o)
+        if (s.affordances[o] >= 0) ++aff[s.affordances[o]];
+    }
+  }
+  // The high-level baseline counts all training-subject videos (fold and cvfold files): the
+  // high-level classifier of the other rows is trained on the cvfold ones.
+  for (const auto* list : {&f.training.ssvm, &f.training.held_out})
+    for (const auto* v : *list)
+      if (v->activity >= 0) ++act[v->activity];
+  const int a = most_frequent(aff), s = most_frequent(sub);
+  Predictions p;
+  for (const auto* v : f.test) {
+    auto y = learning::complete_labeling(*v, {});
+    std::fill(y.sub_activity.begin(), y.sub_activity.end(), s);
+    for (auto& seg : y.affordance) std::fill(seg.begin(), seg.end(), a);
+    p.labels.push_back(std::move(y));
+    p.activity.push_back(most_frequent(act));
+  }
+  return p;
+}
+
+Predictions predict_node_classifiers(const FoldVideos& f, NodeClassifierCache& cache,
+                                     const dataset::FeatureLayout& layout, const ProtocolOptions& opt,
+                                     FoldResult& fr) {
+  unsigned key = 0;
+  for (int o : f.training_folds) key |= 1u << o;
+  // The cache is keyed by the training folds' fold files; --train-set all adds the cvfold ones.
+  if (opt.train.include_cvfold) key |= 1u << 8;
+  const auto& clf = cache.get(f.training.ssvm, key);
+  fr.node_C = {clf.sub_activity_C, clf.affordance_C};
+  fr.converged = clf.converged;
+  Predictions p;
+  for (const auto* v : f.test)
+    p.labels.push_back(learning::complete_labeling(*v, learning::label_with_node_classifiers(clf, *v, layout)));
+  std::vector<learning::ActivityExample> cvfold, cross;
+  if (opt.train.activity != ActivityTraining::cross_subject)
+    for (const auto* v : f.training.held_out)
+      if (v->activity >= 0) cvfold.push_back(cache.example(clf, *v));
+  if (opt.train.activity != ActivityTraining::cvfold) cross = cache.cross_subject(f.training_folds);
+  const auto activity = learning::train_activity(opt.train.activity, cross, cvfold);
+  fr.activity_C = activity.C;
+  fr.activity_features = activity.features.describe();
+  for (std::size_t i = 0; i < f.test.size(); ++i)
+    p.activity.push_back(activity.classify(p.labels[i].sub_activity, p.labels[i].affordance, f.test[i]->occlusion));
+  return p;
+}
+
+Predictions predict_structured(const dataset::Dataset& data, const dataset::Folds& folds,
+                               const RowSpec& row, const FoldVideos& f, learning::InnerModels& inner,
+                               const ProtocolOptions& opt, FoldResult& fr) {
+  const auto model = learning::train_model(data, folds, f.training_folds, row.options, opt.train,
+                                           opt.segmentation, &inner);
+  fr.iterations = model.iterations;
+  fr.converged = model.converged;
+  if (model.activity) {
+    fr.activity_C = model.activity->C;
+    fr.activity_features = model.activity->features.describe();
+  }
+  Predictions p;
+  p.labels = learning::label_videos(model, f.test, opt.train.engine, opt.train.jobs);
+  for (std::size_t i = 0; i < f.test.size(); ++i)
+    p.activity.push_back(learning::classify_activity(model, *f.test[i], p.labels[i]));
+  if (opt.compare_activity_training)
+    fr.high_level_all_training =
+        activity_trained_on_all(model, f.training.ssvm, f.training.held_out, f.test, p.labels, opt);
+  if (!opt.models_dir.empty()) {
+    std::filesystem::create_directories(opt.models_dir);
+    learning::save_model(model, opt.models_dir / (row.key + "_fold" + std::to_string(f.k + 1) + ".model"));
+  }
+  return p;
+}
+
+// Confusion matrices and scores of the tasks the row predicts, on the test subject.
+void score_fold(const std::vector<const Video*>& test, const Predictions& p, const mrf::ModelOptions& tasks,
+           FoldResult& fr) {
+  fr.confusion = {ConfusionMatrix(dataset::kNumAffordances),
+                  ConfusionMatrix(dataset::kNumSubActivities),
+                  ConfusionMatrix(dataset::kNumActivities)};
+  std::array<SegmentalCounts, 3> seg{};
+  for (std::size_t j = 0; j < test.size(); ++j) {
+    const Video& v = *test[j];
+    const auto& y = p.labels[j];
+    const auto truth = mrf::truth_of(v);
+    for (std::size_t s = 0; s < v.segments.size(); ++s) {
+      fr.confusion[kSubActivity].add(truth.sub_activity[s], y.sub_activity[s]);
+      for (int o = 0; o < v.num_objects; ++o)
+        fr.confusion[kAffordance].add(truth.affordance[s][o], y.affordance[s][o]);
+    }
+    for (int t = 0; t < 3; ++t)
+      add_segmental(seg[t], truth.sub_activity, y.sub_activity, kSegmentalOverlaps[t]);
+    if (v.activity >= 0) fr.confusion[kHighLevel].add(v.activity, p.activity[j]);
+  }
+  if (tasks.object_nodes)
+    fr.scores[kAffordance] = score(fr.confusion[kAffordance], MacroAverage::classes_with_truth);
+  if (tasks.sub_activity_nodes) {
+    fr.scores[kSubActivity] = score(fr.confusion[kSubActivity], MacroAverage::all_classes);
+    for (int t = 0; t < 3; ++t) fr.segmental_f1[t] = seg[t].f1();
+  }
+  fr.scores[kHighLevel] = score(fr.confusion[kHighLevel], MacroAverage::all_classes);
+}
+
+void log_fold(std::ostream& log, const RowSpec& row, const FoldVideos& f, const FoldResult& fr) {
+  log << "  " << row.name << ", fold " << f.k + 1 << " (subject " << fr.subject << "): ";
+  for (int t = 0; t < 3; ++t)
+    if (fr.scores[t]) log << kTaskNames[t] << " " << 100.0 * fr.scores[t]->micro_p << "  ";
+  switch (row.method) {
+    case Method::node_classifiers:
+      log << "[C " << fr.node_C[0] << " sub-activity, " << fr.node_C[1] << " affordance (leave-one-subject-out)"
+          << (fr.converged ? "" : ", NOT converged") << ", activity C " << fr.activity_C << " on "
+          << fr.activity_features << ", " << fr.train_seconds << " s]";
+      break;
+    case Method::structured_svm:
+      log << "[" << fr.iterations << " SSVM iterations" << (fr.converged ? "" : ", NOT converged")
+          << ", activity C " << fr.activity_C << " on " << fr.activity_features << ", "
+          << fr.train_seconds << " s]";
+      break;
+    case Method::max_class:
+      break;
+  }
+  if (fr.high_level_all_training >= 0)
+    log << " [high-level with the activity SVM trained on all "
+        << f.training.ssvm.size() + f.training.held_out.size()
+        << " training-subject videos: " << 100.0 * fr.high_level_all_training << "]";
+  log << "\n" << std::flush;
+}
+
 }  // namespace
 
 std::vector<RowSpec> paper_rows() {
   using O = mrf::ModelOptions;
-  return {{"max class", "max_class", true, O::full()},
-          {"SVM multiclass (nodes only)", "nodes_only", false, O::nodes_only()},
-          {"SVM multiclass, C tuned (nodes only)", "nodes_only_tuned", false, O::nodes_only(), true},
-          {"object only", "object_only", false, O::object_only()},
-          {"sub-activity only", "sub_activity_only", false, O::sub_activity_only()},
-          {"no temporal interactions", "no_temporal", false, O::no_temporal()},
-          {"no object interactions", "no_object_object", false, O::no_object_object()},
-          {"full model", "full", false, O::full()}};
+  return {{"max class", "max_class", Method::max_class, O::full()},
+          {"SVM multiclass (nodes only)", "nodes_only", Method::structured_svm, O::nodes_only()},
+          {"SVM multiclass, C tuned (nodes only)", "nodes_only_tuned", Method::node_classifiers, O::nodes_only()},
+          {"object only", "object_only", Method::structured_svm, O::object_only()},
+          {"sub-activity only", "sub_activity_only", Method::structured_svm, O::sub_activity_only()},
+          {"no temporal interactions", "no_temporal", Method::structured_svm, O::no_temporal()},
+          {"no object interactions", "no_object_object", Method::structured_svm, O::no_object_object()},
+          {"full model", "full", Method::structured_svm, O::full()}};
 }
 
 std::vector<RowSpec> select_rows(const std::string& list) {
@@ -146,161 +304,23 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
   RowResult result;
   result.name = row.name;
   result.key = row.key;
-  learning::TrainOptions to;
-  to.C = opt.C;
-  to.epsilon = opt.epsilon;
-  to.oracle = opt.oracle;
-  to.engine = opt.engine;
-  to.max_iterations = opt.max_iterations;
-  to.cache_size = opt.cache_size;
-  to.jobs = opt.jobs;
-  to.progress = opt.ssvm_progress ? opt.log : nullptr;
-
-  InnerModels inner(data, folds, row.options, to, opt.segmentation,
-                    opt.train_on_all_training_subject_videos, opt.log);
-  NodeClassifierCache node_classifiers(data, folds, opt.jobs);
+  learning::InnerModels inner(data, folds, row.options, opt.train, opt.segmentation);
+  NodeClassifierCache node_classifiers(data, folds, opt.train.jobs);
   for (int k = 0; k < 4; ++k) {
-    const auto& fold = folds.folds[k];
-    auto train_ids = fold.train;
-    if (opt.train_on_all_training_subject_videos)
-      train_ids.insert(train_ids.end(), fold.held_out.begin(), fold.held_out.end());
-    const auto train = lookup(data, train_ids, opt.log, "training", k + 1);
-    const auto held_out = lookup(data, fold.held_out, opt.log, "held-out", k + 1);
-    const auto test = lookup(data, fold.test(), opt.log, "test", k + 1);
-    if (train.empty() || test.empty())
-      throw std::runtime_error(data.source + ": fold " + std::to_string(k + 1) +
-                               " has no training or no test videos in this features folder");
+    // train_model reports the training videos it skips itself.
+    const auto f = fold_videos(data, folds, k, opt, row.method != Method::structured_svm);
     FoldResult fr;
-    fr.subject = fold.subject;
+    fr.subject = folds.folds[k].subject;
     const auto t0 = std::chrono::steady_clock::now();
-
-    std::vector<mrf::Labeling> predicted(test.size());
-    std::vector<int> predicted_activity(test.size(), dataset::kUnlabeled);
-    if (row.max_class) {
-      std::vector<long> aff(dataset::kNumAffordances, 0), sub(dataset::kNumSubActivities, 0),
-          act(dataset::kNumActivities, 0);
-      for (const auto* v : train) {
-        for (const auto& s : v->segments) {
-          if (s.sub_activity >= 0) ++sub[s.sub_activity];
-          for (int o = 0; o < v->num_objects; ++o)
-            if (s.affordances[o] >= 0) ++aff[s.affordances[o]];
-        }
-      }
-      // The high-level baseline counts all training-subject videos (fold and cvfold files): the
-      // high-level classifier of the other rows is trained on the cvfold ones.
-      for (const auto* list : {&train, &held_out})
-        for (const auto* v : *list)
-          if (v->activity >= 0) ++act[v->activity];
-      const int a = most_frequent(aff), s = most_frequent(sub);
-      for (std::size_t i = 0; i < test.size(); ++i) {
-        auto y = learning::complete_labeling(*test[i], {});
-        std::fill(y.sub_activity.begin(), y.sub_activity.end(), s);
-        for (auto& seg : y.affordance) std::fill(seg.begin(), seg.end(), a);
-        predicted[i] = std::move(y);
-        predicted_activity[i] = most_frequent(act);
-      }
-    } else if (row.node_classifier) {
-      std::vector<int> training_folds;
-      unsigned key = 0;
-      for (int o = 0; o < 4; ++o)
-        if (o != k) {
-          training_folds.push_back(o);
-          key |= 1u << o;
-        }
-      // The cache is keyed by the training folds' fold files; --train-set all adds the cvfold ones.
-      if (opt.train_on_all_training_subject_videos) key |= 1u << 8;
-      const auto& clf = node_classifiers.get(train, key);
-      fr.node_C = {clf.sub_activity_C, clf.affordance_C};
-      fr.converged = clf.converged;
-      for (std::size_t i = 0; i < test.size(); ++i)
-        predicted[i] = learning::complete_labeling(*test[i], learning::label_with_node_classifiers(clf, *test[i], data.layout));
-      std::vector<learning::ActivityExample> cvfold, cross;
-      if (opt.activity_training != ActivityTraining::cross_subject)
-        for (const auto* v : held_out)
-          if (v->activity >= 0) cvfold.push_back(node_classifiers.example(clf, *v));
-      if (opt.activity_training != ActivityTraining::cvfold)
-        cross = node_classifiers.cross_subject(training_folds);
-      const auto activity = train_activity(opt.activity_training, cross, cvfold);
-      fr.activity_C = activity.C;
-      fr.activity_features = activity.features.describe();
-      for (std::size_t i = 0; i < test.size(); ++i)
-        predicted_activity[i] = activity.classify(predicted[i].sub_activity, predicted[i].affordance, test[i]->occlusion);
-    } else {
-      const bool cvfold_only = opt.activity_training == ActivityTraining::cvfold;
-      auto model = learning::train_model(data, train, cvfold_only ? held_out : std::vector<const Video*>{},
-                                         row.options, to, opt.segmentation);
-      if (!cvfold_only) {
-        std::vector<int> training_folds;
-        for (int o = 0; o < 4; ++o)
-          if (o != k) training_folds.push_back(o);
-        std::vector<learning::ActivityExample> cvfold;
-        if (opt.activity_training == ActivityTraining::cross_subject_and_cvfold)
-          cvfold = labelled_examples(model, held_out, opt.engine, opt.jobs);
-        model.activity = train_activity(opt.activity_training, inner, training_folds, cvfold,
-                                        opt.engine, opt.jobs);
-      }
-      fr.iterations = model.iterations;
-      fr.converged = model.converged;
-      if (model.activity) {
-        fr.activity_C = model.activity->C;
-        fr.activity_features = model.activity->features.describe();
-      }
-      predicted = learning::label_videos(model, test, opt.engine, opt.jobs);
-      for (std::size_t i = 0; i < test.size(); ++i)
-        predicted_activity[i] = learning::classify_activity(model, *test[i], predicted[i]);
-      if (opt.compare_activity_training)
-        fr.high_level_all_training = activity_trained_on_all(model, train, held_out, test, predicted, opt);
-      if (!opt.models_dir.empty()) {
-        std::filesystem::create_directories(opt.models_dir);
-        learning::save_model(model, opt.models_dir / (row.key + "_fold" + std::to_string(k + 1) + ".model"));
-      }
+    Predictions p;
+    switch (row.method) {
+      case Method::max_class: p = predict_max_class(f); break;
+      case Method::node_classifiers: p = predict_node_classifiers(f, node_classifiers, data.layout, opt, fr); break;
+      case Method::structured_svm: p = predict_structured(data, folds, row, f, inner, opt, fr); break;
     }
-    fr.train_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-    // Scores on the test subject.
-    fr.confusion = {ConfusionMatrix(dataset::kNumAffordances),
-                    ConfusionMatrix(dataset::kNumSubActivities),
-                    ConfusionMatrix(dataset::kNumActivities)};
-    std::array<SegmentalCounts, 3> seg{};
-    for (std::size_t j = 0; j < test.size(); ++j) {
-      const Video& v = *test[j];
-      const auto& y = predicted[j];
-      const auto truth = mrf::truth_of(v);
-      for (std::size_t s = 0; s < v.segments.size(); ++s) {
-        fr.confusion[kSubActivity].add(truth.sub_activity[s], y.sub_activity[s]);
-        for (int o = 0; o < v.num_objects; ++o)
-          fr.confusion[kAffordance].add(truth.affordance[s][o], y.affordance[s][o]);
-      }
-      for (int t = 0; t < 3; ++t)
-        add_segmental(seg[t], truth.sub_activity, y.sub_activity, kSegmentalOverlaps[t]);
-      if (v.activity >= 0) fr.confusion[kHighLevel].add(v.activity, predicted_activity[j]);
-    }
-    if (row.options.object_nodes)
-      fr.scores[kAffordance] = score(fr.confusion[kAffordance], MacroAverage::classes_with_truth);
-    if (row.options.sub_activity_nodes) {
-      fr.scores[kSubActivity] = score(fr.confusion[kSubActivity], MacroAverage::all_classes);
-      for (int t = 0; t < 3; ++t) fr.segmental_f1[t] = seg[t].f1();
-    }
-    fr.scores[kHighLevel] = score(fr.confusion[kHighLevel], MacroAverage::all_classes);
-
-    if (opt.log) {
-      *opt.log << "  " << row.name << ", fold " << k + 1 << " (subject " << fold.subject << "): ";
-      for (int t = 0; t < 3; ++t)
-        if (fr.scores[t]) *opt.log << kTaskNames[t] << " " << 100.0 * fr.scores[t]->micro_p << "  ";
-      if (row.node_classifier)
-        *opt.log << "[C " << fr.node_C[0] << " sub-activity, " << fr.node_C[1] << " affordance (leave-one-subject-out)"
-                 << (fr.converged ? "" : ", NOT converged")
-                 << ", activity C " << fr.activity_C << " on " << fr.activity_features << ", " << fr.train_seconds << " s]";
-      else if (!row.max_class)
-        *opt.log << "[" << fr.iterations << " SSVM iterations"
-                 << (fr.converged ? "" : ", NOT converged") << ", activity C " << fr.activity_C << " on " << fr.activity_features
-                 << ", " << fr.train_seconds << " s]";
-      if (fr.high_level_all_training >= 0)
-        *opt.log << " [high-level with the activity SVM trained on all " << train.size() + held_out.size()
-                 << " training-subject videos: " << 100.0 * fr.high_level_all_training << "]";
-      *opt.log << "\n" << std::flush;
-    }
+    fr.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    score_fold(f.test, p, row.options, fr);
+    if (opt.train.log) log_fold(*opt.train.log, row, f, fr);
     result.folds.push_back(std::move(fr));
   }
   return result;

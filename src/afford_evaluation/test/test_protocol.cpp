@@ -11,6 +11,8 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/protocol.hpp"
+#include "afford_learning/cross_subject.hpp"
+#include "afford_learning/model_training.hpp"
 #include "afford_learning/node_classifier.hpp"
 #include "afford_learning/testing/synthetic_videos.hpp"
 
@@ -55,8 +57,9 @@ TEST(Protocol, FullModelLearnsSyntheticLabels) {
   auto data = learning::synthetic::make_dataset(24, 17, 0.1);
   const auto folds = synthetic_folds(data);
   ProtocolOptions opt;
-  opt.C = 10.0;
-  opt.jobs = 2;
+  opt.train.ssvm.C = 10.0;
+  opt.train.jobs = 2;
+  opt.train.activity = learning::ActivityTraining::cvfold;
   const auto full = evaluate_row(data, folds, select_rows("full")[0], opt);
   ASSERT_EQ(full.folds.size(), 4u);
   for (const auto& f : full.folds) {
@@ -77,9 +80,9 @@ TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestS
   for (std::size_t i = 0; i < data.videos.size(); ++i) data.videos[i].subject = static_cast<int>(i / 6) + 1;
   const auto folds = synthetic_folds(data);
   learning::TrainOptions to;
-  to.C = 10.0;
+  to.ssvm.C = 10.0;
   to.jobs = 2;
-  InnerModels inner(data, folds, mrf::ModelOptions::full(), to, "synthetic");
+  learning::InnerModels inner(data, folds, mrf::ModelOptions::full(), to, "synthetic");
   auto ids_of = [&](int k) {
     std::set<std::string> ids(folds.folds[k].fold.begin(), folds.folds[k].fold.end());
     ids.insert(folds.folds[k].cvfold.begin(), folds.folds[k].cvfold.end());
@@ -87,7 +90,7 @@ TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestS
   };
   // Outer fold 1 (index 0) is the test subject: training folds 1, 2, 3.
   const std::vector<int> training = {1, 2, 3};
-  const auto rows = cross_subject_examples(inner, training, "exact", 2);
+  const auto rows = learning::cross_subject_examples(inner, training, "exact", 2);
   std::map<int, int> per_subject;
   for (const auto& r : rows) ++per_subject[r.group];
   EXPECT_EQ(per_subject, (std::map<int, int>{{2, 6}, {3, 6}, {4, 6}}));  // every training video, once
@@ -103,18 +106,32 @@ TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestS
       for (const auto& id : ids_of(excluded)) EXPECT_EQ(seen.count(id), 0u) << "fold " << excluded + 1;
   }
   // Outer fold 2: the pair {3, 4} is shared with outer fold 1; two new pairs.
-  cross_subject_examples(inner, {0, 2, 3}, "exact", 2);
+  learning::cross_subject_examples(inner, {0, 2, 3}, "exact", 2);
   EXPECT_EQ(inner.trained(), 5);
-  EXPECT_THROW(cross_subject_examples(inner, {2}, "exact", 2), std::invalid_argument);
-  EXPECT_THROW(parse_activity_training("cross"), std::invalid_argument);
-  EXPECT_EQ(parse_activity_training(to_string(ActivityTraining::cross_subject_and_cvfold)),
-            ActivityTraining::cross_subject_and_cvfold);
+  EXPECT_THROW(learning::cross_subject_examples(inner, {2}, "exact", 2), std::invalid_argument);
+  EXPECT_THROW(learning::parse_activity_training("cross"), std::invalid_argument);
+  EXPECT_EQ(learning::parse_activity_training(learning::to_string(learning::ActivityTraining::cross_subject_and_cvfold)),
+            learning::ActivityTraining::cross_subject_and_cvfold);
 
-  // The protocol with cross-subject activity training: every fold has a high-level score.
+  // train_model with the shared inner SSVMs: the pairs of outer folds 1 and 2 are reused, and the
+  // model is the one a private cache gives.
+  const auto shared = learning::train_model(data, folds, {1, 2, 3}, mrf::ModelOptions::full(), to, "synthetic", &inner);
+  EXPECT_EQ(inner.trained(), 5);
+  const auto own = learning::train_model(data, folds, {1, 2, 3}, mrf::ModelOptions::full(), to, "synthetic");
+  ASSERT_TRUE(shared.activity && own.activity);
+  EXPECT_EQ(shared.w, own.w);
+  EXPECT_EQ(shared.activity->svm.weights(), own.activity->svm.weights());
+  auto other = to;
+  other.ssvm.C = 1.0;
+  EXPECT_THROW(learning::train_model(data, folds, {1, 2, 3}, mrf::ModelOptions::full(), other, "synthetic", &inner),
+               std::invalid_argument);
+
+  // The protocol with cross-subject activity training (the default): every fold has a
+  // high-level score.
   ProtocolOptions opt;
-  opt.C = 10.0;
-  opt.jobs = 2;
-  opt.activity_training = ActivityTraining::cross_subject_and_cvfold;
+  opt.train.ssvm.C = 10.0;
+  opt.train.jobs = 2;
+  ASSERT_EQ(opt.train.activity, learning::ActivityTraining::cross_subject_and_cvfold);
   const auto full = evaluate_row(data, folds, select_rows("full")[0], opt);
   ASSERT_EQ(full.folds.size(), 4u);
   for (const auto& f : full.folds) {
@@ -130,11 +147,11 @@ TEST(Protocol, TunedNodeClassifiersLearnSyntheticNodeLabels) {
   for (std::size_t i = 0; i < data.videos.size(); ++i) data.videos[i].subject = static_cast<int>(i / 6) + 1;
   const auto folds = synthetic_folds(data);
   ProtocolOptions opt;
-  opt.jobs = 2;
-  opt.activity_training = ActivityTraining::cross_subject_and_cvfold;
+  opt.train.jobs = 2;
+  opt.train.activity = learning::ActivityTraining::cross_subject_and_cvfold;
   const auto row = select_rows("nodes_only_tuned");
   ASSERT_EQ(row.size(), 1u);
-  ASSERT_TRUE(row[0].node_classifier);
+  ASSERT_EQ(row[0].method, Method::node_classifiers);
   const auto r = evaluate_row(data, folds, row[0], opt);
   ASSERT_EQ(r.folds.size(), 4u);
   const std::vector<double> grid = learning::NodeClassifierOptions{}.C_grid;
@@ -194,7 +211,8 @@ TEST(Protocol, MaxClassOnRealGroundTruthFeatures) {
   AFFORD_REQUIRE_CAD120(folds_dir, "folds");
   const auto data = dataset::read_features(mat);
   const auto folds = dataset::read_folds(folds_dir, data);
-  const auto r = evaluate_row(data, folds, select_rows("max_class")[0], ProtocolOptions{});
+  const ProtocolOptions defaults;
+  const auto r = evaluate_row(data, folds, select_rows("max_class")[0], defaults);
   ASSERT_EQ(r.folds.size(), 4u);
   for (const auto& f : r.folds) {
     // Data README: each subject has 4 making-cereal videos of 31, so max class is 4/31 when the

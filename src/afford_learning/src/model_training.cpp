@@ -1,6 +1,10 @@
 #include "afford_learning/model_training.hpp"
 
+#include <algorithm>
 #include <memory>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
 
 #include "afford_inference/engine.hpp"
 #include "afford_learning/cutting_plane.hpp"
@@ -9,6 +13,7 @@
 #include "afford_mrf/feature_map.hpp"
 
 namespace afford::learning {
+
 mrf::Labeling complete_labeling(const dataset::Video& v, mrf::Labeling y) {
   y.sub_activity.resize(v.segments.size(), dataset::kUnlabeled);
   y.affordance.resize(v.segments.size());
@@ -16,50 +21,90 @@ mrf::Labeling complete_labeling(const dataset::Video& v, mrf::Labeling y) {
   return y;
 }
 
-MrfModel train_model(const dataset::Dataset& data, const std::vector<const dataset::Video*>& train,
-                     const std::vector<const dataset::Video*>& held_out,
-                     const mrf::ModelOptions& options, const TrainOptions& to,
-                     const std::string& segmentation) {
+TrainingVideos training_videos(const dataset::Dataset& data, const dataset::Folds& folds,
+                               const std::vector<int>& training_folds, bool include_cvfold,
+                               std::ostream* log) {
+  for (std::size_t i = 0; i < training_folds.size(); ++i) {
+    const int k = training_folds[i];
+    if (k < 0 || k > 3) throw std::invalid_argument("training fold index " + std::to_string(k) + " is not 0..3");
+    if (std::find(training_folds.begin(), training_folds.begin() + i, k) != training_folds.begin() + i)
+      throw std::invalid_argument("training fold " + std::to_string(k + 1) + " is listed twice");
+  }
+  const auto lookup = [&](const std::vector<std::string>& ids, const char* what,
+                          std::vector<const dataset::Video*>& out) {
+    for (const auto& id : ids) {
+      if (const auto* v = data.find(id))
+        out.push_back(v);
+      else if (log)
+        *log << "  " << what << " video " << id << " is not in " << data.source << ", skipped\n";
+    }
+  };
+  TrainingVideos out;
+  for (int k : training_folds) lookup(folds.folds[k].fold, "training", out.ssvm);
+  for (int k : training_folds) lookup(folds.folds[k].cvfold, "held-out", out.held_out);
+  if (include_cvfold) out.ssvm.insert(out.ssvm.end(), out.held_out.begin(), out.held_out.end());
+  return out;
+}
+
+MrfModel train_ssvm(const dataset::Dataset& data, const std::vector<const dataset::Video*>& videos,
+                    const mrf::ModelOptions& variant, const SsvmOptions& ssvm, int jobs,
+                    std::ostream* progress, const std::string& segmentation) {
   MrfModel m;
   m.layout = data.layout;
-  m.options = options;
+  m.options = variant;
   m.segmentation = segmentation;
   m.features_source = data.source;
-  for (const auto* v : train) m.training_videos.push_back(v->id);
-  m.C = to.C;
-  m.epsilon = to.epsilon;
-  m.oracle = to.oracle;
+  for (const auto* v : videos) m.training_videos.push_back(v->id);
+  m.C = ssvm.C;
+  m.epsilon = ssvm.epsilon;
+  m.oracle = ssvm.oracle;
 
-  const mrf::FeatureMap fm(data.layout, options);
-  MrfProblem problem(train, fm, std::shared_ptr<const inference::Engine>(inference::make_engine(to.oracle)));
+  const mrf::FeatureMap fm(data.layout, variant);
+  MrfProblem problem(videos, fm, std::shared_ptr<const inference::Engine>(inference::make_engine(ssvm.oracle)));
   CuttingPlaneOptions cp;
-  cp.C = to.C;
-  cp.epsilon = to.epsilon;
-  cp.jobs = to.jobs;
-  cp.max_iterations = to.max_iterations;
-  cp.cache_size = to.cache_size;
-  cp.progress = to.progress;
+  cp.C = ssvm.C;
+  cp.epsilon = ssvm.epsilon;
+  cp.jobs = jobs;
+  cp.max_iterations = ssvm.max_iterations;
+  cp.cache_size = ssvm.cache_size;
+  cp.progress = progress;
   auto res = train_cutting_plane(problem, cp);
   m.w = std::move(res.w);
   m.iterations = res.iterations;
   m.converged = res.converged;
   m.primal = res.primal;
   m.dual = res.dual;
+  return m;
+}
+
+MrfModel train_model(const dataset::Dataset& data, const dataset::Folds& folds,
+                     const std::vector<int>& training_folds, const mrf::ModelOptions& variant,
+                     const TrainOptions& options, const std::string& segmentation, InnerModels* inner) {
+  const bool cvfold_rows = options.activity != ActivityTraining::cross_subject;
+  const bool cross_rows = options.activity != ActivityTraining::cvfold;
+  if (cross_rows && training_folds.size() < 2)
+    throw std::invalid_argument("activity training " + to_string(options.activity) +
+                                " needs at least 2 training subjects");
+  const auto videos = training_videos(data, folds, training_folds, options.include_cvfold, options.log);
+  if (videos.ssvm.empty())
+    throw std::runtime_error(data.source + ": the training folds have no videos in this features folder");
+  auto model = train_ssvm(data, videos.ssvm, variant, options.ssvm, options.jobs, options.progress,
+                          segmentation);
 
   // The activity classifier trains on predictions for videos the SSVM did not see, grouped by
-  // subject for the choice of its feature set and C (activity_classifier.hpp).
-  std::vector<const dataset::Video*> with_activity;
-  for (const auto* v : held_out)
-    if (v->activity >= 0) with_activity.push_back(v);
-  if (!with_activity.empty()) {
-    const auto labels = label_videos(m, with_activity, to.engine, to.jobs);
-    std::vector<ActivityExample> examples;
-    for (std::size_t i = 0; i < with_activity.size(); ++i)
-      examples.push_back({labels[i].sub_activity, labels[i].affordance, with_activity[i]->occlusion,
-                          with_activity[i]->activity, with_activity[i]->subject});
-    m.activity = train_activity_classifier(examples, examples);
+  // subject for the choice of its feature set and C (activity_classifier.hpp, cross_subject.hpp).
+  std::vector<ActivityExample> cvfold, cross;
+  if (cvfold_rows) cvfold = labelled_examples(model, videos.held_out, options.engine, options.jobs);
+  if (cross_rows) {
+    std::optional<InnerModels> own;
+    if (inner)
+      inner->check_shareable(data, variant, options);
+    else
+      inner = &own.emplace(data, folds, variant, options, segmentation);
+    cross = cross_subject_examples(*inner, training_folds, options.engine, options.jobs);
   }
-  return m;
+  if (!(cross_rows ? cross : cvfold).empty()) model.activity = train_activity(options.activity, cross, cvfold);
+  return model;
 }
 
 std::vector<mrf::Labeling> label_videos(const MrfModel& model,

@@ -16,5 +16,8 @@ std::filesystem::path default_folds_folder(const std::filesystem::path& features
 // eight lists; otherwise one line saying what is needed and where to put it.
 std::optional<std::string> missing_data(const std::filesystem::path& features,
                                         const std::filesystem::path& folds);
+// The segmentation a features folder (or its CAD120.mat) holds, as models and results name it:
+// the folder's name, e.g. "groundtruth", "m1_100".
+std::string segmentation_name(const std::filesystem::path& features);
 
 }  // namespace afford::evaluation

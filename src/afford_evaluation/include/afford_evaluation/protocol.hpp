@@ -1,37 +1,38 @@
-// The paper's evaluation protocol (SPEC §5 "Folds" and "Metrics"): 4-fold leave-one-subject-out
-// over the authors' fold files. Per fold k and table row:
-//   1. train the SSVM (1-slack, C, eps, QPBO oracle by default) on the other subjects' fold files
-//      (63 videos, as makefold.sh) or, as an option, on all their 93 videos;
-//   2. label the held-out videos (the other subjects' cvfold files, 30) and the test subject's 31
-//      videos with the exact MAP engine;
-//   3. train the high-level activity SVM on the held-out predictions (or, with
-//      ActivityTraining::cross_subject, on each training subject's videos labelled by an SSVM of
-//      the two other training subjects: cross_subject.hpp), classify the test videos;
-//   4. score affordances, sub-activities and high-level activities on the test subject.
+// The paper's evaluation protocol (4-fold leave-one-subject-out over the authors' fold files,
+// paper §"Experiments"). Per fold k and table row:
+//   1. predict: train on the other subjects (for the structured-SVM rows learning::train_model:
+//      the SSVM on their fold files, 63 videos, or on all their 93 videos; the high-level activity
+//      SVM on its predictions, training_options.hpp) and label the test subject's 31 videos
+//      with the exact MAP engine;
+//   2. score affordances, sub-activities and high-level activities on the test subject;
+//   3. log the fold's line.
 // Rows: the baselines and ablations of the paper's table (paper_rows()).
 #pragma once
 
 #include <filesystem>
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_evaluation/cross_subject.hpp"
 #include "afford_evaluation/results.hpp"
+#include "afford_learning/training_options.hpp"
 #include "afford_mrf/model_options.hpp"
 
 namespace afford::evaluation {
 
+// How a row predicts.
+enum class Method {
+  max_class,         // the most frequent training label of each node kind and activity
+  structured_svm,    // learning::train_model with the row's model variant
+  node_classifiers,  // per-node linear SVMs, C chosen on the training subjects (node_classifier.hpp)
+};
+
 struct RowSpec {
   std::string name;  // as printed
   std::string key;   // for --rows
-  bool max_class = false;
-  mrf::ModelOptions options;
-  // Per-node linear SVMs with C chosen on the training subjects (learning/node_classifier.hpp)
-  // instead of the structured SVM.
-  bool node_classifier = false;
+  Method method = Method::structured_svm;
+  mrf::ModelOptions options;  // which node kinds the row labels (and the SSVM's variant)
 };
 
 // max class, SVM multiclass (nodes only), SVM multiclass with C tuned (nodes only), object only,
@@ -42,20 +43,11 @@ std::vector<RowSpec> paper_rows();
 std::vector<RowSpec> select_rows(const std::string& list);
 
 struct ProtocolOptions {
-  double C = 0.1, epsilon = 0.01;
-  std::string oracle = "qpbo";   // loss-augmented inference in training (the paper's)
-  std::string engine = "exact";  // test-time MAP
-  bool train_on_all_training_subject_videos = false;  // false: fold files only, as the authors
-  int max_iterations = 2000;
-  int cache_size = 0;            // SSVM constraint cache (0 = plain 1-slack, as SVMstruct -w 3)
-  int jobs = 0;                  // 0 = all cores
+  // How each fold's model is trained; train.log also gets the protocol's progress lines.
+  learning::TrainOptions train;
   bool compare_activity_training = false;  // also measure FoldResult::high_level_all_training
-  // cross_subject costs 6 more SSVM trainings per row (one per pair of subjects, shared by the folds).
-  ActivityTraining activity_training = ActivityTraining::cvfold;
-  std::ostream* log = nullptr;   // progress lines
-  bool ssvm_progress = false;    // one line per SSVM iteration in the log
-  std::filesystem::path models_dir;  // save each fold's model here when set
-  std::string segmentation;          // recorded in the model files
+  std::filesystem::path models_dir;        // save each fold's model here when set
+  std::string segmentation;                // recorded in the model files
 };
 
 RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds,

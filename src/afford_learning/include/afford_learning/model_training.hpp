@@ -1,37 +1,49 @@
-// Training and using a complete model (SSVM weights + high-level activity classifier), shared by
-// the evaluation protocol and the `afford train` / `afford label` verbs.
+// Training and using a complete CAD-120 model (SSVM weights + high-level activity classifier).
+// train_model is the one way a model is trained: `afford evaluate` (per fold), `afford train` and
+// the pipeline call it, so a fold's model is the same file whichever of them made it.
 #pragma once
 
-#include <ostream>
 #include <string>
 #include <vector>
 
+#include "afford_dataset/folds.hpp"
 #include "afford_dataset/video.hpp"
+#include "afford_learning/cross_subject.hpp"
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/training_options.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_mrf/model_options.hpp"
 
 namespace afford::learning {
 
-struct TrainOptions {
-  double C = 0.1, epsilon = 0.01;  // SPEC §5
-  std::string oracle = "qpbo";     // loss-augmented inference (the paper's relaxation)
-  std::string engine = "exact";    // MAP for labeling the held-out videos
-  int max_iterations = 2000;
-  int cache_size = 0;              // constraint cache per example (0 = plain SVMstruct -w 3)
-  int jobs = 0;                    // 0 = all cores
-  std::ostream* progress = nullptr;  // SSVM iterations
+// The videos a model of `training_folds` (indices 0..3) trains on, in fold order then list
+// order: the SSVM's (their fold files, plus their cvfold files when include_cvfold) and the
+// held-out ones (their cvfold files). Ids missing from `data` are skipped, with a line on `log`.
+struct TrainingVideos {
+  std::vector<const dataset::Video*> ssvm;
+  std::vector<const dataset::Video*> held_out;
 };
+TrainingVideos training_videos(const dataset::Dataset& data, const dataset::Folds& folds,
+                               const std::vector<int>& training_folds, bool include_cvfold,
+                               std::ostream* log = nullptr);
 
-// Trains the SSVM on `train`; when `held_out` has videos with a known activity, labels them and
-// trains the activity classifier on those predictions. Fills every field of the model file.
-MrfModel train_model(const dataset::Dataset& data, const std::vector<const dataset::Video*>& train,
-                     const std::vector<const dataset::Video*>& held_out,
-                     const mrf::ModelOptions& options, const TrainOptions& train_options,
-                     const std::string& segmentation);
+// The complete model of the subjects `training_folds`: the SSVM on their videos, then the
+// activity classifier on the rows options.activity names. `inner` shares the cross-subject SSVMs
+// between calls (made with the same data, folds, variant and options); nullptr: a private one.
+// Throws std::invalid_argument for fewer than 2 training folds with a cross-subject mode, and
+// std::runtime_error when the folds have no videos in `data`.
+MrfModel train_model(const dataset::Dataset& data, const dataset::Folds& folds,
+                     const std::vector<int>& training_folds, const mrf::ModelOptions& variant,
+                     const TrainOptions& options, const std::string& segmentation,
+                     InnerModels* inner = nullptr);
+
+// The SSVM alone on `videos` (no activity classifier): every other field of the model file.
+MrfModel train_ssvm(const dataset::Dataset& data, const std::vector<const dataset::Video*>& videos,
+                    const mrf::ModelOptions& variant, const SsvmOptions& ssvm, int jobs,
+                    std::ostream* progress, const std::string& segmentation);
 
 // MAP labels of each video (every node present; -1 where the model has no such node), in
-// parallel. Throws ModelError (via check_fits) if the model does not fit a video.
+// parallel. Throws ModelError if a video has more objects than the model's layout.
 std::vector<mrf::Labeling> label_videos(const MrfModel& model,
                                         const std::vector<const dataset::Video*>& videos,
                                         const std::string& engine = "exact", int jobs = 0);

@@ -12,6 +12,7 @@
 #include "afford_evaluation/paper_reference.hpp"
 #include "afford_evaluation/protocol.hpp"
 #include "afford_evaluation/results.hpp"
+#include "afford_learning/training_options.hpp"
 #include "verb_registry.hpp"
 
 namespace {
@@ -21,12 +22,24 @@ using namespace afford;
 
 struct Args {
   std::string features = evaluation::default_features_folder().string();
-  std::string out, folds, rows = "all", oracle = "qpbo", engine = "exact", train_set = "folds",
-              activity_training = "cross-subject+cvfold";
-  double C = 0.1, epsilon = 0.01;
-  int jobs = 0, max_iterations = 20000, cache = 5;
+  std::string out, folds, rows = "all", train_set = "folds";
+  learning::TrainOptions train;  // its defaults are the options' defaults
+  std::string activity_training = learning::to_string(train.activity);
   bool verbose = false, compare_activity = false;
 };
+
+// The command as results.md records it: the options that differ from the defaults.
+std::string command_line(const Args& a) {
+  const learning::TrainOptions defaults;
+  std::string c = "afford evaluate " + a.features;
+  if (a.rows != "all") c += " --rows " + a.rows;
+  if (a.train_set != "folds") c += " --train-set " + a.train_set;
+  if (a.train.ssvm.oracle != defaults.ssvm.oracle) c += " --oracle " + a.train.ssvm.oracle;
+  if (a.train.ssvm.cache_size != defaults.ssvm.cache_size) c += " --cache " + std::to_string(a.train.ssvm.cache_size);
+  if (a.activity_training != learning::to_string(defaults.activity))
+    c += " --activity-training " + a.activity_training;
+  return c;
+}
 
 template <std::size_t N>
 std::vector<std::string> names(const std::array<std::string_view, N>& a) {
@@ -60,14 +73,14 @@ void run(const Args& a, const std::string& command_line) {
   }
   if (a.train_set != "folds" && a.train_set != "all")
     throw cli::ExitError{2, "--train-set must be 'folds' (the authors' 63 videos) or 'all' (93)"};
-  evaluation::ActivityTraining activity_training{};
+  evaluation::ProtocolOptions opt;
+  opt.train = a.train;
   try {
-    activity_training = evaluation::parse_activity_training(a.activity_training);
+    opt.train.activity = learning::parse_activity_training(a.activity_training);
   } catch (const std::invalid_argument& e) {
     throw cli::ExitError{2, std::string("--activity-training: ") + e.what()};
   }
-  std::string name = fs::weakly_canonical(fs::absolute(features)).filename().string();
-  if (fs::is_regular_file(features)) name = fs::absolute(features).parent_path().filename().string();
+  const std::string name = evaluation::segmentation_name(features);
   const fs::path out = a.out.empty() ? fs::path("results") / name : fs::path(a.out);
 
   std::cerr << "afford evaluate: reading " << features.string() << "\n";
@@ -79,19 +92,10 @@ void run(const Args& a, const std::string& command_line) {
             << "; writing to " << out.string() << "\n";
   fs::create_directories(out / "confusion");
 
-  evaluation::ProtocolOptions opt;
-  opt.C = a.C;
-  opt.epsilon = a.epsilon;
-  opt.oracle = a.oracle;
-  opt.engine = a.engine;
-  opt.train_on_all_training_subject_videos = a.train_set == "all";
-  opt.max_iterations = a.max_iterations;
-  opt.cache_size = a.cache;
+  opt.train.include_cvfold = a.train_set == "all";
+  opt.train.log = &std::cerr;
+  opt.train.progress = a.verbose ? &std::cerr : nullptr;
   opt.compare_activity_training = a.compare_activity;
-  opt.activity_training = activity_training;
-  opt.jobs = a.jobs;
-  opt.log = &std::cerr;
-  opt.ssvm_progress = a.verbose;
   opt.models_dir = out / "models";
   opt.segmentation = name;
 
@@ -116,8 +120,9 @@ void run(const Args& a, const std::string& command_line) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::cout << "\nCAD-120 " << name << ", 4-fold leave-one-subject-out (SSVM C=" << a.C
-            << ", eps=" << a.epsilon << ", oracle " << a.oracle << ", test engine " << a.engine
+  std::cout << "\nCAD-120 " << name << ", 4-fold leave-one-subject-out (SSVM C=" << a.train.ssvm.C
+            << ", eps=" << a.train.ssvm.epsilon << ", oracle " << a.train.ssvm.oracle << ", test engine "
+            << a.train.engine
             << ", training set: " << (a.train_set == "all" ? "all 93 training-subject videos" : "fold files (63 videos)")
             << ")\n";
   evaluation::print_table(std::cout, results);
@@ -156,19 +161,19 @@ void add_evaluate(CLI::App& root) {
                   "comma list of rows: max_class, nodes_only, nodes_only_tuned (per-node linear SVMs, C by leave-one-subject-out on the training subjects), object_only, sub_activity_only, "
                   "no_temporal, no_object_object, full (default: all)")
       ->capture_default_str();
-  cmd->add_option("--jobs,-j", a->jobs, "threads for oracle calls and labeling (0 = all cores)")
+  cmd->add_option("--jobs,-j", a->train.jobs, "threads for oracle calls and labeling (0 = all cores)")
       ->capture_default_str();
-  cmd->add_option("--C", a->C, "SSVM regularisation C (SPEC §5)")->capture_default_str();
-  cmd->add_option("--epsilon", a->epsilon, "SSVM stopping tolerance")->capture_default_str();
-  cmd->add_option("--oracle", a->oracle, "loss-augmented inference engine: qpbo, lp, exact, glpk")
+  cmd->add_option("--C", a->train.ssvm.C, "SSVM regularisation C (the authors': 0.1)")->capture_default_str();
+  cmd->add_option("--epsilon", a->train.ssvm.epsilon, "SSVM stopping tolerance")->capture_default_str();
+  cmd->add_option("--oracle", a->train.ssvm.oracle, "loss-augmented inference engine: qpbo, lp, exact, glpk")
       ->capture_default_str();
-  cmd->add_option("--engine", a->engine, "test-time MAP engine: exact, glpk")->capture_default_str();
+  cmd->add_option("--engine", a->train.engine, "test-time MAP engine: exact, glpk")->capture_default_str();
   cmd->add_option("--train-set", a->train_set,
                   "folds: the other subjects' fold files (63 videos, as the authors); all: also "
                   "their cvfold files (93)")
       ->capture_default_str();
-  cmd->add_option("--max-iterations", a->max_iterations, "SSVM cap on cutting planes (cached ones included)")->capture_default_str();
-  cmd->add_option("--cache", a->cache,
+  cmd->add_option("--max-iterations", a->train.ssvm.max_iterations, "SSVM cap on cutting planes (cached ones included)")->capture_default_str();
+  cmd->add_option("--cache", a->train.ssvm.cache_size,
                   "SSVM constraint cache per video (SVMstruct -w 4 style; 0 = plain -w 3 as the "
                   "authors; same eps guarantee, fewer oracle calls)")
       ->capture_default_str();
@@ -185,13 +190,7 @@ void add_evaluate(CLI::App& root) {
                   "videos each (2 subjects), shared by the 4 folds: ~2.5-6 min each at -j 1")
       ->capture_default_str();
   cmd->add_flag("--verbose,-v", a->verbose, "print every SSVM iteration");
-  cmd->callback([a] {
-    run(*a, "afford evaluate " + a->features + (a->rows != "all" ? " --rows " + a->rows : "") +
-                (a->train_set != "folds" ? " --train-set " + a->train_set : "") +
-                (a->oracle != "qpbo" ? " --oracle " + a->oracle : "") +
-                (a->cache != 5 ? " --cache " + std::to_string(a->cache) : "") +
-                (a->activity_training != "cross-subject+cvfold" ? " --activity-training " + a->activity_training : ""));
-  });
+  cmd->callback([a] { run(*a, command_line(*a)); });
 }
 
 AFFORD_REGISTER_VERB("evaluate", add_evaluate);

@@ -1,0 +1,51 @@
+// How a CAD-120 model is trained: the one place for the main job's settings. `afford train`,
+// `afford evaluate`, bench_evaluate and the pipeline read their defaults from these structs, so a
+// default-constructed TrainOptions is the configuration the README's numbers were made with.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace afford::learning {
+
+// The structural SVM of the MRF. C and epsilon are the authors' svm_python_learn -c 0.1 -e 0.01;
+// the cache and the cap are ours (the cache reaches the same eps guarantee with fewer oracle
+// calls; cutting_plane.hpp).
+struct SsvmOptions {
+  double C = 0.1;
+  double epsilon = 0.01;
+  std::string oracle = "qpbo";  // loss-augmented inference (the paper's relaxation)
+  int max_iterations = 20000;   // cap on cutting planes, cached ones included
+  int cache_size = 5;           // constraint cache per video (0 = plain SVMstruct -w 3)
+  bool operator==(const SsvmOptions& o) const {
+    return C == o.C && epsilon == o.epsilon && oracle == o.oracle &&
+           max_iterations == o.max_iterations && cache_size == o.cache_size;
+  }
+  bool operator!=(const SsvmOptions& o) const { return !(*this == o); }
+};
+
+// Where the high-level activity SVM gets its training rows.
+enum class ActivityTraining {
+  cvfold,                    // the SSVM's predictions for the training subjects' cvfold videos
+  cross_subject,             // each training subject labelled by an SSVM of the other ones
+  cross_subject_and_cvfold,  // both sets of rows; C still validated on the cross-subject rows
+};
+// "cvfold", "cross-subject", "cross-subject+cvfold"; std::invalid_argument naming the known ones.
+ActivityTraining parse_activity_training(const std::string& name);
+std::string to_string(ActivityTraining training);
+
+struct TrainOptions {
+  SsvmOptions ssvm;
+  // cross_subject_and_cvfold measured best on the ground-truth segmentation (87.9 % high-level
+  // against 79.8 % for cvfold, afford_evaluation/README.md).
+  ActivityTraining activity = ActivityTraining::cross_subject_and_cvfold;
+  // false: the SSVM trains on the training subjects' fold files only (63 videos, as the authors'
+  // makefold.sh); true: on their cvfold files as well (93).
+  bool include_cvfold = false;
+  std::string engine = "exact";      // MAP labeling of the activity classifier's rows
+  int jobs = 0;                      // threads; 0 = all cores
+  std::ostream* log = nullptr;       // a line per SSVM trained, skipped video, ...
+  std::ostream* progress = nullptr;  // a line per SSVM iteration
+};
+
+}  // namespace afford::learning
