@@ -139,246 +139,304 @@ struct Planes {
   std::vector<int> idle;
 };
 
-}  // namespace
+// A candidate plane a . w >= b - xi from the chosen separations: b, its Gram row against the
+// working set (last entry left for a . a) and its hinge b - w . a at the current alpha.
+struct Candidate {
+  double b = 0.0;
+  std::vector<double> row;
+  double hinge = 0.0;
+};
 
-CuttingPlaneResult train_cutting_plane(const StructuredProblem& problem,
-                                       const CuttingPlaneOptions& opt) {
-  const auto t0 = Clock::now();
-  const int n = problem.num_examples();
-  const int dim = problem.dimension();
-  if (n <= 0) throw std::invalid_argument("train_cutting_plane: no training examples");
-  if (!(opt.C > 0) || !(opt.epsilon > 0))
-    throw std::invalid_argument("train_cutting_plane: C and epsilon must be > 0");
+// One training run: the state the iterations share, and the steps of an iteration in the order
+// run() calls them.
+class Trainer {
+ public:
+  Trainer(const StructuredProblem& problem, const CuttingPlaneOptions& opt)
+      : problem_(problem), opt_(opt), n_(problem.num_examples()), dim_(problem.dimension()),
+        pool_(resolve_jobs(opt.jobs)), qp_(opt.C), store_(dim_), cache_(n_), fresh_(n_), chosen_(n_),
+        known_in_cache_(n_, 0), order_(n_), oracle_seconds_(n_, 0.0), oracle_total_(n_, 0.0),
+        // The QP is solved far below eps so that the outer stopping test is about the cutting planes.
+        qp_tol_(opt.qp_tolerance * opt.epsilon * opt.C) {
+    // Dense loops over the dimension run in this many slices on the pool.
+    slices_ = dim_ >= 65536 ? 4 * pool_.jobs() : 1;
+    // Oracle calls in decreasing order of their last duration, so that the longest videos start
+    // first and the threads finish together (results are still stored and summed by index).
+    std::iota(order_.begin(), order_.end(), 0);
+    res_.w.assign(dim_, 0.0);
+  }
 
-  ParallelFor pool(resolve_jobs(opt.jobs));
-  // Dense loops over the dimension run in this many slices on the pool.
-  const int slices = dim >= 65536 ? 4 * pool.jobs() : 1;
-  const auto sliced = [&](const std::function<void(std::size_t, std::size_t)>& f) {
-    pool.run(slices, [&](int s) {
-      f(static_cast<std::size_t>(dim) * s / slices, static_cast<std::size_t>(dim) * (s + 1) / slices);
-    });
-  };
+  CuttingPlaneResult run() {
+    truth_mean();
+    bool try_cache = false;
+    for (int it = 1; it <= opt_.max_iterations; ++it) {
+      const double xi = qp_.size() ? qp_.slack() : 0.0;
+      const int k = qp_.size();
 
-  std::vector<SparseVector> truth(n);
-  pool.run(n, [&](int i) { truth[i] = problem.psi_truth(i); });
-  // The truth part of every plane is the same: (1/n) sum_i Psi(x_i, y_i).
-  std::vector<double> truth_mean(dim, 0.0);
-  for (const auto& t : truth) add_scaled(truth_mean, t, 1.0 / n);
-  truth.clear();
-  truth.shrink_to_fit();
-
-  CuttingPlaneResult res;
-  res.w.assign(dim, 0.0);
-  WorkingSetQP qp(opt.C);
-  Planes planes;
-  PlaneStore store(dim);
-  std::vector<std::vector<Entry>> cache(n);  // oldest first, at most cache_size each
-  std::vector<Entry> fresh(n);               // this round's oracle answers
-  std::vector<const Entry*> chosen(n);
-  std::vector<char> known_in_cache(n, 0);       // the separation each example adds to the plane
-  // Oracle calls in decreasing order of their last duration, so that the longest videos start
-  // first and the threads finish together (results are still stored and summed by index).
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<double> oracle_seconds(n, 0.0), oracle_total(n, 0.0);  // per example, for the time split
-  double products_seconds = 0.0;
-  bool try_cache = false;
-  // The QP is solved far below eps so that the outer stopping test is about the cutting planes.
-  const double qp_tol = opt.qp_tolerance * opt.epsilon * opt.C;
-
-  // w . Psi of an entry at the current alpha.
-  const auto score = [&](const Entry& e) {
-    double s = 0.0;
-    for (int j = 0; j < qp.size(); ++j) s += qp.alpha()[j] * e.dots[j];
-    return s;
-  };
-  // w = sum_j alpha_j a_j, summed in working-set order (deterministic), one store row at a time.
-  const auto materialize_w = [&] {
-    std::vector<std::pair<double, int>> active;  // (alpha_j, slot_j)
-    for (int j = 0; j < qp.size(); ++j)
-      if (qp.alpha()[j] > 0.0) active.emplace_back(qp.alpha()[j], planes.slot[j]);
-    sliced([&](std::size_t lo, std::size_t hi) {
-      for (std::size_t f = lo; f < hi; ++f) {
-        const double* r = store.row(f);
-        double x = 0.0;
-        for (const auto& [alpha, slot] : active) x += alpha * r[slot];
-        res.w[f] = x;
-      }
-    });
-  };
-
-  for (int it = 1; it <= opt.max_iterations; ++it) {
-    const double xi = qp.size() ? qp.slack() : 0.0;
-    const int k = qp.size();
-
-    // First the cache: each example's cached labeling that is most violated under w.
-    bool from_cache = false;
-    const auto scan_start = Clock::now();
-    if (try_cache) {
-      for (int i = 0; i < n; ++i) {
-        const Entry* best = nullptr;
-        double best_value = 0;
-        for (const auto& c : cache[i]) {
-          const double value = c.sep.loss + score(c);
-          if (!best || value > best_value) { best = &c; best_value = value; }
-        }
-        chosen[i] = best;
-      }
-    } else {
-      auto tick = Clock::now();
-      materialize_w();
-      res.split.w += seconds_since(tick);
-      tick = Clock::now();
-      pool.run(n, [&](int r) {
-        const int i = order[r];
-        const auto start = Clock::now();
-        fresh[i].sep = problem.separate(i, res.w);
-        oracle_seconds[i] = seconds_since(start);
-        oracle_total[i] += oracle_seconds[i];
-        // A labeling the cache already holds (common late in training) has its products.
-        const auto known = std::find_if(cache[i].begin(), cache[i].end(), [&](const Entry& e) {
-          return same_separation(e.sep, fresh[i].sep);
-        });
-        known_in_cache[i] = known != cache[i].end();
-        if (known_in_cache[i]) fresh[i].dots = known->dots;
-      });
-      {
-        const auto t = Clock::now();
-        std::vector<int> unknown;
-        for (int i = 0; i < n; ++i)
-          if (!known_in_cache[i]) unknown.push_back(i);
-        const auto by_slot = store.products(fresh, unknown, pool);
-        for (std::size_t u = 0; u < unknown.size(); ++u) {
-          auto& dots = fresh[unknown[u]].dots;
-          dots.resize(k);
-          for (int j = 0; j < k; ++j) dots[j] = by_slot[u * store.capacity() + planes.slot[j]];
-        }
-        products_seconds += seconds_since(t);
-      }
-      res.oracle_calls += n;
-      res.split.oracle += seconds_since(tick);
-      std::stable_sort(order.begin(), order.end(),
-                       [&](int x, int y) { return oracle_seconds[x] > oracle_seconds[y]; });
-      for (int i = 0; i < n; ++i) chosen[i] = &fresh[i];
-    }
-    // The plane a = (1/n) sum_i Psi(x_i, y_i) - Psi(x_i, y_hat_i), b = (1/n) sum_i Delta_i, and
-    // its Gram row against the working set from the entries' products.
-    double b = 0.0;
-    std::vector<double> row(k + 1);
-    for (int j = 0; j < k; ++j) row[j] = planes.truth_dot[j];
-    for (int i = 0; i < n; ++i) {
-      b += chosen[i]->sep.loss / n;
-      for (int j = 0; j < k; ++j) row[j] -= chosen[i]->dots[j] / n;
-    }
-    double wa = 0.0;  // w . a
-    for (int j = 0; j < k; ++j) wa += qp.alpha()[j] * row[j];
-    double hinge = b - wa;
-    if (try_cache) res.split.cache += seconds_since(scan_start);
-    if (try_cache) {
-      from_cache = hinge > xi + opt.epsilon;
-      if (!from_cache) {  // nothing useful in the cache: ask the oracle (next pass of the loop)
+      // First the cache: each example's cached labeling that is most violated under w.
+      const auto scan_start = Clock::now();
+      if (try_cache)
+        scan_cache();
+      else
+        oracle_round(k);
+      auto c = candidate(k);
+      if (try_cache) res_.split.cache += seconds_since(scan_start);
+      const bool from_cache = try_cache;
+      if (try_cache && !(c.hinge > xi + opt_.epsilon)) {
+        // Nothing useful in the cache: ask the oracle (next pass of the loop).
         try_cache = false;
         --it;
         continue;
       }
-    }
 
+      auto tick = Clock::now();
+      std::vector<double> a(truth_mean_);
+      for (int i = 0; i < n_; ++i) add_scaled(a, chosen_[i]->sep.psi, -1.0 / n_);
+      double wnorm2;
+      if (from_cache) {
+        wnorm2 = 2.0 * (qp_.size() ? qp_.linear_term() - qp_.dual_objective() : 0.0);
+      } else {
+        // The stopping test uses products with the w the oracle saw, not the Gram shortcut.
+        c.hinge = c.b - dense_dot(res_.w, a);
+        wnorm2 = dense_dot(res_.w, res_.w);
+      }
+      try_cache = opt_.cache_size > 0;
+
+      record(it, from_cache, k, wnorm2, c.hinge, xi);
+      if (!from_cache) {
+        if (opt_.on_iteration) opt_.on_iteration(it, res_.history.back().primal, res_.history.back().dual);
+        if (c.hinge <= xi + opt_.epsilon) {
+          res_.converged = true;
+          break;
+        }
+        remember_separations();
+      }
+      add_plane(std::move(c), std::move(a), tick);
+      drop_inactive();
+    }
+    if (!res_.converged) materialize_w();  // the last QP's w (converged: the one the oracle saw)
+    res_.seconds = seconds_since(t0_);
+    if (opt_.progress) print_summary(*opt_.progress);
+    return std::move(res_);
+  }
+
+ private:
+  // The truth part of every plane is the same: (1/n) sum_i Psi(x_i, y_i).
+  void truth_mean() {
+    std::vector<SparseVector> truth(n_);
+    pool_.run(n_, [&](int i) { truth[i] = problem_.psi_truth(i); });
+    truth_mean_.assign(dim_, 0.0);
+    for (const auto& t : truth) add_scaled(truth_mean_, t, 1.0 / n_);
+  }
+
+  void sliced(const std::function<void(std::size_t, std::size_t)>& f) {
+    pool_.run(slices_, [&](int s) {
+      f(static_cast<std::size_t>(dim_) * s / slices_, static_cast<std::size_t>(dim_) * (s + 1) / slices_);
+    });
+  }
+
+  // w . Psi of an entry at the current alpha.
+  double score(const Entry& e) const {
+    double s = 0.0;
+    for (int j = 0; j < qp_.size(); ++j) s += qp_.alpha()[j] * e.dots[j];
+    return s;
+  }
+
+  // w = sum_j alpha_j a_j, summed in working-set order (deterministic), one store row at a time.
+  void materialize_w() {
+    std::vector<std::pair<double, int>> active;  // (alpha_j, slot_j)
+    for (int j = 0; j < qp_.size(); ++j)
+      if (qp_.alpha()[j] > 0.0) active.emplace_back(qp_.alpha()[j], planes_.slot[j]);
+    sliced([&](std::size_t lo, std::size_t hi) {
+      for (std::size_t f = lo; f < hi; ++f) {
+        const double* r = store_.row(f);
+        double x = 0.0;
+        for (const auto& [alpha, slot] : active) x += alpha * r[slot];
+        res_.w[f] = x;
+      }
+    });
+  }
+
+  // Each example's cached labeling that is most violated under w.
+  void scan_cache() {
+    for (int i = 0; i < n_; ++i) {
+      const Entry* best = nullptr;
+      double best_value = 0;
+      for (const auto& c : cache_[i]) {
+        const double value = c.sep.loss + score(c);
+        if (!best || value > best_value) { best = &c; best_value = value; }
+      }
+      chosen_[i] = best;
+    }
+  }
+
+  // The oracle's separations at w for every example, with their products with the k planes.
+  void oracle_round(int k) {
     auto tick = Clock::now();
-    std::vector<double> a(truth_mean);
-    for (int i = 0; i < n; ++i) add_scaled(a, chosen[i]->sep.psi, -1.0 / n);
-    double wnorm2;
-    if (from_cache) {
-      wnorm2 = 2.0 * (qp.size() ? qp.linear_term() - qp.dual_objective() : 0.0);
-    } else {
-      // The stopping test uses products with the w the oracle saw, not the Gram shortcut.
-      hinge = b - dense_dot(res.w, a);
-      wnorm2 = dense_dot(res.w, res.w);
+    materialize_w();
+    res_.split.w += seconds_since(tick);
+    tick = Clock::now();
+    pool_.run(n_, [&](int r) {
+      const int i = order_[r];
+      const auto start = Clock::now();
+      fresh_[i].sep = problem_.separate(i, res_.w);
+      oracle_seconds_[i] = seconds_since(start);
+      oracle_total_[i] += oracle_seconds_[i];
+      // A labeling the cache already holds (common late in training) has its products.
+      const auto known = std::find_if(cache_[i].begin(), cache_[i].end(), [&](const Entry& e) {
+        return same_separation(e.sep, fresh_[i].sep);
+      });
+      known_in_cache_[i] = known != cache_[i].end();
+      if (known_in_cache_[i]) fresh_[i].dots = known->dots;
+    });
+    {
+      const auto t = Clock::now();
+      std::vector<int> unknown;
+      for (int i = 0; i < n_; ++i)
+        if (!known_in_cache_[i]) unknown.push_back(i);
+      const auto by_slot = store_.products(fresh_, unknown, pool_);
+      for (std::size_t u = 0; u < unknown.size(); ++u) {
+        auto& dots = fresh_[unknown[u]].dots;
+        dots.resize(k);
+        for (int j = 0; j < k; ++j) dots[j] = by_slot[u * store_.capacity() + planes_.slot[j]];
+      }
+      products_seconds_ += seconds_since(t);
     }
-    try_cache = opt.cache_size > 0;
+    res_.oracle_calls += n_;
+    res_.split.oracle += seconds_since(tick);
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](int x, int y) { return oracle_seconds_[x] > oracle_seconds_[y]; });
+    for (int i = 0; i < n_; ++i) chosen_[i] = &fresh_[i];
+  }
 
+  // The plane a = (1/n) sum_i Psi(x_i, y_i) - Psi(x_i, y_hat_i), b = (1/n) sum_i Delta_i, and
+  // its Gram row against the working set from the entries' products.
+  Candidate candidate(int k) const {
+    Candidate c;
+    c.row.resize(k + 1);
+    for (int j = 0; j < k; ++j) c.row[j] = planes_.truth_dot[j];
+    for (int i = 0; i < n_; ++i) {
+      c.b += chosen_[i]->sep.loss / n_;
+      for (int j = 0; j < k; ++j) c.row[j] -= chosen_[i]->dots[j] / n_;
+    }
+    double wa = 0.0;  // w . a
+    for (int j = 0; j < k; ++j) wa += qp_.alpha()[j] * c.row[j];
+    c.hinge = c.b - wa;
+    return c;
+  }
+
+  void record(int it, bool from_cache, int k, double wnorm2, double hinge, double xi) {
     IterationRecord rec;
     rec.iteration = it;
     rec.from_cache = from_cache;
     rec.working_set = k;
-    rec.primal = 0.5 * wnorm2 + opt.C * std::max(0.0, hinge);
-    rec.dual = k ? qp.dual_objective() : 0.0;
+    rec.primal = 0.5 * wnorm2 + opt_.C * std::max(0.0, hinge);
+    rec.dual = k ? qp_.dual_objective() : 0.0;
     rec.violation = hinge - xi;
-    rec.seconds = seconds_since(t0);
-    res.history.push_back(rec);
-    res.iterations = it;
+    rec.seconds = seconds_since(t0_);
+    res_.history.push_back(rec);
+    res_.iterations = it;
     if (!from_cache) {
-      res.primal = rec.primal;
-      res.dual = rec.dual;
-      res.slack = xi;
+      res_.primal = rec.primal;
+      res_.dual = rec.dual;
+      res_.slack = xi;
     }
-    if (opt.progress) print_line(*opt.progress, rec, xi);
-    if (!from_cache) {
-      if (opt.on_iteration) opt.on_iteration(it, rec.primal, rec.dual);
-      if (hinge <= xi + opt.epsilon) {
-        res.converged = true;
-        break;
-      }
-      // New oracle answers join the cache (their products with the old planes are known).
-      if (opt.cache_size > 0)
-        for (int i = 0; i < n; ++i) {
-          auto& c = cache[i];
-          const bool known = std::any_of(c.begin(), c.end(), [&](const Entry& e) {
-            return same_separation(e.sep, fresh[i].sep);
-          });
-          if (!known) {
-            if (static_cast<int>(c.size()) == opt.cache_size) c.erase(c.begin());
-            c.push_back(std::move(fresh[i]));
-          }
+    if (opt_.progress) print_line(*opt_.progress, rec, xi);
+  }
+
+  // New oracle answers join the cache (their products with the old planes are known).
+  void remember_separations() {
+    if (opt_.cache_size > 0)
+      for (int i = 0; i < n_; ++i) {
+        auto& c = cache_[i];
+        const bool known = std::any_of(c.begin(), c.end(), [&](const Entry& e) {
+          return same_separation(e.sep, fresh_[i].sep);
+        });
+        if (!known) {
+          if (static_cast<int>(c.size()) == opt_.cache_size) c.erase(c.begin());
+          c.push_back(std::move(fresh_[i]));
         }
-      for (auto& f : fresh) f = Entry{};  // free the memory early
-    }
+      }
+    for (auto& f : fresh_) f = Entry{};  // free the memory early
+  }
 
-    row.back() = dense_dot(a, a);
-    qp.add(b, std::move(row));
-    planes.truth_dot.push_back(dense_dot(truth_mean, a));
-    planes.idle.push_back(0);
+  // The plane joins the working set (QP, truth products, the cached separations' products, the
+  // store) and the QP is solved again.
+  void add_plane(Candidate c, std::vector<double> a, Clock::time_point tick) {
+    c.row.back() = dense_dot(a, a);
+    qp_.add(c.b, std::move(c.row));
+    planes_.truth_dot.push_back(dense_dot(truth_mean_, a));
+    planes_.idle.push_back(0);
     // Every cached separation learns its product with the new plane.
-    pool.run(n, [&](int i) {
-      for (auto& e : cache[i]) e.dots.push_back(dot(a, e.sep.psi));
+    pool_.run(n_, [&](int i) {
+      for (auto& e : cache_[i]) e.dots.push_back(dot(a, e.sep.psi));
     });
-    planes.slot.push_back(store.add(a));
-    res.split.plane += seconds_since(tick);
+    planes_.slot.push_back(store_.add(a));
+    res_.split.plane += seconds_since(tick);
     tick = Clock::now();
-    qp.solve(qp_tol);
-    res.split.qp += seconds_since(tick);
+    qp_.solve(qp_tol_);
+    res_.split.qp += seconds_since(tick);
+  }
 
-    // Forget planes that stayed inactive for a long time (SVMstruct does the same) so that the
-    // working set and the Gram matrix stay small.
-    for (int j = qp.size() - 1; j >= 0; --j) {
-      planes.idle[j] = qp.alpha()[j] > 0.0 ? 0 : planes.idle[j] + 1;
-      if (planes.idle[j] > opt.drop_inactive_after) {
-        qp.remove(j);
-        store.release(planes.slot[j]);
-        planes.slot.erase(planes.slot.begin() + j);
-        planes.truth_dot.erase(planes.truth_dot.begin() + j);
-        planes.idle.erase(planes.idle.begin() + j);
-        for (auto& c : cache)
+  // Forget planes that stayed inactive for a long time (SVMstruct does the same) so that the
+  // working set and the Gram matrix stay small.
+  void drop_inactive() {
+    for (int j = qp_.size() - 1; j >= 0; --j) {
+      planes_.idle[j] = qp_.alpha()[j] > 0.0 ? 0 : planes_.idle[j] + 1;
+      if (planes_.idle[j] > opt_.drop_inactive_after) {
+        qp_.remove(j);
+        store_.release(planes_.slot[j]);
+        planes_.slot.erase(planes_.slot.begin() + j);
+        planes_.truth_dot.erase(planes_.truth_dot.begin() + j);
+        planes_.idle.erase(planes_.idle.begin() + j);
+        for (auto& c : cache_)
           for (auto& e : c) e.dots.erase(e.dots.begin() + j);
       }
     }
   }
-  if (!res.converged) materialize_w();  // the last QP's w (converged: the one the oracle saw)
-  res.seconds = seconds_since(t0);
-  if (opt.progress)
-    *opt.progress << "  " << (res.converged ? "converged" : "stopped at the iteration cap")
-                  << " after " << res.iterations << " iterations, " << res.oracle_calls
-                  << " oracle calls, " << res.seconds << " s\n";
-  if (opt.progress) {
-    const double calls = std::accumulate(oracle_total.begin(), oracle_total.end(), 0.0);
+
+  void print_summary(std::ostream& os) const {
+    os << "  " << (res_.converged ? "converged" : "stopped at the iteration cap") << " after "
+       << res_.iterations << " iterations, " << res_.oracle_calls << " oracle calls, " << res_.seconds
+       << " s\n";
+    const double calls = std::accumulate(oracle_total_.begin(), oracle_total_.end(), 0.0);
     char line[300];
     std::snprintf(line, sizeof line,
                   "  time split (s): oracle rounds %.1f (separate %.1f thread-s; products %.1f), cache "
                   "scans %.1f, new planes %.1f, QP %.1f, forming w %.1f\n",
-                  res.split.oracle, calls, products_seconds, res.split.cache, res.split.plane, res.split.qp,
-                  res.split.w);
-    *opt.progress << line;
+                  res_.split.oracle, calls, products_seconds_, res_.split.cache, res_.split.plane,
+                  res_.split.qp, res_.split.w);
+    os << line;
   }
-  return res;
+
+  const StructuredProblem& problem_;
+  const CuttingPlaneOptions& opt_;
+  const Clock::time_point t0_ = Clock::now();
+  const int n_, dim_;
+  ParallelFor pool_;
+  int slices_ = 1;
+  std::vector<double> truth_mean_;
+  CuttingPlaneResult res_;
+  WorkingSetQP qp_;
+  Planes planes_;
+  PlaneStore store_;
+  std::vector<std::vector<Entry>> cache_;  // oldest first, at most cache_size each
+  std::vector<Entry> fresh_;               // this round's oracle answers
+  std::vector<const Entry*> chosen_;       // the separation each example adds to the plane
+  std::vector<char> known_in_cache_;
+  std::vector<int> order_;
+  std::vector<double> oracle_seconds_, oracle_total_;  // per example, for the time split
+  double products_seconds_ = 0.0;
+  double qp_tol_;
+};
+
+}  // namespace
+
+CuttingPlaneResult train_cutting_plane(const StructuredProblem& problem,
+                                       const CuttingPlaneOptions& opt) {
+  if (problem.num_examples() <= 0) throw std::invalid_argument("train_cutting_plane: no training examples");
+  if (!(opt.C > 0) || !(opt.epsilon > 0))
+    throw std::invalid_argument("train_cutting_plane: C and epsilon must be > 0");
+  return Trainer(problem, opt).run();
 }
 
 }  // namespace afford::learning
