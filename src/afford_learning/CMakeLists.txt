@@ -13,6 +13,7 @@ afford_library(afford_learning
 afford_library(afford_learning_mrf
   SOURCES src/mrf_problem.cpp src/model_file.cpp src/activity_classifier.cpp src/model_training.cpp
           src/node_classifier.cpp src/training_options.cpp src/cross_subject.cpp
+          src/model_folder.cpp
   LIBRARIES afford_learning afford_mrf::afford_mrf afford_inference::afford_inference
             afford_dataset::afford_dataset)
 
@@ -21,5 +22,6 @@ afford_add_gtest(test_afford_learning
   LIBRARIES afford_learning)
 afford_add_gtest(test_afford_learning_mrf
   SOURCES test/test_model_file.cpp test/test_activity_classifier.cpp test/test_mrf_problem.cpp
+          test/test_model_folder.cpp
   LIBRARIES afford_learning_mrf)
 afford_install_package()

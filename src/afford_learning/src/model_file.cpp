@@ -282,11 +282,15 @@ MrfModel load_model(const std::filesystem::path& file) {
   return m;
 }
 
+void check_layout(const MrfModel& m, const dataset::FeatureLayout& layout,
+                  const std::string& model_name, const std::string& what) {
+  if (m.layout != layout)
+    throw ModelError(model_name, "feature layout (" + layout_text(m.layout) + ") does not fit " +
+                                     what + " (" + layout_text(layout) + ")");
+}
+
 void check_fits(const MrfModel& m, const dataset::Dataset& d, const std::string& model_name) {
-  if (m.layout != d.layout)
-    throw ModelError(model_name, "feature layout (" + layout_text(m.layout) +
-                                     ") does not fit the data " + d.source + " (" +
-                                     layout_text(d.layout) + ")");
+  check_layout(m, d.layout, model_name, "the data " + d.source);
   for (const auto& v : d.videos)
     if (v.num_objects > m.layout.max_objects)
       throw ModelError(model_name, "video " + v.id + " of " + d.source + " has " +

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/model_folder.hpp"
 #include "afford_mrf/feature_map.hpp"
 
 namespace fs = std::filesystem;
@@ -94,6 +95,37 @@ TEST(LearningVerbs, LabelUsesASavedModelAndRefusesADamagedOne) {
                            " --video 9999999999");
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("9999999999"), std::string::npos) << unknown.out;
+}
+
+TEST(LearningVerbs, LabelTakesAModelFolderAndRefusesADamagedOne) {
+  AFFORD_REQUIRE_CAD120(features, "features/groundtruth/CAD120.mat");
+  TempDir tmp;
+  afford::learning::MrfModel m;
+  m.w.assign(afford::mrf::FeatureMap(m.layout, m.options).dimension(), 0.0);
+  m.w[0] = 1.0;
+  m.segmentation = "groundtruth";
+  m.features_source = features.string();  // the released features: no bin thresholds
+  m.training_videos = {"0510175829"};
+  const auto folder = tmp.path / "model";
+  afford::learning::save_model_folder(folder, m, {});
+  const auto ok = run("label " + folder.string() + " " + features.parent_path().string() +
+                      " --video 0510175829");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("segment  1"), std::string::npos) << ok.out;
+
+  // One weight edited after training: the manifest's checksum no longer matches.
+  const auto file = folder / afford::learning::kModelFile;
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  in.close();
+  std::string text = ss.str();
+  text.replace(text.find("\n0 1\n"), 5, "\n0 2\n");
+  std::ofstream(file) << text;
+  const auto refused = run("label " + folder.string() + " " + features.parent_path().string());
+  EXPECT_NE(refused.code, 0);
+  EXPECT_NE(refused.out.find(file.string()), std::string::npos) << refused.out;
+  EXPECT_NE(refused.out.find("differs from the manifest"), std::string::npos) << refused.out;
 }
 
 TEST(LearningVerbs, TrainAndEvaluateRejectBadSubjectSetsAndActivityTraining) {

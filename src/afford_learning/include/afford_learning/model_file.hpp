@@ -51,5 +51,8 @@ MrfModel load_model(const std::filesystem::path& file);
 // Throws ModelError when the model cannot label `dataset` (different layout, too many objects).
 void check_fits(const MrfModel& model, const dataset::Dataset& dataset,
                 const std::string& model_name);
+// Throws ModelError when the model's layout differs from features of `layout` (`what` names them).
+void check_layout(const MrfModel& model, const dataset::FeatureLayout& layout,
+                  const std::string& model_name, const std::string& what);
 
 }  // namespace afford::learning

@@ -9,6 +9,7 @@
 #include "afford_dataset/labels.hpp"
 #include "afford_evaluation/data_location.hpp"
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/model_folder.hpp"
 #include "afford_learning/model_training.hpp"
 #include "verb_registry.hpp"
 
@@ -32,9 +33,10 @@ void run(const Args& a) {
   if (!fs::exists(a.features))
     throw cli::ExitError{2, "no CAD-120 features at " + a.features +
                                 " (a folder with CAD120.mat, e.g. ../shared/cad120/features/groundtruth)"};
-  auto model = learning::load_model(a.model);
+  const auto folder = learning::load_model_folder(a.model);
+  const auto& model = folder.model;
   const auto data = dataset::read_features(a.features);
-  learning::check_fits(model, data, a.model);
+  learning::check_fits(model, data, folder.model_file.string());
   std::vector<const dataset::Video*> videos;
   std::vector<std::string> ids = a.videos;
   // A single argument naming a file is a list of ids, one a line.
@@ -91,10 +93,12 @@ void add_label(CLI::App& root) {
   auto a = std::make_shared<Args>();
   auto* cmd = root.add_subcommand(
       "label",
-      "Label CAD-120 videos with a model saved by `afford train` (or `afford evaluate`'s models/):\n"
+      "Label CAD-120 videos with a model folder or file saved by `afford train` (or `afford evaluate`'s\n"
+      "models/):\n"
       "prints per segment the sub-activity and each object's affordance, per video the\n"
-      "high-level activity. Refuses a model whose feature layout does not fit the data.");
-  cmd->add_option("MODEL", a->model, "model file")->required();
+      "high-level activity. Refuses a damaged folder (manifest, checksums) and a model whose feature\n"
+      "layout does not fit the data.");
+  cmd->add_option("MODEL", a->model, "model folder (with manifest.txt) or model file")->required();
   cmd->add_option("FEATURES_FOLDER", a->features, "folder with CAD120.mat")->capture_default_str();
   cmd->add_option("--video", a->videos, "video id (repeatable), or one file listing ids; default: all");
   cmd->add_option("--engine", a->engine, "MAP engine: exact, glpk")->capture_default_str();

@@ -1,4 +1,5 @@
-// `afford train`: train one model (SSVM weights + high-level activity classifier) and save it.
+// `afford train`: train one model (SSVM weights + high-level activity classifier) and save it, as a
+// model folder (model_folder.hpp: model file, bin thresholds, manifest) or as a plain model file.
 #include <algorithm>
 #include <iostream>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/model_folder.hpp"
 #include "afford_learning/model_training.hpp"
 #include "afford_learning/training_options.hpp"
 #include "afford_mrf/model_options.hpp"
@@ -19,7 +21,7 @@ using namespace afford;
 
 struct Args {
   std::string features = evaluation::default_features_folder().string();
-  std::string out = "model.txt", folds, variant = "full", subjects;
+  std::string out = "model", folds, variant = "full", subjects;
   int fold = 0;
   learning::TrainOptions train;  // its defaults are the options' defaults
   std::string activity_training = learning::to_string(train.activity);
@@ -54,6 +56,13 @@ std::vector<int> training_folds_of(const Args& a) {
   return training_folds;
 }
 
+// -o names a plain model file when it has an extension (model.txt, fold1.model) or is an existing
+// file (/dev/null); anything else is a model folder.
+bool names_plain_file(const fs::path& out) {
+  if (fs::is_directory(out)) return false;
+  return out.has_extension() || fs::exists(out);
+}
+
 void run(const Args& a) {
   const fs::path features(a.features);
   const fs::path folds_dir = a.folds.empty() ? evaluation::default_folds_folder(features) : fs::path(a.folds);
@@ -84,8 +93,19 @@ void run(const Args& a) {
             << learning::to_string(options.activity) << " rows\n";
   const auto model = learning::train_model(data, folds, training_folds, variant, options,
                                            evaluation::segmentation_name(features));
-  learning::save_model(model, a.out);
-  std::cout << "saved " << a.out << " (" << model.w.size() << " weights, " << model.iterations
+  std::string what = "model file";
+  if (names_plain_file(a.out)) {
+    learning::save_model(model, a.out);
+  } else {
+    learning::TrainingRecord record;
+    record.training_folds = training_folds;
+    for (int k : training_folds) record.training_subjects.push_back(folds.folds[k].subject);
+    record.options = options;
+    learning::save_model_folder(a.out, model, record);
+    const auto stumps = learning::bin_stumps_beside(model.features_source).size();
+    what = "model folder, " + (stumps ? std::to_string(stumps) + " bin-threshold files" : std::string("no bin thresholds"));
+  }
+  std::cout << "saved " << a.out << " (" << what << "; " << model.w.size() << " weights, " << model.iterations
             << " SSVM iterations" << (model.converged ? "" : ", NOT converged") << ")\n";
 }
 
@@ -98,9 +118,13 @@ void add_train(CLI::App& root) {
       "high-level activity SVM on its predictions for their cvfold (held-out) videos and on each\n"
       "training subject's videos labelled by an SSVM of the other subjects (--activity-training).\n"
       "--fold K leaves subject K out, as one fold of `afford evaluate`; --subjects picks any set;\n"
-      "without either all four subjects are used. The model file records the layout, labels, videos and settings.");
+      "without either all four subjects are used. The model records the layout, labels, videos and settings;\n"
+      "the folder's manifest also the subjects, options, bin thresholds and a checksum of each file.");
   cmd->add_option("FEATURES_FOLDER", a->features, "folder with CAD120.mat")->capture_default_str();
-  cmd->add_option("--out,-o", a->out, "model file to write")->capture_default_str();
+  cmd->add_option("--out,-o", a->out,
+                  "model folder to write (model.txt, the features' binStumps*.txt, manifest.txt); "
+                  "a name with an extension (model.txt) or an existing file writes the model file alone")
+      ->capture_default_str();
   cmd->add_option("--fold", a->fold, "leave out subject K (1..4); 0 = train on all subjects")
       ->capture_default_str();
   cmd->add_option("--subjects", a->subjects,
