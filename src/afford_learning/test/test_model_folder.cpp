@@ -131,6 +131,7 @@ TEST(ModelFolder, RoundTripKeepsModelThresholdsAndRecord) {
   EXPECT_EQ(f.manifest.at("training_subjects"), "3 4 5");
   EXPECT_EQ(f.manifest.at("segmentation"), "synthetic");
   EXPECT_NE(f.manifest.at("options").find("C=0.5 "), std::string::npos) << f.manifest.at("options");
+  EXPECT_NE(f.manifest.at("options").find(" epsilon=0.01 "), std::string::npos) << f.manifest.at("options");
   EXPECT_NE(f.manifest.at("options").find("activity_training=cross-subject+cvfold"), std::string::npos);
   EXPECT_NO_THROW(f.check_fits(synthetic::small_layout()));
   // The model file in the folder is the one save_model writes.

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "afford_dataset/mat_file.hpp"
 #include "afford_inference/engine.hpp"
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/model_folder.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/potentials.hpp"
 #include "verb_registry.hpp"
@@ -44,7 +46,23 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+// The weights of the model folder or file `path` (model_folder.hpp) if it is a full model of
+// this layout; ExitError otherwise.
+std::vector<double> full_model_weights(const std::string& path, int dimension) {
+  learning::MrfModel m;
+  try {
+    m = learning::load_model_folder(path).model;
+  } catch (const std::exception& e) {
+    throw ExitError{2, e.what()};
+  }
+  if (m.options != mrf::ModelOptions::full() || static_cast<int>(m.w.size()) != dimension)
+    throw ExitError{2, path + ": not a full model of this layout (" + m.options.name() + ", " +
+                           std::to_string(m.w.size()) + " weights)"};
+  return m.w;
+}
+
 std::vector<double> load_weights(const std::string& path, int dimension) {
+  if (std::filesystem::is_directory(path)) return full_model_weights(path, dimension);
   std::ifstream in(path);
   if (!in) throw ExitError{2, "cannot open model file " + path};
   {  // a model file written by `afford train` (afford_learning/model_file.hpp)?
@@ -54,18 +72,7 @@ std::vector<double> load_weights(const std::string& path, int dimension) {
     const bool numeric = at != std::string::npos &&
                          (std::isdigit(static_cast<unsigned char>(first[at])) || first[at] == '-' ||
                           first[at] == '+' || first[at] == '.' || first[at] == '#');
-    if (!numeric) {
-      learning::MrfModel m;
-      try {
-        m = learning::load_model(path);
-      } catch (const std::exception& e) {
-        throw ExitError{2, e.what()};
-      }
-      if (m.options != mrf::ModelOptions::full() || static_cast<int>(m.w.size()) != dimension)
-        throw ExitError{2, path + ": not a full model of this layout (" + m.options.name() + ", " +
-                               std::to_string(m.w.size()) + " weights)"};
-      return m.w;
-    }
+    if (!numeric) return full_model_weights(path, dimension);
     in.clear();
     in.seekg(0);
   }
@@ -240,7 +247,7 @@ void add_bench_inference(CLI::App& root) {
       "measured in this run), the worst-case ratio, the same for CPU time (clock(): on a loaded\n"
       "machine the wall time of a short solve is mostly waiting), and whether exact and glpk reach the same\n"
       "score on every video (mismatches are listed).\n"
-      "Weights: --model FILE, a model written by `afford train` (full variant) or a plain text\n"
+      "Weights: --model PATH, a model folder or file written by `afford train` (full variant) or a plain text\n"
       "file with one weight per line (107,020 for the full model on the released features;\n"
       "'#' lines skipped), else random weights: every entry\n"
       "iid N(0, S^2) with S = --weights-scale (edge blocks scaled by --edge-scale). The MAP is\n"
@@ -248,7 +255,7 @@ void add_bench_inference(CLI::App& root) {
       "dominate.");
   cmd->add_option("features", opt->features, "features folder (CAD120.mat inside), .mat file or text-format list")
       ->required();
-  cmd->add_option("--model", opt->model, "model file of `afford train`, or one weight per line");
+  cmd->add_option("--model", opt->model, "model folder or file of `afford train`, or one weight per line");
   cmd->add_option("--engines", opt->engines, "comma-separated engines: exact, glpk, lp, qpbo")
       ->capture_default_str();
   cmd->add_option("--weights-scale", opt->weights_scale, "sd of the random weights")
