@@ -5,6 +5,7 @@
 #include <string>
 
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/model_folder.hpp"
 
 namespace afford::assist {
 
@@ -29,7 +30,8 @@ ActivityScores estimate_activity(const learning::ActivityClassifier& classifier,
 }
 
 learning::ActivityClassifier load_activity_classifier(const std::filesystem::path& model) {
-  auto m = learning::load_model(model);
+  // A model folder (checked against its manifest) or a plain model file: model_folder.hpp.
+  auto m = learning::load_model_folder(model).model;
   if (!m.activity)
     throw learning::ModelError(model.string(), "the model has no high-level activity classifier "
                                                "(train it with held-out videos)");

@@ -4,6 +4,7 @@
 #include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 
 #include "afford_components/segment_messages.hpp"
+#include "afford_learning/model_folder.hpp"
 #include "afford_composition/component.hpp"
 
 AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
@@ -16,11 +17,10 @@ using afford::runtime::QoS;
 
 afford::learning::MrfModel load_labeling_model(const std::filesystem::path& model) {
   if (model.empty())
-    throw afford::learning::ModelError("<model>", "parameter `model` is empty: give a model file written by "
-                                                  "`afford train` or `afford evaluate`");
-  if (!std::filesystem::is_regular_file(model))
-    throw afford::learning::ModelError(model.string(), "no such model file");
-  return afford::learning::load_model(model);
+    throw afford::learning::ModelError("<model>", "parameter `model` is empty: give a model folder written by "
+                                                  "`afford train` (or a model file of `afford evaluate`)");
+  // A folder is checked against its manifest (sizes, checksums, label maps): model_folder.hpp.
+  return afford::learning::load_model_folder(model).model;
 }
 
 std::size_t LabelingCounts::dropped_total() const {

@@ -115,7 +115,7 @@ TEST(LabelingFaults, ConfigureRefusesAMissingUnreadableOrWrongModel) {
     afford_components::load_labeling_model(tmp.path / "missing.model");
     ADD_FAILURE();
   } catch (const learning::ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.model: no such model file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing.model: no such model folder or file"), std::string::npos) << e.what();
   }
   ctx->shutdown("test over");
 }

@@ -146,3 +146,37 @@ TEST(LearningVerbs, TrainAndEvaluateRejectBadSubjectSetsAndActivityTraining) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("unknown activity training 'bogus'"), std::string::npos) << r.out;
 }
+
+// --if-missing reuses a model folder of the same variant and folds without training, and refuses
+// one of other folds or a damaged one instead of silently reusing or overwriting it.
+TEST(LearningVerbs, TrainIfMissingReusesOnlyAMatchingIntactModel) {
+  AFFORD_REQUIRE_CAD120(features, "features/groundtruth/CAD120.mat");
+  TempDir tmp;
+  afford::learning::MrfModel m;
+  m.w.assign(afford::mrf::FeatureMap(m.layout, m.options).dimension(), 0.0);
+  m.w[0] = 1.0;
+  m.segmentation = "groundtruth";
+  m.features_source = features.string();
+  m.training_videos = {"0510175829"};
+  afford::learning::TrainingRecord record;
+  record.training_folds = {1, 2, 3};  // --fold 1 leaves fold 1 out
+  const auto folder = tmp.path / "fold1";
+  afford::learning::save_model_folder(folder, m, record);
+  const auto before = afford::learning::file_fingerprint(folder / afford::learning::kModelFile);
+
+  const std::string train = "train " + features.parent_path().string() + " -o " + folder.string();
+  const auto kept = run(train + " --fold 1 --if-missing");
+  EXPECT_EQ(kept.code, 0) << kept.out;
+  EXPECT_NE(kept.out.find("kept " + folder.string()), std::string::npos) << kept.out;
+  EXPECT_EQ(afford::learning::file_fingerprint(folder / afford::learning::kModelFile), before);
+
+  const auto other = run(train + " --fold 2 --if-missing");
+  EXPECT_EQ(other.code, 2) << other.out;
+  EXPECT_NE(other.out.find("trained on folds 2 3 4, not a full model on folds 1 3 4"), std::string::npos)
+      << other.out;
+
+  std::ofstream(folder / afford::learning::kModelFile, std::ios::app) << "damage\n";
+  const auto damaged = run(train + " --fold 1 --if-missing");
+  EXPECT_EQ(damaged.code, 2) << damaged.out;
+  EXPECT_NE(damaged.out.find("is not a usable model"), std::string::npos) << damaged.out;
+}

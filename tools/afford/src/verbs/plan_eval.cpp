@@ -8,6 +8,7 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
 #include "afford_learning/model_file.hpp"
+#include "afford_learning/model_folder.hpp"
 #include "afford_planning/plan_evaluation.hpp"
 #include "verb_registry.hpp"
 
@@ -69,7 +70,7 @@ void run(const Args& a) {
 
   std::vector<learning::MrfModel> models;
   for (const auto& f : model_files) {
-    models.push_back(learning::load_model(f));
+    models.push_back(learning::load_model_folder(f).model);
     if (!models.back().activity)
       std::cerr << "  note: " << f.string() << " has no activity classifier: no task chosen\n";
   }

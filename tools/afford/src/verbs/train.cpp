@@ -26,6 +26,7 @@ struct Args {
   learning::TrainOptions train;  // its defaults are the options' defaults
   std::string activity_training = learning::to_string(train.activity);
   bool quiet = false;
+  bool if_missing = false;
 };
 
 // The training folds (0..3): --subjects, all but --fold, or all four.
@@ -63,6 +64,31 @@ bool names_plain_file(const fs::path& out) {
   return out.has_extension() || fs::exists(out);
 }
 
+// --if-missing: true when --out already holds a model of the same variant and training folds
+// (reused, nothing trained); a damaged model or one of other settings is an error, never
+// silently reused nor overwritten.
+bool keep_existing(const Args& a, const std::vector<int>& training_folds) {
+  if (!a.if_missing || !fs::exists(a.out)) return false;
+  learning::ModelFolder existing;
+  try {
+    existing = learning::load_model_folder(a.out);
+  } catch (const learning::ModelError& e) {
+    throw cli::ExitError{2, std::string("--if-missing: ") + a.out + " exists but is not a usable model (" +
+                                e.what() + "); remove it or name another --out"};
+  }
+  std::string folds;
+  for (int k : training_folds) folds += (folds.empty() ? "" : " ") + std::to_string(k + 1);
+  const std::string variant = existing.model.options.name();
+  if (existing.has_manifest() && (existing.manifest["training_folds"] != folds || variant != a.variant))
+    throw cli::ExitError{2, "--if-missing: " + a.out + " holds a " + variant + " model trained on folds " +
+                                existing.manifest["training_folds"] + ", not a " + a.variant +
+                                " model on folds " + folds + "; remove it or name another --out"};
+  std::cout << "kept " << a.out << " (" << variant << " model";
+  if (existing.has_manifest()) std::cout << " trained on folds " << folds;
+  std::cout << ", " << existing.model.w.size() << " weights; --if-missing: nothing trained)\n";
+  return true;
+}
+
 void run(const Args& a) {
   const fs::path features(a.features);
   const fs::path folds_dir = a.folds.empty() ? evaluation::default_folds_folder(features) : fs::path(a.folds);
@@ -81,6 +107,7 @@ void run(const Args& a) {
     throw cli::ExitError{2, std::string("--activity-training: ") + e.what()};
   }
   const auto training_folds = training_folds_of(a);
+  if (keep_existing(a, training_folds)) return;
   if (options.activity != learning::ActivityTraining::cvfold && training_folds.size() < 2)
     throw cli::ExitError{2, "--activity-training " + a.activity_training + " needs at least 2 subjects"};
   options.log = &std::cerr;
@@ -152,6 +179,9 @@ void add_train(CLI::App& root) {
   cmd->add_option("--cache", a->train.ssvm.cache_size, "SSVM constraint cache per video (0 = plain 1-slack)")
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", a->quiet, "no per-iteration progress");
+  cmd->add_flag("--if-missing", a->if_missing,
+                "reuse --out when it already holds a model of the same variant and training folds "
+                "(checked: a damaged model or other settings is an error); train only when it is absent");
   cmd->callback([a] { run(*a); });
 }
 
