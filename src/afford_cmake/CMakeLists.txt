@@ -5,6 +5,7 @@ install(FILES
   cmake/afford_cmakeConfig.cmake
   cmake/afford_package.cmake
   cmake/afford_interfaces.cmake
+  cmake/afford_append_include.cmake
   cmake/afford_package_config.cmake.in
   DESTINATION share/afford_cmake/cmake)
 install(DIRECTORY include/ DESTINATION include)

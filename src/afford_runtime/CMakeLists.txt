@@ -8,7 +8,7 @@ find_package(Threads REQUIRED)
 afford_library(afford_runtime
   SOURCES
     src/names.cpp src/qos.cpp src/logger.cpp src/safe_type.cpp src/parameter.cpp
-    src/parameter_yaml.cpp src/context.cpp src/graph.cpp src/pubsub.cpp src/timer.cpp
+    src/parameter_yaml.cpp src/context.cpp src/graph.cpp src/publisher.cpp src/subscription.cpp src/timer.cpp
     src/executor.cpp src/dispatch.cpp src/service.cpp src/node.cpp src/parameter_services.cpp src/discovery.cpp src/idl_codec.cpp
     src/tools.cpp
   LIBRARIES fastrtps fastcdr rcl_interfaces::rcl_interfaces rmw_dds_common::rmw_dds_common
@@ -31,6 +31,8 @@ afford_add_gtest(test_runtime_pubsub SOURCES test/test_pubsub.cpp LIBRARIES ${_t
 afford_add_gtest(test_runtime_services SOURCES test/test_services.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 afford_add_gtest(test_runtime_executor SOURCES test/test_executor.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 afford_add_gtest(test_runtime_in_place SOURCES test/test_in_place.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
+afford_add_gtest(test_runtime_registration SOURCES test/test_registration.cpp LIBRARIES ${_test_libs}
+  TIMEOUT 60)
 afford_add_gtest(test_runtime_malformed SOURCES test/test_malformed.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 
 afford_add_gtest(test_runtime_tools SOURCES test/test_tools.cpp LIBRARIES ${_test_libs} TIMEOUT 60

@@ -2,14 +2,11 @@
 // each message while Active. Also registers
 // afford_composition::Throwing, whose constructor throws (the container must survive it).
 #include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
 
 #include <stdexcept>
 
 #include "afford_composition/component.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
 
 namespace afford_composition {
 
@@ -22,11 +19,11 @@ class Listener : public afford::lifecycle::LifecycleNode {
       : LifecycleNode(std::move(ctx), "listener", o) {
     sub_ = create_subscription<std_msgs::msg::String>(
         "chatter", afford::runtime::QoS(10),
-        std::function<void(const std_msgs::msg::String&)>([this](const std_msgs::msg::String& m) {
+        [this](const std_msgs::msg::String& m) {
           // Messages count only while Active (a subscription has no lifecycle of its own).
           if (get_current_state().id == afford::lifecycle::state::kActive)
             get_logger().info("I heard: [" + m.data() + "]");
-        }));
+        });
   }
 
  private:

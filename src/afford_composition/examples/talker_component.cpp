@@ -1,12 +1,9 @@
 // Example component: publishes std_msgs/String "hello N" on `chatter` every `period_ms`
 // (parameter, default 100) while Active. A lifecycle node, so a lifecycle manager can bring it up.
 #include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
 
 #include "afford_composition/component.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
 
 namespace afford_composition {
 

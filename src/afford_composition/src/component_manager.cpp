@@ -1,11 +1,8 @@
 #include "afford_composition/component_manager.hpp"
 
 #include <composition_interfaces/srv/ListNodes.h>
-#include <composition_interfaces/srv/ListNodesPubSubTypes.h>
 #include <composition_interfaces/srv/LoadNode.h>
-#include <composition_interfaces/srv/LoadNodePubSubTypes.h>
 #include <composition_interfaces/srv/UnloadNode.h>
-#include <composition_interfaces/srv/UnloadNodePubSubTypes.h>
 #include <dlfcn.h>
 
 #include <stdexcept>
@@ -13,10 +10,6 @@
 #include "afford_composition/component.hpp"
 #include "afford_composition/component_index.hpp"
 #include "afford_runtime/ros_types.hpp"
-
-AFFORD_RUNTIME_SERVICE(composition_interfaces, LoadNode)
-AFFORD_RUNTIME_SERVICE(composition_interfaces, UnloadNode)
-AFFORD_RUNTIME_SERVICE(composition_interfaces, ListNodes)
 
 namespace afford::composition {
 

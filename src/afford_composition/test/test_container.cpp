@@ -3,14 +3,10 @@
 // their lifecycle services and see messages flow, unload one, and survive a component whose
 // constructor throws and a class that is not in the index.
 #include <composition_interfaces/srv/ListNodes.h>
-#include <composition_interfaces/srv/ListNodesPubSubTypes.h>
 #include <composition_interfaces/srv/LoadNode.h>
-#include <composition_interfaces/srv/LoadNodePubSubTypes.h>
 #include <composition_interfaces/srv/UnloadNode.h>
-#include <composition_interfaces/srv/UnloadNodePubSubTypes.h>
 #include <gtest/gtest.h>
 #include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -22,11 +18,6 @@
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "afford_lifecycle/state_machine.hpp"
 #include "afford_runtime/ros_types.hpp"
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
-AFFORD_RUNTIME_SERVICE(composition_interfaces, LoadNode)
-AFFORD_RUNTIME_SERVICE(composition_interfaces, UnloadNode)
-AFFORD_RUNTIME_SERVICE(composition_interfaces, ListNodes)
 
 using namespace std::chrono_literals;
 using namespace afford;
@@ -125,7 +116,7 @@ TEST_P(ContainerTest, LoadListUnloadTwoComponentsAndSurviveAThrowingOne) {
   so.on_listener_thread = true;
   auto sub = caller->create_subscription<std_msgs::msg::String>(
       ns + "/words", runtime::QoS(10),
-      std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) { ++got; }), so);
+      [&](const std_msgs::msg::String&) { ++got; }, so);
   auto change = [&](const std::string& node, uint8_t id) {
     auto c = caller->create_client<lifecycle_msgs::srv::ChangeState>(node + "/change_state");
     EXPECT_TRUE(c->wait_for_service(5s));

@@ -31,7 +31,7 @@ Bond::Bond(runtime::Node& node, const std::string& topic, const std::string& id,
   so.on_listener_thread = true;
   auto sub = node.create_subscription<bond::msg::Status>(
       topic, runtime::QoS(10),
-      std::function<void(const bond::msg::Status&)>([this](const bond::msg::Status& s) { on_status(s); }),
+      [this](const bond::msg::Status& s) { on_status(s); },
       so);
   publish_ = [this, p = pub.get()](bool active) {
     bond::msg::Status s;

@@ -2,7 +2,6 @@
 // rclcpp_lifecycle's do, transition_event reports every step, lifecycle publishers send only
 // while Active, and a throwing callback ends in ErrorProcessing with its cause.
 #include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
 
 #include <atomic>
 #include <set>
@@ -11,8 +10,6 @@
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "test_support.hpp"
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
 
 using namespace afford::lifecycle;
 using namespace afford::lifecycle::testing;
@@ -121,11 +118,10 @@ TEST_F(Fixture, TransitionEventReportsEveryStep) {
   std::vector<lifecycle_msgs::msg::TransitionEvent> events;
   auto sub = caller->create_subscription<lifecycle_msgs::msg::TransitionEvent>(
       "/" + name + "/transition_event", afford::runtime::QoS(10),
-      std::function<void(const lifecycle_msgs::msg::TransitionEvent&)>(
-          [&](const lifecycle_msgs::msg::TransitionEvent& e) {
-            std::lock_guard<std::mutex> lock(m);
-            events.push_back(e);
-          }),
+      [&](const lifecycle_msgs::msg::TransitionEvent& e) {
+        std::lock_guard<std::mutex> lock(m);
+        events.push_back(e);
+      },
       [] { afford::runtime::SubscriptionOptions o; o.on_listener_thread = true; return o; }());
   ASSERT_TRUE(wait_until([&] { return sub->publisher_count() > 0; }));
   EXPECT_TRUE(change(transition::kConfigure));
@@ -143,7 +139,7 @@ TEST_F(Fixture, LifecyclePublisherSendsOnlyWhileActive) {
   std::atomic<int> got{0};
   auto sub = caller->create_subscription<std_msgs::msg::String>(
       "/" + name + "/chatter", afford::runtime::QoS(10),
-      std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) { ++got; }),
+      [&](const std_msgs::msg::String&) { ++got; },
       [] { afford::runtime::SubscriptionOptions o; o.on_listener_thread = true; return o; }());
   ASSERT_EQ(node->configure().id, state::kInactive);
   ASSERT_TRUE(wait_until([&] { return sub->publisher_count() > 0; }));

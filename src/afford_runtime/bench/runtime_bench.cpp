@@ -42,9 +42,6 @@
 #include "afford_runtime/node.hpp"
 #include "../src/dds_qos.hpp"
 
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
-
 namespace afford::runtime::bench {
 namespace dds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
@@ -124,11 +121,11 @@ struct PlainEcho : dds::DataReaderListener {
     auto s_out = node->create_publisher<String>(topic("fw", "small", "pong", parent), kQoS);
     auto s_in = node->create_subscription<String>(
         topic("fw", "small", "ping", parent), kQoS,
-        std::function<void(const String&)>([&](const String& m) { s_out->publish(m); }));
+        [&](const String& m) { s_out->publish(m); });
     auto i_out = node->create_publisher<Image>(topic("fw", "image", "pong", parent), kQoS);
     auto i_in = node->create_subscription<Image>(
         topic("fw", "image", "ping", parent), kQoS,
-        std::function<void(const Image&)>([&](const Image& m) { i_out->publish(m); }));
+        [&](const Image& m) { i_out->publish(m); });
 
     // The same echo with callbacks on the DDS listener thread (no executor hop).
     SubscriptionOptions direct;
@@ -136,11 +133,11 @@ struct PlainEcho : dds::DataReaderListener {
     auto ls_out = node->create_publisher<String>(topic("fwl", "small", "pong", parent), kQoS);
     auto ls_in = node->create_subscription<String>(
         topic("fwl", "small", "ping", parent), kQoS,
-        std::function<void(const String&)>([&](const String& m) { ls_out->publish(m); }), direct);
+        [&](const String& m) { ls_out->publish(m); }, direct);
     auto li_out = node->create_publisher<Image>(topic("fwl", "image", "pong", parent), kQoS);
     auto li_in = node->create_subscription<Image>(
         topic("fwl", "image", "ping", parent), kQoS,
-        std::function<void(const Image&)>([&](const Image& m) { li_out->publish(m); }), direct);
+        [&](const Image& m) { li_out->publish(m); }, direct);
 
     Plain plain(domain);
     PlainEcho<String> se;
@@ -299,7 +296,7 @@ struct FrameworkPath {
     so.on_listener_thread = listener_thread;
     pub = node.create_publisher<T>(topic(layer, kind, "ping", parent), kQoS);
     sub = node.create_subscription<T>(topic(layer, kind, "pong", parent), kQoS,
-                                      std::function<void(const T&)>([this](const T&) { echoes.hit(); }), so);
+                                      [this](const T&) { echoes.hit(); }, so);
   }
   bool matched() const { return pub->subscription_count() > 0 && sub->publisher_count() > 0; }
 };

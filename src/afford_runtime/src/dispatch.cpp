@@ -9,13 +9,11 @@ namespace afford::runtime::detail {
 
 namespace {
 thread_local bool t_in_callback = false;
-thread_local const void* t_listener = nullptr;
 }  // namespace
 
 bool in_callback() { return t_in_callback; }
 CallbackScope::CallbackScope() : previous_(t_in_callback) { t_in_callback = true; }
 CallbackScope::~CallbackScope() { t_in_callback = previous_; }
-const void*& listener_in_progress() { return t_listener; }
 
 bool DispatchGate::claim() {
   int b = busy_.load();

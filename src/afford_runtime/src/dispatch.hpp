@@ -1,7 +1,8 @@
-// In-place delivery: a spinning executor lets the middleware thread that received a sample run
-// the subscription's callback itself when the executor has a free callback slot and the
-// callback group is free, instead of handing the sample over to an executor thread (a thread
-// wake-up per message, which cost 30-50% of plain Fast DDS's latency for small messages).
+// The executor's callback slots, which in-place delivery borrows: a spinning executor lets the
+// middleware thread that received a sample run the subscription's callback itself when the
+// executor has a free callback slot and the callback group is free, instead of handing the
+// sample over to an executor thread (a thread wake-up per message, which cost 30-50% of plain
+// Fast DDS's latency for small messages). The delivery itself is in subscription.cpp.
 //
 // The executor's guarantees stay: at most `slots` callbacks of the executor run at once, counting
 // those run in place (so a single-threaded executor still runs one callback at a time), and a
@@ -64,10 +65,5 @@ class CallbackScope {
  private:
   bool previous_;
 };
-
-// The subscription listener whose on_data_available this thread is in (nullptr otherwise):
-// a subscription destroyed there (its callback dropped the last reference) must not delete its
-// DataReader from inside that reader's own listener.
-const void*& listener_in_progress();
 
 }  // namespace afford::runtime::detail

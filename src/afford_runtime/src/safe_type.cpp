@@ -98,6 +98,12 @@ std::unique_ptr<dds::TopicDataType> make_safe_type(std::unique_ptr<dds::TopicDat
   return std::make_unique<SafeType>(std::move(inner));
 }
 
+TypeInfo make_type_info(const char* package, const char* subfolder, const char* name,
+                        PubSubTypeFactory make) {
+  const std::string pkg(package), sub(subfolder), n(name);
+  return TypeInfo{pkg + "::" + sub + "::dds_::" + n + "_", pkg + "/" + sub + "/" + n, make};
+}
+
 namespace detail {
 uint64_t deserialize_failures_on_this_thread() { return t_failures; }
 const std::string& last_deserialize_error_on_this_thread() { return t_last_error; }

@@ -59,13 +59,13 @@ TEST(InPlace, SingleThreadedExecutorNeverOverlapsCallbacks) {
   std::mutex threads_mutex;
   std::set<std::thread::id> threads;
   auto sub = node->create_subscription<std_msgs::msg::String>(
-      topic, QoS(100), std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) {
+      topic, QoS(100), [&](const std_msgs::msg::String&) {
         {
           std::lock_guard<std::mutex> lock(threads_mutex);
           threads.insert(std::this_thread::get_id());
         }
         o.body(200us);
-      }),
+      },
       other_group);
   // The timer keeps the executor's one slot busy now and then (not always: a saturated
   // executor rightly leaves no slot for in-place delivery).
@@ -101,7 +101,7 @@ TEST(InPlace, MutuallyExclusiveGroupHoldsAcrossThreads) {
   Overlap o;
   auto sub = node->create_subscription<std_msgs::msg::String>(
       topic, QoS(100),
-      std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) { o.body(300us); }),
+      [&](const std_msgs::msg::String&) { o.body(300us); },
       in_group);
   auto t1 = node->create_wall_timer(1ms, [&] { o.body(300us); }, group);
   auto t2 = node->create_wall_timer(1ms, [&] { o.body(300us); }, group);
@@ -127,10 +127,10 @@ TEST(InPlace, SubscriptionMayDropItselfFromItsCallback) {
   std::shared_ptr<Subscription<std_msgs::msg::String>> sub;
   std::atomic<int> got{0};
   sub = node->create_subscription<std_msgs::msg::String>(
-      topic, QoS(100), std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) {
+      topic, QoS(100), [&](const std_msgs::msg::String&) {
         ++got;
         sub.reset();  // the last reference: the subscription dies once this callback returns
-      }));
+      });
   SingleThreadedExecutor exec(ctx);
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1; }));
@@ -153,11 +153,11 @@ TEST(InPlace, SpinReturnsOnlyAfterInPlaceCallbacksFinish) {
   auto node = std::make_shared<Node>(ctx, "slow_listener");
   std::atomic<bool> started{false}, finished{false};
   auto sub = node->create_subscription<std_msgs::msg::String>(
-      topic, QoS(100), std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) {
+      topic, QoS(100), [&](const std_msgs::msg::String&) {
         started = true;
         std::this_thread::sleep_for(300ms);
         finished = true;
-      }));
+      });
   SingleThreadedExecutor exec(ctx);
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1 && sub->publisher_count() == 1; }));

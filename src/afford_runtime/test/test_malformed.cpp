@@ -11,11 +11,8 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <sensor_msgs/msg/Image.h>
-#include <sensor_msgs/msg/ImagePubSubTypes.h>
 
 #include "test_support.hpp"
-
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
@@ -99,8 +96,7 @@ TEST(Malformed, StringSamplesAreDroppedCountedAndTheNodeKeepsWorking) {
   auto node = std::make_shared<Node>(ctx, "victim");
   std::atomic<int> good{0};
   auto sub = node->create_subscription<std_msgs::msg::String>(
-      unique_topic(), QoS(50), std::function<void(const std_msgs::msg::String&)>(
-                                   [&](const std_msgs::msg::String& s) { good += s.data() == "hi"; }));
+      unique_topic(), QoS(50), [&](const std_msgs::msg::String& s) { good += s.data() == "hi"; });
   RawWriter raw("rt" + unique_topic(), "std_msgs::msg::dds_::String_");
   ASSERT_TRUE(wait_until([&] { return sub->publisher_count() == 1 && raw.matched(); }));
 
@@ -131,8 +127,7 @@ TEST(Malformed, OversizedSequenceLengthInAnImageIsDropped) {
   auto node = std::make_shared<Node>(ctx, "image_victim");
   std::atomic<int> good{0};
   auto sub = node->create_subscription<sensor_msgs::msg::Image>(
-      unique_topic(), QoS(10), std::function<void(const sensor_msgs::msg::Image&)>(
-                                   [&](const sensor_msgs::msg::Image& m) { good += m.width() == 2; }));
+      unique_topic(), QoS(10), [&](const sensor_msgs::msg::Image& m) { good += m.width() == 2; });
   RawWriter raw("rt" + unique_topic(), "sensor_msgs::msg::dds_::Image_");
   ASSERT_TRUE(wait_until([&] { return sub->publisher_count() == 1 && raw.matched(); }));
   // Header{stamp{sec,nanosec}, frame_id ""} height width encoding "" is_bigendian step data[]

@@ -65,8 +65,7 @@ TEST(Names, CommandLineRemapMovesARealTopic) {
   auto listener = std::make_shared<Node>(ctx, "listener");
   std::atomic<int> got{0};
   auto sub = listener->create_subscription<std_msgs::msg::String>(
-      unique_topic("remapped"), QoS(), std::function<void(const std_msgs::msg::String&)>(
-                                           [&](const std_msgs::msg::String&) { ++got; }));
+      unique_topic("remapped"), QoS(), [&](const std_msgs::msg::String&) { ++got; });
   Executor exec(ctx);
   exec.add_node(listener);
   ASSERT_TRUE(wait_until([&] { return pub->subscription_count() > 0; }));

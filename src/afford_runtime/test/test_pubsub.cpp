@@ -4,11 +4,8 @@
 #include <algorithm>
 
 #include <sensor_msgs/msg/Image.h>
-#include <sensor_msgs/msg/ImagePubSubTypes.h>
 
 #include "test_support.hpp"
-
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
@@ -32,10 +29,10 @@ TEST_P(PubSub, ProfileDeliversBetweenTwoParticipants) {
   std::mutex m;
   std::vector<std::string> got;
   auto sub = listener->create_subscription<String>(
-      unique_topic(), qos, std::function<void(const String&)>([&](const String& s) {
+      unique_topic(), qos, [&](const String& s) {
         std::lock_guard<std::mutex> lock(m);
         got.push_back(s.data());
-      }));
+      });
   auto pub = talker->create_publisher<String>(unique_topic(), qos);
   ASSERT_TRUE(wait_until([&] { return pub->subscription_count() == 1 && sub->publisher_count() == 1; }));
   Executor exec(ctx_b);
@@ -96,7 +93,7 @@ TEST(QoSEvents, IncompatibleQoSIsReportedOnBothSides) {
   // A best-effort writer cannot serve a reliable reader.
   auto pub = node->create_publisher<String>(unique_topic(), QoS().best_effort(), po);
   auto sub = node->create_subscription<String>(
-      unique_topic(), QoS().reliable(), std::function<void(const String&)>([](const String&) {}), so);
+      unique_topic(), QoS().reliable(), [](const String&) {}, so);
   ASSERT_TRUE(wait_until([&] { return offered > 0 && requested > 0; }));
   std::lock_guard<std::mutex> lock(m);
   EXPECT_EQ(policy, "RELIABILITY");
@@ -118,7 +115,7 @@ TEST(QoSEvents, DeadlineMissedIsReported) {
   const QoS qos = QoS().set_deadline(std::chrono::milliseconds(50));
   auto pub = node->create_publisher<String>(unique_topic(), qos, po);
   auto sub = node->create_subscription<String>(
-      unique_topic(), qos, std::function<void(const String&)>([](const String&) {}), so);
+      unique_topic(), qos, [](const String&) {}, so);
   ASSERT_TRUE(wait_until([&] { return pub->subscription_count() == 1; }));
   pub->publish(text("once"));  // then silence: the 50 ms deadline passes
   EXPECT_TRUE(wait_until([&] { return missed_sub > 0 && missed_pub > 0; }, 2000ms));
@@ -134,9 +131,9 @@ TEST(QoSEvents, TransientLocalReachesALateJoiner) {
   auto ctx2 = make_context(kDomain);
   auto late = std::make_shared<Node>(ctx2, "late");
   auto sub = late->create_subscription<String>(
-      unique_topic(), qos, std::function<void(const String&)>([&](const String& s) {
+      unique_topic(), qos, [&](const String& s) {
         if (s.data() == "latched") ++got;
-      }));
+      });
   Executor exec(ctx2);
   exec.add_node(late);
   EXPECT_TRUE(exec.spin_until([&] { return got > 0; }, 3s));
@@ -156,8 +153,7 @@ TEST(LargeMessages, RgbdSizedImageArrivesIntact) {
   for (size_t i = 0; i < img.data().size(); ++i) img.data()[i] = static_cast<uint8_t>(i * 31);
   std::atomic<bool> same{false};
   auto sub = b->create_subscription<sensor_msgs::msg::Image>(
-      unique_topic(), QoS(2), std::function<void(const sensor_msgs::msg::Image&)>(
-                                  [&](const sensor_msgs::msg::Image& m) { same = m.data() == img.data(); }));
+      unique_topic(), QoS(2), [&](const sensor_msgs::msg::Image& m) { same = m.data() == img.data(); });
   auto pub = a->create_publisher<sensor_msgs::msg::Image>(unique_topic(), QoS(2));
   ASSERT_TRUE(wait_until([&] { return pub->subscription_count() == 1; }));
   ASSERT_TRUE(pub->publish(img));
@@ -180,7 +176,7 @@ TEST(QoSOverrides, ParameterOverridesThePublisherReliability) {
   // then reports incompatibility, which proves the override took effect.
   auto pub = node->create_publisher<String>(topic, QoS().reliable());
   auto sub = node->create_subscription<String>(
-      topic, QoS().reliable(), std::function<void(const String&)>([](const String&) {}), so);
+      topic, QoS().reliable(), [](const String&) {}, so);
   EXPECT_TRUE(wait_until([&] { return incompatible > 0; }));
   EXPECT_EQ(node->get_parameter("qos_overrides." + topic + ".publisher.reliability"),
             ParameterValue(std::string("best_effort")));

@@ -11,16 +11,11 @@
 #include <thread>
 
 #include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
 #include <std_srvs/srv/Trigger.h>
-#include <std_srvs/srv/TriggerPubSubTypes.h>
 
 #include "afford_runtime/executor.hpp"
 #include "afford_runtime/node.hpp"
 #include "test_watchdog.hpp"
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
-AFFORD_RUNTIME_SERVICE(std_srvs, Trigger)
 
 namespace afford::runtime::testing {
 

@@ -5,15 +5,10 @@
 #include <optional>
 
 #include <sensor_msgs/msg/CameraInfo.h>
-#include <sensor_msgs/msg/CameraInfoPubSubTypes.h>
 #include <sensor_msgs/msg/Image.h>
-#include <sensor_msgs/msg/ImagePubSubTypes.h>
 
 #include "afford_runtime/tools.hpp"
 #include "test_support.hpp"
-
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
@@ -41,7 +36,7 @@ struct Target {
     node->declare_parameter<std::string>("camera.frame", "cam");
     pub = node->create_publisher<std_msgs::msg::String>("~/out", QoS());
     sub = node->create_subscription<std_msgs::msg::String>(
-        "~/in", QoS(), std::function<void(const std_msgs::msg::String&)>([this](const std_msgs::msg::String&) { ++received; }));
+        "~/in", QoS(), [this](const std_msgs::msg::String&) { ++received; });
     srv = node->create_service<std_srvs::srv::Trigger>(
         "~/reset", [](const std_srvs::srv::Trigger::Request&, std_srvs::srv::Trigger::Response& r) {
           r.success(true);
@@ -127,10 +122,10 @@ TEST(Tools, AnyInterfaceTypeEchoPublishAndCall) {
   std::mutex m;
   std::optional<sensor_msgs::msg::CameraInfo> info;
   auto info_sub = t.node->create_subscription<sensor_msgs::msg::CameraInfo>(
-      "~/camera_info", QoS(), std::function<void(const sensor_msgs::msg::CameraInfo&)>([&](const sensor_msgs::msg::CameraInfo& c) {
+      "~/camera_info", QoS(), [&](const sensor_msgs::msg::CameraInfo& c) {
         std::lock_guard<std::mutex> lock(m);
         info = c;
-      }));
+      });
   auto image_pub = t.node->create_publisher<sensor_msgs::msg::Image>("~/image", QoS());
   sensor_msgs::msg::Image img;
   img.width(4);

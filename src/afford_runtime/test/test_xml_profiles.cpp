@@ -26,7 +26,7 @@ TEST(XmlProfiles, LocalhostAndNetworkProfilesLoadAndDeliver) {
   rq.fastdds_profile = "afford_reliable_reader";
   std::atomic<int> got{0};
   auto sub = node->create_subscription<std_msgs::msg::String>(
-      unique_topic(), rq, std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) { ++got; }));
+      unique_topic(), rq, [&](const std_msgs::msg::String&) { ++got; });
   auto pub = node->create_publisher<std_msgs::msg::String>(unique_topic(), wq);
   ASSERT_TRUE(wait_until([&] { return pub->subscription_count() == 1; }));
   pub->publish(text("over xml"));

@@ -13,9 +13,7 @@
 #include <dds/dds.h>
 
 #include <std_msgs/msg/Header.h>
-#include <std_msgs/msg/HeaderPubSubTypes.h>
 #include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
 
 #include "afford_runtime/executor.hpp"
 #include "afford_runtime/node.hpp"
@@ -25,9 +23,6 @@ extern "C" {
 #include "cyclone/std_msgs/msg/Header.h"
 #include "cyclone/std_msgs/msg/String.h"
 }
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Header)
 
 using namespace std::chrono_literals;
 using namespace afford::runtime;
@@ -103,11 +98,11 @@ TEST(CycloneInterop, StringBothWays) {
   std::string received;
   std::mutex m;
   auto sub = node->create_subscription<std_msgs::msg::String>(
-      from_cyc, QoS(), std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String& s) {
+      from_cyc, QoS(), [&](const std_msgs::msg::String& s) {
         std::lock_guard<std::mutex> lock(m);
         received = s.data();
         ++got;
-      }));
+      });
 
   ASSERT_TRUE(wait_until([&] { return pub->subscription_count() == 1; }))
       << "the Cyclone reader never matched our writer (discovery across vendors failed)";
@@ -167,9 +162,9 @@ TEST(CycloneInterop, NestedHeaderFromCycloneArrivesIntact) {
   dds_delete_qos(q);
   std::atomic<bool> ok{false};
   auto sub = node->create_subscription<std_msgs::msg::Header>(
-      name, QoS(), std::function<void(const std_msgs::msg::Header&)>([&](const std_msgs::msg::Header& h) {
+      name, QoS(), [&](const std_msgs::msg::Header& h) {
         ok = h.stamp().sec() == 1700000000 && h.stamp().nanosec() == 123u && h.frame_id() == "camera_link";
-      }));
+      });
   ASSERT_TRUE(wait_until([&] {
     dds_publication_matched_status_t st;
     dds_get_publication_matched_status(writer, &st);

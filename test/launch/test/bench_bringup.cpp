@@ -107,17 +107,16 @@ int main(int argc, char** argv) {
   for (const auto& n : names) {
     subs.push_back(node->create_subscription<lifecycle_msgs::msg::TransitionEvent>(
         "/" + n + "/transition_event", afford::runtime::QoS(10),
-        std::function<void(const lifecycle_msgs::msg::TransitionEvent&)>(
-            [&, n](const lifecycle_msgs::msg::TransitionEvent& e) {
-              using afford::lifecycle::state::kActive;
-              using afford::lifecycle::state::kInactive;
-              const auto goal = e.goal_state().id();
-              if (goal != kInactive && goal != kActive) return;
-              std::lock_guard<std::mutex> lock(m);
-              if (!timeline) return;
-              timeline->mark(n + (goal == kActive ? " active" : " configured"), t0);
-              if (goal == kActive) active_at.emplace(n, Clock::now());
-            }),
+        [&, n](const lifecycle_msgs::msg::TransitionEvent& e) {
+          using afford::lifecycle::state::kActive;
+          using afford::lifecycle::state::kInactive;
+          const auto goal = e.goal_state().id();
+          if (goal != kInactive && goal != kActive) return;
+          std::lock_guard<std::mutex> lock(m);
+          if (!timeline) return;
+          timeline->mark(n + (goal == kActive ? " active" : " configured"), t0);
+          if (goal == kActive) active_at.emplace(n, Clock::now());
+        },
         so));
   }
 

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <std_msgs/msg/String.h>
-#include <std_msgs/msg/StringPubSubTypes.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,8 +19,6 @@
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "afford_lifecycle/state_machine.hpp"
 #include "afford_runtime/node.hpp"
-
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
@@ -58,17 +55,16 @@ TEST(Launch, TalkerListenerComeUpInOrderTalkAndStopCleanlyOnSigint) {
   for (const std::string n : {"talker", "listener"}) {
     subs.push_back(node->create_subscription<lifecycle_msgs::msg::TransitionEvent>(
         "/" + n + "/transition_event", afford::runtime::QoS(10),
-        std::function<void(const lifecycle_msgs::msg::TransitionEvent&)>(
-            [&, n](const lifecycle_msgs::msg::TransitionEvent& e) {
-              if (e.goal_state().id() != afford::lifecycle::state::kActive) return;
-              std::lock_guard<std::mutex> lock(m);
-              active_at.emplace(n, Clock::now());
-            }),
+        [&, n](const lifecycle_msgs::msg::TransitionEvent& e) {
+          if (e.goal_state().id() != afford::lifecycle::state::kActive) return;
+          std::lock_guard<std::mutex> lock(m);
+          active_at.emplace(n, Clock::now());
+        },
         so));
   }
   subs.push_back(node->create_subscription<std_msgs::msg::String>(
       "/words", afford::runtime::QoS(10),
-      std::function<void(const std_msgs::msg::String&)>([&](const std_msgs::msg::String&) { ++words; }), so));
+      [&](const std_msgs::msg::String&) { ++words; }, so));
 
   const std::string log = "/tmp/afford_launch_test_" + std::to_string(getpid()) + ".log";
   const pid_t launcher = fork();

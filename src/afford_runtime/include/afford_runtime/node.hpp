@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "afford_runtime/client.hpp"
@@ -61,27 +62,21 @@ class Node : public std::enable_shared_from_this<Node> {
     return p;
   }
 
-  template <class T>
-  std::shared_ptr<Subscription<T>> create_subscription(
-      const std::string& topic, const QoS& qos, typename Subscription<T>::Callback cb,
-      SubscriptionOptions options = {}) {
+  // `callback`: any callable taking (const T&) or (const T&, const MessageInfo&), such as a
+  // plain lambda.
+  template <class T, class F>
+  std::shared_ptr<Subscription<T>> create_subscription(const std::string& topic, const QoS& qos,
+                                                       F&& callback,
+                                                       SubscriptionOptions options = {}) {
     const std::string fq = resolve_name(topic);
     auto group = options.callback_group ? options.callback_group : default_group_;
-    auto s = std::make_shared<Subscription<T>>(ctx_, fq, qos_with_overrides(fq, "subscription", qos),
-                                               std::move(cb), std::move(options), group);
+    auto s = std::make_shared<Subscription<T>>(
+        ctx_, fq, qos_with_overrides(fq, "subscription", qos),
+        detail::subscription_callback<T>(std::forward<F>(callback)), std::move(options), group);
     s->attach();
     add_waitable(s);
     on_entity_created(s->gid(), false);
     return s;
-  }
-  // Convenience: a callback that takes only the message.
-  template <class T>
-  std::shared_ptr<Subscription<T>> create_subscription(const std::string& topic, const QoS& qos,
-                                                       std::function<void(const T&)> cb,
-                                                       SubscriptionOptions options = {}) {
-    return create_subscription<T>(
-        topic, qos, typename Subscription<T>::Callback([cb](const T& m, const MessageInfo&) { cb(m); }),
-        std::move(options));
   }
 
   std::shared_ptr<Timer> create_wall_timer(std::chrono::nanoseconds period,

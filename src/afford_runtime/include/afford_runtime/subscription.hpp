@@ -1,5 +1,10 @@
-// Subscription<T>: a DataReader whose samples the executor hands to a callback. Malformed
-// samples are dropped and counted per subscription (dropped_count()), never delivered.
+// Subscription<T>: a DataReader whose samples reach a callback. Malformed samples are dropped
+// and counted per subscription (dropped_count()), never delivered.
+//
+// As rclcpp's SubscriptionBase, the base class does all of the delivery (on the listener
+// thread, in place on the Fast DDS thread, or through the executor: subscription.cpp) through
+// a type-erased pair that the typed class implements: create_message() makes an empty T,
+// dispatch() hands a taken one to the callback.
 #pragma once
 
 #include <atomic>
@@ -7,6 +12,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "afford_runtime/publisher.hpp"
 #include "afford_runtime/waitable.hpp"
@@ -50,28 +57,35 @@ class SubscriptionBase : public Waitable {
   // Starts delivery; Node::create_subscription calls it once the object is fully built.
   void attach();
 
- protected:
-  // Stops listener-thread delivery; derived classes call it first thing in their destructor.
-  void detach();
-  friend struct SubscriptionImplAccess;
-  // Takes every sample there is and calls back in place (listener-thread delivery, and the
-  // executor's in-place delivery, which holds a reference for the duration: see pubsub.cpp).
-  void drain() { deliver_in_place(); }
-  virtual void deliver_in_place() = 0;
+  // The executor's path: takes one sample and returns the job that dispatches it.
+  std::function<void()> take_work() final;
 
-  // Takes the next valid sample into `data` (a T); false when none is left.
-  // `only_if_notified`: skip the DDS take when no data arrived since the last empty take.
+  // The type-erased pair (rclcpp's create_message / handle_message): an empty message of the
+  // subscription's type, and the callback for a message taken into one.
+  virtual std::shared_ptr<void> create_message() const = 0;
+  virtual void dispatch(const std::shared_ptr<void>& message, const MessageInfo& info) = 0;
+
+ protected:
+  // Stops listener-thread delivery; derived classes call it first thing in their destructor
+  // (a listener must not dispatch into a half-destroyed object).
+  void detach();
+  // Takes the next valid sample into `data` (a message of create_message()'s type); false when
+  // none is left. `only_if_notified`: skip the DDS take when no data arrived since the last
+  // empty take.
   bool take_raw(void* data, MessageInfo* info, bool only_if_notified = true);
 
  private:
   struct Impl;
+  // Takes every sample there is and dispatches each on this thread.
+  void drain();
+
   std::unique_ptr<Impl> impl_;
   std::string topic_;
   std::atomic<uint64_t> dropped_{0};
 };
 
 template <class T>
-class Subscription : public SubscriptionBase {
+class Subscription final : public SubscriptionBase {
  public:
   using Callback = std::function<void(const T&, const MessageInfo&)>;
   Subscription(std::shared_ptr<Context> ctx, const std::string& fq_topic, const QoS& qos,
@@ -81,21 +95,9 @@ class Subscription : public SubscriptionBase {
         cb_(std::move(cb)) {}
   ~Subscription() override { detach(); }
 
-  std::function<void()> take_work() override {
-    auto msg = std::make_shared<T>();
-    auto info = std::make_shared<MessageInfo>();
-    if (!take_raw(msg.get(), info.get())) return {};
-    auto self = std::static_pointer_cast<Subscription<T>>(shared_from_this());
-    return [self, msg, info] { self->cb_(*msg, *info); };
-  }
-
-  void deliver_in_place() override {
-    T msg;
-    MessageInfo info;
-    while (take_raw(&msg, &info, false)) {
-      cb_(msg, info);
-      msg = T();
-    }
+  std::shared_ptr<void> create_message() const override { return std::make_shared<T>(); }
+  void dispatch(const std::shared_ptr<void>& message, const MessageInfo& info) override {
+    cb_(*static_cast<const T*>(message.get()), info);
   }
 
   // Takes one sample now, outside any executor (tests, tools).
@@ -107,5 +109,21 @@ class Subscription : public SubscriptionBase {
  private:
   Callback cb_;
 };
+
+namespace detail {
+// Any callable taking (const T&) or (const T&, const MessageInfo&), a std::function of either
+// included, as the subscription's Callback.
+template <class T, class F>
+typename Subscription<T>::Callback subscription_callback(F&& f) {
+  using Fn = std::decay_t<F>;
+  if constexpr (std::is_invocable_v<Fn&, const T&, const MessageInfo&>) {
+    return typename Subscription<T>::Callback(std::forward<F>(f));
+  } else {
+    static_assert(std::is_invocable_v<Fn&, const T&>,
+                  "a subscription callback takes (const T&) or (const T&, const MessageInfo&)");
+    return [f = Fn(std::forward<F>(f))](const T& m, const MessageInfo&) mutable { f(m); };
+  }
+}
+}  // namespace detail
 
 }  // namespace afford::runtime

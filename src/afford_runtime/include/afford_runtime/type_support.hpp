@@ -2,11 +2,11 @@
 // and its ROS 2 type name, and wraps the PubSubType so that a malformed sample is dropped and
 // counted instead of crashing the process (see safe_type.cpp).
 //
-// Register a type once, at global scope, after including its generated headers:
-//   #include <sensor_msgs/msg/Image.h>
-//   #include <sensor_msgs/msg/ImagePubSubTypes.h>
-//   AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
-//   AFFORD_RUNTIME_SERVICE(std_srvs, Trigger)   // defines std_srvs::srv::Trigger{Request,Response}
+// Every type of an interface package is registered where it is generated (afford_interfaces in
+// afford_cmake writes <pkg>/msg/<Name>Traits.h, included by <pkg>/msg/<Name>.h): including the
+// type's header is all a user does.
+//   #include <sensor_msgs/msg/Image.h>        // sensor_msgs::msg::Image, registered
+//   #include <std_srvs/srv/Trigger.h>         // std_srvs::srv::Trigger{,_Request,_Response}
 #pragma once
 
 #include <cstdint>
@@ -20,7 +20,8 @@ class TopicDataType;
 
 namespace afford::runtime {
 
-// Specialised by AFFORD_RUNTIME_MESSAGE for each generated type.
+// Specialised for each generated type by its generated <Name>Traits.h: `package`, `subfolder`,
+// `name` and `make_pubsub_type()` (a new PubSubType, defined in the interface library).
 template <class T>
 struct MessageTraits;
 
@@ -31,14 +32,16 @@ struct TypeInfo {
   std::function<std::unique_ptr<eprosima::fastdds::dds::TopicDataType>()> make;
 };
 
+using PubSubTypeFactory = std::unique_ptr<eprosima::fastdds::dds::TopicDataType> (*)();
+// The names rmw gives `package/subfolder/name`. Defined in the runtime, where TopicDataType is
+// complete, so that a user's translation unit needs no Fast DDS header.
+TypeInfo make_type_info(const char* package, const char* subfolder, const char* name,
+                        PubSubTypeFactory make);
+
 template <class T>
 const TypeInfo& type_info() {
-  static const TypeInfo info{
-      std::string(MessageTraits<T>::package) + "::" + MessageTraits<T>::subfolder + "::dds_::" +
-          MessageTraits<T>::name + "_",
-      std::string(MessageTraits<T>::package) + "/" + MessageTraits<T>::subfolder + "/" +
-          MessageTraits<T>::name,
-      [] { return std::make_unique<typename MessageTraits<T>::PubSubType>(); }};
+  static const TypeInfo info = make_type_info(MessageTraits<T>::package, MessageTraits<T>::subfolder,
+                                              MessageTraits<T>::name, &MessageTraits<T>::make_pubsub_type);
   return info;
 }
 
@@ -57,26 +60,9 @@ const std::string& last_deserialize_error_on_this_thread();
 
 }  // namespace afford::runtime
 
-#define AFFORD_RUNTIME_MESSAGE(PKG, SUB, NAME)                  \
-  namespace afford::runtime {                                   \
-  template <>                                                   \
-  struct MessageTraits<::PKG::SUB::NAME> {                      \
-    using PubSubType = ::PKG::SUB::NAME##PubSubType;            \
-    static constexpr const char* package = #PKG;                \
-    static constexpr const char* subfolder = #SUB;              \
-    static constexpr const char* name = #NAME;                  \
-  };                                                            \
-  }
-
-// A ROS 2 service `PKG/srv/NAME`: registers NAME_Request and NAME_Response and defines the tag
-// type PKG::srv::NAME (Request, Response, name), like rclcpp's std_srvs::srv::Trigger.
-#define AFFORD_RUNTIME_SERVICE(PKG, NAME)                       \
-  AFFORD_RUNTIME_MESSAGE(PKG, srv, NAME##_Request)              \
-  AFFORD_RUNTIME_MESSAGE(PKG, srv, NAME##_Response)             \
-  namespace PKG::srv {                                          \
-  struct NAME {                                                 \
-    using Request = NAME##_Request;                             \
-    using Response = NAME##_Response;                           \
-    static constexpr const char* ros_name = #PKG "/srv/" #NAME; \
-  };                                                            \
-  }
+// Kept for compatibility and no longer needed: types are registered by their generated headers
+// (above). Code written as `AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)` or
+// `AFFORD_RUNTIME_SERVICE(std_srvs, Trigger)` after including the generated headers still
+// compiles, and the lines can simply be deleted.
+#define AFFORD_RUNTIME_MESSAGE(PKG, SUB, NAME)
+#define AFFORD_RUNTIME_SERVICE(PKG, NAME)

@@ -15,10 +15,6 @@
 #include "afford_runtime/ros_types.hpp"
 #include "verb_registry.hpp"
 
-AFFORD_RUNTIME_SERVICE(composition_interfaces, LoadNode)
-AFFORD_RUNTIME_SERVICE(composition_interfaces, UnloadNode)
-AFFORD_RUNTIME_SERVICE(composition_interfaces, ListNodes)
-
 namespace {
 
 using namespace std::chrono_literals;

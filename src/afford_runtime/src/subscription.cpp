@@ -1,172 +1,40 @@
-// The DDS side of Publisher<T> and Subscription<T>.
+// Subscription delivery, all of it: a sample reaches the callback (SubscriptionBase::dispatch)
+// on one of three paths, all taking through take_raw():
+//  - listener thread (SubscriptionOptions::on_listener_thread): Fast DDS's thread drains the
+//    reader in on_data_available, without an executor;
+//  - in place: a spinning executor lends a Fast DDS receive thread one of its callback slots
+//    (detail::DispatchGate, dispatch.hpp) when one is free and the callback group is free, and
+//    that thread drains the reader itself (no thread hand-off per message);
+//  - executor: otherwise the listener marks the subscription notified and wakes the executor,
+//    whose thread calls take_work() for one sample at a time.
+// The threading rules and the lock order are in the README ("Threads").
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
 
-#include "afford_runtime/context.hpp"
-#include "afford_runtime/graph.hpp"
+#include "afford_runtime/logger.hpp"
 #include "afford_runtime/subscription.hpp"
-#include "dds_qos.hpp"
-#include "dds_util.hpp"
 #include "dispatch.hpp"
+#include "endpoint.hpp"
 
 namespace afford::runtime {
 namespace dds = eprosima::fastdds::dds;
+using detail::deadline;
+using detail::incompatible;
 
 namespace {
-
-QoSEvent incompatible(QoSEvent::Kind k, const dds::IncompatibleQosStatus& s) {
-  QoSEvent e{k};
-  e.total_count = static_cast<int>(s.total_count);
-  e.total_count_change = static_cast<int>(s.total_count_change);
-  e.policy = detail::policy_name(s.last_policy_id);
-  return e;
-}
-
-QoSEvent deadline(QoSEvent::Kind k, uint32_t total, uint32_t change) {
-  QoSEvent e{k};
-  e.total_count = static_cast<int>(total);
-  e.total_count_change = static_cast<int>(change);
-  return e;
-}
-
-template <class Qos>
-EndpointInfo local_endpoint(const std::string& topic, const std::string& type,
-                            const eprosima::fastrtps::rtps::GUID_t& guid, bool writer,
-                            const Qos& q) {
-  EndpointInfo e;
-  e.dds_topic = topic;
-  e.dds_type = type;
-  e.gid = detail::gid_string(guid);
-  e.participant_gid = detail::participant_gid_string(guid.guidPrefix);
-  e.is_writer = writer;
-  e.local = true;
-  e.reliability = q.reliability().kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::Reliable
-                                                                          : Reliability::BestEffort;
-  e.durability = q.durability().kind == dds::VOLATILE_DURABILITY_QOS ? Durability::Volatile
-                                                                       : Durability::TransientLocal;
-  return e;
-}
-
-std::string dds_name_for(const std::string& fq_topic, const QoS& qos) {
-  // avoid_ros_namespace_conventions: the name is used on DDS as given (no "rt", no leading '/').
-  if (qos.avoid_ros_namespace_conventions) {
-    return fq_topic[0] == '/' ? fq_topic.substr(1) : fq_topic;
-  }
-  return dds_topic_name("rt", fq_topic);
-}
-
-// What a DataWriter and a DataReader are made the same way from: the topic (acquired), the
-// entity QoS (a Fast DDS profile, or `qos` translated), the entity, its graph entry. On failure
-// the topic is released and the error names the topic or profile. `profile(name, q)` looks a
-// profile up; `create(topic, q)` makes the entity.
-template <class EntityQos, class Profile, class Create>
-auto create_endpoint(Context& ctx, const std::string& dds_name, const TypeInfo& type,
-                     const QoS& qos, EntityQos q, const char* kind, Profile profile, Create create,
-                     dds::Topic*& topic) {
-  topic = ctx.acquire_topic(dds_name, type);
-  if (!qos.fastdds_profile.empty()) {
-    if (profile(qos.fastdds_profile, q) != ReturnCode_t::RETCODE_OK) {
-      ctx.release_topic(topic);
-      throw std::runtime_error(std::string("no Fast DDS data_") + kind + " profile '" +
-                               qos.fastdds_profile + "' is loaded (FASTRTPS_DEFAULT_PROFILES_FILE)");
-    }
-  } else {
-    detail::to_dds(qos, q);
-  }
-  auto* entity = create(topic, q);
-  if (!entity) {
-    ctx.release_topic(topic);
-    throw std::runtime_error(std::string("cannot create a Data") + (kind[0] == 'w' ? "Writer" : "Reader") +
-                             " on '" + dds_name + "'");
-  }
-  ctx.graph().add_endpoint(local_endpoint(dds_name, type.dds_name, entity->guid(), kind[0] == 'w', q));
-  return entity;
-}
-
+// The subscription listener whose on_data_available this thread is in (nullptr otherwise): a
+// subscription destroyed there (its callback dropped the last reference) must not delete its
+// DataReader from inside that reader's own listener.
+thread_local const void* t_listener = nullptr;
+const void*& listener_in_progress() { return t_listener; }
 }  // namespace
-
-// --- publisher ----------------------------------------------------------------------------
-
-struct PublisherBase::Impl : dds::DataWriterListener {
-  std::shared_ptr<Context> ctx;
-  dds::Topic* topic = nullptr;
-  dds::DataWriter* writer = nullptr;
-  std::string dds_name;
-  PublisherOptions options;
-
-  void emit(const QoSEvent& e) {
-    if (options.on_event) options.on_event(e);
-  }
-  void on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) override {
-    emit(deadline(QoSEvent::Kind::OfferedDeadlineMissed, s.total_count, s.total_count_change));
-  }
-  void on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& s) override {
-    emit(incompatible(QoSEvent::Kind::OfferedIncompatibleQoS, s));
-  }
-  void on_liveliness_lost(dds::DataWriter*, const dds::LivelinessLostStatus& s) override {
-    emit(deadline(QoSEvent::Kind::LivelinessLost, s.total_count, s.total_count_change));
-  }
-  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
-    QoSEvent e{QoSEvent::Kind::Matched};
-    e.total_count = s.total_count;
-    e.total_count_change = s.total_count_change;
-    e.current_count = s.current_count;
-    emit(e);
-    ctx->wake().notify();
-  }
-};
-
-PublisherBase::PublisherBase(std::shared_ptr<Context> ctx, const std::string& fq_topic,
-                             const TypeInfo& type, const QoS& qos, PublisherOptions options)
-    : impl_(std::make_unique<Impl>()), topic_(fq_topic) {
-  impl_->ctx = std::move(ctx);
-  impl_->options = std::move(options);
-  impl_->dds_name = dds_name_for(fq_topic, qos);
-  auto* pub = impl_->ctx->dds_publisher();
-  impl_->writer = create_endpoint(
-      *impl_->ctx, impl_->dds_name, type, qos, dds::DATAWRITER_QOS_DEFAULT, "writer",
-      [pub](const std::string& name, dds::DataWriterQos& q) { return pub->get_datawriter_qos_from_profile(name, q); },
-      [pub, this](dds::Topic* t, const dds::DataWriterQos& q) {
-        return pub->create_datawriter(t, q, impl_.get(), dds::StatusMask::all());
-      },
-      impl_->topic);
-}
-
-PublisherBase::~PublisherBase() {
-  impl_->ctx->graph().remove_endpoint(detail::gid_string(impl_->writer->guid()));
-  impl_->writer->set_listener(nullptr);
-  impl_->ctx->dds_publisher()->delete_datawriter(impl_->writer);
-  impl_->ctx->release_topic(impl_->topic);
-}
-
-const std::string& PublisherBase::dds_topic_name() const { return impl_->dds_name; }
-
-size_t PublisherBase::subscription_count() const {
-  dds::PublicationMatchedStatus s;
-  impl_->writer->get_publication_matched_status(s);
-  return static_cast<size_t>(s.current_count);
-}
-
-void PublisherBase::assert_liveliness() { impl_->writer->assert_liveliness(); }
-std::string PublisherBase::gid() const { return detail::gid_string(impl_->writer->guid()); }
-
-bool PublisherBase::write_raw(void* sample) { return impl_->writer->write(sample); }
-
-// --- subscription -------------------------------------------------------------------------
-
-struct SubscriptionImplAccess {
-  static void drain(SubscriptionBase& s) { s.drain(); }
-};
 
 struct SubscriptionBase::Impl : dds::DataReaderListener {
   std::shared_ptr<Context> ctx;
@@ -194,13 +62,13 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
   void on_data_available(dds::DataReader*) override {
     if (options.on_listener_thread) {
       std::lock_guard<std::mutex> lock(drain_mutex);
-      if (!detached) SubscriptionImplAccess::drain(*owner);
+      if (!detached) owner->drain();
     } else if (!deliver_in_place()) {
       notified = true;
       ctx->wake().notify();
     }
   }
-  // The executor's in-place delivery (dispatch.hpp): runs the callback on this thread when the
+  // The executor's in-place delivery: runs the callback on this thread when the
   // spinning executor has a free slot and the group is free; false: queue for the executor.
   bool deliver_in_place() {
     if (options.executor_thread_only || detail::in_callback() || !ctx->ok()) return false;
@@ -218,7 +86,7 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
       if (g.type() == CallbackGroup::Type::Reentrant || exclusive.try_lock()) {
         detail::CallbackScope scope;
         try {
-          SubscriptionImplAccess::drain(*owner);
+          owner->drain();
         } catch (const std::exception& e) {
           // As in the executor: a throwing callback must not take the process down. Samples
           // still in the reader go to the executor.
@@ -233,7 +101,7 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
     }
     // If the callback dropped the last other reference, the subscription dies here, inside
     // this reader's listener: ~SubscriptionBase sees the marker and defers deleting the reader.
-    const void*& marker = detail::listener_in_progress();
+    const void*& marker = listener_in_progress();
     marker = this;
     self.reset();
     marker = nullptr;
@@ -269,9 +137,9 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> ctx, const std::stri
   impl_->ctx = std::move(ctx);
   impl_->options = std::move(options);
   impl_->owner = this;
-  impl_->dds_name = dds_name_for(fq_topic, qos);
+  impl_->dds_name = detail::dds_name_for(fq_topic, qos);
   auto* sub = impl_->ctx->dds_subscriber();
-  impl_->reader = create_endpoint(
+  impl_->reader = detail::create_endpoint(
       *impl_->ctx, impl_->dds_name, type, qos, dds::DATAREADER_QOS_DEFAULT, "reader",
       [sub](const std::string& name, dds::DataReaderQos& q) { return sub->get_datareader_qos_from_profile(name, q); },
       [sub, this](dds::Topic* t, const dds::DataReaderQos& q) {
@@ -282,7 +150,7 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> ctx, const std::stri
 
 SubscriptionBase::~SubscriptionBase() {
   impl_->ctx->graph().remove_endpoint(detail::gid_string(impl_->reader->guid()));
-  if (detail::listener_in_progress() == impl_.get()) {
+  if (listener_in_progress() == impl_.get()) {
     // Destroyed inside this reader's own listener (an in-place callback dropped the last
     // reference): Fast DDS cannot remove a listener or delete a reader from that listener, so
     // another thread does it once the listener has returned. `detached` keeps the listener
@@ -328,7 +196,7 @@ void SubscriptionBase::detach() {
   }
   // Not under drain_mutex (lock order above), and not from inside this reader's own listener
   // (see ~SubscriptionBase).
-  if (detail::listener_in_progress() != impl_.get()) impl_->reader->set_listener(nullptr);
+  if (listener_in_progress() != impl_.get()) impl_->reader->set_listener(nullptr);
 }
 
 const std::string& SubscriptionBase::dds_topic_name() const { return impl_->dds_name; }
@@ -377,6 +245,23 @@ bool SubscriptionBase::take_raw(void* data, MessageInfo* info, bool only_if_noti
     return true;
   }
   return false;
+}
+
+void SubscriptionBase::drain() {
+  MessageInfo info;
+  for (;;) {
+    auto message = create_message();
+    if (!take_raw(message.get(), &info, false)) return;
+    dispatch(message, info);
+  }
+}
+
+std::function<void()> SubscriptionBase::take_work() {
+  auto message = create_message();
+  auto info = std::make_shared<MessageInfo>();
+  if (!take_raw(message.get(), info.get())) return {};
+  auto self = std::static_pointer_cast<SubscriptionBase>(shared_from_this());
+  return [self, message, info] { self->dispatch(message, *info); };
 }
 
 }  // namespace afford::runtime
