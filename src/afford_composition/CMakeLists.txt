@@ -13,6 +13,13 @@ afford_library(afford_composition
 afford_executable(afford_component_container SOURCES src/component_container_main.cpp
   LIBRARIES afford_composition)
 
+# The lifecycle manager (afford_lifecycle) as a loadable component. It lives here, not in
+# afford_lifecycle, because afford_composition depends on afford_lifecycle and the registry
+# (AFFORD_COMPONENT_REGISTER_NODE) is ours; afford_lifecycle_manager, the executable, is unchanged.
+afford_library(afford_lifecycle_manager_component SOURCES src/lifecycle_manager_component.cpp
+  LIBRARIES afford_composition afford_lifecycle::afford_lifecycle)
+afford_register_components(afford_lifecycle_manager_component afford::lifecycle::LifecycleManager)
+
 # The example components, one library each (the tests load two shared libraries).
 foreach(_ex talker listener)
   afford_library(afford_example_${_ex} SOURCES examples/${_ex}_component.cpp

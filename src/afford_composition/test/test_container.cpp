@@ -25,9 +25,10 @@ namespace ci = composition_interfaces::srv;
 
 namespace {
 constexpr int kDomain = 72;
-std::shared_ptr<runtime::Context> make_context() {
+constexpr int kManagerDomain = 142;  // LifecycleManagerComponent
+std::shared_ptr<runtime::Context> make_context(int domain = kDomain) {
   runtime::Context::Options o;
-  o.domain_id = kDomain;
+  o.domain_id = domain;
   return runtime::Context::create(std::move(o));
 }
 bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t = 5000ms) {
@@ -40,10 +41,11 @@ bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t = 50
 }
 
 struct Container {
-  std::shared_ptr<runtime::Context> ctx = make_context();
+  std::shared_ptr<runtime::Context> ctx;
   std::shared_ptr<composition::ComponentManager> manager;
   std::thread spinner;
-  Container(composition::ExecutorKind kind, const std::string& name) {
+  Container(composition::ExecutorKind kind, const std::string& name, int domain = kDomain)
+      : ctx(make_context(domain)) {
     runtime::NodeOptions o;
     manager = std::make_shared<composition::ComponentManager>(ctx, kind, 2, name, o);
     spinner = std::thread([this] { manager->spin(); });
@@ -63,12 +65,66 @@ class ContainerTest : public ::testing::TestWithParam<composition::ExecutorKind>
 TEST(ComponentIndex, ListsTheExampleComponentsWithTheirLibraries) {
   setenv("AFFORD_COMPONENT_PATH", AFFORD_COMPONENT_PREFIX, 1);
   const auto all = composition::list_components("afford_composition");
-  ASSERT_EQ(all.size(), 3u);
+  ASSERT_EQ(all.size(), 4u);
   auto talker = composition::find_component("afford_composition", "afford_composition::Talker");
   ASSERT_TRUE(talker.has_value());
   EXPECT_NE(talker->library_path.find("libafford_example_talker.so"), std::string::npos);
   EXPECT_EQ(access(talker->library_path.c_str(), R_OK), 0) << talker->library_path;
   EXPECT_FALSE(composition::find_component("afford_composition", "nope::Nope").has_value());
+  auto manager = composition::find_component("afford_composition", "afford::lifecycle::LifecycleManager");
+  ASSERT_TRUE(manager.has_value());
+  EXPECT_NE(manager->library_path.find("libafford_lifecycle_manager_component.so"), std::string::npos);
+}
+
+// The lifecycle manager is a component too: loaded with autostart into a multi-threaded
+// container beside a Talker, it brings the Talker to Active from the container's executor (its
+// autostart and supervision timers run there) and reports itself active on ~/is_active.
+TEST(LifecycleManagerComponent, LoadedIntoAContainerItBringsUpItsNodes) {
+  setenv("AFFORD_COMPONENT_PATH", AFFORD_COMPONENT_PREFIX, 1);
+  const std::string tag = std::to_string(getpid());
+  const std::string cname = "lm_container_" + tag, talker = "lm_talker_" + tag, mname = "lm_" + tag;
+  Container container(composition::ExecutorKind::Multi, cname, kManagerDomain);
+  auto cctx = make_context(kManagerDomain);
+  auto caller = std::make_shared<runtime::Node>(cctx, "lm_caller");
+  auto load = caller->create_client<ci::LoadNode>("/" + cname + "/_container/load_node");
+  ASSERT_TRUE(load->wait_for_service(5s));
+  auto parameter = [](const std::string& name, const runtime::ParameterValue& v) {
+    rcl_interfaces::msg::Parameter p;
+    p.name(name);
+    p.value(runtime::to_msg(v));
+    return p;
+  };
+  auto load_one = [&](const std::string& plugin, const std::string& name,
+                      std::vector<rcl_interfaces::msg::Parameter> params) {
+    ci::LoadNode_Request req;
+    req.package_name("afford_composition");
+    req.plugin_name(plugin);
+    req.node_name(name);
+    req.parameters(std::move(params));
+    auto r = load->call(req, 20s);
+    EXPECT_TRUE(r.has_value());
+    return r.value_or(ci::LoadNode_Response());
+  };
+  const auto t = load_one("afford_composition::Talker", talker, {});
+  ASSERT_TRUE(t.success()) << t.error_message();
+  const auto m = load_one("afford::lifecycle::LifecycleManager", mname,
+                          {parameter("node_names", runtime::ParameterValue(std::vector<std::string>{talker})),
+                           parameter("autostart", runtime::ParameterValue(true)),
+                           parameter("bond_timeout", runtime::ParameterValue(2.0))});
+  ASSERT_TRUE(m.success()) << m.error_message();
+  EXPECT_EQ(m.full_node_name(), "/" + mname);
+
+  auto is_active = caller->create_client<std_srvs::srv::Trigger>("/" + mname + "/is_active");
+  ASSERT_TRUE(is_active->wait_for_service(5s));
+  ASSERT_TRUE(wait_until([&] {
+    auto r = is_active->call(std_srvs::srv::Trigger_Request(), 2s);
+    return r && r->success();
+  }, 20000ms));
+  auto get_state = caller->create_client<lifecycle_msgs::srv::GetState>("/" + talker + "/get_state");
+  ASSERT_TRUE(get_state->wait_for_service(5s));
+  auto s = get_state->call(lifecycle_msgs::srv::GetState_Request(), 5s);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->current_state().id(), lifecycle::state::kActive);
 }
 
 TEST_P(ContainerTest, LoadListUnloadTwoComponentsAndSurviveAThrowingOne) {

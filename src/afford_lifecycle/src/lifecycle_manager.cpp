@@ -40,6 +40,9 @@ const char* label_of(uint8_t t) {
 // of the node's services may take longer than a short service_timeout on a loaded machine, so
 // the wait for the service gets at least kDiscoveryWait; the call itself gets service_timeout.
 constexpr auto kDiscoveryWait = std::chrono::seconds(3);
+// How often the supervision timer looks at the bonds (a broken bond is acted on within this of
+// the bond declaring it broken; nav2's bond timer uses 200 ms).
+constexpr auto kSupervisionPeriod = std::chrono::milliseconds(20);
 class ManagedNodeClient {
  public:
   ManagedNodeClient(runtime::Node& node, const std::string& name)
@@ -81,10 +84,7 @@ LifecycleManager::LifecycleManager(std::shared_ptr<runtime::Context> ctx, const 
       Bond::Options o;
       o.heartbeat_timeout = bond_timeout_;
       o.heartbeat_period = std::chrono::duration<double>(0.1);
-      bonds_[n] = std::make_unique<Bond>(*this, "bond", n, o, [this] {
-        bond_broke_ = true;
-        wake_.notify_all();
-      });
+      bonds_[n] = std::make_unique<Bond>(*this, "bond", n, o);
     }
   }
 
@@ -102,13 +102,23 @@ LifecycleManager::LifecycleManager(std::shared_ptr<runtime::Context> ctx, const 
         resp.success(active_.load());
         resp.message(active_ ? "active" : "inactive");
       });
-  supervisor_ = std::thread([this] { supervise(); });
+  supervision_group_ = create_callback_group(runtime::CallbackGroup::Type::MutuallyExclusive);
+  if (autostart_) {
+    // nav2's init timer: once, as soon as an executor spins the manager.
+    autostart_timer_ = create_wall_timer(1ms, [this] {
+      autostart_timer_->cancel();
+      startup();
+    }, supervision_group_);
+  }
+  supervision_timer_ = create_wall_timer(kSupervisionPeriod, [this] { supervise(); }, supervision_group_);
 }
 
 LifecycleManager::~LifecycleManager() {
-  stop_ = true;
-  wake_.notify_all();
-  if (supervisor_.joinable()) supervisor_.join();
+  // Owner's contract, as for any node: no executor runs its callbacks any more. The timers are
+  // cancelled and a command in progress (a service call) is waited for.
+  if (autostart_timer_) autostart_timer_->cancel();
+  supervision_timer_->cancel();
+  std::lock_guard<std::recursive_mutex> lock(op_mutex_);
   bonds_.clear();
 }
 
@@ -270,22 +280,13 @@ void LifecycleManager::stop_bond(const std::string& node) {
 }
 
 void LifecycleManager::supervise() {
-  if (autostart_ && !stop_) startup();
-  while (!stop_) {
-    {
-      std::unique_lock<std::mutex> lock(wake_mutex_);
-      wake_.wait_for(lock, 50ms, [this] { return stop_.load() || bond_broke_.load(); });
-    }
-    if (stop_) break;
-    std::unique_lock<std::recursive_mutex> op(op_mutex_, std::try_to_lock);
-    if (!op.owns_lock()) continue;  // a command is running; look again shortly
-    check_bonds();
-    check_respawn();
-  }
+  std::unique_lock<std::recursive_mutex> op(op_mutex_, std::try_to_lock);
+  if (!op.owns_lock()) return;  // a command is running; the next tick looks again
+  check_bonds();
+  check_respawn();
 }
 
 void LifecycleManager::check_bonds() {
-  bond_broke_ = false;
   for (const auto& n : node_names_) {
     auto it = bonds_.find(n);
     if (it == bonds_.end() || !it->second->is_running() || !it->second->is_broken()) continue;

@@ -244,6 +244,10 @@ TEST(LifecycleManager, SigkilledNodeBreaksItsBondAndTheSetIsResetThenRespawned) 
   constexpr double kBondTimeout = 0.5;
   auto manager = std::make_shared<Manager>(mctx, "manager_bond_" + tag(),
                                            manager_options({local, remote}, kBondTimeout));
+  // Supervision runs on the manager's executor (timers in its own callback group).
+  Spinner mspin(mctx, 2);
+  mspin.add(manager);
+  mspin.start();
   ASSERT_TRUE(manager->startup());
   ASSERT_EQ(node->get_current_state().id, state::kActive);
 
@@ -273,5 +277,6 @@ TEST(LifecycleManager, SigkilledNodeBreaksItsBondAndTheSetIsResetThenRespawned) 
   ASSERT_TRUE(wait_until([&] { return manager->is_active(); }, 15000ms));
   EXPECT_TRUE(find(Manager::Event::Kind::RespawnStartup).has_value());
   EXPECT_EQ(node->get_current_state().id, state::kActive);
+  mspin.stop();
   manager.reset();
 }

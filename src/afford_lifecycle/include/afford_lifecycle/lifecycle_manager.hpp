@@ -19,17 +19,25 @@
 // in reverse order, failures ignored) and, with attempt_respawn_reconnection, checks once a second for
 // bond_respawn_max_duration whether every node answers get_state again; if they all do it runs
 // STARTUP, otherwise it gives up and stays inactive.
+//
+// Supervision and autostart run on the executor that spins the manager, as timers in a
+// MutuallyExclusive callback group of their own (nav2's bond timer and init timer): the bond
+// check every 20 ms, skipped while a command runs. A command blocks the thread it runs on (it
+// waits for the nodes' replies), so spin the manager with at least two threads, or alone on its
+// executor, when its nodes share that executor (afford_lifecycle_manager spins a two-thread
+// executor; in a container, use --executor multi or isolated).
+//
+// A component (afford_composition): `afford component load /container afford_lifecycle
+// afford::lifecycle::LifecycleManager -p node_names:="[a, b]"` loads it into a container.
 #pragma once
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "afford_lifecycle/bond.hpp"
@@ -56,6 +64,9 @@ class LifecycleManager : public runtime::Node {
 
   LifecycleManager(std::shared_ptr<runtime::Context> ctx, const std::string& name = "lifecycle_manager",
                    runtime::NodeOptions options = {});
+  // The component constructor (afford_composition), named "lifecycle_manager".
+  LifecycleManager(std::shared_ptr<runtime::Context> ctx, const runtime::NodeOptions& options)
+      : LifecycleManager(std::move(ctx), "lifecycle_manager", options) {}
   ~LifecycleManager() override;
 
   bool manage(Command c);
@@ -72,7 +83,7 @@ class LifecycleManager : public runtime::Node {
   bool change_one(const std::string& node, uint8_t transition);
   void record(Event::Kind kind, const std::string& node, uint8_t transition = 0);
   void stop_bond(const std::string& node);
-  void supervise();
+  void supervise();  // one tick of the supervision timer
   void check_bonds();
   void check_respawn();
 
@@ -89,16 +100,13 @@ class LifecycleManager : public runtime::Node {
   std::shared_ptr<void> manage_srv_, is_active_srv_;
   std::recursive_mutex op_mutex_;  // one command at a time; supervision runs between commands
   std::atomic<bool> active_{false};
-  std::atomic<bool> stop_{false};
   bool respawn_waiting_ = false;
   std::string skip_;  // a dead node left out of a hard reset
   std::chrono::steady_clock::time_point respawn_since_, respawn_last_check_;
   mutable std::mutex events_mutex_;
   std::vector<Event> events_;
-  std::mutex wake_mutex_;
-  std::condition_variable wake_;
-  std::atomic<bool> bond_broke_{false};
-  std::thread supervisor_;
+  std::shared_ptr<runtime::CallbackGroup> supervision_group_;
+  std::shared_ptr<runtime::Timer> autostart_timer_, supervision_timer_;
 };
 
 }  // namespace afford::lifecycle
