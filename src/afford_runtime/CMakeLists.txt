@@ -9,8 +9,7 @@ afford_library(afford_runtime
   SOURCES
     src/names.cpp src/qos.cpp src/logger.cpp src/safe_type.cpp src/parameter.cpp
     src/parameter_yaml.cpp src/context.cpp src/graph.cpp src/publisher.cpp src/subscription.cpp src/timer.cpp
-    src/executor.cpp src/dispatch.cpp src/service.cpp src/node.cpp src/parameter_services.cpp src/discovery.cpp src/idl_codec.cpp
-    src/tools.cpp
+    src/executor.cpp src/dispatch.cpp src/service.cpp src/node.cpp src/parameter_services.cpp src/discovery.cpp
   LIBRARIES fastrtps fastcdr rcl_interfaces::rcl_interfaces rmw_dds_common::rmw_dds_common
     std_msgs::std_msgs std_srvs::std_srvs
     Threads::Threads
@@ -35,11 +34,6 @@ afford_add_gtest(test_runtime_registration SOURCES test/test_registration.cpp LI
   TIMEOUT 60)
 afford_add_gtest(test_runtime_malformed SOURCES test/test_malformed.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 
-afford_add_gtest(test_runtime_tools SOURCES test/test_tools.cpp LIBRARIES ${_test_libs} TIMEOUT 60
-  DEFINITIONS "AFFORD_INTERFACES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../interfaces\"")
-afford_add_gtest(test_runtime_idl_codec SOURCES test/test_idl_codec.cpp
-  LIBRARIES ${_test_libs} yaml-cpp TIMEOUT 60
-  DEFINITIONS "AFFORD_INTERFACES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../interfaces\"")
 afford_add_gtest(test_runtime_xml SOURCES test/test_xml_profiles.cpp LIBRARIES ${_test_libs} TIMEOUT 60
   DEFINITIONS "AFFORD_CONFIG_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../config\"")
 

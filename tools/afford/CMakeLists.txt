@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
-  afford_lifecycle afford_composition afford_launch)
+  afford_introspection afford_lifecycle afford_composition afford_launch)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
@@ -31,6 +31,7 @@ set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle
   afford_composition::afford_composition
   afford_launch::afford_launch
+  afford_introspection::afford_introspection
   afford_runtime::afford_runtime
   afford_runtime::afford_runtime_bench
   afford_evaluation::afford_evaluation

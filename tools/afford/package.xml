@@ -7,6 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>afford_runtime</depend>
+  <depend>afford_introspection</depend>
   <depend>afford_lifecycle</depend>
   <depend>afford_composition</depend>
   <depend>afford_launch</depend>

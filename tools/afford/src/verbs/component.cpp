@@ -1,17 +1,14 @@
 // `afford component types|list|load|unload`: the component index and running containers,
 // like `ros2 component`.
 #include <composition_interfaces/srv/ListNodes.h>
-#include <composition_interfaces/srv/ListNodesPubSubTypes.h>
 #include <composition_interfaces/srv/LoadNode.h>
-#include <composition_interfaces/srv/LoadNodePubSubTypes.h>
 #include <composition_interfaces/srv/UnloadNode.h>
-#include <composition_interfaces/srv/UnloadNodePubSubTypes.h>
 
 #include <iostream>
 #include <map>
 
 #include "afford_composition/component_index.hpp"
-#include "afford_runtime/node.hpp"
+#include "afford_introspection/tools.hpp"
 #include "afford_runtime/ros_types.hpp"
 #include "verb_registry.hpp"
 
@@ -20,22 +17,21 @@ namespace {
 using namespace std::chrono_literals;
 namespace ci = composition_interfaces::srv;
 
+namespace introspection = afford::introspection;
+using introspection::absolute_name;
+
+// ros2 component's wording when the container does not offer the service.
 template <class Srv>
 typename Srv::Response call(const std::string& service, const typename Srv::Request& req) {
-  afford::runtime::Context::Options o;
-  auto ctx = afford::runtime::Context::create(o);
-  afford::runtime::NodeOptions no;
-  no.start_parameter_services = false;
-  no.start_parameter_event_publisher = false;
-  auto node = std::make_shared<afford::runtime::Node>(ctx, "afford_component_cli", no);
-  auto c = node->template create_client<Srv>(service);
-  if (!c->wait_for_service(5s)) throw afford::cli::ExitError{1, "Unable to find container: no service " + service};
-  auto r = c->call(req, 30s);
-  if (!r) throw afford::cli::ExitError{1, "no reply from " + service + " within 30 s"};
-  return *r;
+  auto session = introspection::open_session(0ms);  // waits for the one service below, not the whole graph
+  try {
+    return introspection::call<Srv>(session, service, req, 5s, 30s);
+  } catch (const introspection::ServiceNotFound& e) {
+    throw afford::cli::ExitError{1, std::string("Unable to find container: ") + e.what()};
+  } catch (const std::runtime_error& e) {
+    throw afford::cli::ExitError{1, e.what()};
+  }
 }
-
-std::string fq(const std::string& n) { return n.empty() || n[0] != '/' ? "/" + n : n; }
 
 void add_component(CLI::App& root) {
   auto* cmd = root.add_subcommand("component", "Component index and running containers");
@@ -64,7 +60,7 @@ void add_component(CLI::App& root) {
   auto* list = cmd->add_subcommand("list", "List the components loaded in a container");
   list->add_option("container", *container, "Container node name")->required();
   list->callback([container] {
-    const auto r = call<ci::ListNodes>(fq(*container) + "/_container/list_nodes", ci::ListNodes_Request());
+    const auto r = call<ci::ListNodes>(absolute_name(*container) + "/_container/list_nodes", ci::ListNodes_Request());
     for (size_t i = 0; i < r.full_node_names().size(); ++i)
       std::cout << r.unique_ids()[i] << "  " << r.full_node_names()[i] << "\n";
   });
@@ -93,9 +89,9 @@ void add_component(CLI::App& root) {
       m.value(afford::runtime::to_msg(afford::runtime::parse_parameter_value(p.substr(sep + 2))));
       req.parameters().push_back(m);
     }
-    const auto r = call<ci::LoadNode>(fq(*container) + "/_container/load_node", req);
+    const auto r = call<ci::LoadNode>(absolute_name(*container) + "/_container/load_node", req);
     if (!r.success()) throw afford::cli::ExitError{1, "Failed to load component: " + r.error_message()};
-    std::cout << "Loaded component " << r.unique_id() << " into '" << fq(*container)
+    std::cout << "Loaded component " << r.unique_id() << " into '" << absolute_name(*container)
               << "' container node as '" << r.full_node_name() << "'\n";
   });
 
@@ -105,9 +101,9 @@ void add_component(CLI::App& root) {
   unload->callback([container, id] {
     ci::UnloadNode_Request req;
     req.unique_id(*id);
-    const auto r = call<ci::UnloadNode>(fq(*container) + "/_container/unload_node", req);
+    const auto r = call<ci::UnloadNode>(absolute_name(*container) + "/_container/unload_node", req);
     if (!r.success()) throw afford::cli::ExitError{1, "Failed to unload component " + std::to_string(*id) + ": " + r.error_message()};
-    std::cout << "Unloaded component " << *id << " from '" << fq(*container) << "' container node\n";
+    std::cout << "Unloaded component " << *id << " from '" << absolute_name(*container) << "' container node\n";
   });
 }
 

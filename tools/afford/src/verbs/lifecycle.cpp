@@ -2,8 +2,8 @@
 // node through its lifecycle_msgs services, like `ros2 lifecycle`.
 #include <iostream>
 
+#include "afford_introspection/tools.hpp"
 #include "afford_lifecycle/lifecycle_types.hpp"
-#include "afford_runtime/node.hpp"
 #include "verb_registry.hpp"
 
 namespace {
@@ -11,25 +11,20 @@ namespace {
 using namespace std::chrono_literals;
 namespace srvs = lifecycle_msgs::srv;
 
-std::shared_ptr<afford::runtime::Node> cli_node() {
-  afford::runtime::Context::Options o;
-  static auto ctx = afford::runtime::Context::create(o);
-  afford::runtime::NodeOptions no;
-  no.start_parameter_services = false;
-  no.start_parameter_event_publisher = false;
-  return std::make_shared<afford::runtime::Node>(ctx, "afford_lifecycle_cli", no);
-}
+namespace introspection = afford::introspection;
+using introspection::absolute_name;
 
-std::string fq(const std::string& n) { return n.empty() || n[0] != '/' ? "/" + n : n; }
-
+// ros2 lifecycle's wording when the node does not offer the service.
 template <class Srv>
 typename Srv::Response call(const std::string& service, const typename Srv::Request& req) {
-  auto node = cli_node();
-  auto c = node->template create_client<Srv>(service);
-  if (!c->wait_for_service(5s)) throw afford::cli::ExitError{1, "Node not found: no service " + service};
-  auto r = c->call(req, 10s);
-  if (!r) throw afford::cli::ExitError{1, "no reply from " + service + " within 10 s"};
-  return *r;
+  auto session = introspection::open_session(0ms);  // waits for the one service below, not the whole graph
+  try {
+    return introspection::call<Srv>(session, service, req, 5s, 10s);
+  } catch (const introspection::ServiceNotFound& e) {
+    throw afford::cli::ExitError{1, std::string("Node not found: ") + e.what()};
+  } catch (const std::runtime_error& e) {
+    throw afford::cli::ExitError{1, e.what()};
+  }
 }
 
 void add_lifecycle(CLI::App& root) {
@@ -41,7 +36,7 @@ void add_lifecycle(CLI::App& root) {
   auto* get = cmd->add_subcommand("get", "Print the current state, e.g. 'active [3]'");
   get->add_option("node", *node, "Node name (/ns/name)")->required();
   get->callback([node] {
-    const auto r = call<srvs::GetState>(fq(*node) + "/get_state", srvs::GetState_Request());
+    const auto r = call<srvs::GetState>(absolute_name(*node) + "/get_state", srvs::GetState_Request());
     std::cout << r.current_state().label() << " [" << int(r.current_state().id()) << "]\n";
   });
 
@@ -55,7 +50,7 @@ void add_lifecycle(CLI::App& root) {
       req.transition().id(static_cast<uint8_t>(std::stoi(*transition)));
     else
       req.transition().label(*transition);
-    const auto r = call<srvs::ChangeState>(fq(*node) + "/change_state", req);
+    const auto r = call<srvs::ChangeState>(absolute_name(*node) + "/change_state", req);
     if (!r.success()) throw afford::cli::ExitError{1, "Transitioning failed"};
     std::cout << "Transitioning successful\n";
   });
@@ -63,7 +58,7 @@ void add_lifecycle(CLI::App& root) {
   auto* list = cmd->add_subcommand("list", "List the transitions available from the current state");
   list->add_option("node", *node, "Node name (/ns/name)")->required();
   list->callback([node] {
-    const auto r = call<srvs::GetAvailableTransitions>(fq(*node) + "/get_available_transitions",
+    const auto r = call<srvs::GetAvailableTransitions>(absolute_name(*node) + "/get_available_transitions",
                                                       srvs::GetAvailableTransitions_Request());
     for (const auto& t : r.available_transitions())
       std::cout << "- " << t.transition().label() << " [" << int(t.transition().id()) << "]\n\tStart: "

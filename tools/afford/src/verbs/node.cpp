@@ -1,14 +1,14 @@
 // `afford node list|info`: the nodes that participants announce on ros_discovery_info.
 #include <iostream>
 
-#include <afford_runtime/tools.hpp>
+#include <afford_introspection/tools.hpp>
 
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
 namespace {
 
-namespace rt = afford::runtime::tools;
+namespace rt = afford::introspection;
 using afford::cli::guarded;
 
 void add_node(CLI::App& root) {

@@ -2,14 +2,14 @@
 // services, as `ros2 param` does.
 #include <iostream>
 
-#include <afford_runtime/tools.hpp>
+#include <afford_introspection/tools.hpp>
 
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
 namespace {
 
-namespace rt = afford::runtime::tools;
+namespace rt = afford::introspection;
 using afford::cli::ExitError;
 using afford::cli::guarded;
 

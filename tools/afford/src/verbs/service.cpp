@@ -1,14 +1,14 @@
 // `afford service list|call`: the graph's services, as `ros2 service` shows them.
 #include <iostream>
 
-#include <afford_runtime/tools.hpp>
+#include <afford_introspection/tools.hpp>
 
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
 namespace {
 
-namespace rt = afford::runtime::tools;
+namespace rt = afford::introspection;
 using afford::cli::guarded;
 
 void add_service(CLI::App& root) {

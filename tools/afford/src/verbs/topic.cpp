@@ -6,14 +6,14 @@
 #include <thread>
 
 #include <afford_runtime/context.hpp>
-#include <afford_runtime/tools.hpp>
+#include <afford_introspection/tools.hpp>
 
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
 namespace {
 
-namespace rt = afford::runtime::tools;
+namespace rt = afford::introspection;
 using afford::cli::ExitError;
 using afford::cli::guarded;
 

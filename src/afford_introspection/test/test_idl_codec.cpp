@@ -22,6 +22,7 @@
 #include "../src/idl_codec.hpp"
 
 using namespace afford::runtime;
+namespace idl = afford::introspection::idl;
 
 namespace {
 

@@ -1,7 +1,7 @@
-// What the `afford topic|service|param|node` verbs do, as functions over a live graph: the CLI
-// verbs only parse arguments and print. Each call opens its own Context (one participant) with a
-// hidden node, waits for discovery, and returns plain data or throws std::runtime_error with a
-// message for the user.
+// What the `afford topic|service|param|node|lifecycle|component` verbs do, as functions over a
+// live graph: the CLI verbs only parse arguments and print. A Session is one Context (one
+// participant) with a hidden node; the functions return plain data or throw std::runtime_error
+// with a message for the user.
 #pragma once
 
 #include <chrono>
@@ -12,23 +12,52 @@
 #include <string>
 #include <vector>
 
+#include <stdexcept>
+
 #include "afford_runtime/graph.hpp"
+#include "afford_runtime/node.hpp"
 #include "afford_runtime/parameter.hpp"
 
-namespace afford::runtime {
-class Context;
-class Node;
-}
+namespace afford::introspection {
 
-namespace afford::runtime::tools {
+using runtime::EndpointInfo;
+using runtime::NodeInfo;
+using runtime::Parameter;
+using runtime::ParameterValue;
+using runtime::SetParametersResult;
 
 struct Session {
-  std::shared_ptr<Context> ctx;
-  std::shared_ptr<Node> node;
+  std::shared_ptr<runtime::Context> ctx;
+  std::shared_ptr<runtime::Node> node;
 };
 // A context and a node named "_afford_cli_<pid>" (no parameter services), after waiting
 // `discovery` for the graph to fill in (ROS_DOMAIN_ID, FASTRTPS_DEFAULT_PROFILES_FILE honoured).
+// 0: no wait (a verb that only calls a named service waits for that service instead).
 Session open_session(std::chrono::milliseconds discovery = std::chrono::milliseconds(1500));
+
+// "/name" for "name": node and container names on the command line are absolute.
+std::string absolute_name(const std::string& name);
+
+// call() found no server for the service within its discovery wait.
+struct ServiceNotFound : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A typed call of service `service` (an absolute name): waits up to `discovery` for a server
+// (else ServiceNotFound, "no service <name>"), then up to `timeout` for the reply (else
+// std::runtime_error, "no reply from <name> within <t> s").
+template <class Srv>
+typename Srv::Response call(Session& s, const std::string& service, const typename Srv::Request& request,
+                            std::chrono::milliseconds discovery, std::chrono::milliseconds timeout) {
+  auto client = s.node->template create_client<Srv>(service);
+  if (!client->wait_for_service(discovery)) throw ServiceNotFound("no service " + service);
+  auto reply = client->call(request, timeout);
+  if (!reply) {
+    throw std::runtime_error("no reply from " + service + " within " +
+                             std::to_string(std::chrono::duration_cast<std::chrono::seconds>(timeout).count()) + " s");
+  }
+  return *reply;
+}
 
 struct TopicSummary {
   std::string name;
@@ -95,4 +124,4 @@ SetParametersResult set_parameter(Session& s, const std::string& fq_node, const 
 // ROS 2's `ros2 param dump` YAML: "<node>:\n  ros__parameters:\n    name: value".
 std::string dump_parameters(Session& s, const std::string& fq_node);
 
-}  // namespace afford::runtime::tools
+}  // namespace afford::introspection

@@ -17,7 +17,7 @@
 
 #include <functional>
 
-namespace afford::runtime::idl {
+namespace afford::introspection::idl {
 
 namespace {
 
@@ -630,4 +630,4 @@ std::vector<uint8_t> from_yaml(Registry& reg, const Struct& type, const YAML::No
   return out.take();
 }
 
-}  // namespace afford::runtime::idl
+}  // namespace afford::introspection::idl

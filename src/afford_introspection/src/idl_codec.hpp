@@ -16,7 +16,7 @@ namespace YAML {
 class Node;
 }
 
-namespace afford::runtime::idl {
+namespace afford::introspection::idl {
 
 enum class Kind { Bool, Octet, Char, Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float, Double, String, Struct };
 
@@ -65,4 +65,4 @@ std::string to_yaml(Registry& reg, const Struct& type, const std::vector<uint8_t
 // out of range, wrong array length, bound exceeded).
 std::vector<uint8_t> from_yaml(Registry& reg, const Struct& type, const YAML::Node& value);
 
-}  // namespace afford::runtime::idl
+}  // namespace afford::introspection::idl

@@ -1,4 +1,4 @@
-#include "afford_runtime/tools.hpp"
+#include "afford_introspection/tools.hpp"
 
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -24,8 +24,10 @@
 #include "afford_runtime/ros_types.hpp"
 #include "idl_codec.hpp"
 
-namespace afford::runtime::tools {
+namespace afford::introspection {
 namespace dds = eprosima::fastdds::dds;
+// The runtime's types throughout (Context, Node, QoS, TypeInfo, the Publisher and Client bases).
+using namespace afford::runtime;
 using namespace std::chrono_literals;
 
 Session open_session(std::chrono::milliseconds discovery) {
@@ -53,6 +55,10 @@ Session open_session(std::chrono::milliseconds discovery) {
     }
   }
   return {ctx, node};
+}
+
+std::string absolute_name(const std::string& name) {
+  return name.empty() || name[0] != '/' ? "/" + name : name;
 }
 
 namespace {
@@ -411,29 +417,28 @@ std::string call_trigger(Session& s, const std::string& name, std::chrono::milli
 
 namespace {
 
+// A parameter service of `fq_node`, named in the error when the node does not offer it.
 template <class Srv>
-typename Srv::Response call(Session& s, const std::string& fq_node, const std::string& srv,
-                            const typename Srv::Request& req) {
-  auto client = s.node->create_client<Srv>(fq_node + "/" + srv);
-  if (!client->wait_for_service(2s)) {
+typename Srv::Response call_node(Session& s, const std::string& fq_node, const std::string& srv,
+                                 const typename Srv::Request& req) {
+  try {
+    return call<Srv>(s, fq_node + "/" + srv, req, 2s, 2s);
+  } catch (const ServiceNotFound&) {
     throw std::runtime_error("node '" + fq_node + "' offers no " + srv + " service (is it running?)");
   }
-  auto r = client->call(req, 2s);
-  if (!r) throw std::runtime_error("no reply from " + fq_node + "/" + srv);
-  return *r;
 }
 
 }  // namespace
 
 std::vector<std::string> list_parameters(Session& s, const std::string& fq_node) {
-  return call<rcl_interfaces::srv::ListParameters>(s, fq_node, "list_parameters", {}).result().names();
+  return call_node<rcl_interfaces::srv::ListParameters>(s, fq_node, "list_parameters", {}).result().names();
 }
 
 std::map<std::string, ParameterValue> get_parameters(Session& s, const std::string& fq_node,
                                                      const std::vector<std::string>& names) {
   rcl_interfaces::srv::GetParameters::Request req;
   req.names(names);
-  auto resp = call<rcl_interfaces::srv::GetParameters>(s, fq_node, "get_parameters", req);
+  auto resp = call_node<rcl_interfaces::srv::GetParameters>(s, fq_node, "get_parameters", req);
   std::map<std::string, ParameterValue> out;
   for (size_t i = 0; i < names.size() && i < resp.values().size(); ++i) {
     out[names[i]] = from_msg(resp.values()[i]);
@@ -447,7 +452,7 @@ SetParametersResult set_parameter(Session& s, const std::string& fq_node, const 
   m.name(p.name);
   m.value(to_msg(p.value));
   req.parameters({m});
-  auto resp = call<rcl_interfaces::srv::SetParameters>(s, fq_node, "set_parameters", req);
+  auto resp = call_node<rcl_interfaces::srv::SetParameters>(s, fq_node, "set_parameters", req);
   if (resp.results().empty()) throw std::runtime_error("empty reply from " + fq_node + "/set_parameters");
   return {resp.results()[0].successful(), resp.results()[0].reason()};
 }
@@ -476,4 +481,4 @@ std::string dump_parameters(Session& s, const std::string& fq_node) {
   return os.str();
 }
 
-}  // namespace afford::runtime::tools
+}  // namespace afford::introspection

@@ -7,11 +7,12 @@
 #include <sensor_msgs/msg/CameraInfo.h>
 #include <sensor_msgs/msg/Image.h>
 
-#include "afford_runtime/tools.hpp"
+#include "afford_introspection/tools.hpp"
 #include "test_support.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
+namespace tools = afford::introspection;
 
 namespace {
 constexpr int kDomain = 68;
@@ -180,4 +181,36 @@ TEST(Tools, AnyInterfaceTypeEchoPublishAndCall) {
   EXPECT_NE(reply.find("  integer_value: 3\n"), std::string::npos) << reply;
   EXPECT_THROW(tools::call_service(s, fqn + "/get_parameters", "rcl_interfaces/srv/GetParameters", "{name: x}", 1000ms),
                std::runtime_error);
+}
+
+// The typed call the lifecycle and component verbs use: a reply from a live server, and a
+// missing service reported as ServiceNotFound naming it, after the discovery wait.
+TEST(Tools, TypedCallAnswersAndNamesAMissingService) {
+  constexpr int kCallDomain = 143;
+  setenv("ROS_DOMAIN_ID", std::to_string(kCallDomain).c_str(), 1);
+  auto ctx = make_context(kCallDomain);
+  auto node = std::make_shared<Node>(ctx, "typed_call_target", in_namespace(unique_topic()));
+  auto srv = node->create_service<std_srvs::srv::Trigger>(
+      "~/poke", [](const std_srvs::srv::Trigger::Request&, std_srvs::srv::Trigger::Response& r) {
+        r.success(true);
+        r.message("poked");
+      });
+  Executor exec(ctx);
+  exec.add_node(node);
+  std::thread spinner([&] { exec.spin(); });
+  auto s = tools::open_session(std::chrono::milliseconds(0));
+  const auto reply = tools::call<std_srvs::srv::Trigger>(s, node->get_fully_qualified_name() + "/poke",
+                                                         std_srvs::srv::Trigger::Request(), 10s, 10s);
+  EXPECT_TRUE(reply.success());
+  EXPECT_EQ(reply.message(), "poked");
+  try {
+    tools::call<std_srvs::srv::Trigger>(s, "/no_such_node/poke", std_srvs::srv::Trigger::Request(), 300ms, 1s);
+    ADD_FAILURE() << "no ServiceNotFound";
+  } catch (const tools::ServiceNotFound& e) {
+    EXPECT_NE(std::string(e.what()).find("/no_such_node/poke"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(tools::absolute_name("talker"), "/talker");
+  EXPECT_EQ(tools::absolute_name("/ns/talker"), "/ns/talker");
+  exec.cancel();
+  spinner.join();
 }
