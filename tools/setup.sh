@@ -15,6 +15,8 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   # second DDS vendor, for the cross-vendor interoperability test
   cyclonedds-dev cyclonedds-tools
+  # two robots on one machine: network namespaces and a veth pair (test/network)
+  iproute2
   # math, vision, point clouds, optimisation, data files
   libeigen3-dev libopencv-dev libpcl-dev libflann-dev libglpk-dev glpk-utils libmatio-dev zlib1g-dev
   libyaml-cpp-dev
