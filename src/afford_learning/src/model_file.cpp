@@ -115,7 +115,7 @@ void save_model(const MrfModel& m, const std::filesystem::path& file) {
     std::ofstream out(tmp);
     if (!out) throw ModelError(file.string(), "cannot write the model file");
     out << "afford-mrf-model " << kModelFormatVersion << "\n"
-        << "# SSVM weights of the CAD-120 MRF (SPEC §5) and how they were trained\n"
+        << "# SSVM weights of the CAD-120 MRF (layout: afford_mrf/feature_map.hpp) and how they were trained\n"
         << "layout " << layout_text(m.layout) << "\n"
         << "variant " << m.options.name() << "\n"
         << "options " << options_text(m.options) << "\n"

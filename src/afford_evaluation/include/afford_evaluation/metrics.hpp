@@ -1,4 +1,4 @@
-// The paper's labeling metrics (SPEC §5 "Metrics", the authors' get_avg_pr.pl) plus macro-F1 and
+// The paper's labeling metrics (paper, Section "Experiments": micro and macro precision/recall over the 4 folds; the authors' get_avg_pr.pl) plus macro-F1 and
 // the segmental F1@k of Lea et al. 2017, so results compare with later work.
 //
 // Per fold: per-class tp, pc (predicted count) and tc (true count) from a confusion matrix;
@@ -48,7 +48,7 @@ Scores score(const ConfusionMatrix& m, MacroAverage rule);
 struct MeanSe {
   double mean = 0, se = 0;
 };
-// Mean and population SD / sqrt(n) of per-fold values (SPEC §5).
+// Mean and population SD / sqrt(n) of per-fold values (get_avg_pr.pl divides by n, not n - 1).
 MeanSe mean_se(const std::vector<double>& per_fold);
 
 // Segmental F1@overlap (Lea et al. 2017, as MS-TCN's eval.py): consecutive units with the same

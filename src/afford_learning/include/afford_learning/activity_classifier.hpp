@@ -1,4 +1,4 @@
-// High-level activity classification (paper §"High-level Activity Classification", SPEC §6):
+// High-level activity classification (paper, Section "High-level Activity Classification"):
 // a multiclass linear SVM on the histograms of a video's predicted sub-activity labels (10) and
 // affordance labels (12) plus its occlusion features (the fraction of occluded objects in uniform
 // time chunks, CAD120.mat `occlusion_features`, 10 chunks). Trained on predictions for videos the

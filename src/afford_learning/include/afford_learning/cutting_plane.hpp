@@ -1,6 +1,7 @@
 // The 1-slack cutting-plane structural SVM with margin rescaling (Joachims, Finley, Yu, "Cutting-
 // plane training of structural SVMs", MLJ 2009, Algorithm 4 solved in the dual) as SVMstruct's
-// `-w 3` runs it for the paper (SPEC §5): objective 1/2 |w|^2 + C xi, one joint constraint per
+// `-w 3` runs it for the paper (the authors' svm_struct_learning/scripts/run_svm.sh:
+// `svm_python_learn --m svmstruct_mrf_act -c 0.1 -e 0.01 -w 3`): objective 1/2 |w|^2 + C xi, one joint constraint per
 // iteration averaged over the n examples, stop when the new plane is violated by at most eps
 // beyond the current xi. No bias (a problem that wants one puts a constant feature in Psi).
 #pragma once
@@ -14,7 +15,7 @@
 namespace afford::learning {
 
 struct CuttingPlaneOptions {
-  double C = 0.1;                   // SPEC §5: svm_python_learn -c 0.1
+  double C = 0.1;                   // the authors' run_svm.sh: svm_python_learn -c 0.1
   double epsilon = 0.01;            // -e 0.01
   int max_iterations = 2000;        // a cap, reported as "not converged" when hit
   int jobs = 0;                     // oracle threads; 0 = all cores

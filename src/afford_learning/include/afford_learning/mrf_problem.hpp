@@ -1,4 +1,5 @@
-// The CAD-120 MRF as a StructuredProblem (SPEC §5): one example per video, Psi and Delta from
+// The CAD-120 MRF as a StructuredProblem (paper, Section "Inference and Learning Algorithm"; Psi and Delta are
+// stated in afford_mrf/feature_map.hpp and loss.hpp): one example per video, Psi and Delta from
 // afford_mrf, the loss-augmented oracle = any afford_inference engine on the loss-augmented
 // potentials. With a relaxation engine ("qpbo", the paper's choice, or "lp") the plane is built
 // from the relaxed labeling's Psi and loss, as SVM^python's QPBO oracle does.

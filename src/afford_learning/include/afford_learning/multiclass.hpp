@@ -1,6 +1,6 @@
 // Multiclass linear SVM (Crammer-Singer, as SVM-multiclass) written as a structured problem:
 // Psi(x, y) puts [x, 1] in block y, Delta is 0/1 (times loss_scale). Used for the high-level
-// activity classifier (SPEC §6) and, with known separating weights, to test the learner.
+// activity classifier (activity_classifier.hpp) and, with known separating weights, to test the learner.
 #pragma once
 
 #include <vector>
