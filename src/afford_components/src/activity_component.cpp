@@ -25,9 +25,6 @@
 #include "afford_composition/component.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
-
 namespace afford_components {
 
 using afford::lifecycle::CallbackReturn;

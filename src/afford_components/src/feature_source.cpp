@@ -10,9 +10,6 @@
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/mat_file.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-
 namespace afford_components {
 
 namespace fs = std::filesystem;

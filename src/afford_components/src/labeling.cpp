@@ -7,9 +7,6 @@
 #include "afford_learning/model_folder.hpp"
 #include "afford_composition/component.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-
 namespace afford_components {
 
 namespace st = afford::streaming;

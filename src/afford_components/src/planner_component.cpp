@@ -41,10 +41,6 @@
 #include "afford_planning/affordance_memory.hpp"
 #include "afford_planning/planner.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, AssistiveTask)
-
 namespace afford_components {
 
 using afford::lifecycle::CallbackReturn;

@@ -18,9 +18,6 @@
 #include "afford_components/segment_messages.hpp"
 #include "afford_runtime/executor.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-
 namespace afford_components::test {
 
 struct StreamRun {

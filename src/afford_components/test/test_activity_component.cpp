@@ -25,9 +25,6 @@
 #include "afford_mrf/feature_map.hpp"
 #include "afford_runtime/executor.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
-
 using namespace std::chrono_literals;
 using namespace afford;
 namespace fs = std::filesystem;

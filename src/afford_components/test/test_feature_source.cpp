@@ -18,9 +18,6 @@
 #include "afford_runtime/executor.hpp"
 #include "afford_testing/cad120.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-
 using namespace afford;
 using namespace std::chrono_literals;
 

@@ -19,8 +19,6 @@
 #include "afford_runtime/executor.hpp"
 #include "streamed_labeling_harness.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-
 using namespace afford;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;

@@ -21,10 +21,6 @@
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_runtime/executor.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, AssistiveTask)
-
 using namespace std::chrono_literals;
 using namespace afford;
 namespace msg = afford_msgs::msg;

@@ -19,8 +19,6 @@
 #include "afford_runtime/node.hpp"
 #include "afford_runtime/ros_types.hpp"
 
-AFFORD_RUNTIME_SERVICE(composition_interfaces, LoadNode)
-
 namespace afford::launch {
 
 namespace fs = std::filesystem;

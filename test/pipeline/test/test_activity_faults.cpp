@@ -20,9 +20,6 @@
 #include "afford_runtime/node.hpp"
 #include "pipeline_support.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
-
 using namespace afford;
 using namespace afford::pipeline_testing;
 using afford_msgs::msg::ActivityEstimate;

@@ -18,10 +18,6 @@
 #include "afford_runtime/node.hpp"
 #include "pipeline_support.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, AssistiveTask)
-
 using namespace afford;
 using namespace afford::pipeline_testing;
 using afford_msgs::msg::SegmentFeatures;

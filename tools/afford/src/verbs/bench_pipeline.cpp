@@ -27,12 +27,6 @@
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ActivityEstimate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, AssistiveTask)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-
 namespace {
 
 namespace rt = afford::runtime;
