@@ -107,7 +107,8 @@ TEST(LearningVerbs, LabelTakesAModelFolderAndRefusesADamagedOne) {
   m.features_source = features.string();  // the released features: no bin thresholds
   m.training_videos = {"0510175829"};
   const auto folder = tmp.path / "model";
-  afford::learning::save_model_folder(folder, m, {});
+  const afford::learning::TrainingRecord record;
+  afford::learning::save_model_folder(folder, m, record);
   const auto ok = run("label " + folder.string() + " " + features.parent_path().string() +
                       " --video 0510175829");
   EXPECT_EQ(ok.code, 0) << ok.out;
@@ -126,6 +127,40 @@ TEST(LearningVerbs, LabelTakesAModelFolderAndRefusesADamagedOne) {
   EXPECT_NE(refused.code, 0);
   EXPECT_NE(refused.out.find(file.string()), std::string::npos) << refused.out;
   EXPECT_NE(refused.out.find("differs from the manifest"), std::string::npos) << refused.out;
+}
+
+TEST(LearningVerbs, TrainWritesAModelFolderOrAPlainFile) {
+  AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
+  AFFORD_REQUIRE_CAD120(folds, "folds");
+  TempDir tmp;
+  // Features with bin thresholds beside them, as afford featurize writes them.
+  const auto features = tmp.path / "features";
+  fs::create_directories(features);
+  fs::create_symlink(mat, features / "CAD120.mat");
+  std::ofstream(features / "binStumpsObj.txt") << "1\t2\t3\t4\t5\t6\t7\t8\t9\t10\n";
+  // A short run (3 planes, one subject): the files, not the weights, are under test.
+  const std::string train = "train " + features.string() + " --folds " + folds.string() +
+                            " --subjects 2 --activity-training cvfold --max-iterations 3 -q -j 2 -o ";
+  const auto file = run(train + (tmp.path / "m.txt").string());
+  ASSERT_EQ(file.code, 0) << file.out;
+  const auto folder = run(train + (tmp.path / "model").string());
+  ASSERT_EQ(folder.code, 0) << folder.out;
+  EXPECT_NE(folder.out.find("model folder, 1 bin-threshold files"), std::string::npos) << folder.out;
+  const auto loaded = afford::learning::load_model_folder(tmp.path / "model");
+  ASSERT_EQ(loaded.bin_stumps.size(), 1u);
+  EXPECT_EQ(loaded.manifest.at("training_folds"), "2");
+  std::ifstream a(tmp.path / "m.txt"), b(tmp.path / "model" / afford::learning::kModelFile);
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_EQ(sa.str(), sb.str());  // the same model file either way
+  const auto labelled = run("label " + (tmp.path / "model").string() + " " + features.string() +
+                            " --video 0510175829");
+  EXPECT_EQ(labelled.code, 0) << labelled.out;
+  // A folder with files but no manifest is not written into.
+  const auto refused = run(train + features.string());
+  EXPECT_NE(refused.code, 0);
+  EXPECT_NE(refused.out.find("not a model folder"), std::string::npos) << refused.out;
 }
 
 TEST(LearningVerbs, TrainAndEvaluateRejectBadSubjectSetsAndActivityTraining) {
