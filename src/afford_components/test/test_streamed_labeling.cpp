@@ -135,9 +135,10 @@ TEST(StreamedLabeling, EqualsOfflineLabelingOnEveryVideoOfATestSubject) {
   const auto& fold = d.fold_lists.folds[0];
   std::vector<const dataset::Video*> train;
   for (const auto& id : fold.train) train.push_back(d.data.find(id));
-  learning::TrainOptions to;
-  to.max_iterations = 15;
-  const auto model = learning::train_model(d.data, train, {}, mrf::ModelOptions::full(), to, "groundtruth");
+  learning::SsvmOptions ssvm;
+  ssvm.max_iterations = 15;  // any weights prove the equality; a few planes keep the test short
+  const auto model = learning::train_ssvm(d.data, train, mrf::ModelOptions::full(), ssvm, 0, nullptr,
+                                             "groundtruth");
   const auto file = std::filesystem::temp_directory_path() /
                     ("afford_streamed_labeling_" + std::to_string(::getpid()) + ".model");
   learning::save_model(model, file);

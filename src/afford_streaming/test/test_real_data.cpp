@@ -22,9 +22,10 @@ TEST(RealData, LastUpdateEqualsOfflineLabelingOnEveryFoldVideo) {
   std::vector<const dataset::Video*> train, all;
   for (const auto& id : folds.folds[0].train) train.push_back(data.find(id));
   for (const auto& id : folds.all_ids()) all.push_back(data.find(id));
-  learning::TrainOptions to;
-  to.max_iterations = 15;
-  const auto trained = learning::train_model(data, train, {}, mrf::ModelOptions::full(), to, "groundtruth");
+  learning::SsvmOptions ssvm;
+  ssvm.max_iterations = 15;  // any weights prove the equality; a few planes keep the test short
+  const auto trained = learning::train_ssvm(data, train, mrf::ModelOptions::full(), ssvm, 0, nullptr,
+                                             "groundtruth");
   const auto offline = learning::label_videos(trained, all, "exact", 0);
 
   LabelerOptions whole, wide, narrow;
