@@ -5,15 +5,16 @@
 # when the stream is over, prints the summary and ends the launch (on_exit: shutdown) with its
 # exit status (0 = every video complete).
 #
-#   afford launch bringup/assist.yaml model:=results/models/fold1.model subject:=1
+#   afford train ../shared/cad120/features/groundtruth --fold 1 -o results/models/fold1 --if-missing
+#   afford launch bringup/assist.yaml model:=results/models/fold1 subject:=1
 #
-# The model must leave the subject out (afford train FEATURES --fold K gives it): fold K holds out
+# The model (a model folder of afford train, or a model file) must leave the subject out (--fold K gives it): fold K holds out
 # subject 1, 3, 4 or 5 for K = 1..4. data:=DIR names the CAD-120 folder (default ../shared/cad120
 # from the repository root), segmentation:=m1_100 another features folder. rate:=1 replays at the recording's pace (default 0: as fast
 # as the labeling stage takes the segments); videos:="[id, id]" plays those videos instead of the
 # subject's 31; namespace:=/robot puts every node and topic under /robot.
 launch:
-  - arg: {name: model, description: "model file (afford train), the same for labeling and activity"}
+  - arg: {name: model, description: "model folder (afford train -o DIR) or model file, the same for labeling and activity"}
   - arg: {name: subject, default: "1", description: "held-out CAD-120 subject whose videos are replayed (1, 3, 4, 5)"}
   - arg: {name: data, default: ../shared/cad120, description: "the CAD-120 folder (features, folds, annotations), relative to where afford launch runs"}
   - arg: {name: segmentation, default: groundtruth, description: "features/<segmentation>/CAD120.mat is replayed"}
