@@ -1,7 +1,8 @@
 // `afford assist report`: the summary of one run of the assistive pipeline. Subscribes `features`
 // (the ground truth they carry), `labels`, `activity`, `assist` and `stream_end` (relative names,
-// under --namespace), and once the stream is over (stream_end, and every video's last segment and
-// final plan, or --grace seconds after stream_end, or --timeout) prints per video the true and
+// under --namespace), and once the stream is over (stream_end, every video's last segment and
+// final plan, and --settle seconds without new features; or --grace seconds after stream_end, or
+// --timeout) prints per video the true and
 // estimated activity, the task planned (whether it acts and why) and the labeling accuracy of the
 // stream (causal: each segment's first label; final: after its last segment), then totals
 // (afford_assist/stream_report.hpp). Exit status 0 when every video was complete, 3 when the
@@ -19,6 +20,7 @@
 #include <thread>
 
 #include "afford_assist/msg_conversions.hpp"
+#include "afford_runtime/graph.hpp"
 #include "afford_runtime/node.hpp"
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
@@ -39,6 +41,7 @@ struct Options {
   std::string name_space = "/";
   double timeout = 0;   // s, 0 = none
   double grace = 30;    // s after stream_end
+  double settle = 1.0;  // s without new features before the stream counts as complete
   int domain = -1;
 };
 
@@ -56,9 +59,16 @@ class Collector {
       score_.add_rejected(line);
     }
   }
-  bool complete() {
+  // Complete, with at least one video, and no features came for `settle` (stream_end may
+  // overtake the segments: they travel on another topic, and a late-matched reader gets the
+  // features by reliable repair while the transient-local stream_end comes at once).
+  bool complete(Clock::duration settle) {
     std::lock_guard<std::mutex> lock(m_);
-    return score_.complete();
+    return score_.complete() && score_.videos() > 0 && Clock::now() - last_features_ >= settle;
+  }
+  void features_arrived() {
+    std::lock_guard<std::mutex> lock(m_);
+    last_features_ = Clock::now();
   }
   bool ended() {
     std::lock_guard<std::mutex> lock(m_);
@@ -72,6 +82,7 @@ class Collector {
  private:
   std::mutex m_;
   assist::StreamScore score_;
+  Clock::time_point last_features_ = Clock::now();
 };
 
 int run(const Options& o) {
@@ -87,9 +98,6 @@ int run(const Options& o) {
   rt::SubscriptionOptions so;
   so.on_listener_thread = true;
   const auto qos = rt::QoS(1000);
-  auto features = node->create_subscription<afford_msgs::msg::SegmentFeatures>(
-      "features", qos, std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
-          [&](const auto& m) { c.add("features", [&](auto& s) { s.add_truth(assist::truth_of(m)); }); }), so);
   auto labels = node->create_subscription<afford_msgs::msg::LabelUpdate>(
       "labels", qos, std::function<void(const afford_msgs::msg::LabelUpdate&)>(
           [&](const auto& m) { c.add("labels", [&](auto& s) { s.add_labels(assist::view_of(m)); }); }), so);
@@ -102,6 +110,25 @@ int run(const Options& o) {
   auto end = node->create_subscription<std_msgs::msg::Bool>(
       "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
           [&](const auto& m) { if (m.data()) c.add("stream_end", [](auto& s) { s.end_stream(); }); }), so);
+  // The features subscription comes last, once this participant has matched every other writer
+  // and discovered the features writer: the feature source starts the stream when it sees this
+  // reader, and a volatile reader that matched a writer only after the writer had matched it
+  // (and sent) would never get those samples. Created now, it matches the known writer at once.
+  const std::string features_dds = "rt" + node->resolve_name("features");
+  const auto gate_start = Clock::now();
+  while (!(labels->publisher_count() > 0 && activity->publisher_count() > 0 && plans->publisher_count() > 0 &&
+           end->publisher_count() > 0 && ctx->graph().count(features_dds, true) > 0)) {
+    if (!ctx->ok() || (o.timeout > 0 && Clock::now() - gate_start > std::chrono::duration<double>(o.timeout)))
+      throw std::runtime_error("the pipeline's writers (labels, activity, assist, stream_end, features) "
+                               "did not all appear");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  auto features = node->create_subscription<afford_msgs::msg::SegmentFeatures>(
+      "features", qos, std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
+          [&](const auto& m) {
+            c.features_arrived();
+            c.add("features", [&](auto& s) { s.add_truth(assist::truth_of(m)); });
+          }), so);
   std::cerr << "[assist report] listening on " << features->topic_name() << ", " << labels->topic_name()
             << ", " << activity->topic_name() << ", " << plans->topic_name() << ", " << end->topic_name()
             << std::endl;
@@ -110,7 +137,7 @@ int run(const Options& o) {
   auto ended_at = Clock::time_point::max();
   std::string why_stopped;
   while (true) {
-    if (c.complete()) break;
+    if (c.complete(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.settle)))) break;
     const auto now = Clock::now();
     if (ended_at == Clock::time_point::max() && c.ended()) ended_at = now;
     if (now - ended_at > std::chrono::duration<double>(o.grace)) {
@@ -147,6 +174,9 @@ void add_assist(CLI::App& root) {
   report->add_option("--timeout", o->timeout, "Give up after this many seconds (0 = never, default)");
   report->add_option("--grace", o->grace,
                      "Seconds to wait after stream_end for the last plans (default 30)");
+  report->add_option("--settle", o->settle,
+                     "Seconds without new features before a finished stream counts as complete "
+                     "(default 1: stream_end can overtake the last segments)");
   report->add_option("--domain", o->domain, "ROS_DOMAIN_ID (default: inherited)");
   report->callback([o] {
     afford::cli::guarded([&] {

@@ -78,6 +78,7 @@ struct Run {
   double inference_ms = 0;
   long inferred_frames = 0;
   long rejected = 0;
+  Clock::time_point last_features = Clock::now();
   template <class F>
   void add(F&& f) {
     std::lock_guard<std::mutex> lock(m);
@@ -119,6 +120,7 @@ void run(const Options& o) {
   auto features = node->create_subscription<Features>("features", qos, rt::Subscription<Features>::Callback(
       [&](const Features& m, const rt::MessageInfo& info) {
         r.add([&] {
+          r.last_features = Clock::now();
           const auto& s = m.segment();
           r.latency.published(s.video_id(), static_cast<int>(s.index()), info.source_timestamp_ns);
           r.frames[{s.video_id(), static_cast<int>(s.index())}] =
@@ -161,7 +163,8 @@ void run(const Options& o) {
   while (Clock::now() - t0 < std::chrono::duration<double>(o.timeout)) {
     {
       std::lock_guard<std::mutex> lock(r.m);
-      complete = r.score.complete();
+      // stream_end may overtake the last segments (another topic): 1 s without new features.
+      complete = r.score.complete() && r.score.videos() > 0 && Clock::now() - r.last_features > std::chrono::seconds(1);
       if (r.score.stream_ended() && ended_at == Clock::time_point::max()) ended_at = Clock::now();
     }
     if (complete || Clock::now() - ended_at > std::chrono::seconds(30)) break;
