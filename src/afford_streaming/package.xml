@@ -10,5 +10,7 @@
   <depend>afford_mrf</depend>
   <depend>afford_inference</depend>
   <depend>afford_learning</depend>
+  <depend>afford_raw</depend>
+  <depend>afford_features</depend>
   <export><build_type>cmake</build_type></export>
 </package>

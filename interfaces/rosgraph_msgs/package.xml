@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>rosgraph_msgs</name>
+  <version>0.1.0</version>
+  <description>ROS 2 rosgraph_msgs (Clock, the /clock topic of simulated time) with ROS 2's wire layout, generated with fastddsgen -typeros2.</description>
+  <maintainer email="dev@afford.invalid">afford developers</maintainer>
+  <license>Apache-2.0</license>
+  <buildtool_depend>afford_cmake</buildtool_depend>
+  <depend>builtin_interfaces</depend>
+  <export><build_type>cmake</build_type></export>
+</package>

@@ -1,0 +1,187 @@
+#include "afford_components/recording_source.hpp"
+
+#include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
+#include <afford_msgs/msg/SkeletonPubSubTypes.h>
+#include <rosgraph_msgs/msg/ClockPubSubTypes.h>
+#include <sensor_msgs/msg/CameraInfoPubSubTypes.h>
+#include <sensor_msgs/msg/ImagePubSubTypes.h>
+#include <std_msgs/msg/BoolPubSubTypes.h>
+#include <afford_msgs/msg/TemporalSegmentPubSubTypes.h>
+
+#include "afford_components/recording_messages.hpp"
+#include "afford_composition/component.hpp"
+
+AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
+AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
+AFFORD_RUNTIME_MESSAGE(rosgraph_msgs, msg, Clock)
+AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
+
+namespace afford_components {
+
+using afford::runtime::QoS;
+using namespace std::chrono_literals;
+
+RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
+                                 const afford::runtime::NodeOptions& o)
+    : LifecycleNode(std::move(ctx), "recording_source", o) {
+  declare_parameter<std::string>("recordings_folder", "recordings");
+  declare_parameter<std::vector<std::string>>("videos", {});
+  declare_parameter<double>("rate", 1.0);
+  declare_parameter<int64_t>("wait_for_subscribers", 1);
+  declare_parameter<std::string>("frame_id", "camera_color_optical_frame");
+  color_pub_ = create_lifecycle_publisher<sensor_msgs::msg::Image>("camera/color/image_raw", QoS::sensor_data());
+  depth_pub_ = create_lifecycle_publisher<sensor_msgs::msg::Image>("camera/depth/image_raw", QoS::sensor_data());
+  info_pub_ = create_lifecycle_publisher<sensor_msgs::msg::CameraInfo>("camera/color/camera_info", QoS::sensor_data());
+  skeleton_pub_ = create_lifecycle_publisher<afford_msgs::msg::Skeleton>("skeleton", QoS().keep_all().reliable());
+  tracks_pub_ = create_lifecycle_publisher<afford_msgs::msg::ObjectTrackArray>("object_tracks", QoS().keep_all().reliable());
+  video_end_pub_ = create_lifecycle_publisher<afford_msgs::msg::TemporalSegment>("video_end", QoS().keep_all().reliable());
+  clock_pub_ = create_lifecycle_publisher<rosgraph_msgs::msg::Clock>("/clock", QoS(10).reliable());
+  end_pub_ = create_lifecycle_publisher<std_msgs::msg::Bool>("stream_end", QoS(1).reliable().transient_local());
+}
+
+RecordingSource::~RecordingSource() {
+  if (timer_) timer_->cancel();
+}
+
+RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
+  const std::string folder = get_parameter_as<std::string>("recordings_folder");
+  rate_ = get_parameter_as<double>("rate");
+  wait_for_subscribers_ = get_parameter_as<int64_t>("wait_for_subscribers");
+  frame_id_ = get_parameter_as<std::string>("frame_id");
+  if (rate_ < 0) {
+    get_logger().error("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as possible)");
+    return CallbackReturn::FAILURE;
+  }
+  try {
+    player_.emplace(folder, get_parameter_as<std::vector<std::string>>("videos"));
+  } catch (const std::exception& e) {
+    get_logger().error(std::string("cannot play the recordings: ") + e.what());
+    player_.reset();
+    return CallbackReturn::FAILURE;
+  }
+  log_notes();
+  std::size_t frames = 0;
+  for (const auto& r : player_->recordings()) frames += r.skeleton.frames.size();
+  get_logger().info("playing " + std::to_string(player_->recordings().size()) + " recordings, " +
+                    std::to_string(frames) + " frames of " + folder + ", rate " +
+                    (rate_ > 0 ? std::to_string(rate_) : "as fast as possible"));
+  frames_ = images_ = 0;
+  finished_ = waiting_logged_ = false;
+  stamp_base_.reset();
+  return CallbackReturn::SUCCESS;
+}
+
+void RecordingSource::reanchor() {
+  const double played = player_->finished() ? 0 : player_->next_due_seconds();
+  anchor_ = std::chrono::steady_clock::now() -
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                std::chrono::duration<double>(rate_ > 0 ? played / rate_ : 0));
+}
+
+RecordingSource::CallbackReturn RecordingSource::on_activate(const State&) {
+  reanchor();   // the pace continues from the stream time already played
+  if (!stamp_base_) stamp_base_ = std::chrono::system_clock::now();
+  timer_ = create_wall_timer(2ms, [this] { tick(); });
+  return CallbackReturn::SUCCESS;
+}
+
+RecordingSource::CallbackReturn RecordingSource::on_deactivate(const State&) {
+  if (timer_) timer_->cancel();
+  timer_.reset();
+  return CallbackReturn::SUCCESS;
+}
+
+RecordingSource::CallbackReturn RecordingSource::on_cleanup(const State&) {
+  player_.reset();
+  frames_ = images_ = 0;
+  finished_ = waiting_logged_ = false;
+  stamp_base_.reset();
+  return CallbackReturn::SUCCESS;
+}
+
+void RecordingSource::log_notes() {
+  for (const auto& note : player_->take_notes()) get_logger().warn(note);
+}
+
+void RecordingSource::tick() {
+  if (finished_ || !player_) return;
+  if (skeleton_pub_->subscription_count() < static_cast<std::size_t>(std::max<int64_t>(0, wait_for_subscribers_))) {
+    if (!waiting_logged_) get_logger().info("waiting for " + std::to_string(wait_for_subscribers_) + " subscriber(s) of skeleton");
+    waiting_logged_ = true;
+    reanchor();   // the pace starts when the consumers are there
+    return;
+  }
+  // A bounded batch per tick keeps the executor free for lifecycle requests at rate 0.
+  for (int batch = 0; batch < 16 && !player_->finished(); ++batch) {
+    if (rate_ > 0) {
+      const auto due = anchor_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(player_->next_due_seconds() / rate_));
+      if (std::chrono::steady_clock::now() < due) return;
+    }
+    afford::streaming::RecordedFrame frame;
+    player_->next(frame);
+    publish(frame);
+    log_notes();
+  }
+  if (!player_->finished()) return;
+  std_msgs::msg::Bool end;
+  end.data(true);
+  end_pub_->publish(end);
+  finished_ = true;
+  get_logger().info("stream over: " + std::to_string(frames_) + " frames (" + std::to_string(images_) +
+                    " with images, " + std::to_string(image_errors()) + " image errors) of " +
+                    std::to_string(player_->recordings().size()) + " recordings");
+}
+
+void RecordingSource::publish(const afford::streaming::RecordedFrame& f) {
+  const auto at = *stamp_base_ + std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                                     std::chrono::duration<double>(f.due_seconds));
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(at.time_since_epoch()).count();
+  builtin_interfaces::msg::Time stamp;
+  stamp.sec(static_cast<int32_t>(ns / 1000000000));
+  stamp.nanosec(static_cast<uint32_t>(ns % 1000000000));
+  const auto header = make_header(stamp, frame_id_);
+  if (f.first_in_video) first_frame_ = f.frame;
+
+  rosgraph_msgs::msg::Clock clock;
+  clock.clock(stamp);
+  clock_pub_->publish(clock);
+  if (f.rgbd) {
+    auto color = color_image(*f.rgbd);
+    auto depth = depth_image(*f.rgbd);
+    auto info = kinect_camera_info(f.rgbd->width, f.rgbd->height);
+    color.header(header);
+    depth.header(header);
+    info.header(header);
+    color_pub_->publish(color);
+    depth_pub_->publish(depth);
+    info_pub_->publish(info);
+    ++images_;
+  }
+  auto skeleton = to_message(*f.skeleton, f.video_id);
+  skeleton.header(header);
+  skeleton_pub_->publish(skeleton);
+  auto tracks = to_message(f.objects, f.video_id, f.frame, f.position);
+  tracks.header(header);
+  tracks_pub_->publish(tracks);
+  ++frames_;
+  if (f.last_in_video) {
+    afford_msgs::msg::TemporalSegment end;
+    end.header(header);
+    end.video_id(f.video_id);
+    end.segmentation("recording");
+    end.index(1);
+    end.start_frame(static_cast<uint32_t>(first_frame_));
+    end.end_frame(static_cast<uint32_t>(f.frame));
+    end.last_in_video(true);
+    video_end_pub_->publish(end);
+    get_logger().info("video " + f.video_id + ": last frame " + std::to_string(f.frame) + " published");
+  }
+}
+
+}  // namespace afford_components
+
+AFFORD_COMPONENT_REGISTER_NODE(afford_components::RecordingSource)

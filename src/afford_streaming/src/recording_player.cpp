@@ -1,0 +1,189 @@
+#include "afford_streaming/recording_player.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "afford_raw/parse_error.hpp"
+#include "afford_raw/recording_folders.hpp"
+
+namespace afford::streaming {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One video's RGB-D frames, whichever form the recording has them in (or none).
+class RgbdFrames {
+ public:
+  RgbdFrames(const fs::path& folder, const std::string& id) : png_dir_(folder / id) {
+    const auto text = raw::rgbd_text_path(folder, id);
+    if (fs::exists(text)) text_.emplace(text);
+    has_png_ = !text_ && fs::is_directory(png_dir_);
+  }
+
+  // Frame `frame`'s images, if the recording has them; throws raw::ParseError on a bad file.
+  std::optional<raw::RgbdFrame> at(int frame) {
+    if (text_) {
+      // The text file holds frames in order, maybe only the first few: read up to `frame`.
+      while (!pending_ || pending_->frame < frame) {
+        raw::RgbdFrame f;
+        bool more = false;
+        try {
+          more = text_->next(f);
+        } catch (...) {
+          text_.reset();   // a malformed line: no safe way to the next frame's line
+          throw;
+        }
+        if (!more) {
+          text_.reset();
+          return std::nullopt;
+        }
+        pending_ = std::move(f);
+      }
+      if (pending_->frame != frame) return std::nullopt;
+      auto out = std::move(*pending_);
+      pending_.reset();
+      return out;
+    }
+    if (has_png_ && fs::exists(png_dir_ / ("RGB_" + std::to_string(frame) + ".png")))
+      return raw::read_png_pair(png_dir_, frame);
+    return std::nullopt;
+  }
+
+ private:
+  fs::path png_dir_;
+  bool has_png_ = false;
+  std::optional<raw::RgbdTextReader> text_;
+  std::optional<raw::RgbdFrame> pending_;
+};
+
+struct Video {
+  raw::RecordingEntry entry;
+  features::Recording recording;
+  double start_seconds = 0;
+};
+
+}  // namespace
+
+struct RecordingPlayer::Impl {
+  std::vector<Video> videos;
+  std::vector<features::Recording> recordings;   // the same, for recordings()
+  std::size_t video = 0, frame = 0;
+  std::optional<RgbdFrames> rgbd;
+  std::vector<std::string> notes;
+
+  double due(std::size_t v, std::size_t f) const {
+    const auto& frames = videos[v].recording.skeleton.frames;
+    return videos[v].start_seconds + (frames[f].frame - frames.front().frame) / kRecordingFrameRate;
+  }
+};
+
+RecordingPlayer::RecordingPlayer(const fs::path& root, const std::vector<std::string>& ids)
+    : impl_(std::make_unique<Impl>()) {
+  if (!fs::exists(root)) throw raw::ParseError(root, 0, "", "no such recordings folder");
+  auto entries = raw::find_recordings(root);
+  std::vector<raw::RecordingEntry> chosen;
+  if (ids.empty()) {
+    chosen = entries;
+  } else {
+    for (const auto& id : ids) {
+      const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.label.id == id; });
+      if (it == entries.end()) throw raw::ParseError(root, 0, "videos", "no recording of video " + id + " under it");
+      chosen.push_back(*it);
+    }
+  }
+  double start = 0;
+  for (auto& e : chosen) {
+    Video v;
+    try {
+      v.recording = features::load_recording(e);
+    } catch (const std::exception& ex) {
+      impl_->notes.push_back("video " + e.label.id + " skipped: " + ex.what());
+      ++counters_.videos_skipped;
+      continue;
+    }
+    if (v.recording.skeleton.frames.empty()) {
+      impl_->notes.push_back("video " + e.label.id + " skipped: its skeleton file has no frames");
+      ++counters_.videos_skipped;
+      continue;
+    }
+    v.entry = std::move(e);
+    v.start_seconds = start;
+    const auto& frames = v.recording.skeleton.frames;
+    start += (frames.back().frame - frames.front().frame + 1) / kRecordingFrameRate;
+    impl_->recordings.push_back(v.recording);
+    impl_->videos.push_back(std::move(v));
+  }
+  if (impl_->videos.empty())
+    throw raw::ParseError(root, 0, "", "no playable recording (" + std::to_string(counters_.videos_skipped) + " skipped)");
+}
+
+RecordingPlayer::~RecordingPlayer() = default;
+RecordingPlayer::RecordingPlayer(RecordingPlayer&&) noexcept = default;
+RecordingPlayer& RecordingPlayer::operator=(RecordingPlayer&&) noexcept = default;
+
+bool RecordingPlayer::finished() const { return impl_->video >= impl_->videos.size(); }
+
+double RecordingPlayer::next_due_seconds() const {
+  if (finished()) {
+    const auto v = impl_->videos.size() - 1;
+    return impl_->due(v, impl_->videos[v].recording.skeleton.frames.size() - 1);
+  }
+  return impl_->due(impl_->video, impl_->frame);
+}
+
+void RecordingPlayer::rewind() {
+  impl_->video = impl_->frame = 0;
+  impl_->rgbd.reset();
+  counters_.frames = counters_.images = counters_.image_errors = 0;
+}
+
+const std::vector<features::Recording>& RecordingPlayer::recordings() const { return impl_->recordings; }
+
+std::vector<std::string> RecordingPlayer::take_notes() { return std::exchange(impl_->notes, {}); }
+
+bool RecordingPlayer::next(RecordedFrame& out) {
+  if (finished()) return false;
+  auto& im = *impl_;
+  const auto& v = im.videos[im.video];
+  const auto& rec = v.recording;
+  const auto& sk = rec.skeleton.frames[im.frame];
+  if (im.frame == 0) im.rgbd.emplace(v.entry.folder, rec.id);
+
+  out = RecordedFrame{};
+  out.video_id = rec.id;
+  out.subject = v.entry.label.subject;
+  out.frame = sk.frame;
+  out.position = static_cast<int>(im.frame) + 1;
+  out.due_seconds = im.due(im.video, im.frame);
+  out.first_in_video = im.frame == 0;
+  out.last_in_video = im.frame + 1 == rec.skeleton.frames.size();
+  out.skeleton = &sk;
+  for (std::size_t k = 0; k < rec.objects.size(); ++k) {
+    RecordedObject o;
+    o.slot = static_cast<int>(k) + 1;
+    if (k < v.entry.label.object_types.size()) o.type = v.entry.label.object_types[k];
+    o.box = rec.objects[k].frames[rec.objects[k].index_of(sk.frame)];   // load_recording checked it
+    const auto& c = rec.centroids[k];
+    const auto it = std::find_if(c.begin(), c.end(), [&](const raw::ObjectCentroid& x) { return x.frame == sk.frame; });
+    if (it != c.end()) o.centroid = *it;
+    else o.centroid.frame = sk.frame;   // no line: the fallback (0,0,0), no points, occluded
+    out.objects.push_back(std::move(o));
+  }
+  try {
+    out.rgbd = im.rgbd->at(sk.frame);
+    if (out.rgbd) ++counters_.images;
+  } catch (const std::exception& e) {
+    im.notes.push_back("video " + rec.id + " frame " + std::to_string(sk.frame) + ": RGB-D frame dropped: " + e.what());
+    ++counters_.image_errors;
+  }
+  ++counters_.frames;
+  if (++im.frame == rec.skeleton.frames.size()) {
+    im.frame = 0;
+    ++im.video;
+    im.rgbd.reset();
+  }
+  return true;
+}
+
+}  // namespace afford::streaming
