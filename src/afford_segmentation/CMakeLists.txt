@@ -10,9 +10,10 @@ afford_library(afford_segmentation
     src/simple_segmentations.cpp
     src/merge_and_sample.cpp
     src/segment_recordings.cpp
+    src/online_segmentation.cpp
   LIBRARIES afford_raw::afford_raw Eigen3::Eigen)
 
 afford_add_gtest(test_afford_segmentation
-  SOURCES test/test_graph_segmentation.cpp test/test_merge_and_sample.cpp
+  SOURCES test/test_graph_segmentation.cpp test/test_merge_and_sample.cpp test/test_online_segmentation.cpp
   LIBRARIES afford_segmentation)
 afford_install_package()
