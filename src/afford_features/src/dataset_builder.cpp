@@ -1,6 +1,7 @@
 #include <stdexcept>
 
 #include "afford_dataset/labels.hpp"
+#include "afford_features/online_features.hpp"
 #include "afford_features/pipeline.hpp"
 
 namespace afford::features {
@@ -41,24 +42,12 @@ dataset::Video build_video(const raw::RecordingEntry& e, const VideoRaw& raw,
   v.activity = *act;
   v.num_objects = n;
   for (std::size_t s = 0; s < raw.segments.size(); ++s) {
-    const SegmentRaw& r = raw.segments[s];
-    dataset::Segment seg;
-    seg.object_node.resize(n);
-    seg.object_sub_activity.resize(n);
-    seg.object_object.assign(n, std::vector<dataset::SparseBits>(n));
-    for (int k = 0; k < n; ++k) {
-      encode(r.object[k], st.object, seg.object_node[k]);
-      encode(r.object_skeleton[k], st.object_skeleton, seg.object_sub_activity[k]);
-      for (int j = 0; j < n; ++j)
-        if (j != k) encode(r.object_object[k][j], st.object_object, seg.object_object[k][j]);
-    }
-    encode(r.skeleton, st.skeleton, seg.sub_activity_node);
+    dataset::Segment seg = encode_segment(raw.segments[s], n, st);
     const auto& l = labels[s];
     const auto sub = dataset::sub_activity_index(l.sub_activity);
     if (!sub) throw std::invalid_argument("video " + id + " segment " + std::to_string(l.segment) +
                                           ": unknown sub-activity '" + l.sub_activity + "'");
     seg.sub_activity = *sub;
-    seg.affordances.assign(n, dataset::kUnlabeled);
     for (int k = 0; k < n && k < static_cast<int>(l.affordances.size()); ++k) {
       const auto a = dataset::affordance_index(l.affordances[k]);
       if (a) {
@@ -73,13 +62,7 @@ dataset::Video build_video(const raw::RecordingEntry& e, const VideoRaw& raw,
     }
     v.segments.push_back(std::move(seg));
   }
-  for (const auto& t : raw.temporal) {
-    dataset::TemporalLink link;
-    link.object.resize(n);
-    for (int k = 0; k < n; ++k) encode(t.object[k], st.temporal_object, link.object[k]);
-    encode(t.skeleton, st.temporal_skeleton, link.sub_activity);
-    v.temporal.push_back(std::move(link));
-  }
+  for (const auto& t : raw.temporal) v.temporal.push_back(encode_link(t, n, st));
   return v;
 }
 
