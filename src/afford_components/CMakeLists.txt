@@ -5,7 +5,7 @@ find_package(afford_cmake REQUIRED)
 # parameters. Each component is a shared library of its own, listed in the component index, so a
 # container loads only what a launch file names.
 afford_package(DEPENDS afford_runtime afford_lifecycle afford_composition afford_msgs std_msgs
-  afford_dataset afford_learning)
+  afford_dataset afford_learning sensor_msgs rosgraph_msgs afford_raw afford_segmentation afford_features)
 
 # afford_pipeline_component(<target> CLASS <pkg::Class> SOURCES ... [LIBRARIES ...])
 function(afford_pipeline_component target)
@@ -24,6 +24,25 @@ afford_library(afford_components_segment_messages SOURCES src/segment_messages.c
 afford_pipeline_component(afford_feature_source_component CLASS afford_components::FeatureSource
   SOURCES src/feature_source.cpp
   LIBRARIES afford_components_segment_messages std_msgs::std_msgs afford_dataset::afford_dataset)
+# Recording types <-> Skeleton, ObjectTrackArray, Image, CameraInfo: shared by the recording
+# source and the segmentation and features stages that read its topics.
+afford_library(afford_components_recording_messages SOURCES src/recording_messages.cpp
+  LIBRARIES afford_msgs::afford_msgs sensor_msgs::sensor_msgs afford_streaming::afford_streaming
+    afford_raw::afford_raw)
+afford_pipeline_component(afford_recording_source_component CLASS afford_components::RecordingSource
+  SOURCES src/recording_source.cpp
+  LIBRARIES afford_components_recording_messages std_msgs::std_msgs rosgraph_msgs::rosgraph_msgs)
+
+# --- segmentation ----------------------------------------------------------------------------
+afford_pipeline_component(afford_segmentation_component CLASS afford_components::Segmentation
+  SOURCES src/segmentation.cpp
+  LIBRARIES afford_components_recording_messages afford_segmentation::afford_segmentation)
+
+# --- features --------------------------------------------------------------------------------
+afford_pipeline_component(afford_features_component CLASS afford_components::Features
+  SOURCES src/features.cpp
+  LIBRARIES afford_components_recording_messages afford_components_segment_messages
+    afford_features::afford_features)
 
 # --- labeling --------------------------------------------------------------------------------
 afford_pipeline_component(afford_labeling_component CLASS afford_components::Labeling
@@ -46,5 +65,17 @@ afford_add_gtest(test_feature_source SOURCES test/test_feature_source.cpp
 afford_add_gtest(test_labeling_faults SOURCES test/test_labeling_faults.cpp
   LIBRARIES afford_labeling_component afford_components_segment_messages
     afford_learning::afford_learning_mrf TIMEOUT 120)
+# rgbd (recording source, segmentation, features): DDS domains 150-159.
+find_package(afford_simulator REQUIRED)
+afford_add_gtest(test_recording_source SOURCES test/test_recording_source.cpp
+  LIBRARIES afford_recording_source_component afford_components_recording_messages
+    afford_simulator::afford_simulator TIMEOUT 120)
+afford_add_gtest(test_segmentation SOURCES test/test_segmentation.cpp
+  LIBRARIES afford_recording_source_component afford_segmentation_component
+    afford_components_recording_messages afford_simulator::afford_simulator TIMEOUT 300)
+afford_add_gtest(test_features SOURCES test/test_features.cpp
+  LIBRARIES afford_recording_source_component afford_segmentation_component afford_features_component
+    afford_components_recording_messages afford_components_segment_messages
+    afford_simulator::afford_simulator TIMEOUT 300)
 
 afford_install_package()

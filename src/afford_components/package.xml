@@ -16,5 +16,11 @@
   <depend>afford_inference</depend>
   <depend>afford_streaming</depend>
   <depend>afford_planning</depend>
+  <depend>sensor_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>afford_raw</depend>
+  <depend>afford_segmentation</depend>
+  <depend>afford_features</depend>
+  <test_depend>afford_simulator</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

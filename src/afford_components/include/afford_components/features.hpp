@@ -1,0 +1,106 @@
+// afford_components::Features: the six binned feature maps of each temporal segment, from the
+// skeleton and object-track streams (afford_features/online_features.hpp), with the bin
+// thresholds stored beside the model (binStumps*.txt; never fitted at run time), published as
+// afford_msgs/SegmentFeatures exactly as FeatureSource publishes them (segment_messages.hpp), so
+// Labeling consumes them unchanged. A recording streamed and segmented online gives the bits
+// `afford featurize --stumps` writes for it.
+//
+// Parameters (read on configure):
+//   stumps_folder       ""   folder with binStumps{Obj,Skel,ObjObj,SkelObj,TemporalObj,TemporalSkel}.txt
+//                            (a model's, or a features folder's); required
+//   calibration_folder  ""   recordings tree whose <id>_globalTransform.txt give each video's
+//                            camera -> world transform; "" or a video without one: identity
+//   max_video_frames    54000  frames kept per video (30 min at 30 Hz); later ones are dropped
+// Topics:
+//   skeleton       afford_msgs/Skeleton           in, reliable, keep all (while Active)
+//   object_tracks  afford_msgs/ObjectTrackArray   in, reliable, keep all: every object slot of the video
+//   segments       afford_msgs/TemporalSegment    in (Segmentation); a segment is computed once
+//                  all its sampled frames have arrived, the last one once the whole video has
+//   video_end      afford_msgs/TemporalSegment    in (RecordingSource): the video's last frame; without
+//                  it the video is over when frames of another video come
+//   features       afford_msgs/SegmentFeatures    out, reliable, keep all; the occlusion features
+//                  (known once the video is over) go with the last segment; labels unknown
+// Faults, each dropped, counted (counts()) and logged, the component staying Active: non-finite
+// joints or tracks, object slots that change within a video, frames out of order, segments out
+// of order or repeated, segments whose frames never arrive (dropped with the video's end), more
+// frames than max_video_frames. The features stream stays gapless for Labeling: after a dropped
+// segment the next ones are numbered on from the last one sent, linked to it (their frames say
+// which segment of the segmentation they are).
+#pragma once
+
+#include <afford_msgs/msg/ObjectTrackArray.h>
+#include <afford_msgs/msg/SegmentFeatures.h>
+#include <afford_msgs/msg/Skeleton.h>
+#include <afford_msgs/msg/TemporalSegment.h>
+
+#include <deque>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "afford_components/recording_messages.hpp"
+#include "afford_dataset/feature_layout.hpp"
+#include "afford_dataset/video.hpp"
+#include "afford_features/online_features.hpp"
+#include "afford_lifecycle/lifecycle_node.hpp"
+
+namespace afford_components {
+
+struct FeaturesCounts {
+  std::size_t frames = 0, segments = 0, videos_finished = 0, inactive = 0;
+  std::map<std::string, std::size_t> dropped;   // problem -> messages dropped
+  std::size_t dropped_total() const;
+};
+
+class Features : public afford::lifecycle::LifecycleNode {
+ public:
+  Features(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& options);
+  FeaturesCounts counts() const;
+
+ protected:
+  using CallbackReturn = afford::lifecycle::CallbackReturn;
+  using State = afford::lifecycle::State;
+  CallbackReturn on_configure(const State&) override;
+  CallbackReturn on_activate(const State&) override;
+  CallbackReturn on_deactivate(const State&) override;
+  CallbackReturn on_cleanup(const State&) override;
+
+ private:
+  struct Video {
+    std::optional<afford::features::OnlineVideoFeatures> features;   // once the first frame pairs up
+    std::vector<std::string> object_types;
+    std::map<int, afford::raw::SkeletonFrame> skeletons;             // waiting for their tracks
+    std::map<int, std::vector<TrackedObject>> tracks;                // waiting for their skeleton
+    std::deque<afford_msgs::msg::TemporalSegment> segments;          // waiting for their frames
+    afford::dataset::Video done;                                     // the segments so far (bits)
+    uint32_t next_index = 1;                                         // of the next segment to arrive
+    int last_paired = 0;                                             // frame
+    std::optional<int> end_frame;                                    // from video_end
+    bool over = false;                                               // every frame is in
+  };
+  void on_skeleton(const afford_msgs::msg::Skeleton& m);
+  void on_tracks(const afford_msgs::msg::ObjectTrackArray& m);
+  void on_segment(const afford_msgs::msg::TemporalSegment& m);
+  void on_video_end(const afford_msgs::msg::TemporalSegment& m);
+  void pair_frames(const std::string& id, Video& v);
+  void compute_ready(const std::string& id, Video& v);
+  void drop(const std::string& problem, const std::string& what);
+
+  afford::features::BinStumps stumps_;
+  afford::dataset::FeatureLayout layout_;
+  std::map<std::string, Eigen::Matrix4d> transforms_;
+  int64_t max_video_frames_ = 54000;
+  std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::SegmentFeatures>> pub_;
+  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::Skeleton>> skeleton_sub_;
+  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::ObjectTrackArray>> tracks_sub_;
+  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::TemporalSegment>> segments_sub_, end_sub_;
+  mutable std::mutex mutex_;
+  std::map<std::string, Video> videos_;
+  std::set<std::string> finished_;
+  FeaturesCounts counts_;
+  std::size_t logged_drops_ = 0;
+};
+
+}  // namespace afford_components

@@ -1,0 +1,306 @@
+#include "afford_components/features.hpp"
+
+#include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
+#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
+#include <afford_msgs/msg/SkeletonPubSubTypes.h>
+#include <afford_msgs/msg/TemporalSegmentPubSubTypes.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "afford_components/segment_messages.hpp"
+#include "afford_composition/component.hpp"
+#include "afford_raw/global_transform.hpp"
+#include "afford_raw/recording_folders.hpp"
+
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
+
+namespace afford_components {
+
+namespace fs = std::filesystem;
+namespace ft = afford::features;
+using afford::runtime::QoS;
+
+std::size_t FeaturesCounts::dropped_total() const {
+  std::size_t n = 0;
+  for (const auto& [problem, count] : dropped) n += count;
+  return n;
+}
+
+Features::Features(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& o)
+    : LifecycleNode(std::move(ctx), "features", o) {
+  declare_parameter<std::string>("stumps_folder", "");
+  declare_parameter<std::string>("calibration_folder", "");
+  declare_parameter<int64_t>("max_video_frames", 54000);
+  pub_ = create_lifecycle_publisher<afford_msgs::msg::SegmentFeatures>("features", QoS().keep_all().reliable());
+}
+
+FeaturesCounts Features::counts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counts_;
+}
+
+Features::CallbackReturn Features::on_configure(const State&) {
+  const fs::path stumps = get_parameter_as<std::string>("stumps_folder");
+  const fs::path calibration = get_parameter_as<std::string>("calibration_folder");
+  max_video_frames_ = get_parameter_as<int64_t>("max_video_frames");
+  try {
+    if (stumps.empty()) throw std::invalid_argument("stumps_folder is not set (the binStumps*.txt beside the model)");
+    stumps_ = ft::read_bin_stumps(stumps);
+    layout_ = {};
+    // The thresholds say how many raw features each block has; they must fit the layout's bits.
+    layout_.sub_activity_node = static_cast<int>(stumps_.skeleton.size()) * ft::kBins;
+    const auto check = [&](std::size_t rows, int bits, const std::string& block) {
+      if (static_cast<int>(rows) * ft::kBins != bits)
+        throw std::invalid_argument(stumps.string() + ": " + std::to_string(rows) + " " + block + " thresholds, the layout has " +
+                                    std::to_string(bits / ft::kBins));
+    };
+    check(stumps_.object.size(), layout_.object_node, "object");
+    check(stumps_.object_object.size(), layout_.object_object, "object-object");
+    check(stumps_.object_skeleton.size(), layout_.object_sub_activity, "object-sub-activity");
+    check(stumps_.temporal_object.size(), layout_.temporal_object, "temporal object");
+    check(stumps_.temporal_skeleton.size(), layout_.temporal_sub_activity, "temporal sub-activity");
+    if (stumps_.skeleton.size() != static_cast<std::size_t>(ft::kSkeletonRaw) &&
+        stumps_.skeleton.size() != static_cast<std::size_t>(ft::kSkeletonRawWithPose))
+      throw std::invalid_argument(stumps.string() + ": " + std::to_string(stumps_.skeleton.size()) + " sub-activity thresholds, expected " +
+                                  std::to_string(ft::kSkeletonRaw) + " or " + std::to_string(ft::kSkeletonRawWithPose));
+    transforms_.clear();
+    if (!calibration.empty()) {
+      if (!fs::exists(calibration)) throw std::invalid_argument(calibration.string() + ": no such calibration folder");
+      for (const auto& e : afford::raw::find_recordings(calibration)) {
+        const auto t = afford::raw::global_transform_path(e.folder, e.label.id);
+        if (fs::exists(t)) transforms_[e.label.id] = afford::raw::read_global_transform(t);
+      }
+    }
+  } catch (const std::exception& e) {
+    get_logger().error(std::string("cannot configure the features: ") + e.what());
+    return CallbackReturn::FAILURE;
+  }
+  get_logger().info("features with the thresholds of " + stumps.string() + ", " + std::to_string(transforms_.size()) +
+                    " calibrated videos");
+  return CallbackReturn::SUCCESS;
+}
+
+Features::CallbackReturn Features::on_activate(const State&) {
+  skeleton_sub_ = create_subscription<afford_msgs::msg::Skeleton>(
+      "skeleton", QoS().keep_all().reliable(),
+      std::function<void(const afford_msgs::msg::Skeleton&)>([this](const afford_msgs::msg::Skeleton& m) { on_skeleton(m); }));
+  tracks_sub_ = create_subscription<afford_msgs::msg::ObjectTrackArray>(
+      "object_tracks", QoS().keep_all().reliable(),
+      std::function<void(const afford_msgs::msg::ObjectTrackArray&)>(
+          [this](const afford_msgs::msg::ObjectTrackArray& m) { on_tracks(m); }));
+  segments_sub_ = create_subscription<afford_msgs::msg::TemporalSegment>(
+      "segments", QoS().keep_all().reliable(),
+      std::function<void(const afford_msgs::msg::TemporalSegment&)>(
+          [this](const afford_msgs::msg::TemporalSegment& m) { on_segment(m); }));
+  end_sub_ = create_subscription<afford_msgs::msg::TemporalSegment>(
+      "video_end", QoS().keep_all().reliable(),
+      std::function<void(const afford_msgs::msg::TemporalSegment&)>(
+          [this](const afford_msgs::msg::TemporalSegment& m) { on_video_end(m); }));
+  return CallbackReturn::SUCCESS;
+}
+
+Features::CallbackReturn Features::on_deactivate(const State&) {
+  skeleton_sub_.reset();
+  tracks_sub_.reset();
+  segments_sub_.reset();
+  end_sub_.reset();
+  return CallbackReturn::SUCCESS;
+}
+
+Features::CallbackReturn Features::on_cleanup(const State&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  videos_.clear();
+  finished_.clear();
+  counts_ = {};
+  return CallbackReturn::SUCCESS;
+}
+
+void Features::drop(const std::string& problem, const std::string& what) {
+  ++counts_.dropped[problem];
+  if (logged_drops_++ < 20 || logged_drops_ % 100 == 0)
+    get_logger().warn("dropped (" + problem + ", " + std::to_string(counts_.dropped_total()) + " so far): " + what);
+}
+
+void Features::on_skeleton(const afford_msgs::msg::Skeleton& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string where = "skeleton of video '" + m.video_id() + "' frame " + std::to_string(m.frame());
+  if (m.video_id().empty()) return drop("malformed", where + ": empty video id");
+  if (finished_.count(m.video_id())) return drop("after_end", where + ": the video is over");
+  afford::raw::SkeletonFrame f;
+  try {
+    f = from_message(m);
+  } catch (const std::exception& e) {
+    return drop("malformed", where + ": " + e.what());
+  }
+  // A frame of another video: the videos before it are over (when no video_end said so).
+  for (auto& [id, v] : videos_)
+    if (id != m.video_id() && !v.over) {
+      v.over = true;
+      compute_ready(id, v);
+      break;
+    }
+  auto& v = videos_[m.video_id()];
+  v.skeletons[f.frame] = f;
+  pair_frames(m.video_id(), v);
+}
+
+void Features::on_tracks(const afford_msgs::msg::ObjectTrackArray& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string where = "tracks of video '" + m.video_id() + "' frame " + std::to_string(m.frame());
+  if (m.video_id().empty()) return drop("malformed", where + ": empty video id");
+  if (finished_.count(m.video_id())) return drop("after_end", where + ": the video is over");
+  std::vector<TrackedObject> objects;
+  try {
+    objects = from_message(m);
+  } catch (const std::exception& e) {
+    return drop("malformed", where + ": " + e.what());
+  }
+  std::sort(objects.begin(), objects.end(), [](const auto& a, const auto& b) { return a.slot < b.slot; });
+  for (std::size_t k = 0; k < objects.size(); ++k)
+    if (objects[k].slot != static_cast<int>(k) + 1)
+      return drop("malformed", where + ": track ids must be the object slots 1.." + std::to_string(objects.size()));
+  auto& v = videos_[m.video_id()];
+  v.tracks[static_cast<int>(m.frame())] = std::move(objects);
+  pair_frames(m.video_id(), v);
+}
+
+void Features::pair_frames(const std::string& id, Video& v) {
+  // Each topic arrives in frame order, so a frame older than the other topic's oldest waiting one
+  // has lost its partner for good.
+  while (!v.skeletons.empty() && !v.tracks.empty()) {
+    auto s = v.skeletons.begin();
+    auto t = v.tracks.begin();
+    const std::string where = "video " + id + " frame ";
+    if (s->first < t->first) {
+      drop("unpaired", where + std::to_string(s->first) + ": skeleton without object tracks");
+      v.skeletons.erase(s);
+      continue;
+    }
+    if (t->first < s->first) {
+      drop("unpaired", where + std::to_string(t->first) + ": object tracks without skeleton");
+      v.tracks.erase(t);
+      continue;
+    }
+    const int frame = s->first;
+    std::vector<afford::raw::ObjectFrame> boxes;
+    std::vector<afford::raw::ObjectCentroid> centroids;
+    for (const auto& o : t->second) {
+      boxes.push_back(o.box);
+      centroids.push_back(o.centroid);
+    }
+    try {
+      if (!v.features) {
+        const auto tr = transforms_.find(id);
+        if (tr == transforms_.end() && !transforms_.empty())
+          get_logger().warn("video " + id + ": no global transform in the calibration folder: identity");
+        Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
+        if (tr != transforms_.end()) transform = tr->second;
+        v.features.emplace(id, static_cast<int>(boxes.size()), transform, stumps_);
+        for (const auto& o : t->second) v.object_types.push_back(o.type);
+        v.done.id = id;
+        v.done.num_objects = static_cast<int>(boxes.size());
+      }
+      if (static_cast<int>(boxes.size()) > layout_.max_objects)
+        throw std::invalid_argument(std::to_string(boxes.size()) + " objects, the layout holds " + std::to_string(layout_.max_objects));
+      if (v.features->frames() >= max_video_frames_)
+        throw std::length_error("more than max_video_frames " + std::to_string(max_video_frames_) + " frames");
+      v.features->add_frame(s->second, boxes, centroids);
+      v.last_paired = frame;
+      ++counts_.frames;
+    } catch (const std::length_error& e) {
+      drop("too_long", where + std::to_string(frame) + ": " + e.what());
+    } catch (const std::exception& e) {
+      drop("malformed", where + std::to_string(frame) + ": " + e.what());
+    }
+    v.skeletons.erase(s);
+    v.tracks.erase(t);
+  }
+  if (v.end_frame && v.last_paired >= *v.end_frame) v.over = true;
+  compute_ready(id, v);
+}
+
+void Features::on_video_end(const afford_msgs::msg::TemporalSegment& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_.count(m.video_id())) return;
+  auto& v = videos_[m.video_id()];
+  v.end_frame = static_cast<int>(m.end_frame());
+  if (v.last_paired >= *v.end_frame) v.over = true;
+  compute_ready(m.video_id(), v);
+}
+
+void Features::on_segment(const afford_msgs::msg::TemporalSegment& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string where = "segment " + std::to_string(m.index()) + " of video '" + m.video_id() + "'";
+  if (m.video_id().empty()) return drop("malformed", where + ": empty video id");
+  if (finished_.count(m.video_id())) return drop("after_end", where + ": the video's last segment is done");
+  if (m.sampled_frames().empty()) return drop("malformed", where + ": no sampled frame");
+  auto& v = videos_[m.video_id()];
+  const uint32_t expected = v.next_index + static_cast<uint32_t>(v.segments.size());
+  if (m.index() != expected) return drop("out_of_order", where + ": expected segment " + std::to_string(expected));
+  v.segments.push_back(m);
+  compute_ready(m.video_id(), v);
+}
+
+void Features::compute_ready(const std::string& id, Video& v) {
+  while (!v.segments.empty() && v.features) {
+    const auto& m = v.segments.front();
+    const std::vector<int> sampled(m.sampled_frames().begin(), m.sampled_frames().end());
+    const bool arrived = v.features->has_frames(sampled);
+    // The occlusion features cover the whole video: its last segment waits for every frame.
+    if (!arrived || (m.last_in_video() && !v.over)) {
+      if (!arrived && v.last_paired > sampled.back()) {
+        drop("frames_missing", "segment " + std::to_string(m.index()) + " of video " + id + ": a sampled frame never arrived");
+        ++v.next_index;
+        v.segments.pop_front();
+        continue;
+      }
+      return;
+    }
+    std::optional<afford_msgs::msg::SegmentFeatures> message;
+    try {
+      auto out = v.features->next_segment(sampled);
+      v.done.segments.push_back(std::move(out.segment));
+      if (out.link) v.done.temporal.push_back(std::move(*out.link));
+      else if (!v.done.temporal.empty() || v.done.segments.size() > 1)
+        throw std::logic_error("a later segment without its temporal link");
+      if (m.last_in_video()) v.done.occlusion = v.features->occlusion();
+      afford::streaming::PlannedSegment planned;
+      planned.index = static_cast<int>(v.done.segments.size()) - 1;
+      planned.start_frame = static_cast<int>(m.start_frame());
+      planned.end_frame = static_cast<int>(m.end_frame());
+      planned.frames_known = true;
+      planned.last_in_video = m.last_in_video();
+      SegmentContext context;
+      context.segmentation = m.segmentation();
+      context.object_types = v.object_types;
+      context.stamp = m.header().stamp();
+      message = to_message(v.done, planned, layout_, context);
+      message->segment().sampled_frames(m.sampled_frames());
+    } catch (const std::exception& e) {
+      drop("malformed", "segment " + std::to_string(m.index()) + " of video " + id + ": " + e.what());
+    }
+    const bool last = m.last_in_video();
+    ++v.next_index;
+    v.segments.pop_front();
+    if (message) {
+      pub_->publish(*message);
+      ++counts_.segments;
+    }
+    if (last) {
+      ++counts_.videos_finished;
+      const std::string key = id;   // `id` may be the key of the entry erased
+      get_logger().info("video " + key + ": " + std::to_string(v.done.segments.size()) + " segments featurized");
+      finished_.insert(key);
+      videos_.erase(key);
+      return;
+    }
+  }
+}
+
+}  // namespace afford_components
+
+AFFORD_COMPONENT_REGISTER_NODE(afford_components::Features)

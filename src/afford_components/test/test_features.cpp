@@ -1,0 +1,199 @@
+// Features through real DDS (domains 156-157): simulated recordings played by RecordingSource,
+// segmented online by Segmentation and featurized online by Features with the thresholds
+// `afford featurize --test-subject 1` wrote, give the very bits of that CAD120.mat (every block,
+// the temporal links, the occlusion with the last segment), in SegmentFeatures that
+// segment_messages.hpp's from_message (what Labeling reads) accepts; bad input is dropped and
+// counted and the component stays Active; configure refuses missing or mismatched thresholds.
+#include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
+#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
+#include <afford_msgs/msg/SkeletonPubSubTypes.h>
+#include <afford_msgs/msg/TemporalSegmentPubSubTypes.h>
+#include <std_msgs/msg/BoolPubSubTypes.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "afford_components/features.hpp"
+#include "afford_components/recording_messages.hpp"
+#include "afford_components/recording_source.hpp"
+#include "afford_components/segment_messages.hpp"
+#include "afford_components/segmentation.hpp"
+#include "afford_dataset/mat_file.hpp"
+#include "afford_features/pipeline.hpp"
+#include "afford_segmentation/segment_recordings.hpp"
+#include "rgbd_harness.hpp"
+
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
+AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
+AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
+
+using namespace afford;
+using namespace rgbd_test;
+
+TEST(Features, StreamedBitsEqualAffordFeaturize) {
+  const auto folder = simulate("features_bits", {0, 1, 2});
+  segmentation::SegmentOptions so;
+  so.method = segmentation::Method::kGraph;
+  so.graph.k = 500;
+  segmentation::segment_recordings(folder, folder / "seg", so);
+  features::FeaturizeOptions fo;
+  fo.test_subject = 1;   // thresholds fitted on subjects 3 and 4, as `afford featurize --test-subject 1`
+  features::featurize(folder, folder / "seg", folder / "feat", fo);
+  const auto offline = dataset::read_features(folder / "feat");
+  ASSERT_EQ(offline.videos.size(), 3u);
+  std::size_t expected = 0;
+  for (const auto& v : offline.videos) expected += v.segments.size();
+
+  Bench b(156);
+  auto source = b.add<afford_components::RecordingSource>(
+      {{"recordings_folder", folder.string()}, {"rate", 0.0}, {"wait_for_subscribers", 2}});   // segmentation, features
+  auto segmenter = b.add<afford_components::Segmentation>({{"method", "graph"}, {"k", 500.0}, {"max_lookahead", 0}});
+  auto featurizer = b.add<afford_components::Features>(
+      {{"stumps_folder", (folder / "feat").string()}, {"calibration_folder", folder.string()}});
+  Inbox<afford_msgs::msg::SegmentFeatures> got;
+  got.listen(*b.collector, "features", runtime::QoS().keep_all().reliable());
+  b.spin();
+  for (auto* n : std::vector<lifecycle::LifecycleNode*>{featurizer.get(), segmenter.get()}) {
+    ASSERT_EQ(n->configure().id, lifecycle::state::kInactive);
+    ASSERT_EQ(n->activate().id, lifecycle::state::kActive);
+  }
+  std::this_thread::sleep_for(1s);   // every reader matched before the first frame
+  ASSERT_EQ(source->configure().id, lifecycle::state::kInactive);
+  ASSERT_EQ(source->activate().id, lifecycle::state::kActive);
+  ASSERT_TRUE(wait_for([&] { return got.size() == expected; }, 180s))
+      << got.size() << " of " << expected << "; features counts: frames " << featurizer->counts().frames
+      << " dropped " << featurizer->counts().dropped_total();
+  std::this_thread::sleep_for(200ms);
+  ASSERT_EQ(got.size(), expected);
+
+  std::map<std::string, std::vector<afford_components::ReceivedSegment>> streamed;
+  for (const auto& [m, at] : got.got) {
+    EXPECT_EQ(m.segment().segmentation(), "m1_k500");
+    streamed[m.segment().video_id()].push_back(afford_components::from_message(m));
+  }
+  for (const auto& v : offline.videos) {
+    const auto& s = streamed[v.id];
+    ASSERT_EQ(s.size(), v.segments.size()) << v.id;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const std::string where = v.id + " segment " + std::to_string(k + 1);
+      EXPECT_EQ(s[k].number, static_cast<int>(k) + 1) << where;
+      EXPECT_EQ(s[k].num_objects, v.num_objects) << where;
+      EXPECT_EQ(s[k].layout.sub_activity_node, offline.layout.sub_activity_node);
+      const auto& a = s[k].segment;
+      const auto& e = v.segments[k];
+      EXPECT_EQ(a.object_node, e.object_node) << where;
+      EXPECT_EQ(a.sub_activity_node, e.sub_activity_node) << where;
+      EXPECT_EQ(a.object_object, e.object_object) << where;
+      EXPECT_EQ(a.object_sub_activity, e.object_sub_activity) << where;
+      EXPECT_EQ(a.sub_activity, dataset::kUnlabeled) << "a live stream has no labels";
+      ASSERT_EQ(s[k].link.has_value(), k > 0) << where;
+      if (k > 0) {
+        EXPECT_EQ(*s[k].link, v.temporal[k - 1]) << where;
+      }
+      EXPECT_EQ(s[k].last, k + 1 == s.size()) << where;
+    }
+    // The occlusion features ride on the last segment.
+    for (const auto& [m, at] : got.got) {
+      if (m.segment().video_id() == v.id && m.segment().last_in_video()) {
+        EXPECT_EQ(std::vector<double>(m.occlusion().begin(), m.occlusion().end()), v.occlusion) << v.id;
+      }
+    }
+  }
+  EXPECT_EQ(featurizer->counts().dropped_total(), 0u);
+  EXPECT_EQ(featurizer->counts().videos_finished, 3u);
+  fs::remove_all(folder);
+}
+
+TEST(Features, DropsBadInputCountsItAndStaysActive) {
+  const auto folder = simulate("features_faults", {0, 1});
+  segmentation::SegmentOptions so;
+  so.method = segmentation::Method::kUniform;
+  segmentation::segment_recordings(folder, folder / "seg", so);
+  features::FeaturizeOptions fo;
+  fo.test_subject = 1;
+  features::featurize(folder, folder / "seg", folder / "feat", fo);
+
+  Bench b(157);
+  auto featurizer = b.add<afford_components::Features>({{"stumps_folder", (folder / "feat").string()}});
+  Inbox<afford_msgs::msg::SegmentFeatures> got;
+  got.listen(*b.collector, "features", runtime::QoS().keep_all().reliable());
+  auto skeletons = b.collector->create_publisher<afford_msgs::msg::Skeleton>("skeleton", runtime::QoS().keep_all().reliable());
+  auto tracks = b.collector->create_publisher<afford_msgs::msg::ObjectTrackArray>("object_tracks", runtime::QoS().keep_all().reliable());
+  auto segments = b.collector->create_publisher<afford_msgs::msg::TemporalSegment>("segments", runtime::QoS().keep_all().reliable());
+  auto ends = b.collector->create_publisher<afford_msgs::msg::TemporalSegment>("video_end", runtime::QoS().keep_all().reliable());
+  b.spin();
+  ASSERT_EQ(featurizer->configure().id, lifecycle::state::kInactive);
+  ASSERT_EQ(featurizer->activate().id, lifecycle::state::kActive);
+  ASSERT_TRUE(wait_for([&] { return segments->subscription_count() == 1 && tracks->subscription_count() == 1 &&
+                                    skeletons->subscription_count() == 1 && ends->subscription_count() == 1; }, 10s));
+  auto objects = [](int n) {
+    std::vector<streaming::RecordedObject> o(n);
+    for (int k = 0; k < n; ++k) {
+      o[k].slot = k + 1;
+      o[k].box.box = {10.0 * k, 10, 10.0 * k + 5, 20};
+      o[k].centroid.centroid = {100.0 * k, 50, 800};
+      o[k].centroid.points = 100;
+    }
+    return o;
+  };
+  for (int f = 1; f <= 30; ++f) {
+    raw::SkeletonFrame s;
+    s.frame = f;
+    for (int j = 0; j < raw::kNumJoints; ++j) s.joints[j].position = {10.0 * j + f, 5.0 * j, 2000};
+    auto m = afford_components::to_message(s, "V");
+    if (f == 7) m.position()[raw::kHead].z(std::nan(""));   // NaN: dropped, its tracks go unpaired
+    skeletons->publish(m);
+    auto t = afford_components::to_message(objects(f == 12 ? 3 : 2), "V", f, f);   // frame 12: a third object
+    tracks->publish(t);
+  }
+  auto segment = [](uint32_t index, std::vector<uint32_t> sampled, bool last) {
+    afford_msgs::msg::TemporalSegment m;
+    m.video_id("V");
+    m.segmentation("uniform_10");
+    m.index(index);
+    m.start_frame(sampled.empty() ? 1 : sampled.front());
+    m.end_frame(sampled.empty() ? 1 : sampled.back());
+    m.sampled_frames(sampled);
+    m.last_in_video(last);
+    return m;
+  };
+  segments->publish(segment(1, {1, 3, 5}, false));
+  segments->publish(segment(3, {20, 22}, false));           // out of order: dropped
+  segments->publish(segment(2, {6, 7, 8}, false));           // frame 7 never paired: dropped
+  segments->publish(segment(3, {13, 15}, false));
+  segments->publish(segment(4, {}, false));                  // no sampled frame: dropped
+  segments->publish(segment(4, {25, 30}, true));   // waits for the video's end (the occlusion)
+  ends->publish(segment(1, {1, 30}, true));
+  ASSERT_TRUE(wait_for([&] { return featurizer->counts().videos_finished == 1; }, 20s))
+      << featurizer->counts().dropped_total() << " dropped";
+  const auto n = featurizer->counts();
+  EXPECT_EQ(n.frames, 28u);                                   // 30 less the NaN one and the 3-object one
+  EXPECT_EQ(n.dropped.at("malformed"), 3u);                   // NaN, 3 objects, no sampled frame
+  EXPECT_EQ(n.dropped.at("unpaired"), 1u);                    // frame 7's tracks
+  EXPECT_EQ(n.dropped.at("out_of_order"), 1u);
+  EXPECT_EQ(n.dropped.at("frames_missing"), 1u);
+  EXPECT_EQ(featurizer->get_current_state().id, lifecycle::state::kActive);
+  ASSERT_TRUE(wait_for([&] { return got.size() == 3; }, 10s)) << got.size();
+  EXPECT_EQ(got.got[0].first.segment().index(), 1u);
+  // Segment 2 was dropped: the features stream stays gapless for Labeling, the segment of frames
+  // 13-15 goes out as number 2, linked to segment 1.
+  EXPECT_EQ(got.got[1].first.segment().index(), 2u);
+  EXPECT_EQ(got.got[1].first.segment().start_frame(), 13u);
+  EXPECT_EQ(got.got[1].first.temporal_object().size(), 2u);
+  EXPECT_TRUE(got.got[2].first.segment().last_in_video());
+  EXPECT_EQ(got.got[2].first.occlusion().size(), 10u);
+  fs::remove_all(folder);
+}
+
+TEST(Features, ConfigureRefusesMissingOrMismatchedThresholds) {
+  const auto dir = fs::temp_directory_path() / ("features_refusals_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Bench b(157);
+  EXPECT_EQ(b.add<afford_components::Features>({})->configure().id, lifecycle::state::kUnconfigured);
+  EXPECT_EQ(b.add<afford_components::Features>({{"stumps_folder", dir.string()}})->configure().id,
+            lifecycle::state::kUnconfigured);
+  fs::remove_all(dir);
+}
