@@ -12,6 +12,7 @@
 #include <std_msgs/msg/BoolPubSubTypes.h>
 #include <afford_msgs/msg/TemporalSegmentPubSubTypes.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "afford_components/recording_messages.hpp"
@@ -228,5 +229,42 @@ TEST(RecordingSource, ConfigureRefusesWhatItCannotPlay) {
   // Every recording unreadable: nothing to play.
   for (const auto& e : raw::find_recordings(folder)) fs::remove(e.folder / (e.label.id + ".txt"));
   EXPECT_TRUE(refuses({{"recordings_folder", folder.string()}}));
+  fs::remove_all(folder);
+}
+
+TEST(RecordingSource, PlaysARecordingWithoutCentroidsAsTheDatasetsOwnOnes) {
+  // The dataset's own recordings have skeletons and boxes but no centroid files (perception's
+  // output): the tracks go out marked occluded, everything else unchanged.
+  const auto folder = two_videos("recording_source_no_centroids");
+  const auto entries = raw::find_recordings(folder);
+  const auto& entry = entries[0];
+  const auto recording = features::load_recording(entry);
+  fs::remove_all(entry.folder / "objects");
+  Harness h(150, {{"recordings_folder", folder.string()}, {"videos", std::vector<std::string>{entry.label.id}}, {"rate", 0.0}});
+  Inbox<afford_msgs::msg::Skeleton> skeletons;
+  Inbox<afford_msgs::msg::ObjectTrackArray> tracks;
+  Inbox<std_msgs::msg::Bool> stream_end;
+  skeletons.listen(*h.collector, "skeleton", runtime::QoS().keep_all().reliable());
+  tracks.listen(*h.collector, "object_tracks", runtime::QoS().keep_all().reliable());
+  stream_end.listen(*h.collector, "stream_end", runtime::QoS(1).reliable().transient_local());
+  ASSERT_EQ(h.source->configure().id, lifecycle::state::kInactive);
+  EXPECT_EQ(h.source->videos_skipped(), 0u);
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(h.source->activate().id, lifecycle::state::kActive);
+  const std::size_t n = recording.skeleton.frames.size();
+  ASSERT_TRUE(wait_for([&] { return stream_end.size() == 1 && skeletons.size() == n && tracks.size() == n; }, 60s));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto back = afford_components::from_message(skeletons.got[i].first);
+    ASSERT_EQ(back.frame, recording.skeleton.frames[i].frame);
+    for (int j = 0; j < raw::kNumJoints; ++j)
+      ASSERT_EQ(back.joints[j].position, recording.skeleton.frames[i].joints[j].position) << "frame " << back.frame;
+    const auto objects = afford_components::from_message(tracks.got[i].first);
+    ASSERT_EQ(objects.size(), recording.objects.size());
+    for (std::size_t o = 0; o < objects.size(); ++o) {
+      EXPECT_EQ(objects[o].box.box, recording.objects[o].frames[i].box);
+      EXPECT_TRUE(tracks.got[i].first.tracks()[o].occluded()) << "no centroid known";
+      EXPECT_EQ(objects[o].centroid.points, 0);
+    }
+  }
   fs::remove_all(folder);
 }

@@ -7,7 +7,9 @@ namespace afford::features {
 
 namespace fs = std::filesystem;
 
-Recording load_recording(const raw::RecordingEntry& e) {
+Recording load_recording(const raw::RecordingEntry& e) { return load_recording(e, true); }
+
+Recording load_recording(const raw::RecordingEntry& e, bool require_centroids) {
   Recording r;
   r.id = e.label.id;
   r.skeleton = raw::read_skeleton(e.folder / (r.id + ".txt"));
@@ -22,8 +24,12 @@ Recording load_recording(const raw::RecordingEntry& e) {
         throw raw::ParseError(track, 0, "frame", "no line for skeleton frame " + std::to_string(f.frame) +
                               " (object and skeleton files must be frame-aligned)");
     const fs::path c = raw::centroids_path(e.folder, r.id, obj);
-    if (!fs::exists(c))
-      throw raw::ParseError(c, 0, "", "missing object centroids: run perception on the RGB-D frames first");
+    if (!fs::exists(c)) {
+      if (require_centroids)
+        throw raw::ParseError(c, 0, "", "missing object centroids: run perception on the RGB-D frames first");
+      r.centroids.emplace_back();
+      continue;
+    }
     r.centroids.push_back(raw::read_centroids(c));
   }
   return r;

@@ -95,8 +95,16 @@ RecordingPlayer::RecordingPlayer(const fs::path& root, const std::vector<std::st
   double start = 0;
   for (auto& e : chosen) {
     Video v;
+    // The dataset's own recordings have no centroid files (perception's output): their tracks go
+    // out with the fallback centroid, and a note says so.
+    bool centroids = true;
+    for (std::size_t k = 0; k < e.label.object_types.size(); ++k)
+      centroids = centroids && fs::exists(raw::centroids_path(e.folder, e.label.id, static_cast<int>(k) + 1));
+    if (!centroids)
+      impl_->notes.push_back("video " + e.label.id + ": no object centroids (objects/<id>_obj<k>_centroids.txt): "
+                             "its tracks carry centroid (0,0,0), 0 points, occluded");
     try {
-      v.recording = features::load_recording(e);
+      v.recording = features::load_recording(e, false);
     } catch (const std::exception& ex) {
       impl_->notes.push_back("video " + e.label.id + " skipped: " + ex.what());
       ++counters_.videos_skipped;

@@ -27,6 +27,9 @@ struct Recording {
 // <id>_globalTransform.txt (identity when absent, as for data without one). Checks that every
 // object file has a line for every skeleton frame (the original code aborts on a mismatch) and
 // throws raw::ParseError naming the file otherwise.
+// With require_centroids false, an object without its centroids file gets an empty centroid track
+// (frame_data's fallback: centroid (0,0,0), occluded): the dataset's own recordings have none.
 Recording load_recording(const raw::RecordingEntry& entry);
+Recording load_recording(const raw::RecordingEntry& entry, bool require_centroids);
 
 }  // namespace afford::features

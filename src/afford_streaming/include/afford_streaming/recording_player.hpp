@@ -7,6 +7,8 @@
 // Time: every video plays at the Kinect's 30 Hz; frame f of a video is due (f - f_first) / 30 s
 // after the video's start, and the next video starts one frame period after the last frame of
 // the one before, so stream time never goes back.
+// The dataset's own recordings have no centroid files (objects/<id>_obj<k>_centroids.txt are
+// perception's output): they play with the fallback centroid (0,0,0), 0 points, and a note.
 #pragma once
 
 #include <Eigen/Core>
