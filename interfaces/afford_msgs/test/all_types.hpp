@@ -38,6 +38,7 @@
 #include <lifecycle_msgs/srv/GetAvailableTransitionsPubSubTypes.h>
 #include <lifecycle_msgs/srv/GetStatePubSubTypes.h>
 #include <nav2_msgs/srv/ManageLifecycleNodesPubSubTypes.h>
+#include <rosgraph_msgs/msg/ClockPubSubTypes.h>
 #include <rcl_interfaces/msg/FloatingPointRangePubSubTypes.h>
 #include <rcl_interfaces/msg/IntegerRangePubSubTypes.h>
 #include <rcl_interfaces/msg/ListParametersResultPubSubTypes.h>
@@ -122,6 +123,7 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<lifecycle_msgs::srv::GetState_ResponsePubSubType>{}, "lifecycle_msgs/srv/GetState_Response");
   f(TypeTag<nav2_msgs::srv::ManageLifecycleNodes_RequestPubSubType>{}, "nav2_msgs/srv/ManageLifecycleNodes_Request");
   f(TypeTag<nav2_msgs::srv::ManageLifecycleNodes_ResponsePubSubType>{}, "nav2_msgs/srv/ManageLifecycleNodes_Response");
+  f(TypeTag<rosgraph_msgs::msg::ClockPubSubType>{}, "rosgraph_msgs/msg/Clock");
   f(TypeTag<rcl_interfaces::msg::FloatingPointRangePubSubType>{}, "rcl_interfaces/msg/FloatingPointRange");
   f(TypeTag<rcl_interfaces::msg::IntegerRangePubSubType>{}, "rcl_interfaces/msg/IntegerRange");
   f(TypeTag<rcl_interfaces::msg::ListParametersResultPubSubType>{}, "rcl_interfaces/msg/ListParametersResult");
@@ -160,6 +162,6 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<tf2_msgs::msg::TFMessagePubSubType>{}, "tf2_msgs/msg/TFMessage");
 }
 
-inline constexpr int kNumInterfaceTypes = 80;
+inline constexpr int kNumInterfaceTypes = 81;
 
 }  // namespace afford::msgs::test
