@@ -8,6 +8,7 @@
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>afford_dataset</depend>
   <depend>afford_mrf</depend>
+  <depend>afford_inference</depend>
   <depend>afford_learning</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
