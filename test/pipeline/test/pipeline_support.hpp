@@ -173,10 +173,17 @@ inline std::string lifecycle_state(const std::string& node, int domain) {
   const fs::path log = fs::temp_directory_path() / ("afford_pipeline_state_" + std::to_string(getpid()));
   setenv("ROS_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   run({AFFORD_BIN, "lifecycle", "get", node}, log);
-  std::string s = slurp(log);
+  const std::string out = slurp(log);
   fs::remove(log);
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
+  // The answer is the last line that is not a log line ("[INFO] ... participant ..." goes to
+  // stderr, which this log shares).
+  std::string state;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    if (!line.empty() && line.front() != '[') state = line;
+  }
+  return state;
 }
 
 // A plain Fast DDS participant (its own, default QoS: UDP and shared memory, as any DDS program).
