@@ -12,7 +12,9 @@
 # subject 1, 3, 4 or 5 for K = 1..4. data:=DIR names the CAD-120 folder (default ../shared/cad120
 # from the repository root), segmentation:=m1_100 another features folder. rate:=1 replays at the recording's pace (default 0: as fast
 # as the labeling stage takes the segments); videos:="[id, id]" plays those videos instead of the
-# subject's 31; namespace:=/robot puts every node and topic under /robot.
+# subject's 31; namespace:=/robot puts every node and topic under /robot; features_readers:=3 waits
+# for one more reader of `features` than labeling and the summary (an `afford assist report` on
+# another host, as test/network does) before the first segment.
 launch:
   - arg: {name: model, description: "model folder (afford train -o DIR) or model file, the same for labeling and activity"}
   - arg: {name: subject, default: "1", description: "held-out CAD-120 subject whose videos are replayed (1, 3, 4, 5)"}
@@ -22,6 +24,7 @@ launch:
   - arg: {name: videos, default: "[]", description: "video ids to play instead of the subject's"}
   - arg: {name: namespace, default: /, description: "namespace of every node and topic"}
   - arg: {name: timeout, default: "1800", description: "seconds after which the report gives up"}
+  - arg: {name: features_readers, default: "2", description: "subscribers of features the source waits for: labeling and the summary, one more per observer elsewhere (afford assist report on another host)"}
   - container:
       name: assist_container
       namespace: $(var namespace)
@@ -34,7 +37,7 @@ launch:
             - config/assist.yaml
             - {subject: $(var subject), rate: $(var rate), videos: $(var videos),
                features_folder: "$(var data)/features/$(var segmentation)", folds_folder: "$(var data)/folds",
-               annotations_folder: "$(var data)/annotations"}
+               annotations_folder: "$(var data)/annotations", wait_for_subscribers: $(var features_readers)}
         - package: afford_components
           plugin: afford_components::Labeling
           name: labeling

@@ -8,6 +8,7 @@
     # features_folder, folds_folder, annotations_folder: from the launch argument data:=DIR.
     # Segments start once `features` has this many subscribers: the labeling stage and the
     # summary (afford assist report), so that the summary sees every segment's ground truth.
+    # bringup/assist.yaml sets it from its launch argument features_readers (default 2).
     wait_for_subscribers: 2
 /**/labeling:
   ros__parameters:

@@ -33,11 +33,13 @@ add_dependencies(network_cyclone_types network_cyclone_idl_copies)
 afford_executable(cyclone_string_reader NO_INSTALL SOURCES test/cyclone_string_reader.cpp
   LIBRARIES network_cyclone_types CycloneDDS::ddsc)
 
-# Domains 100 (network profile), 101 (default profile), 102 (static peers), inside namespaces
-# of their own.
-afford_add_gtest(test_two_hosts SOURCES test/test_two_hosts.cpp TIMEOUT 240
+# Domains 100 (network profile), 101 (default profile), 102 (static peers), 220 (the assistive
+# pipeline on one host, its summary on both), inside namespaces of their own. The pipeline case
+# trains its small model once into this build folder.
+afford_add_gtest(test_two_hosts SOURCES test/test_two_hosts.cpp test/test_pipeline_two_hosts.cpp TIMEOUT 420
   DEFINITIONS "AFFORD_BIN=\"${AFFORD_BIN}\"" "AFFORD_REPO_ROOT=\"${_repo}\""
-    "CYCLONE_READER_BIN=\"$<TARGET_FILE:cyclone_string_reader>\"")
+    "CYCLONE_READER_BIN=\"$<TARGET_FILE:cyclone_string_reader>\""
+    "AFFORD_TEST_MODEL_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")
 if(TARGET test_two_hosts)
   add_dependencies(test_two_hosts cyclone_string_reader)
 endif()

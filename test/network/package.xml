@@ -12,6 +12,7 @@
   <test_depend>afford_launch</test_depend>
   <test_depend>afford_composition</test_depend>
   <test_depend>afford_lifecycle</test_depend>
+  <test_depend>afford_components</test_depend>
   <test_depend>cyclonedds-dev</test_depend>
   <test_depend>iproute2</test_depend>
   <export><build_type>cmake</build_type></export>
