@@ -9,5 +9,7 @@
   <depend>afford_dataset</depend>
   <depend>afford_mrf</depend>
   <depend>afford_learning</depend>
+  <depend>afford_raw</depend>
+  <depend>afford_segmentation</depend>
   <export><build_type>cmake</build_type></export>
 </package>
