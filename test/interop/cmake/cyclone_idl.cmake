@@ -5,6 +5,9 @@
 # pkg::msg::dds_::U_ and includes point at the rewritten copies.
 #   cmake -DIN=<ros idl> -DOUT=<cyclone idl> -P cyclone_idl.cmake
 file(READ "${IN}" text)
+# Constant modules (module T_Constants { const ...; };) are the C++ side's: Cyclone's structs do
+# not need them, and their closing brace would take the added module's place below.
+string(REGEX REPLACE "module [A-Za-z0-9_]+_Constants[ \t\n]*{[^}]*};" "" text "${text}")
 # Escaped identifiers (_String, because "String" clashes in IDL) lose the underscore.
 string(REGEX REPLACE "struct[ \t]+_?([A-Za-z0-9_]+)[ \t]*{" "module dds_ { struct \\1_ {" text "${text}")
 string(REGEX REPLACE "([a-z0-9_]+)::(msg|srv)::([A-Za-z0-9_]+)" "\\1::\\2::dds_::\\3_" text "${text}")

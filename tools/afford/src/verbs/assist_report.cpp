@@ -5,7 +5,9 @@
 // --timeout) prints per video the true and
 // estimated activity, the task planned (whether it acts and why) and the labeling accuracy of the
 // stream (causal: each segment's first label; final: after its last segment), then totals
-// (afford_assist/stream_report.hpp). Exit status 0 when every video was complete, 3 when the
+// (afford_assist/stream_report.hpp). --truth RECORDINGS scores against a recording tree's own
+// annotations instead of the truth the features carry (the RGB-D path's features carry none:
+// afford_assist/recording_truth.hpp labels each streamed segment from its frames). Exit status 0 when every video was complete, 3 when the
 // report had to be printed without (listed under "incomplete"), 1 on an error.
 #include <afford_msgs/msg/ActivityEstimatePubSubTypes.h>
 #include <afford_msgs/msg/AssistiveTaskPubSubTypes.h>
@@ -17,9 +19,11 @@
 #include <chrono>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "afford_assist/msg_conversions.hpp"
+#include "afford_assist/recording_truth.hpp"
 #include "afford_runtime/graph.hpp"
 #include "afford_runtime/node.hpp"
 #include "verb_registry.hpp"
@@ -37,6 +41,7 @@ struct Options {
   double grace = 30;    // s after stream_end
   double settle = 1.0;  // s without new features before the stream counts as complete
   int domain = -1;
+  std::string truth;    // recording tree whose annotations are the truth; "" = the features'
 };
 
 // Collects the run under one mutex (the callbacks run on Fast DDS's listener threads).
@@ -83,6 +88,8 @@ int run(const Options& o) {
   rt::Context::Options co;
   co.domain_id = o.domain;
   co.install_signal_handlers = true;  // SIGINT (the launch stopping): print what there is
+  std::optional<assist::RecordingTruth> truth;
+  if (!o.truth.empty()) truth.emplace(o.truth);
   auto ctx = rt::Context::create(co);
   rt::NodeOptions no;
   no.name_space = o.name_space;
@@ -121,7 +128,11 @@ int run(const Options& o) {
       "features", qos, std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
           [&](const auto& m) {
             c.features_arrived();
-            c.add("features", [&](auto& s) { s.add_truth(assist::truth_of(m)); });
+            c.add("features", [&](auto& s) {
+              auto t = assist::truth_of(m);
+              if (truth) truth->fill(t, static_cast<int>(m.segment().start_frame()), static_cast<int>(m.segment().end_frame()));
+              s.add_truth(t);
+            });
           }), so);
   std::cerr << "[assist report] listening on " << features->topic_name() << ", " << labels->topic_name()
             << ", " << activity->topic_name() << ", " << plans->topic_name() << ", " << end->topic_name()
@@ -172,6 +183,9 @@ void add_assist(CLI::App& root) {
                      "Seconds without new features before a finished stream counts as complete "
                      "(default 1: stream_end can overtake the last segments)");
   report->add_option("--domain", o->domain, "ROS_DOMAIN_ID (default: inherited)");
+  report->add_option("--truth", o->truth,
+                     "Recording tree (afford simulate OUT) whose annotations are the truth, each "
+                     "segment labeled from its frames (for the RGB-D path, whose features carry none)");
   report->callback([o] {
     afford::cli::guarded([&] {
       const int code = run(*o);
