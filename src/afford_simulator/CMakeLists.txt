@@ -12,6 +12,6 @@ afford_library(afford_simulator
   LIBRARIES afford_raw::afford_raw afford_dataset::afford_dataset Eigen3::Eigen)
 
 afford_add_gtest(test_afford_simulator
-  SOURCES test/test_simulator.cpp
+  SOURCES test/test_simulator.cpp test/test_rendering.cpp
   LIBRARIES afford_simulator)
 afford_install_package()

@@ -53,4 +53,8 @@ std::filesystem::path object_track_path(const std::filesystem::path& dir, const 
   return dir / (id + "_obj" + std::to_string(k) + ".txt");
 }
 
+std::filesystem::path truth_track_path(const std::filesystem::path& dir, const std::string& id, int k) {
+  return dir / "objects" / (id + "_obj" + std::to_string(k) + "_truth.txt");
+}
+
 }  // namespace afford::raw

@@ -1,18 +1,15 @@
-// Ray-cast RGB-D frames of a simulated scene through the camera model of afford_raw/camera.hpp: floor, back
-// wall, the table top, the objects as boxes and the person as spheres along the skeleton's bones.
+// The renderer's part of write_video(): the RGB-D frames and the truth files (rendering.hpp).
 #pragma once
 
-#include <random>
+#include <filesystem>
 
-#include "afford_raw/rgbd.hpp"
-#include "afford_simulator/simulator.hpp"
+#include "afford_simulator/rendering.hpp"
 
 namespace afford::simulator {
 
-inline constexpr double kTableTop = 750;  // mm, world z
-inline constexpr double kTableMinX = -700, kTableMaxX = 700, kTableMinY = 1350, kTableMaxY = 1950;
-
-raw::RgbdFrame render_frame(const SimulatedVideo& video, int frame_index, double depth_noise,
-                            std::mt19937_64& rng);
+// Renders the first options.rgbd_max_frames frames (all for -1) of `video` into `dir` as
+// options.rgbd says (nothing for kNone) and writes objects/<id>_obj<k>_truth.txt for them.
+void write_rendered_frames(const SimulatedVideo& video, const VideoOptions& options,
+                           const std::filesystem::path& dir);
 
 }  // namespace afford::simulator

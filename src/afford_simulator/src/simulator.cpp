@@ -434,17 +434,7 @@ void write_video(const SimulatedVideo& v, const VideoOptions& opt, const fs::pat
   append(dir / "activityLabel.txt", raw::format_activity_labels({v.activity_label}));
   append(dir / "labeling.txt", raw::format_labeling(v.labels));
 
-  if (opt.rgbd == RgbdOutput::kNone) return;
-  const int n = opt.rgbd_max_frames < 0 ? static_cast<int>(v.scenes.size())
-                                        : std::min<int>(opt.rgbd_max_frames, static_cast<int>(v.scenes.size()));
-  std::mt19937_64 rng(opt.seed ^ 0xD1B54A32D192ED03ULL);
-  if (opt.rgbd == RgbdOutput::kText) {
-    raw::RgbdTextWriter writer(raw::rgbd_text_path(dir, v.id));
-    for (int i = 0; i < n; ++i) writer.write(render_frame(v, i, opt.noise.depth_noise, rng));
-  } else {
-    fs::create_directories(dir / v.id);
-    for (int i = 0; i < n; ++i) raw::write_png_pair(render_frame(v, i, opt.noise.depth_noise, rng), dir / v.id);
-  }
+  write_rendered_frames(v, opt, dir);  // RGB-D frames and objects/<id>_obj<k>_truth.txt
 }
 
 int simulate_dataset(const fs::path& out, const DatasetOptions& opt,

@@ -31,4 +31,10 @@ std::string format_object_track(const ObjectTrack& track);
 // `<dir>/<id>_obj<k>.txt`, k 1-based.
 std::filesystem::path object_track_path(const std::filesystem::path& dir, const std::string& id, int k);
 
+// `<dir>/objects/<id>_obj<k>_truth.txt`: the simulator's noise-free box of the object's visible
+// pixels per frame, in this format with t1 = visible pixels, t2 = pixels without the person,
+// t3..t6 = 0, and box 0,0,0,0 when nothing is visible (afford_simulator/rendering.hpp). Only
+// perception's evaluation reads it.
+std::filesystem::path truth_track_path(const std::filesystem::path& dir, const std::string& id, int k);
+
 }  // namespace afford::raw
