@@ -9,6 +9,7 @@
   <depend>afford_raw</depend>
   <depend>eigen</depend>
   <depend>libpcl-dev</depend>
+  <depend>libopencv-dev</depend>
   <test_depend>afford_simulator</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

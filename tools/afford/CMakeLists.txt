@@ -29,6 +29,7 @@ set(AFFORD_VERB_SOURCES
   src/verbs/assist_report.cpp
   src/verbs/bench_pipeline.cpp
   src/verbs/plan_eval.cpp
+  src/verbs/train_detector.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle
