@@ -28,5 +28,6 @@ target_include_directories(afford_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIR} $
 find_package(afford_simulator REQUIRED)
 afford_add_gtest(test_afford_perception
   SOURCES test/test_object_cloud.cpp test/test_detector.cpp
-  LIBRARIES afford_perception afford_simulator::afford_simulator)
+  LIBRARIES afford_perception afford_simulator::afford_simulator
+  TIMEOUT 900)  # the held-out detector test renders and trains on 30 simulated videos
 afford_install_package()

@@ -44,29 +44,28 @@ Detection shrink_to_densest(const raw::RgbdFrame& f, const Eigen::Matrix4d& t, c
   std::vector<Eigen::Vector3d> p;
   p.reserve(pixels.size());
   for (int i : pixels) p.push_back(pixel_point(f, t, i));
-  // Centre: the coordinate-wise median; scale: each axis's interquartile range.
-  Eigen::Vector3d centre, spread;
+  // Per world axis, the shortest interval holding keep^(1/3) of the points (the densest one); the
+  // points inside all three intervals are about `keep` of them.
+  const double per_axis = std::cbrt(std::clamp(keep, 0.0, 1.0));
+  Eigen::Vector3d lo, hi;
   for (int a = 0; a < 3; ++a) {
     std::vector<double> c(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) c[i] = p[i][a];
-    const auto at = [&](double q) {
-      const std::size_t k = static_cast<std::size_t>(q * (c.size() - 1));
-      std::nth_element(c.begin(), c.begin() + k, c.end());
-      return c[k];
-    };
-    centre[a] = at(0.5);
-    spread[a] = std::max(5.0, at(0.75) - at(0.25));
+    std::sort(c.begin(), c.end());
+    const std::size_t span = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(per_axis * c.size()))) - 1;
+    std::size_t best = 0;
+    for (std::size_t i = 0; i + span < c.size(); ++i)
+      if (c[i + span] - c[i] < c[best + span] - c[best]) best = i;
+    lo[a] = c[best];
+    hi[a] = c[best + span];
   }
-  std::vector<std::pair<double, std::size_t>> dist(p.size());
+  std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < p.size(); ++i)
-    dist[i] = {((p[i] - centre).cwiseAbs().cwiseQuotient(spread)).maxCoeff(), i};
-  const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(keep * p.size())));
-  std::nth_element(dist.begin(), dist.begin() + (n - 1), dist.end());
+    if ((p[i].array() >= lo.array()).all() && (p[i].array() <= hi.array()).all()) kept.push_back(i);
   d.image_box = {1e9, 1e9, -1e9, -1e9};
   d.world_box.min = Eigen::Vector3d::Constant(1e18);
   d.world_box.max = Eigen::Vector3d::Constant(-1e18);
-  for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t i = dist[j].second;
+  for (std::size_t i : kept) {
     const int u = pixels[i] % f.width, v = pixels[i] / f.width;
     d.indices.push_back(pixels[i]);
     d.centroid += p[i];
@@ -76,8 +75,8 @@ Detection shrink_to_densest(const raw::RgbdFrame& f, const Eigen::Matrix4d& t, c
                    std::max(d.image_box.x2, double(u)), std::max(d.image_box.y2, double(v))};
   }
   std::sort(d.indices.begin(), d.indices.end());
-  d.num_points = static_cast<int>(n);
-  d.centroid /= double(n);
+  d.num_points = static_cast<int>(kept.size());
+  if (!kept.empty()) d.centroid /= double(kept.size());
   return d;
 }
 
@@ -120,7 +119,7 @@ DetectionResult detect(const DetectorModel& model, const raw::RgbdFrame& f, cons
     return res;
   }
   const auto hands = tracked_hands(skeleton, t);
-  res.whole_table = hands.empty();
+  res.whole_table = hands.empty() || !o.near_hands_only;
   const Eigen::Vector3f viewpoint = t.topRightCorner<3, 1>().cast<float>();
   const std::vector<int> labels = detail::cluster_labels(table, f.width, f.height);
   std::vector<Detection> found;

@@ -126,19 +126,22 @@ DetectorModel train_detector(const fs::path& root, const RecordingFrames& w, con
 }
 
 DetectionScores evaluate_detector(const DetectorModel& model, const fs::path& root, const RecordingFrames& w, double iou,
-                                  bool use_skeleton, const DetectorOptions& d,
+                                  bool near_hands, const DetectorOptions& d,
                                   const std::function<void(const std::string&)>& progress) {
   DetectionScores scores;
   scores.classes = model.classes();
   scores.counts.assign(scores.classes.size(), {});
   std::string last;
   for_each_labelled_frame(root, w, [&](const LabelledFrame& f) {
-    const raw::SkeletonFrame* s = use_skeleton ? f.skeleton : nullptr;
+    // The skeleton always removes the person's points; near_hands decides the search volume.
+    const raw::SkeletonFrame* s = f.skeleton;
+    DetectorOptions o = d;
+    o.near_hands_only = near_hands;
     const double start = cpu_seconds();
-    const DetectionResult r = detect(model, *f.rgbd, f.camera_to_world, s, d);
+    const DetectionResult r = detect(model, *f.rgbd, f.camera_to_world, s, o);
     scores.seconds += cpu_seconds() - start;
     std::vector<LabelledBox> targets = f.objects;
-    if (s && !r.whole_table) {  // only objects near a hand are searched: only they count
+    if (!r.whole_table) {  // only objects near a hand are searched: only they count
       std::vector<LabelledBox> near;
       for (const auto& box : targets)
         for (const auto& c : r.tabletop.objects)

@@ -90,7 +90,7 @@ void DetectorTrainer::add_frame(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
     if (it == classes_.end()) classes_.push_back(o.object_type);
     add_appearance(o.box, c);
     for (int j = 0; j < options_.jitter_copies; ++j)
-      add_appearance(scaled(o.box, 0.12 * (unit(rng) - 0.5), 0.12 * (unit(rng) - 0.5), 0.94 + 0.12 * unit(rng)), c);
+      add_appearance(scaled(o.box, 0.3 * (unit(rng) - 0.5), 0.3 * (unit(rng) - 0.5), 0.85 + 0.35 * unit(rng)), c);
     // VFH on at most 1200 points, as detection does.
     const std::size_t step = (points.size() + 1199) / 1200;
     std::vector<Eigen::Vector3f> sample;

@@ -18,19 +18,29 @@ double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, cons
   return (a + t * ab - p).norm();
 }
 
-// The arm bones of the skeleton in world mm, only those whose joints are tracked.
-std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> arm_bones(const raw::SkeletonFrame* s, const Eigen::Matrix4d& t) {
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> bones;
+struct Bone {
+  Eigen::Vector3d a, b;
+  double radius;
+};
+
+// The body's bones above the knees in world mm (only those whose joints are tracked), each with the radius
+// the person has around it: arms `arm_radius`, the spine (head, neck, torso) and the shoulders
+// wider, as a chest and a head are.
+std::vector<Bone> upper_body(const raw::SkeletonFrame* s, const Eigen::Matrix4d& t, double arm_radius) {
+  std::vector<Bone> bones;
   if (!s) return bones;
-  const int chains[2][3] = {{raw::kLeftShoulder, raw::kLeftElbow, raw::kLeftHand},
-                            {raw::kRightShoulder, raw::kRightElbow, raw::kRightHand}};
-  for (const auto& c : chains)
-    for (int i = 0; i < 2; ++i) {
-      const auto& a = s->joints[c[i]];
-      const auto& b = s->joints[c[i + 1]];
-      if (a.position_confidence <= 0 || b.position_confidence <= 0) continue;
-      bones.emplace_back(raw::joint_to_world(t, a.position), raw::joint_to_world(t, b.position));
-    }
+  const struct { int a, b; double scale; } list[] = {
+      {raw::kLeftShoulder, raw::kLeftElbow, 1}, {raw::kLeftElbow, raw::kLeftHand, 1},
+      {raw::kRightShoulder, raw::kRightElbow, 1}, {raw::kRightElbow, raw::kRightHand, 1},
+      {raw::kLeftShoulder, raw::kRightShoulder, 1.3}, {raw::kHead, raw::kNeck, 1.8}, {raw::kNeck, raw::kTorso, 2.4},
+      {raw::kTorso, raw::kLeftHip, 1.8}, {raw::kTorso, raw::kRightHip, 1.8}, {raw::kLeftHip, raw::kRightHip, 1.3},
+      {raw::kLeftHip, raw::kLeftKnee, 1.3}, {raw::kRightHip, raw::kRightKnee, 1.3}};
+  for (const auto& l : list) {
+    const auto& a = s->joints[l.a];
+    const auto& b = s->joints[l.b];
+    if (a.position_confidence <= 0 || b.position_confidence <= 0) continue;
+    bones.push_back({raw::joint_to_world(t, a.position), raw::joint_to_world(t, b.position), arm_radius * l.scale});
+  }
   return bones;
 }
 
@@ -90,7 +100,7 @@ TabletopResult segment_tabletop(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
   }
   res.table_min = {percentile(tx, 0.02) - o.edge_margin_mm, percentile(ty, 0.02) - o.edge_margin_mm};
   res.table_max = {percentile(tx, 0.98) + o.edge_margin_mm, percentile(ty, 0.98) + o.edge_margin_mm};
-  const auto bones = arm_bones(skeleton, t);
+  const auto bones = upper_body(skeleton, t, o.person_radius_mm);
   std::vector<char> above(n, 0);
   for (int i = 0; i < n; ++i) {
     if (height[i] < o.min_height_mm || height[i] > o.max_height_mm) continue;
@@ -98,7 +108,7 @@ TabletopResult segment_tabletop(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
     if (p.x() < res.table_min.x() || p.x() > res.table_max.x() || p.y() < res.table_min.y() || p.y() > res.table_max.y())
       continue;
     bool person = false;
-    for (const auto& [a, b] : bones) person = person || segment_distance(p, a, b) < o.person_radius_mm;
+    for (const auto& b : bones) person = person || segment_distance(p, b.a, b.b) < b.radius;
     above[i] = !person;
   }
   // Cluster the stride grid.
@@ -153,7 +163,18 @@ TabletopResult segment_tabletop(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
     d.num_points = static_cast<int>(d.indices.size());
     if (d.num_points > 0) d.centroid /= d.num_points;
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const Detection& d) { return d.num_points == 0; }), out.end());
+  // A cluster that reaches the volume's ceiling is not a tabletop object but what leans into it
+  // (the person's chest when no skeleton removed it).
+  const double ceiling = o.max_height_mm - 10;
+  out.erase(std::remove_if(out.begin(), out.end(), [&](const Detection& d) {
+              if (d.num_points == 0) return true;
+              // A sliver (the grazing side face of a larger object) is no object of its own.
+              if (d.image_box.x2 - d.image_box.x1 + 1 < o.min_box_px || d.image_box.y2 - d.image_box.y1 + 1 < o.min_box_px)
+                return true;
+              double top = -1e18;
+              for (int i : d.indices) top = std::max<double>(top, height[i]);
+              return top >= ceiling;
+            }), out.end());
   std::sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.num_points > b.num_points; });
   res.objects = std::move(out);
   return res;

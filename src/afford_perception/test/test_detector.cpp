@@ -137,14 +137,16 @@ TEST(Tabletop, BadInputGivesAReasonNotACrash) {
 TEST(Detector, FindsObjectsOfAHeldOutSubjectWithTheRightClass) {
   const DetectorModel model = trained_on_345(30);
   // Subject 1 (default_styles()[0]), not trained on: the first frame of every activity, the whole
-  // table searched (no skeleton), so every visible object is a target.
+  // table searched (the skeleton only removes the person), so every visible object is a target.
+  DetectorOptions whole;
+  whole.near_hands_only = false;
   int targets = 0, right = 0;
   for (int a = 0; a < 10; ++a) {
     const auto v = video_of(0, a, 500 + a);
     std::mt19937_64 rng(a);
     const auto f = simulator::render_scene(v, 0, 1.4e-6, rng);
     const auto truth = true_boxes(v, f);
-    const auto r = detect(model, f.rgbd, v.global_transform, nullptr);
+    const auto r = detect(model, f.rgbd, v.global_transform, &v.skeleton.frames[0], whole);
     EXPECT_TRUE(r.whole_table);
     for (const auto& t : truth) {
       ++targets;

@@ -11,8 +11,8 @@
 //     "inverse of the distance"); the best-scoring slab is kept;
 //  4. the final score of a class is SVM probability + kNN score (the paper adds the two); the
 //     detection takes the best class;
-//  5. the box shrinks to the densest region holding 90 % of the slab's points: the 90 % of points
-//     nearest the points' coordinate-wise median (L-infinity, each axis scaled by its spread); the
+//  5. the box shrinks to the densest region holding 90 % of the slab's points: per world axis the
+//     shortest interval holding 0.9^(1/3) of them, the points inside all three (about 90 %); the
 //     image and world boxes are those points' bounds.
 // Detections come sorted by score, best first.
 //
@@ -42,6 +42,7 @@ namespace afford::perception {
 struct DetectorOptions {
   TabletopOptions tabletop;
   double hand_radius_mm = 350;  // candidate boxes within this of a hand
+  bool near_hands_only = true;  // false: search the whole table even with a skeleton (evaluation)
   double svm_threshold = 0.2;   // SVM probability a window needs before its VFH is examined
   double min_score = 0.5;       // SVM + kNN score a detection needs
   int min_points = 30;          // points a depth slab needs for its VFH
@@ -77,7 +78,7 @@ class DetectorModel {
 struct DetectionResult {
   std::vector<Detection> detections;
   TabletopResult tabletop;
-  bool whole_table = false;  // no tracked hand: candidates from the whole table volume
+  bool whole_table = false;  // no tracked hand (or near_hands_only off): the whole table volume
   std::string problem;       // why there are no detections when the frame could not be searched
 };
 
@@ -95,7 +96,7 @@ struct LabelledBox {
 };
 
 struct TrainerOptions {
-  int jitter_copies = 2;         // shifted/scaled copies of each positive box (+-6 %)
+  int jitter_copies = 3;         // shifted (+-15 %) and scaled (0.85-1.2) copies of each positive box: the search's range
   int background_windows = 4;    // per frame
   int epochs = 25;
   double lambda = 1e-4;          // Pegasos regularisation

@@ -39,11 +39,12 @@ DetectorModel train_detector(const std::filesystem::path& root, const RecordingF
                              const TrainerOptions& trainer = {}, const DetectorOptions& detector = {},
                              const std::function<void(const std::string& message)>& progress = {});
 
-// Runs detect() on the chosen frames and scores it at IoU >= iou. With use_skeleton false the
-// whole table volume is searched (every visible object is a target); with it true only objects
+// Runs detect() on the chosen frames (with their skeletons, which remove the person's points) and
+// scores it at IoU >= iou. With near_hands false the whole table volume is searched (every visible
+// object is a target); with it true, as the pipeline runs, only objects whose tabletop cluster is
 // within hand_radius_mm of a hand count as targets.
 DetectionScores evaluate_detector(const DetectorModel& model, const std::filesystem::path& root,
-                                  const RecordingFrames& which, double iou, bool use_skeleton,
+                                  const RecordingFrames& which, double iou, bool near_hands,
                                   const DetectorOptions& detector = {},
                                   const std::function<void(const std::string& message)>& progress = {});
 

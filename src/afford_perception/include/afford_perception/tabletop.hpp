@@ -29,14 +29,16 @@ struct TabletopOptions {
   double cluster_tolerance_mm = 25;
   int min_cluster_points = 40;        // on the stride grid (about 160 pixels for stride 2)
   int stride = 2;
-  double person_radius_mm = 70;       // points this near an arm bone (shoulder-elbow-hand) are the person's
+  int min_box_px = 8;                 // clusters narrower or lower than this in the image are dropped
+  double person_radius_mm = 70;       // points this near an arm bone are the person's (x1.3 shoulders, x1.8-2.4 head/neck/torso, x1.3 hips and thighs)
   double max_depth_mm = 3500;
 };
 
 struct TabletopResult {
   TablePlane table;
   Eigen::Vector2d table_min = Eigen::Vector2d::Zero(), table_max = Eigen::Vector2d::Zero();  // world x, y extent
-  std::vector<Detection> objects;     // largest first; object_type empty, score 0
+  std::vector<Detection> objects;     // largest first; object_type empty, score 0; clusters reaching
+                                      // max_height_mm (the person leaning in) are left out
   std::string problem;                // empty when segmentation ran; else why there are no objects
 };
 
