@@ -15,7 +15,7 @@ if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
   # Test-only dependencies (package.xml <test_depend>): every interface package, so that the
   # malformed-payload test covers every generated type, and afford_dataset for the label order.
   set(_test_interfaces sensor_msgs rcl_interfaces std_srvs rmw_dds_common lifecycle_msgs
-      composition_interfaces tf2_msgs nav2_msgs bond rosgraph_msgs)
+      composition_interfaces tf2_msgs nav2_msgs bond rosgraph_msgs vision_msgs)
   set(_test_targets)
   foreach(_pkg IN LISTS _test_interfaces)
     find_package(${_pkg} REQUIRED)

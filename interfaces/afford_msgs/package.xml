@@ -19,6 +19,7 @@
   <test_depend>nav2_msgs</test_depend>
   <test_depend>bond</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>vision_msgs</test_depend>
   <test_depend>afford_dataset</test_depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>

@@ -62,6 +62,16 @@ list(APPEND AFFORD_PACKAGE_DEPENDS afford_planning)
 afford_pipeline_component(afford_planner_component CLASS afford_components::Planner
   SOURCES src/planner_component.cpp LIBRARIES afford_planning::afford_planning)
 
+# --- perception ------------------------------------------------------------------------------
+# afford_components::Perception: RGB-D + skeleton -> object tracks (afford_perception's Perceiver).
+find_package(afford_perception REQUIRED)
+find_package(vision_msgs REQUIRED)
+list(APPEND AFFORD_PACKAGE_DEPENDS afford_perception vision_msgs)
+# Images -> RgbdFrame, frame pairing, object slots, ObjectTrackArray / Detection3DArray: no DDS.
+afford_library(afford_components_perception_messages SOURCES src/perception_messages.cpp
+  LIBRARIES afford_msgs::afford_msgs sensor_msgs::sensor_msgs vision_msgs::vision_msgs
+    afford_perception::afford_perception afford_raw::afford_raw)
+
 # --- tests -----------------------------------------------------------------------------------
 # activity (domain 120): loads the component library (dlopen, as a container does).
 afford_add_gtest(test_activity_component SOURCES test/test_activity_component.cpp
@@ -97,5 +107,9 @@ afford_add_gtest(test_features SOURCES test/test_features.cpp
   LIBRARIES afford_recording_source_component afford_segmentation_component afford_features_component
     afford_components_recording_messages afford_components_segment_messages
     afford_simulator::afford_simulator TIMEOUT 300)
+
+# perception (domains 200-209).
+afford_add_gtest(test_perception_messages SOURCES test/test_perception_messages.cpp
+  LIBRARIES afford_components_perception_messages afford_components_recording_messages)
 
 afford_install_package()

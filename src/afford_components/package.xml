@@ -22,6 +22,8 @@
   <depend>afford_raw</depend>
   <depend>afford_segmentation</depend>
   <depend>afford_features</depend>
+  <depend>afford_perception</depend>
+  <depend>vision_msgs</depend>
   <test_depend>afford_simulator</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -28,6 +28,7 @@ set(AFFORD_VERB_SOURCES
   src/verbs/node.cpp
   src/verbs/assist_report.cpp
   src/verbs/bench_pipeline.cpp
+  src/verbs/bench_pipeline_rgbd.cpp
   src/verbs/plan_eval.cpp
 )
 set(AFFORD_VERB_LIBRARIES

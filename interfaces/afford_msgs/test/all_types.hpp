@@ -25,6 +25,7 @@
 #include <composition_interfaces/srv/UnloadNodePubSubTypes.h>
 #include <geometry_msgs/msg/PointPubSubTypes.h>
 #include <geometry_msgs/msg/PosePubSubTypes.h>
+#include <geometry_msgs/msg/PoseWithCovariancePubSubTypes.h>
 #include <geometry_msgs/msg/QuaternionPubSubTypes.h>
 #include <geometry_msgs/msg/TransformPubSubTypes.h>
 #include <geometry_msgs/msg/TransformStampedPubSubTypes.h>
@@ -68,6 +69,11 @@
 #include <std_msgs/msg/StringPubSubTypes.h>
 #include <std_srvs/srv/TriggerPubSubTypes.h>
 #include <tf2_msgs/msg/TFMessagePubSubTypes.h>
+#include <vision_msgs/msg/BoundingBox3DPubSubTypes.h>
+#include <vision_msgs/msg/Detection3DPubSubTypes.h>
+#include <vision_msgs/msg/Detection3DArrayPubSubTypes.h>
+#include <vision_msgs/msg/ObjectHypothesisPubSubTypes.h>
+#include <vision_msgs/msg/ObjectHypothesisWithPosePubSubTypes.h>
 
 namespace afford::msgs::test {
 
@@ -105,6 +111,7 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<composition_interfaces::srv::UnloadNode_ResponsePubSubType>{}, "composition_interfaces/srv/UnloadNode_Response");
   f(TypeTag<geometry_msgs::msg::PointPubSubType>{}, "geometry_msgs/msg/Point");
   f(TypeTag<geometry_msgs::msg::PosePubSubType>{}, "geometry_msgs/msg/Pose");
+  f(TypeTag<geometry_msgs::msg::PoseWithCovariancePubSubType>{}, "geometry_msgs/msg/PoseWithCovariance");
   f(TypeTag<geometry_msgs::msg::QuaternionPubSubType>{}, "geometry_msgs/msg/Quaternion");
   f(TypeTag<geometry_msgs::msg::TransformPubSubType>{}, "geometry_msgs/msg/Transform");
   f(TypeTag<geometry_msgs::msg::TransformStampedPubSubType>{}, "geometry_msgs/msg/TransformStamped");
@@ -160,8 +167,13 @@ void for_each_interface_type(F&& f) {
   f(TypeTag<std_srvs::srv::Trigger_RequestPubSubType>{}, "std_srvs/srv/Trigger_Request");
   f(TypeTag<std_srvs::srv::Trigger_ResponsePubSubType>{}, "std_srvs/srv/Trigger_Response");
   f(TypeTag<tf2_msgs::msg::TFMessagePubSubType>{}, "tf2_msgs/msg/TFMessage");
+  f(TypeTag<vision_msgs::msg::BoundingBox3DPubSubType>{}, "vision_msgs/msg/BoundingBox3D");
+  f(TypeTag<vision_msgs::msg::Detection3DPubSubType>{}, "vision_msgs/msg/Detection3D");
+  f(TypeTag<vision_msgs::msg::Detection3DArrayPubSubType>{}, "vision_msgs/msg/Detection3DArray");
+  f(TypeTag<vision_msgs::msg::ObjectHypothesisPubSubType>{}, "vision_msgs/msg/ObjectHypothesis");
+  f(TypeTag<vision_msgs::msg::ObjectHypothesisWithPosePubSubType>{}, "vision_msgs/msg/ObjectHypothesisWithPose");
 }
 
-inline constexpr int kNumInterfaceTypes = 81;
+inline constexpr int kNumInterfaceTypes = 87;
 
 }  // namespace afford::msgs::test

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
 #include <set>
 #include <string>
 #include <vector>
@@ -105,6 +106,34 @@ TEST(WireLayout, SkeletonSize) {
   // 15 points x 24 = 360, 15 confidences x 8 = 120, 11 x 9 orientation x 8 = 792, 11 x 8 = 88.
   const auto bytes = serialize<afford_msgs::msg::SkeletonPubSubType>({});
   EXPECT_EQ(bytes.size(), 4u + 32u + 360u + 120u + 792u + 88u);
+}
+
+TEST(WireLayout, Detection3DLayout) {
+  // vision_msgs 4.x: header (13) | results: length at 16 | bbox: Pose at 24 (doubles align to 8),
+  // Vector3 at 80 | id at 104. One ObjectHypothesisWithPose after the length at 16: class_id at
+  // 20, score at 32, pose at 40, covariance (36 doubles) at 96, so the bbox moves to 384.
+  vision_msgs::msg::Detection3D d;
+  d.id("7");
+  EXPECT_EQ(serialize<vision_msgs::msg::Detection3DPubSubType>(d).size(), 4u + 104u + 4u + 2u);
+  vision_msgs::msg::ObjectHypothesisWithPose h;
+  h.hypothesis().score(0.5);
+  h.pose().covariance()[35] = 2.0;
+  d.results().push_back(h);
+  d.bbox().size().z(4.0);
+  const auto bytes = serialize<vision_msgs::msg::Detection3DPubSubType>(d);
+  ASSERT_EQ(bytes.size(), 4u + 384u + 104u - 24u + 4u + 2u);
+  const auto f64 = [&](std::size_t at) {
+    double v;
+    std::memcpy(&v, bytes.data() + 4 + at, sizeof v);
+    return v;
+  };
+  EXPECT_EQ(bytes[4 + 16], 1u);                    // one result
+  EXPECT_EQ(f64(32), 0.5);                         // hypothesis.score
+  EXPECT_EQ(f64(64 + 24), 1.0);                    // pose.pose.orientation.w (ROS default)
+  EXPECT_EQ(f64(96 + 35 * 8), 2.0);                // pose.covariance[35]
+  EXPECT_EQ(f64(384 + 56 + 16), 4.0);              // bbox.size.z
+  EXPECT_EQ(bytes[4 + 384 + 80], 2u);              // id: length 2 ("7" and its NUL)
+  EXPECT_EQ(bytes[4 + 384 + 84], '7');
 }
 
 TEST(WireLayout, Ros2DefaultsApply) {

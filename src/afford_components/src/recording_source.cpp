@@ -32,14 +32,22 @@ RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
   declare_parameter<double>("rate", 1.0);
   declare_parameter<int64_t>("wait_for_subscribers", 1);
   declare_parameter<std::string>("frame_id", "camera_color_optical_frame");
+  declare_parameter<bool>("publish_object_tracks", true);
+  declare_parameter<std::string>("pace_topic", "");
+  declare_parameter<int64_t>("max_frames_ahead", 8);
   color_pub_ = create_lifecycle_publisher<sensor_msgs::msg::Image>("camera/color/image_raw", QoS::sensor_data());
   depth_pub_ = create_lifecycle_publisher<sensor_msgs::msg::Image>("camera/depth/image_raw", QoS::sensor_data());
   info_pub_ = create_lifecycle_publisher<sensor_msgs::msg::CameraInfo>("camera/color/camera_info", QoS::sensor_data());
   skeleton_pub_ = create_lifecycle_publisher<afford_msgs::msg::Skeleton>("skeleton", QoS().keep_all().reliable());
-  tracks_pub_ = create_lifecycle_publisher<afford_msgs::msg::ObjectTrackArray>("object_tracks", QoS().keep_all().reliable());
+  tracks_pub_ = make_tracks_publisher();
   video_end_pub_ = create_lifecycle_publisher<afford_msgs::msg::TemporalSegment>("video_end", QoS().keep_all().reliable());
   clock_pub_ = create_lifecycle_publisher<rosgraph_msgs::msg::Clock>("/clock", QoS(10).reliable());
   end_pub_ = create_lifecycle_publisher<std_msgs::msg::Bool>("stream_end", QoS(1).reliable().transient_local());
+}
+
+std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::ObjectTrackArray>>
+RecordingSource::make_tracks_publisher() {
+  return create_lifecycle_publisher<afford_msgs::msg::ObjectTrackArray>("object_tracks", QoS().keep_all().reliable());
 }
 
 RecordingSource::~RecordingSource() {
@@ -51,6 +59,16 @@ RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
   rate_ = get_parameter_as<double>("rate");
   wait_for_subscribers_ = get_parameter_as<int64_t>("wait_for_subscribers");
   frame_id_ = get_parameter_as<std::string>("frame_id");
+  // With a perception stage the tracks come from the camera: the recording's own must not also
+  // reach `object_tracks` (the topic has one writer), so the publisher goes.
+  if (!get_parameter_as<bool>("publish_object_tracks")) tracks_pub_.reset();
+  else if (!tracks_pub_) tracks_pub_ = make_tracks_publisher();
+  pace_topic_ = get_parameter_as<std::string>("pace_topic");
+  max_frames_ahead_ = get_parameter_as<int64_t>("max_frames_ahead");
+  if (!pace_topic_.empty() && max_frames_ahead_ < 1) {
+    get_logger().error("max_frames_ahead " + std::to_string(max_frames_ahead_) + " must be >= 1");
+    return CallbackReturn::FAILURE;
+  }
   if (rate_ < 0) {
     get_logger().error("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as possible)");
     return CallbackReturn::FAILURE;
@@ -84,6 +102,13 @@ void RecordingSource::reanchor() {
 RecordingSource::CallbackReturn RecordingSource::on_activate(const State&) {
   reanchor();   // the pace continues from the stream time already played
   if (!stamp_base_) stamp_base_ = std::chrono::system_clock::now();
+  if (!pace_topic_.empty() && !pace_sub_) {
+    // The camera topics are best effort: played as fast as possible, a slower consumer would lose
+    // images. Paced, frames go out at most max_frames_ahead ahead of what that consumer has made.
+    pace_sub_ = create_subscription<afford_msgs::msg::ObjectTrackArray>(
+        pace_topic_, QoS().keep_all().reliable(),
+        std::function<void(const afford_msgs::msg::ObjectTrackArray&)>([this](const auto&) { ++frames_done_; }));
+  }
   timer_ = create_wall_timer(2ms, [this] { tick(); });
   return CallbackReturn::SUCCESS;
 }
@@ -95,6 +120,8 @@ RecordingSource::CallbackReturn RecordingSource::on_deactivate(const State&) {
 }
 
 RecordingSource::CallbackReturn RecordingSource::on_cleanup(const State&) {
+  pace_sub_.reset();
+  frames_done_ = 0;
   player_.reset();
   frames_ = images_ = 0;
   finished_ = waiting_logged_ = false;
@@ -116,6 +143,8 @@ void RecordingSource::tick() {
   }
   // A bounded batch per tick keeps the executor free for lifecycle requests at rate 0.
   for (int batch = 0; batch < 16 && !player_->finished(); ++batch) {
+    if (pace_sub_ && rate_ == 0 && static_cast<int64_t>(frames_) - static_cast<int64_t>(frames_done_) >= max_frames_ahead_)
+      return;
     if (rate_ > 0) {
       const auto due = anchor_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                      std::chrono::duration<double>(player_->next_due_seconds() / rate_));
@@ -164,9 +193,11 @@ void RecordingSource::publish(const afford::streaming::RecordedFrame& f) {
   auto skeleton = to_message(*f.skeleton, f.video_id);
   skeleton.header(header);
   skeleton_pub_->publish(skeleton);
-  auto tracks = to_message(f.objects, f.video_id, f.frame, f.position);
-  tracks.header(header);
-  tracks_pub_->publish(tracks);
+  if (tracks_pub_) {
+    auto tracks = to_message(f.objects, f.video_id, f.frame, f.position);
+    tracks.header(header);
+    tracks_pub_->publish(tracks);
+  }
   ++frames_;
   if (f.last_in_video) {
     afford_msgs::msg::TemporalSegment end;

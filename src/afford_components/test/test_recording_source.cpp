@@ -1,4 +1,4 @@
-// RecordingSource through real DDS (domains 150-151) on recordings the simulator writes in the
+// RecordingSource through real DDS (domains 150-151, 204) on recordings the simulator writes in the
 // test: every topic with the recording's values (skeleton and tracks lossless, images in rgb8 /
 // 16UC1 mm with the Kinect camera model), the camera topics best effort (a reliable reader does
 // not match them), stamps 1/30 s apart and on /clock, the pace never ahead of the recording's
@@ -266,5 +266,32 @@ TEST(RecordingSource, PlaysARecordingWithoutCentroidsAsTheDatasetsOwnOnes) {
       EXPECT_EQ(objects[o].centroid.points, 0);
     }
   }
+  fs::remove_all(folder);
+}
+
+// With a perception stage (bringup/assist_rgbd.yaml): no object_tracks of its own, and at rate 0
+// frames go out at most max_frames_ahead ahead of the messages on pace_topic. Domain 204.
+TEST(RecordingSource, WithoutItsTracksPacedOnAConsumersTopic) {
+  const auto folder = two_videos("recording_source_paced");
+  Harness h(204, {{"recordings_folder", folder.string()}, {"rate", 0.0}, {"publish_object_tracks", false},
+                  {"pace_topic", "perceived_tracks"}, {"max_frames_ahead", int64_t{3}}});
+  Inbox<afford_msgs::msg::Skeleton> skeletons;
+  Inbox<afford_msgs::msg::ObjectTrackArray> tracks;
+  skeletons.listen(*h.collector, "skeleton", runtime::QoS().keep_all().reliable());
+  tracks.listen(*h.collector, "object_tracks", runtime::QoS().keep_all().reliable());
+  auto done = h.collector->create_publisher<afford_msgs::msg::ObjectTrackArray>("perceived_tracks",
+                                                                                runtime::QoS().keep_all().reliable());
+  ASSERT_EQ(h.source->configure().id, lifecycle::state::kInactive);
+  ASSERT_EQ(h.source->activate().id, lifecycle::state::kActive);
+  ASSERT_TRUE(wait_for([&] { return done->subscription_count() == 1; }, 10s));
+  ASSERT_TRUE(wait_for([&] { return skeletons.size() == 3; }, 10s)) << skeletons.size();
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(skeletons.size(), 3u) << "three frames ahead of a consumer that made none";
+  for (int k = 0; k < 2; ++k) done->publish(afford_msgs::msg::ObjectTrackArray{});
+  ASSERT_TRUE(wait_for([&] { return skeletons.size() == 5; }, 10s)) << skeletons.size();
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(skeletons.size(), 5u);
+  EXPECT_EQ(tracks.sub->publisher_count(), 0u) << "publish_object_tracks false: no writer";
+  EXPECT_EQ(tracks.size(), 0u);
   fs::remove_all(folder);
 }

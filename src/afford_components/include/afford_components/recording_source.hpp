@@ -10,6 +10,11 @@
 //   rate                 1.0           times the recording's pace; 0 = as fast as possible
 //   wait_for_subscribers 1             frames start once `skeleton` has this many subscribers
 //   frame_id             camera_color_optical_frame   header.frame_id of every message
+//   publish_object_tracks true          false: no `object_tracks` (a perception stage makes them)
+//   pace_topic           ""            at rate 0, an ObjectTrackArray topic (e.g. the perception
+//   max_frames_ahead     8             stage's object_tracks): frames go out at most this many ahead
+//                                      of the messages seen there, so best-effort images are not
+//                                      lost to a slower consumer; "" = no pacing
 // Topics (published while Active; stamps = stream start + frame time, the same on every topic):
 //   camera/color/image_raw    sensor_msgs/Image rgb8           sensor-data QoS (best effort, keep 5)
 //   camera/depth/image_raw    sensor_msgs/Image 16UC1, mm      sensor-data QoS; 0 = no reading (OpenNI)
@@ -35,6 +40,7 @@
 #include <std_msgs/msg/Bool.h>
 #include <afford_msgs/msg/TemporalSegment.h>
 
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -69,6 +75,7 @@ class RecordingSource : public afford::lifecycle::LifecycleNode {
   void publish(const afford::streaming::RecordedFrame& frame);
   void log_notes();
   void reanchor();
+  std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::ObjectTrackArray>> make_tracks_publisher();
 
   template <typename T>
   using Pub = std::shared_ptr<afford::lifecycle::LifecyclePublisher<T>>;
@@ -80,6 +87,10 @@ class RecordingSource : public afford::lifecycle::LifecycleNode {
   Pub<rosgraph_msgs::msg::Clock> clock_pub_;
   Pub<std_msgs::msg::Bool> end_pub_;
   std::shared_ptr<afford::runtime::Timer> timer_;
+  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::ObjectTrackArray>> pace_sub_;
+  std::string pace_topic_;
+  int64_t max_frames_ahead_ = 8;
+  std::atomic<std::size_t> frames_done_{0};   // messages seen on pace_topic
 
   double rate_ = 1.0;
   int64_t wait_for_subscribers_ = 1;

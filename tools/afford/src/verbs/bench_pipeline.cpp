@@ -26,6 +26,7 @@
 #include "afford_runtime/node.hpp"
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
+#include "verbs/bench_pipeline_rgbd.hpp"
 
 namespace {
 
@@ -213,8 +214,24 @@ void add_bench_pipeline(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--domain", o->domain, "ROS_DOMAIN_ID (default: inherited)");
   cmd->add_option("--timeout", o->timeout, "Give up after this many seconds")->capture_default_str();
-  cmd->callback([o] {
+  // The RGB-D path instead: bringup/assist_rgbd.yaml on a recordings folder, frames per second
+  // end to end (bench_pipeline_rgbd.cpp).
+  auto rgbd = std::make_shared<afford::cli::RgbdBenchOptions>();
+  cmd->add_option("--recordings", rgbd->recordings,
+                  "RGB-D path: play this recordings folder (afford simulate OUT --rgbd png) through "
+                  "bringup/assist_rgbd.yaml and measure frames per second end to end");
+  cmd->add_option("--detector", rgbd->detector, "RGB-D path: detector file for the perception stage");
+  auto* rate_option = cmd->get_option("--rate");
+  cmd->callback([o, rgbd, rate_option] {
     try {
+      if (!rgbd->recordings.empty()) {
+        rgbd->model = o->model;
+        rgbd->rate = rate_option->count() > 0 ? o->rate : 0;   // as fast as it goes unless --rate is given
+        rgbd->domain = o->domain;
+        rgbd->timeout = o->timeout;
+        if (o->launch_file != "bringup/assist.yaml") rgbd->launch_file = o->launch_file;
+        return afford::cli::run_rgbd_pipeline_bench(*rgbd);
+      }
       run(*o);
     } catch (const afford::cli::ExitError&) {
       throw;

@@ -1,0 +1,37 @@
+# Parameters of bringup/assist_rgbd.yaml's nodes, ROS 2 params-file layout (/**/<node> keys, so
+# that they still apply under namespace:=/robot). The model, the recordings folder, the detector
+# file and the pace are launch arguments.
+/**/recording_source:
+  ros__parameters:
+    # Frames start once `skeleton` has its readers: segmentation, features and perception.
+    wait_for_subscribers: 3
+    publish_object_tracks: false   # the perception stage writes object_tracks
+    # At rate 0 ("as fast as it goes") frames go out at most 48 ahead of the object tracks
+    # perception has made: more than its delay bound (max_delay_frames + image_wait_frames, or
+    # the source would wait for output that waits for input), fewer than its image queue.
+    pace_topic: object_tracks
+    max_frames_ahead: 48
+/**/perception:
+  ros__parameters:
+    detection_interval: 10   # frames between detection frames
+    max_delay_frames: 30     # a frame's objects are final 1 s (at 30 Hz) after it
+    use_detection: true
+    use_tracking: true
+    image_wait_frames: 5     # the sensor-data queue depth: older images cannot still come
+    image_wait: 0.5
+    video_timeout: 10.0
+    image_queue_depth: 64    # holds the paced source's max_frames_ahead frames while one is perceived
+/**/segmentation:
+  ros__parameters:
+    method: graph
+    graph_method: 1
+    k: 500.0
+    max_lookahead: 300
+/**/labeling:
+  ros__parameters:
+    engine: exact
+    window: 0
+    video_timeout: 60.0
+/**/activity:
+  ros__parameters:
+    max_videos: 256

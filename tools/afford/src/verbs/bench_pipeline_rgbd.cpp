@@ -1,0 +1,152 @@
+// The RGB-D assistive pipeline (bringup/assist_rgbd.yaml, without its report process) played as
+// fast as it goes (rate 0: the recording source paced on perception's object tracks), measured
+// from outside: frames per second end to end, from the first skeleton frame received to the last
+// video's final labels, against the paper's 16.0 fps (its whole pipeline: RGB-D, features,
+// labeling) and the goal of 300 fps; the frames that went through perception with their images;
+// the container's peak RSS.
+#include "verbs/bench_pipeline_rgbd.hpp"
+
+#include <afford_msgs/msg/LabelUpdatePubSubTypes.h>
+#include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
+#include <afford_msgs/msg/SkeletonPubSubTypes.h>
+#include <std_msgs/msg/Bool.h>
+#include <std_msgs/msg/BoolPubSubTypes.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "afford_launch/launcher.hpp"
+#include "afford_runtime/node.hpp"
+#include "verb_registry.hpp"
+
+namespace afford::cli {
+
+namespace rt = afford::runtime;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr double kPaperEndToEndFps = 16.0;   // paper: RGB-D to labels, 2.93 GHz CPU
+constexpr double kGoalFps = 300.0;
+
+double peak_rss_mb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0;
+      in >> kb;
+      return kb / 1024.0;
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return -1;
+}
+
+struct Run {
+  std::mutex m;
+  std::size_t skeletons = 0, tracks = 0, occluded_tracks = 0, track_messages_with_objects = 0;
+  std::set<std::string> videos, final_videos;
+  Clock::time_point first_skeleton = Clock::time_point::max(), last_final = Clock::time_point::min(),
+                    last_message = Clock::now();
+  bool ended = false;
+};
+
+}  // namespace
+
+void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
+  auto d = afford::launch::load_launch_file(
+      o.launch_file, {{"model", o.model}, {"recordings", o.recordings}, {"detector", o.detector},
+                      {"rate", std::to_string(o.rate)}});
+  d.processes.clear();  // the bench is its own report
+  if (d.containers.empty()) throw std::runtime_error(o.launch_file + ": no container to measure");
+
+  rt::Context::Options co;
+  co.domain_id = o.domain;
+  auto ctx = rt::Context::create(co);
+  rt::NodeOptions no;
+  no.name_space = d.containers.front().name_space;
+  no.start_parameter_services = false;
+  auto node = std::make_shared<rt::Node>(ctx, "bench_pipeline_rgbd", no);
+  Run r;
+  rt::SubscriptionOptions so;
+  so.on_listener_thread = true;
+  const auto reliable = rt::QoS().keep_all().reliable();
+  using Skeleton = afford_msgs::msg::Skeleton;
+  using Tracks = afford_msgs::msg::ObjectTrackArray;
+  using Labels = afford_msgs::msg::LabelUpdate;
+  auto skeleton = node->create_subscription<Skeleton>("skeleton", reliable, std::function<void(const Skeleton&)>(
+      [&](const Skeleton& m) {
+        std::lock_guard<std::mutex> lock(r.m);
+        r.first_skeleton = std::min(r.first_skeleton, Clock::now());
+        r.last_message = Clock::now();
+        r.videos.insert(m.video_id());
+        ++r.skeletons;
+      }), so);
+  auto tracks = node->create_subscription<Tracks>("object_tracks", reliable, std::function<void(const Tracks&)>(
+      [&](const Tracks& m) {
+        std::lock_guard<std::mutex> lock(r.m);
+        r.last_message = Clock::now();
+        ++r.tracks;
+        if (!m.tracks().empty()) ++r.track_messages_with_objects;
+        for (const auto& t : m.tracks()) r.occluded_tracks += t.occluded();
+      }), so);
+  auto labels = node->create_subscription<Labels>("labels", reliable, std::function<void(const Labels&)>(
+      [&](const Labels& m) {
+        std::lock_guard<std::mutex> lock(r.m);
+        r.last_message = Clock::now();
+        if (m.is_final() && r.final_videos.insert(m.video_id()).second) r.last_final = Clock::now();
+      }), so);
+  auto end = node->create_subscription<std_msgs::msg::Bool>(
+      "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
+          [&](const auto& m) {
+            std::lock_guard<std::mutex> lock(r.m);
+            r.ended = r.ended || m.data();
+          }), so);
+
+  afford::launch::Launcher l(d, [](const std::string& m) { std::cerr << "[launch] " << m << "\n"; });
+  const auto t0 = Clock::now();
+  l.start(o.domain);
+  pid_t container = -1;
+  for (const auto& c : l.children())
+    if (c.name == d.containers.front().name) container = c.pid;
+  bool complete = false;
+  while (Clock::now() - t0 < std::chrono::duration<double>(o.timeout)) {
+    {
+      std::lock_guard<std::mutex> lock(r.m);
+      complete = r.ended && !r.videos.empty() && r.final_videos.size() == r.videos.size();
+      // A video whose final labels never come: 30 s of silence after the stream's end.
+      if (complete || (r.ended && Clock::now() - r.last_message > std::chrono::seconds(30))) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const double rss = container > 0 ? peak_rss_mb(container) : -1;
+  l.stop();
+
+  std::lock_guard<std::mutex> lock(r.m);
+  const double seconds = r.last_final > r.first_skeleton
+                             ? std::chrono::duration<double>(r.last_final - r.first_skeleton).count() : 0;
+  const double fps = seconds > 0 ? static_cast<double>(r.skeletons) / seconds : 0;
+  std::printf("afford bench pipeline (RGB-D): %s, recordings %s, rate %g%s, model %s, detector %s\n",
+              o.launch_file.c_str(), o.recordings.c_str(), o.rate, o.rate == 0 ? " (as fast as it goes)" : "",
+              o.model.c_str(), o.detector.empty() ? "none (tabletop + tracking)" : o.detector.c_str());
+  std::printf("videos %zu (%zu with final labels), frames: %zu skeletons, %zu object-track messages (%zu with "
+              "objects, %zu object-frames occluded or carried over), %s\n",
+              r.videos.size(), r.final_videos.size(), r.skeletons, r.tracks, r.track_messages_with_objects,
+              r.occluded_tracks, complete ? "stream complete" : "STREAM INCOMPLETE");
+  std::printf("%-34s %.1f fps (%zu frames in %.2f s, first skeleton -> last final labels)\n",
+              "end to end, RGB-D -> labels", fps, r.skeletons, seconds);
+  std::printf("%-34s %.2f x the paper's %.1f fps (whole pipeline; other hardware and data)\n", "", fps / kPaperEndToEndFps,
+              kPaperEndToEndFps);
+  std::printf("%-34s %.2f x the goal of %.0f fps (%s)\n", "", fps / kGoalFps, kGoalFps, fps >= kGoalFps ? "met" : "NOT met");
+  std::printf("%-34s %.1f MB\n", "container peak RSS (VmHWM)", rss);
+  if (!complete) throw ExitError{3, "the stream did not complete within the timeout"};
+}
+
+}  // namespace afford::cli
