@@ -184,7 +184,9 @@ TEST(Perception, TracksEveryFrameAndSurvivesBadInput) {
     ASSERT_EQ(m.tracks().size(), slots) << "frame " << f << ": a video keeps its slots";
     for (std::size_t k = 0; k < slots; ++k) {
       EXPECT_EQ(m.tracks()[k].track_id(), k + 1);
-      if (f == 4 || f == 6 || f == 10) EXPECT_TRUE(m.tracks()[k].occluded()) << "frame " << f << ": carried over";
+      if (f == 4 || f == 6 || f == 10) {
+        EXPECT_TRUE(m.tracks()[k].occluded()) << "frame " << f << ": carried over";
+      }
     }
   }
   // What Features reads back is well formed.
