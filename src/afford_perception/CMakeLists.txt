@@ -2,12 +2,13 @@ cmake_minimum_required(VERSION 3.16)
 project(afford_perception VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS afford_raw Eigen3)
-# Only the PCL modules the one translation unit uses; PCL stays private to the library. PCL's own
+# Only the PCL modules the two PCL translation units use (object_cloud.cpp: RANSAC and clustering;
+# object_tracker.cpp: the particle filter); PCL stays private to the library. PCL's own
 # CMake config is not used: on Debian 12 it drags in VTK, whose config fails without MPI
 # (VTK::mpi -> MPI::MPI_C), and we need none of the visualisation.
 find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 pcl-1.11 pcl-1.10 REQUIRED)
 set(PCL_LIBRARIES)
-foreach(_m common search kdtree sample_consensus segmentation)
+foreach(_m common search kdtree octree filters sample_consensus segmentation tracking)
   find_library(PCL_${_m}_LIBRARY pcl_${_m} REQUIRED)
   list(APPEND PCL_LIBRARIES ${PCL_${_m}_LIBRARY})
 endforeach()
@@ -15,13 +16,15 @@ find_library(FLANN_LIBRARY flann_cpp REQUIRED)
 list(APPEND PCL_LIBRARIES ${FLANN_LIBRARY})
 
 afford_library(afford_perception
-  SOURCES src/object_cloud.cpp src/perceive_recording.cpp
+  SOURCES src/object_cloud.cpp src/perceive_recording.cpp src/detection.cpp src/appearance.cpp
+    src/table_clusters.cpp src/track_graph.cpp src/object_tracker.cpp src/perceiver.cpp
+    src/perceive_video.cpp src/tracking_eval.cpp
   LIBRARIES afford_raw::afford_raw Eigen3::Eigen
   PRIVATE_LIBRARIES ${PCL_LIBRARIES})
 target_include_directories(afford_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIR})
 
 find_package(afford_simulator REQUIRED)
 afford_add_gtest(test_afford_perception
-  SOURCES test/test_object_cloud.cpp
+  SOURCES test/test_object_cloud.cpp test/test_tracking.cpp
   LIBRARIES afford_perception afford_simulator::afford_simulator)
 afford_install_package()

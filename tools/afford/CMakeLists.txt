@@ -29,6 +29,9 @@ set(AFFORD_VERB_SOURCES
   src/verbs/assist_report.cpp
   src/verbs/bench_pipeline.cpp
   src/verbs/plan_eval.cpp
+  src/verbs/perceive.cpp
+  src/verbs/perception_eval.cpp
+  src/verbs/bench_perception.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle

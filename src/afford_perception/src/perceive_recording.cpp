@@ -13,6 +13,26 @@ namespace afford::perception {
 
 namespace fs = std::filesystem;
 
+int for_each_rgbd_frame(const fs::path& folder, const std::string& id, const std::function<void(const raw::RgbdFrame&)>& fn) {
+  int n = 0;
+  const fs::path text = raw::rgbd_text_path(folder, id), pngs = folder / id;
+  if (fs::exists(text)) {
+    raw::RgbdTextReader reader(text);
+    raw::RgbdFrame f;
+    while (reader.next(f)) { fn(f); ++n; }
+  } else if (fs::is_directory(pngs)) {
+    std::set<int> frames;
+    const std::regex name(R"(RGB_(\d+)\.png)");
+    for (const auto& p : fs::directory_iterator(pngs)) {
+      std::smatch m;
+      const std::string file = p.path().filename().string();
+      if (std::regex_match(file, m, name)) frames.insert(std::stoi(m[1]));
+    }
+    for (int f : frames) { fn(raw::read_png_pair(pngs, f)); ++n; }
+  }
+  return n;
+}
+
 PerceiveResult perceive_recording(const raw::RecordingEntry& e, const PerceptionOptions& o,
                                   const std::function<void(int)>& progress) {
   const std::string& id = e.label.id;
@@ -41,23 +61,9 @@ PerceiveResult perceive_recording(const raw::RecordingEntry& e, const Perception
     if (progress) progress(f.frame);
   };
 
-  const fs::path text = raw::rgbd_text_path(e.folder, id), pngs = e.folder / id;
-  if (fs::exists(text)) {
-    raw::RgbdTextReader reader(text);
-    raw::RgbdFrame f;
-    while (reader.next(f)) process(f);
-  } else if (fs::is_directory(pngs)) {
-    std::set<int> frames;
-    const std::regex name(R"(RGB_(\d+)\.png)");
-    for (const auto& p : fs::directory_iterator(pngs)) {
-      std::smatch m;
-      const std::string file = p.path().filename().string();
-      if (std::regex_match(file, m, name)) frames.insert(std::stoi(m[1]));
-    }
-    for (int f : frames) process(raw::read_png_pair(pngs, f));
-  }
+  for_each_rgbd_frame(e.folder, id, process);
   if (res.frames == 0) throw raw::ParseError(e.folder, 0, "", "video " + id + " has no RGB-D frames (" +
-                                             text.filename().string() + " or " + id + "/RGB_<f>.png)");
+                                             raw::rgbd_text_path(e.folder, id).filename().string() + " or " + id + "/RGB_<f>.png)");
   fs::create_directories(e.folder / "objects");
   for (std::size_t k = 0; k < out.size(); ++k)
     raw::write_centroids(out[k], raw::centroids_path(e.folder, id, static_cast<int>(k) + 1));

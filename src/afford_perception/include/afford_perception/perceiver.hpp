@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 
 #include "afford_perception/detection.hpp"
+#include "afford_perception/object_tracker.hpp"
+#include "afford_perception/track_graph.hpp"
 #include "afford_raw/rgbd.hpp"
 #include "afford_raw/skeleton.hpp"
 
@@ -25,6 +27,9 @@ struct PerceiverOptions {
   bool use_detection = true;     // ablation switches: tabletop-only, tracking-only, combined
   bool use_tracking = true;
   bool keep_indices = false;     // keep each object's cloud indices in the output
+  double hand_radius_mm = 400;   // detections only this close to a hand (the paper's volume around the hands)
+  TrackerOptions tracker;        // TrackerOptions::fast() for the faster tracker
+  GraphOptions graph;
 };
 
 class Perceiver {

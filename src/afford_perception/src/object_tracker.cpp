@@ -1,0 +1,263 @@
+// The particle-filter tracker: the second PCL translation unit (pcl_tracking, pcl_search,
+// pcl_octree). Clouds are built here from the depth image directly: voxel averaging and
+// normals from the pixel grid's neighbours are a few lines on an organised image and spare the
+// pcl_filters / pcl_features templates.
+#include "afford_perception/object_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/octree.h>
+#include <pcl/tracking/approx_nearest_pair_point_cloud_coherence.h>
+#include <pcl/tracking/distance_coherence.h>
+#include <pcl/tracking/hsv_color_coherence.h>
+#include <pcl/tracking/kld_adaptive_particle_filter_omp.h>
+#include <pcl/tracking/normal_coherence.h>
+
+#include "afford_perception/object_cloud.hpp"
+#include "afford_raw/camera.hpp"
+#include "afford_raw/object_centroids.hpp"
+
+namespace afford::perception {
+
+namespace {
+
+using Point = pcl::PointXYZRGBNormal;
+using Cloud = pcl::PointCloud<Point>;
+using Particle = pcl::tracking::ParticleXYZRPY;
+using Filter = pcl::tracking::KLDAdaptiveParticleFilterOMPTracker<Point, Particle>;
+
+constexpr double kObjectMarginMm = 15;  // frame points this close to the estimated object count as its own
+
+// World point (mm) of every pixel with depth, computed once per frame and pixel on demand.
+struct FramePoints {
+  const raw::RgbdFrame& f;
+  const Eigen::Matrix4d& t;
+  bool valid(int u, int v) const { return f.depth_at(u, v) > 0; }
+  Eigen::Vector3d world(int u, int v) const { return raw::to_world(t, raw::back_project(u, v, f.depth_at(u, v))); }
+};
+
+bool above_table(const TablePlane& table, const Eigen::Vector3d& w, double margin) {
+  return !table.found || table.world_plane.head<3>().dot(w) + table.world_plane[3] >= margin;
+}
+
+// The normal at a pixel from its right and lower neighbours `s` pixels away, facing the camera.
+Eigen::Vector3d grid_normal(const FramePoints& p, int u, int v, int s, const Eigen::Vector3d& w,
+                            const Eigen::Vector3d& camera_world) {
+  const int u2 = u + s < p.f.width ? u + s : u - s, v2 = v + s < p.f.height ? v + s : v - s;
+  if (u2 < 0 || v2 < 0 || !p.valid(u2, v) || !p.valid(u, v2)) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d a = p.world(u2, v) - w, b = p.world(u, v2) - w;
+  if (a.norm() > 30.0 * s || b.norm() > 30.0 * s) return Eigen::Vector3d::Zero();  // a depth edge
+  Eigen::Vector3d n = a.cross(b);
+  if (n.norm() < 1e-9) return Eigen::Vector3d::Zero();
+  n.normalize();
+  if (n.dot(camera_world - w) < 0) n = -n;
+  return n;
+}
+
+// Averages points into voxels of `voxel_mm`; keeps points without a normal out.
+struct VoxelAverage {
+  double voxel;
+  struct Acc { Eigen::Vector3d p = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero(), c = Eigen::Vector3d::Zero(); int k = 0; };
+  std::unordered_map<long long, Acc> cells;
+  void add(const Eigen::Vector3d& w, const Eigen::Vector3d& n, const std::uint8_t* rgb) {
+    const auto key = [&](double x) { return static_cast<long long>(std::floor(x / voxel)) & 0x1fffff; };
+    Acc& a = cells[(key(w.x()) << 42) | (key(w.y()) << 21) | key(w.z())];
+    a.p += w;
+    a.n += n;
+    a.c += Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+    ++a.k;
+  }
+  // Metres, shifted by -origin_mm.
+  Cloud::Ptr cloud(const Eigen::Vector3d& origin_mm) const {
+    Cloud::Ptr out(new Cloud);
+    out->reserve(cells.size());
+    for (const auto& [_, a] : cells) {
+      if (a.n.norm() < 1e-6) continue;
+      Point q;
+      const Eigen::Vector3d p = (a.p / a.k - origin_mm) / 1000.0, n = a.n.normalized(), c = a.c / a.k;
+      q.x = static_cast<float>(p.x()); q.y = static_cast<float>(p.y()); q.z = static_cast<float>(p.z());
+      q.normal_x = static_cast<float>(n.x()); q.normal_y = static_cast<float>(n.y()); q.normal_z = static_cast<float>(n.z());
+      q.r = static_cast<std::uint8_t>(c.x()); q.g = static_cast<std::uint8_t>(c.y()); q.b = static_cast<std::uint8_t>(c.z());
+      q.a = 255;
+      out->push_back(q);
+    }
+    return out;
+  }
+};
+
+ImageBox clip(ImageBox b, const raw::RgbdFrame& f) {
+  b.x1 = std::clamp(b.x1, 0.0, f.width - 1.0); b.x2 = std::clamp(b.x2, 0.0, f.width - 1.0);
+  b.y1 = std::clamp(b.y1, 0.0, f.height - 1.0); b.y2 = std::clamp(b.y2, 0.0, f.height - 1.0);
+  return b;
+}
+
+}  // namespace
+
+TrackerOptions TrackerOptions::fast() {
+  TrackerOptions o;
+  o.particles = 30;
+  o.max_particles = 60;
+  o.voxel_mm = 20;
+  o.stride = 4;
+  return o;
+}
+
+struct ObjectTracker::Impl {
+  TrackerOptions o;
+  Eigen::Matrix4d t;
+  Eigen::Vector3d camera_world;
+  std::shared_ptr<Filter> filter;
+  Cloud::Ptr reference;            // object frame, metres
+  Eigen::Vector3d half_extent_mm;  // of the reference, around its centre
+  ImageBox last_box;
+  Detection last;
+
+  Impl(TrackerOptions options, const Eigen::Matrix4d& camera_to_world)
+      : o(options), t(camera_to_world), camera_world(camera_to_world.block<3, 1>(0, 3)) {}
+
+  void make_filter(const Eigen::Vector3d& centre_mm) {
+    filter = std::make_shared<Filter>(1);  // one thread: the benchmark's one core
+    filter->setMaximumParticleNum(std::max(o.max_particles, o.particles));
+    filter->setDelta(0.99);
+    filter->setEpsilon(0.2);
+    Particle bin;
+    bin.x = bin.y = bin.z = 0.1f; bin.roll = bin.pitch = bin.yaw = 0.1f;
+    filter->setBinSize(bin);
+    const double s = o.step_noise_mm / 1000.0, r = o.step_noise_rad;
+    filter->setStepNoiseCovariance({s * s, s * s, s * s, r * r, r * r, r * r});
+    filter->setInitialNoiseCovariance(std::vector<double>(6, 1e-5));
+    filter->setInitialNoiseMean(std::vector<double>(6, 0.0));
+    filter->setIterationNum(1);
+    filter->setParticleNum(o.particles);
+    filter->setResampleLikelihoodThr(0.0);
+    filter->setUseNormal(o.use_normals);
+    auto coherence = std::make_shared<pcl::tracking::ApproxNearestPairPointCloudCoherence<Point>>();
+    coherence->addPointCoherence(std::make_shared<pcl::tracking::DistanceCoherence<Point>>());
+    auto colour = std::make_shared<pcl::tracking::HSVColorCoherence<Point>>();
+    colour->setWeight(1.0);
+    coherence->addPointCoherence(colour);
+    if (o.use_normals) coherence->addPointCoherence(std::make_shared<pcl::tracking::NormalCoherence<Point>>());
+    auto search = std::make_shared<pcl::search::Octree<Point>>(o.voxel_mm / 1000.0);
+    coherence->setSearchMethod(search);
+    coherence->setMaximumDistance(1.5 * o.voxel_mm / 1000.0);
+    filter->setCloudCoherence(coherence);
+    filter->setReferenceCloud(reference);
+    Eigen::Affine3f pose = Eigen::Affine3f::Identity();
+    pose.translation() = (centre_mm / 1000.0).cast<float>();
+    filter->setTrans(pose);
+  }
+
+  // The frame's points in the window around the last box, on the stride grid, voxel-averaged.
+  Cloud::Ptr window_cloud(const raw::RgbdFrame& f, const TablePlane& table, const ImageBox& w) const {
+    FramePoints p{f, t};
+    VoxelAverage va{o.voxel_mm, {}};
+    for (int v = static_cast<int>(w.y1); v <= static_cast<int>(w.y2); v += o.stride)
+      for (int u = static_cast<int>(w.x1); u <= static_cast<int>(w.x2); u += o.stride) {
+        if (!p.valid(u, v)) continue;
+        const Eigen::Vector3d x = p.world(u, v);
+        if (!above_table(table, x, kObjectMarginMm)) continue;
+        const Eigen::Vector3d n = grid_normal(p, u, v, o.stride, x, camera_world);
+        va.add(x, n, &f.rgb[3 * (static_cast<std::size_t>(v) * f.width + u)]);
+      }
+    return va.cloud(Eigen::Vector3d::Zero());
+  }
+};
+
+ObjectTracker::ObjectTracker(TrackerOptions options, const Eigen::Matrix4d& camera_to_world)
+    : impl_(std::make_unique<Impl>(options, camera_to_world)) {}
+ObjectTracker::~ObjectTracker() = default;
+ObjectTracker::ObjectTracker(ObjectTracker&&) noexcept = default;
+ObjectTracker& ObjectTracker::operator=(ObjectTracker&&) noexcept = default;
+
+bool ObjectTracker::initialised() const { return impl_->filter != nullptr; }
+
+bool ObjectTracker::reset(const raw::RgbdFrame& f, const Detection& d) {
+  Impl& m = *impl_;
+  FramePoints p{f, m.t};
+  m.filter.reset();
+  VoxelAverage va{m.o.voxel_mm, {}};
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo, sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (int i : d.indices) {
+    if (i < 0 || i >= f.width * f.height) continue;
+    const int u = i % f.width, v = i / f.width;
+    if (!p.valid(u, v)) continue;
+    const Eigen::Vector3d x = p.world(u, v);
+    lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); sum += x; ++count;
+    va.add(x, grid_normal(p, u, v, 1, x, m.camera_world), &f.rgb[3 * static_cast<std::size_t>(i)]);
+  }
+  if (count < raw::kMinObjectPoints) return false;
+  const Eigen::Vector3d centre = (lo + hi) / 2;
+  m.reference = va.cloud(centre);
+  if (m.reference->size() < 3) return false;
+  m.half_extent_mm = (hi - lo) / 2;
+  m.last_box = d.image_box;
+  m.last = d;
+  m.make_filter(centre);
+  return true;
+}
+
+ObjectTracker::Result ObjectTracker::track(const raw::RgbdFrame& f, const TablePlane& table) {
+  Impl& m = *impl_;
+  Result r;
+  r.detection = m.last;
+  r.detection.frame = f.frame;
+  r.detection.num_points = 0;
+  r.detection.indices.clear();
+  if (!m.filter) { r.lost = LostReason::Occluded; return r; }
+  const ImageBox window = clip({m.last_box.x1 - m.o.window_px, m.last_box.y1 - m.o.window_px,
+                                m.last_box.x2 + m.o.window_px, m.last_box.y2 + m.o.window_px}, f);
+  Cloud::Ptr cloud = m.window_cloud(f, table, window);
+  if (cloud->size() < 3) {
+    bool any_depth = false;
+    for (std::uint16_t d : f.depth) if (d) { any_depth = true; break; }
+    r.lost = any_depth ? LostReason::Occluded : LostReason::NoDepth;
+    return r;
+  }
+  m.filter->setInputCloud(cloud);
+  m.filter->compute();
+  const Eigen::Affine3f pose = m.filter->toEigenMatrix(m.filter->getResult());
+  const Eigen::Vector3d centre = pose.translation().cast<double>() * 1000.0;
+  // The object's points: frame pixels near the estimated pose, inside its rotated extent.
+  const Eigen::Matrix3d rot = pose.rotation().cast<double>();
+  const Eigen::Vector3d half = m.half_extent_mm + Eigen::Vector3d::Constant(kObjectMarginMm);
+  FramePoints p{f, m.t};
+  Detection& d = r.detection;
+  d.image_box = {1e9, 1e9, -1, -1};
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  int count = 0;
+  for (int v = static_cast<int>(window.y1); v <= static_cast<int>(window.y2); ++v)
+    for (int u = static_cast<int>(window.x1); u <= static_cast<int>(window.x2); ++u) {
+      if (!p.valid(u, v)) continue;
+      const Eigen::Vector3d x = p.world(u, v);
+      const Eigen::Vector3d local = rot.transpose() * (x - centre);
+      if ((local.cwiseAbs() - half).maxCoeff() > 0 || !above_table(table, x, kObjectMarginMm)) continue;
+      d.image_box = {std::min(d.image_box.x1, double(u)), std::min(d.image_box.y1, double(v)),
+                     std::max(d.image_box.x2, double(u)), std::max(d.image_box.y2, double(v))};
+      sum += x; lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); ++count;
+      d.indices.push_back(raw::pixel_index(u, v));
+    }
+  if (count < raw::kMinObjectPoints) {
+    d.image_box = m.last_box;
+    d.indices.clear();
+    // Where the estimate projects outside the image, the object has left the view.
+    const Eigen::Vector3d cam = (m.t.inverse() * centre.homogeneous()).head<3>();
+    const Eigen::Vector3d px = cam.y() > 0 ? raw::project(cam) : Eigen::Vector3d(-1, -1, 0);
+    const bool outside = px.x() < 0 || px.y() < 0 || px.x() >= f.width || px.y() >= f.height;
+    r.lost = outside ? LostReason::LeftView : LostReason::Occluded;
+    return r;
+  }
+  d.num_points = count;
+  d.centroid = sum / count;
+  d.world_box = {lo, hi};
+  m.last_box = d.image_box;
+  m.last = d;
+  m.last.indices.clear();
+  return r;
+}
+
+}  // namespace afford::perception

@@ -1,0 +1,379 @@
+// Tracking, the detection-track graph, the Perceiver and its output files, on frames ray-cast by
+// afford_simulator (whose true boxes we know) and on hand-built detections.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "afford_perception/object_cloud.hpp"
+#include "afford_perception/object_tracker.hpp"
+#include "afford_perception/perceive_video.hpp"
+#include "afford_perception/perceiver.hpp"
+#include "afford_perception/track_graph.hpp"
+#include "afford_perception/tracking_eval.hpp"
+#include "afford_raw/camera.hpp"
+#include "afford_simulator/simulator.hpp"
+
+using namespace afford;
+using namespace afford::perception;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& tag) {
+  return fs::temp_directory_path() / ("afford_" + tag + "_" + std::to_string(std::random_device{}()));
+}
+
+ImageBox box_of(const std::array<double, 4>& b) { return {b[0], b[1], b[2], b[3]}; }
+
+// A simulated video cut to the `n` frames from `first` (0-based) in which object `object` moves
+// farthest, rendered as PNG pairs and read back.
+struct Clip {
+  simulator::SimulatedVideo video;  // cut to the clip's frames
+  std::vector<raw::RgbdFrame> frames;
+  int object = 0;
+};
+
+Clip moving_clip(const std::string& activity, int n) {
+  simulator::VideoOptions o;
+  o.activity = simulator::activity_by_name(activity);
+  o.style = simulator::default_styles()[0];
+  o.seed = 5;
+  simulator::SimulatedVideo v = simulator::simulate_video(o);
+  // The object and window with the largest displacement of the true centre.
+  int best_k = 0, best_first = 0;
+  double best_d = -1;
+  const int total = static_cast<int>(v.scenes.size());
+  for (std::size_t k = 0; k < v.true_centres.size(); ++k)
+    for (int f = 0; f + n <= total; f += 5) {
+      const double d = (v.true_centres[k][static_cast<std::size_t>(f + n - 1)] - v.true_centres[k][static_cast<std::size_t>(f)]).norm();
+      if (d > best_d) { best_d = d; best_k = static_cast<int>(k); best_first = f; }
+    }
+  Clip c;
+  c.object = best_k;
+  auto cut = [&](auto& vec) { vec.erase(vec.begin(), vec.begin() + best_first); vec.resize(static_cast<std::size_t>(n)); };
+  cut(v.scenes);
+  cut(v.skeleton.frames);
+  for (auto& t : v.objects) cut(t.frames);
+  for (auto& t : v.true_centres) cut(t);
+  for (auto& t : v.centroids) cut(t);
+  o.rgbd = simulator::RgbdOutput::kPng;
+  const fs::path dir = temp_dir("track");
+  simulator::write_video(v, o, dir);
+  for (const auto& s : v.skeleton.frames) c.frames.push_back(raw::read_png_pair(dir / v.id, s.frame));
+  fs::remove_all(dir);
+  c.video = std::move(v);
+  return c;
+}
+
+const Clip& carried_clip() {
+  static const Clip clip = moving_clip("picking_objects", 40);
+  return clip;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- the particle-filter tracker
+
+TEST(ObjectTracker, FollowsAMovingObjectAcrossRenderedFrames) {
+  const Clip& c = carried_clip();
+  const auto& truth = c.video.objects[static_cast<std::size_t>(c.object)].frames;
+  const double moved = (c.video.true_centres[c.object].back() - c.video.true_centres[c.object].front()).norm();
+  ASSERT_GT(moved, 100) << "the clip's object should move";
+  const TablePlane table = find_table(c.frames[0], c.video.global_transform);
+  ASSERT_TRUE(table.found);
+  const ObjectCloud first = object_cloud(c.frames[0], c.video.global_transform, table, truth[0].box);
+  ASSERT_FALSE(first.occluded());
+  Detection d;
+  d.frame = c.frames[0].frame;
+  d.image_box = box_of(truth[0].box);
+  d.indices = first.indices;
+  for (const TrackerOptions& options : {TrackerOptions{}, TrackerOptions::fast()}) {
+    ObjectTracker tracker(options, c.video.global_transform);
+    ASSERT_TRUE(tracker.reset(c.frames[0], d));
+    int good = 0, frames = 0;
+    for (std::size_t i = 1; i < c.frames.size(); ++i) {
+      const auto r = tracker.track(c.frames[i], table);
+      ++frames;
+      good += overlap(r.detection.image_box, box_of(truth[i].box)) >= 0.4;
+    }
+    EXPECT_GE(good, frames * 8 / 10) << "particles " << options.particles << ": " << good << " of " << frames;
+  }
+}
+
+TEST(ObjectTracker, RefusesAnObjectWithoutPoints) {
+  const Clip& c = carried_clip();
+  ObjectTracker tracker(TrackerOptions{}, c.video.global_transform);
+  Detection d;
+  d.indices = {1, 2, 3};
+  EXPECT_FALSE(tracker.reset(c.frames[0], d));
+  EXPECT_FALSE(tracker.initialised());
+  TablePlane none;
+  EXPECT_EQ(tracker.track(c.frames[1], none).lost, LostReason::Occluded);
+}
+
+// ---------------------------------------------------------------- the detection-track graph
+
+namespace {
+ColourHistogram colour(int bin, int other = -1) {
+  ColourHistogram h;
+  h.bins[static_cast<std::size_t>(bin)] = 90;
+  if (other >= 0) h.bins[static_cast<std::size_t>(other)] = 10;
+  h.count = 100;
+  return h;
+}
+Sighting at(double x, int bin, double score) { return {{x, 100, x + 50, 150}, colour(bin), score}; }
+}  // namespace
+
+TEST(TrackGraph, ClassifiesMergedIsolatedAndIgnoredDetections) {
+  const std::vector<Sighting> tracks = {at(100, 1, 0), at(300, 2, 0)};
+  const std::vector<Sighting> dets = {
+      at(105, 1, 0.9),  // on track 0, same colour: merged
+      at(500, 3, 0.9),  // far from both, strong: isolated
+      at(295, 5, 0.9),  // on track 1 but another colour: ignored
+      at(520, 3, 0.2),  // far but weak: ignored
+  };
+  const auto k = classify_detections(dets, tracks, GraphOptions{});
+  ASSERT_EQ(k.size(), 4u);
+  EXPECT_EQ(k[0].kind, DetectionKind::Merged);
+  EXPECT_EQ(k[0].track, 0);
+  EXPECT_EQ(k[1].kind, DetectionKind::Isolated);
+  EXPECT_EQ(k[2].kind, DetectionKind::Ignored);
+  EXPECT_EQ(k[3].kind, DetectionKind::Ignored);
+  // A track merges with one detection only: the most similar.
+  const auto two = classify_detections({at(102, 1, 0.9), at(108, 1, 0.9)}, {at(100, 1, 0)}, GraphOptions{});
+  EXPECT_EQ(std::count_if(two.begin(), two.end(), [](const Classified& c) { return c.kind == DetectionKind::Merged; }), 1);
+}
+
+TEST(TrackGraph, TrackScoreIsThePapersSum) {
+  const Sighting a = at(0, 1, 0), tracked = at(0, 1, 0), b = at(0, 1, 0.5);
+  EXPECT_NEAR(track_score(a, tracked, b, 2.0), 1 + 1 + 2 * 0.5, 1e-9);
+  EXPECT_LT(track_score(a, tracked, at(0, 7, 0.5), 1.0), track_score(a, tracked, b, 1.0));
+}
+
+TEST(TrackGraph, BestPathTakesTheHeavierEdgesAndItsTracks) {
+  TrackGraph g;
+  auto node = [&](int frame, double x) {
+    GraphNode n;
+    n.frame = frame;
+    n.detection.image_box = {x, 0, x + 10, 10};
+    return n;
+  };
+  auto step = [](double x) { TrackStep s; s.detection.image_box = {x, 0, x + 10, 10}; return s; };
+  GraphNode start = node(1, 0);
+  start.forward = {step(1), step(2), step(3)};  // frames 2, 3, 4
+  const int a = g.add_node(start);
+  GraphNode carry = node(3, 2);
+  carry.forward = {step(3)};
+  const int c = g.add_node(carry);
+  GraphNode isolated = node(3, 50);
+  isolated.backward = {step(40)};  // frame 2
+  isolated.forward = {step(51)};
+  const int i = g.add_node(isolated);
+  g.add_edge({a, c, 1.0, false});
+  g.add_edge({a, i, 2.5, true});
+  const auto path = g.best_path(a);
+  ASSERT_EQ(path.size(), 1u);
+  EXPECT_EQ(g.edge(path[0]).to, i);
+  TrackStep s;
+  ASSERT_TRUE(g.box_at(path, a, 2, s));
+  EXPECT_EQ(s.detection.image_box.x1, 40);  // the isolated node's backward track
+  ASSERT_TRUE(g.box_at(path, a, 3, s));
+  EXPECT_EQ(s.detection.image_box.x1, 50);  // the node itself
+  ASSERT_TRUE(g.box_at(path, a, 4, s));
+  EXPECT_EQ(s.detection.image_box.x1, 51);  // its forward track past the path's end
+  EXPECT_FALSE(g.box_at(path, a, 5, s));
+  // Edges must go forward in time.
+  EXPECT_THROW(g.add_edge({i, a, 1, false}), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- the Perceiver
+
+namespace {
+std::vector<FrameObjects> run(const Clip& c, PerceiverOptions o, int skip_skeleton_every = 0) {
+  Perceiver p(o, nullptr, c.video.global_transform);
+  std::vector<FrameObjects> out;
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    const bool skip = skip_skeleton_every && i % static_cast<std::size_t>(skip_skeleton_every) == 0;
+    for (auto& f : p.push(c.frames[i], skip ? nullptr : &c.video.skeleton.frames[i])) {
+      EXPECT_LE(c.frames[i].frame - f.frame, p.delay_frames());
+      out.push_back(std::move(f));
+    }
+  }
+  for (auto& f : p.finish()) out.push_back(std::move(f));
+  return out;
+}
+
+// How many frames the perceived track best matching the clip's moving object overlaps its box by 40 %.
+int frames_on_the_object(const Clip& c, const std::vector<FrameObjects>& frames) {
+  int tracks = 0;
+  for (const auto& f : frames) tracks = std::max(tracks, static_cast<int>(f.objects.size()));
+  const auto perceived = object_tracks(frames, tracks);
+  const auto& truth = c.video.objects;
+  const auto match = match_tracks(perceived, truth);
+  const int k = match[static_cast<std::size_t>(c.object)];
+  return k < 0 ? 0 : overlap_counts(perceived[static_cast<std::size_t>(k)], truth[static_cast<std::size_t>(c.object)]).at40;
+}
+}  // namespace
+
+TEST(Perceiver, OnlineEqualsOfflineWhenTheDelayCoversTheVideo) {
+  const Clip& c = carried_clip();
+  PerceiverOptions offline;
+  offline.max_delay_frames = 100000;
+  const auto a = run(c, offline);
+  PerceiverOptions online = offline;
+  online.max_delay_frames = static_cast<int>(c.frames.size());
+  const auto b = run(c, online);
+  ASSERT_EQ(a.size(), c.frames.size());
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].frame, c.frames[i].frame);
+    ASSERT_EQ(a[i].objects.size(), b[i].objects.size()) << i;
+    for (std::size_t k = 0; k < a[i].objects.size(); ++k) {
+      EXPECT_EQ(a[i].objects[k].detection.image_box.x1, b[i].objects[k].detection.image_box.x1);
+      EXPECT_EQ(a[i].objects[k].detection.image_box.y2, b[i].objects[k].detection.image_box.y2);
+      EXPECT_EQ(a[i].objects[k].lost, b[i].objects[k].lost);
+    }
+  }
+  // A short delay still gives every frame once, in order, and tracks the moving object.
+  PerceiverOptions short_delay = offline;
+  short_delay.max_delay_frames = 10;
+  const auto s = run(c, short_delay);
+  ASSERT_EQ(s.size(), c.frames.size());
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s[i].frame, c.frames[i].frame);
+  EXPECT_GE(frames_on_the_object(c, s), static_cast<int>(c.frames.size()) * 7 / 10);
+  EXPECT_GE(frames_on_the_object(c, a), static_cast<int>(c.frames.size()) * 7 / 10);
+}
+
+TEST(Perceiver, AblationsRunAndTrackingBeatsNothing) {
+  const Clip& c = carried_clip();
+  PerceiverOptions tabletop;
+  tabletop.use_tracking = false;
+  tabletop.use_detection = false;
+  PerceiverOptions tracking;
+  tracking.use_detection = false;
+  const auto t = run(c, tabletop), k = run(c, tracking);
+  ASSERT_EQ(t.size(), c.frames.size());
+  ASSERT_EQ(k.size(), c.frames.size());
+  EXPECT_EQ(Perceiver(tabletop, nullptr, c.video.global_transform).delay_frames(), 0);
+  EXPECT_GE(frames_on_the_object(c, k), static_cast<int>(c.frames.size()) * 7 / 10);
+  // The skeleton missing on detection frames only skips those detections.
+  PerceiverOptions combined;
+  const auto m = run(c, combined, 10);
+  ASSERT_EQ(m.size(), c.frames.size());
+}
+
+TEST(Perceiver, BadFramesMarkTracksLostAndTheyRecover) {
+  const Clip& c = carried_clip();
+  for (bool tracking : {true, false}) {
+    PerceiverOptions o;
+    o.use_tracking = tracking;
+    o.max_delay_frames = 0;
+    o.detection_interval = 3;
+    Perceiver p(o, nullptr, c.video.global_transform);
+    std::vector<FrameObjects> out;
+    auto push = [&](const raw::RgbdFrame& f, const raw::SkeletonFrame* s) {
+      for (auto& x : p.push(f, s)) out.push_back(std::move(x));
+    };
+    push(c.frames[0], &c.video.skeleton.frames[0]);
+    push(c.frames[1], &c.video.skeleton.frames[1]);
+    raw::RgbdFrame empty;  // no pixels at all
+    empty.frame = c.frames[2].frame;
+    push(empty, nullptr);
+    raw::RgbdFrame invalid = c.frames[3];  // every depth reading invalid
+    std::fill(invalid.depth.begin(), invalid.depth.end(), 0);
+    push(invalid, &c.video.skeleton.frames[3]);
+    raw::RgbdFrame no_table = c.frames[4];  // only the far wall: no table, no objects
+    for (auto& d : no_table.depth) d = d ? 3900 : 0;
+    push(no_table, nullptr);
+    for (std::size_t i = 5; i < 10; ++i) push(c.frames[i], &c.video.skeleton.frames[i]);
+    for (auto& x : p.finish()) out.push_back(std::move(x));
+    ASSERT_EQ(out.size(), 10u);
+    ASSERT_FALSE(out[0].objects.empty());
+    const std::size_t n = out[0].objects.size();
+    for (const auto& f : out) ASSERT_EQ(f.objects.size(), n) << f.frame;
+    for (const auto& obj : out[2].objects) EXPECT_EQ(obj.lost, LostReason::NoDepth) << tracking;
+    for (const auto& obj : out[3].objects) EXPECT_EQ(obj.lost, LostReason::NoDepth) << tracking;
+    for (const auto& obj : out[4].objects) EXPECT_NE(obj.lost, LostReason::None) << tracking;
+    if (!tracking) {
+      for (const auto& obj : out[4].objects) EXPECT_EQ(obj.lost, LostReason::NoTable);
+    }
+    // Seen again once the frames are good: most objects recovered, boxes on the object.
+    int seen = 0;
+    for (const auto& obj : out[9].objects) seen += obj.lost == LostReason::None;
+    EXPECT_GE(seen, static_cast<int>(n) - 1) << tracking;
+  }
+}
+
+TEST(Perceiver, RejectsFramesOutOfOrderOrOfTheWrongSize) {
+  const Clip& c = carried_clip();
+  Perceiver p(PerceiverOptions{}, nullptr, c.video.global_transform);
+  p.push(c.frames[1], nullptr);
+  EXPECT_THROW(p.push(c.frames[0], nullptr), std::invalid_argument);
+  raw::RgbdFrame odd = c.frames[2];
+  odd.depth.resize(10);
+  EXPECT_THROW(p.push(odd, nullptr), std::invalid_argument);
+  PerceiverOptions bad;
+  bad.detection_interval = 0;
+  EXPECT_THROW(Perceiver(bad, nullptr, Eigen::Matrix4d::Identity()), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- output files and evaluation
+
+TEST(PerceivedFiles, RoundTripThroughTheAnnotationReaders) {
+  PerceivedVideo v;
+  v.id = "0123456789";
+  v.tracks = 2;
+  for (int f = 1; f <= 3; ++f) {
+    FrameObjects fo;
+    fo.frame = f;
+    for (int k = 1; k <= 2; ++k) {
+      TrackedObject o;
+      o.track_id = k;
+      o.detection.image_box = {10.0 * k + f, 20, 40.0 * k + f, 60};
+      o.detection.centroid = {100.0 * k, 1500, 800.0 + f};
+      o.detection.num_points = f == 2 && k == 2 ? 0 : 50;
+      o.lost = f == 2 && k == 2 ? LostReason::Occluded : LostReason::None;
+      fo.objects.push_back(o);
+    }
+    v.frames.push_back(fo);
+  }
+  const fs::path dir = temp_dir("perceived");
+  write_perceived(v, dir, {1, 0, -1});  // object 1 is track 2, object 3 was not found
+  const auto t1 = raw::read_object_track(raw::object_track_path(dir, v.id, 1));
+  ASSERT_EQ(t1.frames.size(), 3u);
+  EXPECT_EQ(t1.frames[0].object_id, 1);
+  EXPECT_EQ(t1.frames[0].box[0], 21);
+  EXPECT_EQ(t1.frames[1].transform[2], 1);  // the box centre moved one pixel right
+  const auto c1 = raw::read_centroids(raw::centroids_path(dir, v.id, 1));
+  ASSERT_EQ(c1.size(), 3u);
+  EXPECT_TRUE(c1[1].occluded());
+  EXPECT_EQ(c1[1].centroid, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(c1[2].centroid.z(), 803, 1e-9);
+  const auto c3 = raw::read_centroids(raw::centroids_path(dir, v.id, 3));
+  ASSERT_EQ(c3.size(), 3u);
+  EXPECT_TRUE(c3[0].occluded());
+  EXPECT_EQ(raw::read_object_track(raw::object_track_path(dir, v.id, 3)).frames.size(), 3u);
+  fs::remove_all(dir);
+}
+
+TEST(TrackingEval, CountsOverlapThresholdsAndMatchesTracks) {
+  raw::ObjectTrack truth, good, off;
+  for (int f = 1; f <= 4; ++f) {
+    truth.frames.push_back({f, 1, {0, 0, 99, 99}, {}});
+    good.frames.push_back({f, 1, {0, 0, 99, 99}, {}});
+    // IoU (x2 + 1) / 100 against the 100x100 truth: 0.5, 0.3, 0.15, then a box elsewhere
+    const double x2[4] = {49, 29, 14, 0};
+    off.frames.push_back({f, 1, {0, 0, x2[f - 1], 99}, {}});
+  }
+  off.frames[3].box = {200, 200, 250, 250};
+  const auto a = overlap_counts(good, truth);
+  EXPECT_EQ(a.frames, 4);
+  EXPECT_EQ(a.at40, 4);
+  const auto b = overlap_counts(off, truth);
+  EXPECT_EQ(b.at40, 1);
+  EXPECT_EQ(b.at20, 2);
+  EXPECT_EQ(b.at10, 3);
+  const auto m = match_tracks({off, good}, {truth});
+  EXPECT_EQ(m[0], 1);
+}

@@ -1,0 +1,44 @@
+// Shared by the perception verbs (perceive, perception-eval, bench perception): the Perceiver's
+// options on the command line.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "afford_perception/perceiver.hpp"
+#include "verb_registry.hpp"
+
+namespace afford::cli {
+
+struct PerceptionArgs {
+  std::string mode = "combined";
+  int interval = 10, delay = 30;
+  bool fast = false;
+
+  void add_to(CLI::App* cmd, bool with_mode = true) {
+    if (with_mode)
+      cmd->add_option("--mode", mode, "combined (detections + tracking), tracking (tracking only) or tabletop (no tracking)")
+          ->capture_default_str();
+    cmd->add_option("--interval", interval, "frames between detection frames")->capture_default_str();
+    cmd->add_option("--delay", delay, "online: a frame is final this many frames later (>= --interval; a large value is the offline method)")
+        ->capture_default_str();
+    cmd->add_flag("--fast", fast, "the faster tracker (30-60 particles, 20 mm voxels, every 4th pixel)");
+  }
+
+  perception::PerceiverOptions options(const std::string& m) const {
+    perception::PerceiverOptions o;
+    if (interval < 1 || delay < 0) throw ExitError{2, "--interval must be >= 1 and --delay >= 0"};
+    o.detection_interval = interval;
+    o.max_delay_frames = delay;
+    if (m == "tabletop") o.use_tracking = o.use_detection = false;
+    else if (m == "tracking") o.use_detection = false;
+    else if (m != "combined") throw ExitError{2, "--mode must be combined, tracking or tabletop"};
+    if (fast) o.tracker = perception::TrackerOptions::fast();
+    return o;
+  }
+  perception::PerceiverOptions options() const { return options(mode); }
+};
+
+}  // namespace afford::cli
