@@ -16,6 +16,7 @@
 #include <pcl/tracking/hsv_color_coherence.h>
 #include <pcl/tracking/kld_adaptive_particle_filter_omp.h>
 #include <pcl/tracking/normal_coherence.h>
+#include <pcl/console/print.h>
 
 #include "afford_perception/object_cloud.hpp"
 #include "afford_raw/camera.hpp"
@@ -99,9 +100,9 @@ ImageBox clip(ImageBox b, const raw::RgbdFrame& f) {
 
 TrackerOptions TrackerOptions::fast() {
   TrackerOptions o;
-  o.particles = 30;
-  o.max_particles = 60;
-  o.voxel_mm = 20;
+  o.particles = 20;
+  o.max_particles = 20;
+  o.voxel_mm = 30;
   o.stride = 4;
   return o;
 }
@@ -134,7 +135,10 @@ struct ObjectTracker::Impl {
     filter->setIterationNum(1);
     filter->setParticleNum(o.particles);
     filter->setResampleLikelihoodThr(0.0);
-    filter->setUseNormal(o.use_normals);
+    // Normals enter through NormalCoherence below. PCL's own normal mode (setUseNormal(true)) is
+    // off: in PCL 1.13 the KLD tracker's weight() never sets `changed_` on that branch, so the
+    // particles are never updated and the estimate stays at its start.
+    filter->setUseNormal(false);
     auto coherence = std::make_shared<pcl::tracking::ApproxNearestPairPointCloudCoherence<Point>>();
     coherence->addPointCoherence(std::make_shared<pcl::tracking::DistanceCoherence<Point>>());
     auto colour = std::make_shared<pcl::tracking::HSVColorCoherence<Point>>();
@@ -168,7 +172,11 @@ struct ObjectTracker::Impl {
 };
 
 ObjectTracker::ObjectTracker(TrackerOptions options, const Eigen::Matrix4d& camera_to_world)
-    : impl_(std::make_unique<Impl>(options, camera_to_world)) {}
+    : impl_(std::make_unique<Impl>(options, camera_to_world)) {
+  // A particle set that has lost its object makes PCL print an error every frame ("target_input_
+  // is empty"); the loss is reported as LostReason instead.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+}
 ObjectTracker::~ObjectTracker() = default;
 ObjectTracker::ObjectTracker(ObjectTracker&&) noexcept = default;
 ObjectTracker& ObjectTracker::operator=(ObjectTracker&&) noexcept = default;
@@ -230,8 +238,10 @@ ObjectTracker::Result ObjectTracker::track(const raw::RgbdFrame& f, const TableP
   d.image_box = {1e9, 1e9, -1, -1};
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   int count = 0;
-  for (int v = static_cast<int>(window.y1); v <= static_cast<int>(window.y2); ++v)
-    for (int u = static_cast<int>(window.x1); u <= static_cast<int>(window.x2); ++u) {
+  // Every pixel, or every other one for the coarser grids (the indices are then a sample).
+  const int step = std::max(1, m.o.stride / 2);
+  for (int v = static_cast<int>(window.y1); v <= static_cast<int>(window.y2); v += step)
+    for (int u = static_cast<int>(window.x1); u <= static_cast<int>(window.x2); u += step) {
       if (!p.valid(u, v)) continue;
       const Eigen::Vector3d x = p.world(u, v);
       const Eigen::Vector3d local = rot.transpose() * (x - centre);

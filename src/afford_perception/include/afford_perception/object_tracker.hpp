@@ -22,13 +22,14 @@ struct TrackerOptions {
   int particles = 100;           // initial particle count (the PCL demo uses 600 with KLD up to 2000)
   int max_particles = 300;       // KLD-adaptive upper bound
   double voxel_mm = 10;          // voxel grid of the reference and frame clouds
-  int stride = 2;                // pixel step when reading the frame around the object
+  int stride = 2;                // pixel step when reading the frame around the object (stride/2 for its points)
   double window_px = 40;         // search window: the last box grown by this many pixels
   double step_noise_mm = 10;     // per-frame translation noise of the particles
   double step_noise_rad = 0.02;  // per-frame rotation noise
   bool use_normals = true;       // normal coherence beside colour (the paper uses both)
 
-  // The faster option: fewer particles, coarser voxels and pixel grid.
+  // The faster option: 20 particles (no KLD growth), 30 mm voxels, every 4th pixel (and every
+  // other pixel for the object's points).
   static TrackerOptions fast();
 };
 
