@@ -2,7 +2,7 @@
 // detections and the detection-track graph) on 640x480 RGB-D frames of a simulated video with 4
 // objects, one core, for each configuration beside the paper's particle-filter setting (the
 // baseline of the ratios) and the goal of >= 60 fps (a 30 Hz camera with headroom).
-#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -19,7 +19,6 @@ namespace {
 
 using namespace afford;
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 struct Args {
   int frames = 60, repeats = 2;
@@ -69,11 +68,11 @@ void run(const Args& a) {
     double seconds = 0;
     for (int r = 0; r < a.repeats; ++r) {
       perception::Perceiver p(c.o, nullptr, v.global_transform);
-      const auto t0 = Clock::now();
+      const std::clock_t t0 = std::clock();  // CPU time: the run is single-threaded, and a shared machine's wall clock is not
       for (std::size_t i = 0; i < frames.size(); ++i)
         for (const auto& f : p.push(frames[i], &v.skeleton.frames[i])) checksum += f.objects.size();
       for (const auto& f : p.finish()) checksum += f.objects.size();
-      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     }
     const double fps = static_cast<double>(frames.size()) * a.repeats / seconds;
     if (base == 0) base = fps;
@@ -92,7 +91,8 @@ void add_bench_perception(CLI::App& root) {
       "Renders --frames RGB-D frames of a simulated stacking video with 4 objects, then times the\n"
       "Perceiver (afford_perception) single-threaded on them in five configurations: combined and\n"
       "tracking-only with the paper-like particle filter (the baseline) and with the fast tracker,\n"
-      "and tabletop segmentation alone. Rendering and reading the frames are not timed.");
+      "and tabletop segmentation alone, in process CPU time (one thread). Rendering and reading the\n"
+      "frames are not timed.");
   cmd->add_option("--frames", a->frames, "frames to render and perceive")->capture_default_str();
   cmd->add_option("--repeats", a->repeats, "runs to time")->capture_default_str();
   cmd->add_option("--seed", a->seed, "simulation seed")->capture_default_str();
