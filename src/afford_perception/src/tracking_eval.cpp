@@ -53,8 +53,10 @@ std::vector<int> match_tracks(const std::vector<raw::ObjectTrack>& tracked, cons
 }
 
 std::filesystem::path reference_track_path(const std::filesystem::path& dir, const std::string& id, int k) {
-  const std::filesystem::path truth = dir / (id + "_obj" + std::to_string(k) + "_truth.txt");
-  return std::filesystem::exists(truth) ? truth : raw::object_track_path(dir, id, k);
+  const std::string name = id + "_obj" + std::to_string(k) + "_truth.txt";
+  for (const std::filesystem::path& truth : {dir / "objects" / name, dir / name})
+    if (std::filesystem::exists(truth)) return truth;
+  return raw::object_track_path(dir, id, k);
 }
 
 }  // namespace afford::perception

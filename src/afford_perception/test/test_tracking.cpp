@@ -387,3 +387,13 @@ TEST(TrackingEval, CountsOverlapThresholdsAndMatchesTracks) {
   const auto m = match_tracks({off, good}, {truth});
   EXPECT_EQ(m[0], 1);
 }
+
+TEST(TrackingEval, PrefersTheSimulatorsTrueBoxes) {
+  const fs::path dir = temp_dir("reference");
+  fs::create_directories(dir / "objects");
+  raw::write_object_track({}, raw::object_track_path(dir, "0000000001", 1));
+  EXPECT_EQ(reference_track_path(dir, "0000000001", 1), raw::object_track_path(dir, "0000000001", 1));
+  raw::write_object_track({}, dir / "objects" / "0000000001_obj1_truth.txt");
+  EXPECT_EQ(reference_track_path(dir, "0000000001", 1), dir / "objects" / "0000000001_obj1_truth.txt");
+  fs::remove_all(dir);
+}

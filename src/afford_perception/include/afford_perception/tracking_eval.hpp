@@ -23,7 +23,8 @@ OverlapCounts overlap_counts(const raw::ObjectTrack& tracked, const raw::ObjectT
 std::vector<int> match_tracks(const std::vector<raw::ObjectTrack>& tracked, const std::vector<raw::ObjectTrack>& reference);
 
 // The reference boxes of a recording's object k: the simulator's true boxes
-// <id>_obj<k>_truth.txt when present, else the annotation <id>_obj<k>.txt.
+// objects/<id>_obj<k>_truth.txt (or <id>_obj<k>_truth.txt) when present, else the annotation
+// <id>_obj<k>.txt.
 std::filesystem::path reference_track_path(const std::filesystem::path& dir, const std::string& id, int k);
 
 }  // namespace afford::perception

@@ -82,7 +82,7 @@ void run(const Args& a) {
       report << row("all", all);
     }
     std::cout << "tracking evaluation on " << with_rgbd.size() << " videos, reference: "
-              << (truth ? "the simulator's true boxes (<id>_obj<k>_truth.txt)" : "the annotated boxes <id>_obj<k>.txt")
+              << (truth ? "the simulator's true boxes (objects/<id>_obj<k>_truth.txt)" : "the annotated boxes <id>_obj<k>.txt")
               << ", interval " << a.perception.interval << ", delay " << a.perception.delay
               << (a.perception.fast ? ", fast tracker" : "") << "\n"
               << report.str()
@@ -101,7 +101,7 @@ void add_perception_eval(CLI::App& root) {
       "tracking + detections joined by the detection-track graph) and prints the share of frames\n"
       "whose box overlaps the reference by >= 40, 20 and 10 % (intersection over union), per object\n"
       "type and overall, beside the paper's table. The reference is the simulator's true boxes\n"
-      "(<id>_obj<k>_truth.txt) when present, else the annotation <id>_obj<k>.txt; each annotated\n"
+      "(objects/<id>_obj<k>_truth.txt) when present, else the annotation <id>_obj<k>.txt; each annotated\n"
       "object is scored against the track that overlaps it most (a missing one scores 0).");
   cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
   cmd->add_option("--modes", a->modes, "modes to run: tabletop, tracking, combined")->delimiter(',')->capture_default_str();
