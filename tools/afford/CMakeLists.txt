@@ -31,6 +31,9 @@ set(AFFORD_VERB_SOURCES
   src/verbs/bench_pipeline_rgbd.cpp
   src/verbs/plan_eval.cpp
   src/verbs/train_detector.cpp
+  src/verbs/perceive.cpp
+  src/verbs/perception_eval.cpp
+  src/verbs/bench_perception.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle
