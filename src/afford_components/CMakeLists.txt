@@ -71,6 +71,10 @@ list(APPEND AFFORD_PACKAGE_DEPENDS afford_perception vision_msgs)
 afford_library(afford_components_perception_messages SOURCES src/perception_messages.cpp
   LIBRARIES afford_msgs::afford_msgs sensor_msgs::sensor_msgs vision_msgs::vision_msgs
     afford_perception::afford_perception afford_raw::afford_raw)
+afford_pipeline_component(afford_perception_component CLASS afford_components::Perception
+  SOURCES src/perception.cpp
+  LIBRARIES afford_components_perception_messages afford_components_recording_messages
+    afford_perception::afford_perception)
 
 # --- tests -----------------------------------------------------------------------------------
 # activity (domain 120): loads the component library (dlopen, as a container does).
@@ -111,5 +115,10 @@ afford_add_gtest(test_features SOURCES test/test_features.cpp
 # perception (domains 200-209).
 afford_add_gtest(test_perception_messages SOURCES test/test_perception_messages.cpp
   LIBRARIES afford_components_perception_messages afford_components_recording_messages)
+afford_add_gtest(test_perception_component SOURCES test/test_perception_component.cpp
+  LIBRARIES afford_perception_component afford_recording_source_component afford_segmentation_component
+    afford_features_component afford_labeling_component afford_components_recording_messages
+    afford_components_segment_messages afford_learning::afford_learning_mrf
+    afford_simulator::afford_simulator TIMEOUT 600)
 
 afford_install_package()
