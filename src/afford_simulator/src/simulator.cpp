@@ -512,7 +512,9 @@ int simulate_dataset(const fs::path& out, const DatasetOptions& opt,
   if (opt.videos_per_pair < 1) throw std::invalid_argument("videos per subject and activity must be >= 1");
   const int total = static_cast<int>(styles.size() * activities.size()) * opt.videos_per_pair;
   int done = 0;
-  std::vector<std::vector<std::string>> ids(styles.size());
+  // Per subject, the ids in fold order: repetition-major (every activity's first video, then
+  // every activity's second, ...), so that the held-out third is spread over the activities.
+  std::vector<std::vector<std::vector<std::string>>> ids(styles.size(), std::vector<std::vector<std::string>>(opt.videos_per_pair));
   for (std::size_t si = 0; si < styles.size(); ++si)
     for (int a : activities)
       for (int rep = 0; rep < opt.videos_per_pair; ++rep) {
@@ -532,17 +534,22 @@ int simulate_dataset(const fs::path& out, const DatasetOptions& opt,
         const fs::path dir = out / ("Subject" + std::to_string(styles[si].subject) + "_annotations") /
                              std::string(activity_script(a, 0).folder);
         write_video(v, vo, dir);
-        ids[si].push_back(v.id);
+        ids[si][rep].push_back(v.id);
         if (progress) progress(v.id, ++done, total);
       }
-  // Leave-one-subject-out lists in the authors' format (fold k = subject k's first ~2/3).
+  // Leave-one-subject-out lists in the authors' format (fold k = subject k's first ~2/3 in the
+  // order above, cvfold k the rest: with 3 videos per pair, one of every activity; the activity
+  // SVM of `--activity-training cvfold` trains on the cvfold rows, and an activity-major order
+  // had left 6 of the 10 activities out of them).
   if (styles.size() == 4) {
     fs::create_directories(out / "folds");
     for (std::size_t si = 0; si < 4; ++si) {
-      const std::size_t n_fold = (ids[si].size() * 2 + 2) / 3;
+      std::vector<std::string> order;
+      for (const auto& rep : ids[si]) order.insert(order.end(), rep.begin(), rep.end());
+      const std::size_t n_fold = (order.size() * 2 + 2) / 3;
       std::string fold, cvfold;
-      for (std::size_t i = 0; i < ids[si].size(); ++i)
-        (i < n_fold ? fold : cvfold) += "/<path_to_files>/" + ids[si][i] + ".txt\n";
+      for (std::size_t i = 0; i < order.size(); ++i)
+        (i < n_fold ? fold : cvfold) += "/<path_to_files>/" + order[i] + ".txt\n";
       raw::write_text_file(out / "folds" / ("fold" + std::to_string(si + 1) + ".txt"), fold);
       raw::write_text_file(out / "folds" / ("cvfold" + std::to_string(si + 1) + ".txt"), cvfold);
     }

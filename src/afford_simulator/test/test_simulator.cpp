@@ -5,6 +5,7 @@
 #include <random>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "afford_raw/camera.hpp"
 #include "afford_raw/global_transform.hpp"
@@ -194,3 +195,25 @@ TEST(Simulator, DatasetHasFoldsAndAllActivities) {
   EXPECT_TRUE(fs::exists(d.path / "Subject4_annotations" / "picking_objects" / "activityLabel.txt"));
   EXPECT_EQ(raw::read_activity_labels(d.path / "Subject5_annotations" / "arranging_objects" / "activityLabel.txt")[0].subject, 5);
 }
+
+// The held-out third (cvfold) of every subject holds one video of every activity with 3 videos
+// per pair: the activity SVM trained on cvfold rows sees every activity.
+TEST(Simulator, HeldOutVideosCoverEveryActivity) {
+  TempDir d;
+  DatasetOptions o;
+  o.videos_per_pair = 3;
+  o.activities = {activity_by_name("picking_objects"), activity_by_name("arranging_objects"),
+                  activity_by_name("having_meal")};
+  o.noise.dropout_per_frame = 0;
+  ASSERT_EQ(simulate_dataset(d.path, o), 36);
+  for (int k = 1; k <= 4; ++k) {
+    std::istringstream cv(raw::read_text_file(d.path / "folds" / ("cvfold" + std::to_string(k) + ".txt")));
+    std::set<std::string> activities;
+    int lines = 0;
+    for (std::string line; std::getline(cv, line); ++lines)
+      activities.insert(line.substr(line.rfind('/') + 3, 2));  // 1<subject><activity>...: digits 2-3
+    EXPECT_EQ(lines, 3) << k;
+    EXPECT_EQ(activities.size(), 3u) << k;
+  }
+}
+
