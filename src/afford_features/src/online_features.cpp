@@ -39,6 +39,10 @@ OnlineVideoFeatures::OnlineVideoFeatures(std::string id, int num_objects, const 
   rec_.transform = transform;
   rec_.objects.resize(num_objects);
   rec_.centroids.resize(num_objects);
+  mirror_rec_.id = rec_.id;
+  mirror_rec_.transform = transform;
+  mirror_rec_.objects.resize(num_objects);
+  mirror_rec_.centroids.resize(num_objects);
 }
 
 void OnlineVideoFeatures::add_frame(const raw::SkeletonFrame& s, const std::vector<raw::ObjectFrame>& boxes,
@@ -57,6 +61,15 @@ void OnlineVideoFeatures::add_frame(const raw::SkeletonFrame& s, const std::vect
     rec_.centroids[k].push_back(centroids[k]);
     rec_.centroids[k].back().frame = s.frame;
   }
+  if (!options_.canonical_hand) return;
+  if (!mirror_) mirror_.emplace(s, rec_.transform);
+  mirror_rec_.skeleton.frames.push_back(mirror_->skeleton(s));
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    mirror_rec_.objects[k].frames.push_back(mirror_->box(rec_.objects[k].frames.back()));
+    mirror_rec_.centroids[k].push_back(mirror_->centroid(rec_.centroids[k].back()));
+  }
+  lead_.add(s);
+  left_leads_.push_back(lead_.left());
 }
 
 bool OnlineVideoFeatures::has_frames(const std::vector<int>& sampled) const {
@@ -75,10 +88,12 @@ OnlineVideoFeatures::Output OnlineVideoFeatures::next_segment(const std::vector<
   for (int f : sampled)
     if (rec_.skeleton.index_of(f) < 0) throw std::invalid_argument(where + ": frame " + std::to_string(f) + " has not arrived");
   // video_features, one segment at a time.
+  const Recording& r =
+      options_.canonical_hand && left_hand_leads_at(rec_, left_leads_, sampled) ? mirror_rec_ : rec_;
   auto data = [&](const std::vector<int>& frames) {
     std::vector<FrameData> d;
     d.reserve(frames.size());
-    for (int f : frames) d.push_back(frame_data(rec_, f));
+    for (int f : frames) d.push_back(frame_data(r, f));
     return d;
   };
   const auto cur = data(sampled);

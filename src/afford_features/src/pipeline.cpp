@@ -84,6 +84,9 @@ FeaturizeResult featurize(const fs::path& recordings, const fs::path& segmentati
     const Recording rec = load_recording(e);
     Item item{e, video_features(rec, it->second.sampled, o.features), it->second.labels, occlusion_chunks(rec)};
     res.segments += static_cast<int>(item.raw.segments.size());
+    auto& [mirrored, segments] = res.mirrored[e.label.subject];
+    mirrored += static_cast<int>(std::count(item.raw.mirrored.begin(), item.raw.mirrored.end(), true));
+    segments += static_cast<int>(item.raw.segments.size());
     items.push_back(std::move(item));
     if (progress) progress(e.label.id);
   }

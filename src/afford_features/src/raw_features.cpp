@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
+#include "afford_features/handedness.hpp"
 #include "afford_raw/camera.hpp"
 
 namespace afford::features {
@@ -198,16 +200,35 @@ TemporalRaw temporal_features(const std::vector<FrameData>& prev, const std::vec
 
 VideoRaw video_features(const Recording& rec, const std::vector<std::vector<int>>& sampled, const FeatureOptions& opt) {
   VideoRaw v;
-  std::vector<FrameData> prev;
+  std::optional<Recording> mirror;
+  std::vector<bool> left_leads;
+  if (opt.canonical_hand) {
+    mirror = mirrored(rec);
+    left_leads = left_hand_leads(rec);
+  }
+  auto data = [](const Recording& r, const std::vector<int>& frames) {
+    std::vector<FrameData> d;
+    d.reserve(frames.size());
+    for (int f : frames) d.push_back(frame_data(r, f));
+    return d;
+  };
+  const std::vector<int>* prev = nullptr;
   for (const auto& seg : sampled) {
-    std::vector<FrameData> cur;
-    cur.reserve(seg.size());
-    for (int f : seg) cur.push_back(frame_data(rec, f));
+    const bool mirror_it = opt.canonical_hand && left_hand_leads_at(rec, left_leads, seg);
+    const Recording& r = mirror_it ? *mirror : rec;
+    v.mirrored.push_back(mirror_it);
+    const auto cur = data(r, seg);
     v.segments.push_back(segment_features(cur, opt));
-    if (!prev.empty()) v.temporal.push_back(temporal_features(prev, cur, opt));
-    prev = std::move(cur);
+    if (prev) v.temporal.push_back(temporal_features(data(r, *prev), cur, opt));
+    prev = &seg;
   }
   return v;
+}
+
+bool left_hand_leads_at(const Recording& rec, const std::vector<bool>& leads, const std::vector<int>& sampled) {
+  if (sampled.empty()) return false;
+  const int i = rec.skeleton.index_of(sampled.back());
+  return i >= 0 && static_cast<std::size_t>(i) < leads.size() && leads[i];
 }
 
 }  // namespace afford::features

@@ -4,6 +4,7 @@
 // wrong object count and segments that go back are refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "afford_features/online_features.hpp"
@@ -36,6 +37,8 @@ TEST(OnlineFeatures, FrameByFrameEqualsTheOfflineBits) {
     for (const auto& s : segs.back()) sampled.push_back(s.sampled);
     raws.push_back(features::video_features(recs.back(), sampled, {}));
   }
+  // Subject 4 is the left-handed style: its segments go through the mirror (handedness.hpp).
+  EXPECT_GT(std::count(raws[1].mirrored.begin(), raws[1].mirrored.end(), true), 0);
   const auto stumps = features::fit_bin_stumps({&raws[0], &raws[1]});
   for (std::size_t v = 0; v < entries.size(); ++v) {
     std::vector<std::string> notes;

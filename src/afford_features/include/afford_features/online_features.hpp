@@ -11,6 +11,7 @@
 
 #include "afford_dataset/video.hpp"
 #include "afford_features/binning.hpp"
+#include "afford_features/handedness.hpp"
 #include "afford_features/raw_features.hpp"
 
 namespace afford::features {
@@ -48,6 +49,12 @@ class OnlineVideoFeatures {
 
  private:
   Recording rec_;
+  // With options.canonical_hand: the frames in the mirror and, per frame, whether the left hand
+  // has led so far (handedness.hpp).
+  Recording mirror_rec_;
+  std::optional<Mirror> mirror_;
+  LeadingHand lead_;
+  std::vector<bool> left_leads_;
   const BinStumps* stumps_;
   FeatureOptions options_;
   std::vector<int> previous_;   // the previous segment's sampled frames

@@ -51,6 +51,7 @@ struct FeaturizeOptions {
 
 struct FeaturizeResult {
   int videos = 0, segments = 0;
+  std::map<int, std::pair<int, int>> mirrored;  // subject -> segments seen in the mirror, segments
   std::vector<std::filesystem::path> written;  // the CAD120.mat files
   std::vector<std::string> notes;
 };

@@ -35,6 +35,9 @@ struct FeatureOptions {
   // The code initialises the edge max to FLT_MIN (1.1755e-38), so a component negative in every
   // frame gives ~1e-39 instead of its max. Off by default (true max); on to match the originals.
   bool flt_min_max_bug = false;
+  // Each segment in the canonical frame of handedness.hpp (the right hand leads; a left-handed
+  // person's segments are mirrored). Off: the frames as recorded, as the authors' code.
+  bool canonical_hand = true;
 };
 
 struct SegmentRaw {
@@ -66,14 +69,20 @@ TemporalRaw temporal_features(const std::vector<FrameData>& previous, const std:
                               const FeatureOptions& options);
 
 // Features of every segment (sampled frames) of a recording and the temporal links between
-// consecutive segments. Throws std::invalid_argument naming the video and frame when a sampled
+// consecutive segments (with canonical_hand, a link is seen in the frame of the segment it leads
+// into). Throws std::invalid_argument naming the video and frame when a sampled
 // frame has no skeleton line.
 struct VideoRaw {
   std::vector<SegmentRaw> segments;
   std::vector<TemporalRaw> temporal;  // segments.size()-1
+  std::vector<bool> mirrored;         // per segment: seen in the mirror (canonical_hand)
 };
 VideoRaw video_features(const Recording& rec, const std::vector<std::vector<int>>& sampled,
                         const FeatureOptions& options);
+
+// Whether a segment with these sampled frames is seen in the mirror: the left hand leads at its
+// last sampled frame (`leads`: left_hand_leads(rec), handedness.hpp).
+bool left_hand_leads_at(const Recording& rec, const std::vector<bool>& leads, const std::vector<int>& sampled);
 
 double round_to_6_digits(double v);
 
