@@ -306,7 +306,10 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
   result.key = row.key;
   learning::InnerModels inner(data, folds, row.options, opt.train, opt.segmentation);
   NodeClassifierCache node_classifiers(data, folds, opt.train.jobs);
+  if (opt.only_fold < -1 || opt.only_fold > 3)
+    throw std::invalid_argument("fold index " + std::to_string(opt.only_fold) + " is not 0..3");
   for (int k = 0; k < 4; ++k) {
+    if (opt.only_fold >= 0 && k != opt.only_fold) continue;
     // train_model reports the training videos it skips itself.
     const auto f = fold_videos(data, folds, k, opt, row.method != Method::structured_svm);
     FoldResult fr;

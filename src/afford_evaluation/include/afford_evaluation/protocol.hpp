@@ -48,6 +48,8 @@ struct ProtocolOptions {
   bool compare_activity_training = false;  // also measure FoldResult::high_level_all_training
   std::filesystem::path models_dir;        // save each fold's model here when set
   std::string segmentation;                // recorded in the model files
+  int only_fold = -1;                      // 0..3: evaluate that fold alone (its honest features
+                                           // folder); -1: all four
 };
 
 RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds,

@@ -26,6 +26,7 @@ struct Args {
   learning::TrainOptions train;  // its defaults are the options' defaults
   std::string activity_training = learning::to_string(train.activity);
   bool verbose = false, compare_activity = false;
+  int fold = 0;  // 1..4: that fold alone
 };
 
 // The command as results.md records it: the options that differ from the defaults.
@@ -38,6 +39,7 @@ std::string command_line(const Args& a) {
   if (a.train.ssvm.cache_size != defaults.ssvm.cache_size) c += " --cache " + std::to_string(a.train.ssvm.cache_size);
   if (a.activity_training != learning::to_string(defaults.activity))
     c += " --activity-training " + a.activity_training;
+  if (a.fold) c += " --fold " + std::to_string(a.fold);
   return c;
 }
 
@@ -73,8 +75,10 @@ void run(const Args& a, const std::string& command_line) {
   }
   if (a.train_set != "folds" && a.train_set != "all")
     throw cli::ExitError{2, "--train-set must be 'folds' (the authors' 63 videos) or 'all' (93)"};
+  if (a.fold < 0 || a.fold > 4) throw cli::ExitError{2, "--fold must be 1..4"};
   evaluation::ProtocolOptions opt;
   opt.train = a.train;
+  opt.only_fold = a.fold - 1;
   try {
     opt.train.activity = learning::parse_activity_training(a.activity_training);
   } catch (const std::invalid_argument& e) {
@@ -189,6 +193,9 @@ void add_evaluate(CLI::App& root) {
                   "cvfold). The cross-subject modes cost 6 more SSVM trainings per row, on 42\n"
                   "videos each (2 subjects), shared by the 4 folds: ~2.5-6 min each at -j 1")
       ->capture_default_str();
+  cmd->add_option("--fold", a->fold,
+                  "evaluate fold K (1..4) alone: e.g. the folder `afford featurize` fitted without "
+                  "subject K, the fold whose figures are honest there (default: all four)");
   cmd->add_flag("--verbose,-v", a->verbose, "print every SSVM iteration");
   cmd->callback([a] { run(*a, command_line(*a)); });
 }

@@ -16,7 +16,7 @@ using namespace afford;
 struct Args {
   std::string recordings, segmentation, out, fit = "train", stumps;
   int test_subject = 0, node = 630;
-  bool text = false, flt_min_bug = false, no_rounding = false, quiet = false, perceive = false;
+  bool text = false, flt_min_bug = false, no_rounding = false, quiet = false, perceive = false, recorded_hands = false;
 };
 
 void run(const Args& a) {
@@ -33,6 +33,7 @@ void run(const Args& a) {
   o.features.body_pose_quaternions = a.node == 1030;
   o.features.flt_min_max_bug = a.flt_min_bug;
   o.features.round_to_6_digits = !a.no_rounding;
+  o.features.canonical_hand = !a.recorded_hands;
   o.text_format = a.text;
   try {
     if (a.perceive) {
@@ -55,6 +56,11 @@ void run(const Args& a) {
     std::cout << "featurized " << r.videos << " videos, " << r.segments << " segments; wrote";
     for (const auto& f : r.written) std::cout << " " << f.string();
     std::cout << "\n";
+    if (o.features.canonical_hand) {
+      std::cout << "segments seen in the mirror (the left hand leading), per subject:";
+      for (const auto& [subject, m] : r.mirrored) std::cout << " " << subject << ": " << m.first << "/" << m.second;
+      std::cout << "\n";
+    }
   } catch (const raw::ParseError& e) {
     throw cli::ExitError{1, e.what()};
   } catch (const dataset::Error& e) {
@@ -85,6 +91,9 @@ void add_featurize(CLI::App& root) {
   cmd->add_flag("--text", a->text, "also write the authors' per-segment text format to <folder>/text");
   cmd->add_flag("--flt-min-bug", a->flt_min_bug, "edge max starts at FLT_MIN, as in the original code");
   cmd->add_flag("--no-rounding", a->no_rounding, "skip the 6-significant-digit rounding of the raw files");
+  cmd->add_flag("--recorded-hands", a->recorded_hands,
+                "features of the frames as recorded, as the authors' code (default: each segment in a "
+                "canonical frame where the right hand leads, so a left-handed person is mirrored)");
   cmd->add_flag("--perceive", a->perceive,
                 "first run perception (PCL) on the RGB-D frames of recordings without object centroid files");
   cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");
