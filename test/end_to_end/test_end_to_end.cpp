@@ -24,6 +24,13 @@ namespace {
 
 using afford::testing::CommandResult;
 
+// How far below the mean of the right-handed subjects the left-handed one may fall (points), for
+// sub-activities and affordances: the target of issue #19. Measured on this dataset (40 videos,
+// ground-truth segments, honest folds): subject 4 was 61.8 / 79.1 % (sub-activity / affordance)
+// with the recorded hands (`afford featurize --recorded-hands`) against 96.6-97.9 / 92.9-94.5 %
+// for subjects 1 and 3; in the canonical hand 94.4 / 94.0 % against 97.8-97.9 / 93.4-94.1 %.
+constexpr double kLeftHandedMargin = 5;
+
 CommandResult run_afford(const std::string& args) {
   return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
@@ -107,27 +114,45 @@ TEST_F(Pipeline, EverySegmentationMethodGivesAFeaturesFolder) {
   }
 }
 
-TEST_F(Pipeline, EvaluateBeatsMaxClassByFar) {
+// Every honest fold: `afford featurize` writes fold k's folder with bins fitted without subject
+// k, and `afford evaluate --fold k` scores subject k there. The SSVM runs to convergence with the
+// paper's C and epsilon (a capped run is not a fair test of the features); this is the slow part
+// of the test, about 1 minute a fold on one core. The activity SVM is trained on cvfold
+// predictions (with one video per subject and activity those hold 3 of the 10 activities: only
+// the node labels are checked here; the cross-subject default would add 3 SSVM trainings a fold).
+TEST_F(Pipeline, EveryHonestFoldBeatsMaxClassAndTheLeftHandedSubjectKeepsUp) {
   const fs::path seg = root / "seg_gt", feat = root / "features_gt";
   ASSERT_EQ(run_afford("segment " + (root / "rec").string() + " -o " + seg.string() + " -q").code, 0);
   ASSERT_EQ(run_afford("featurize " + (root / "rec").string() + " " + seg.string() + " -o " + feat.string() + " -q").code, 0);
-  // Fold 1's folder has bins fitted without subject 1: its fold-1 result is the honest one.
-  // The SSVM runs to convergence with the paper's C and epsilon (a capped run is not a fair test
-  // of the features); this is the slow part of the test, about 1 minute a fold on one core. The
-  // activity SVM is trained on cvfold predictions: the cross-subject default would add 6 SSVM
-  // trainings, and only the node labels are checked here.
-  const CommandResult r = run_afford("evaluate " + (feat / "fold1").string() + " --folds " + (root / "rec" / "folds").string() +
-                       " --out " + (root / "results").string() + " --rows full --activity-training cvfold");
-  ASSERT_EQ(r.code, 0) << r.out;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(fold 1 \(subject 1\): affordance ([0-9.]+)\s+sub-activity ([0-9.]+))")))
-      << r.out;
-  const double affordance = std::stod(m[1]), sub_activity = std::stod(m[2]);
-  const auto d = dataset::read_features(feat / "fold1");
-  const double max_class = max_class_share(d, 1);
-  EXPECT_GT(sub_activity, max_class + 30) << r.out;
-  EXPECT_GT(affordance, max_affordance_share(d, 1) + 15) << r.out;
-  EXPECT_TRUE(fs::exists(root / "results" / "results.csv"));
+  std::map<int, std::pair<double, double>> figures;  // subject -> affordance, sub-activity
+  for (int k = 1; k <= 4; ++k) {
+    const fs::path folder = feat / ("fold" + std::to_string(k)), results = root / ("results" + std::to_string(k));
+    const CommandResult r = run_afford("evaluate " + folder.string() + " --folds " + (root / "rec" / "folds").string() +
+                                       " --fold " + std::to_string(k) + " --out " + results.string() +
+                                       " --rows full --activity-training cvfold");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::smatch m;
+    const std::regex line("fold " + std::to_string(k) + R"( \(subject ([0-9]+)\): affordance ([0-9.]+)\s+sub-activity ([0-9.]+))");
+    ASSERT_TRUE(std::regex_search(r.out, m, line)) << r.out;
+    const int subject = std::stoi(m[1]);
+    const double affordance = std::stod(m[2]), sub_activity = std::stod(m[3]);
+    EXPECT_EQ(r.out.find("fold " + std::to_string(k % 4 + 1) + " (subject"), std::string::npos)
+        << "--fold " << k << " evaluated another fold too:\n" << r.out;
+    const auto d = dataset::read_features(folder);
+    EXPECT_GT(sub_activity, max_class_share(d, subject) + 30) << r.out;
+    EXPECT_GT(affordance, max_affordance_share(d, subject) + 15) << r.out;
+    EXPECT_TRUE(fs::exists(results / "results.csv"));
+    figures[subject] = {affordance, sub_activity};
+  }
+  // Subject 4 is the left-handed style. Its features are seen in the mirror (afford_features
+  // handedness.hpp); without that its sub-activity accuracy fell 35 points below the others' (the
+  // model had only seen right hands at work).
+  ASSERT_EQ(figures.size(), 4u);
+  double other_aff = 0, other_sub = 0;
+  for (const auto& [subject, f] : figures)
+    if (subject != 4) other_aff += f.first / 3, other_sub += f.second / 3;
+  EXPECT_GT(figures[4].second, other_sub - kLeftHandedMargin) << "sub-activity, subject 4 against the mean of the others";
+  EXPECT_GT(figures[4].first, other_aff - kLeftHandedMargin) << "affordance, subject 4 against the mean of the others";
 }
 
 TEST_F(Pipeline, BadInputsGiveClearErrors) {
