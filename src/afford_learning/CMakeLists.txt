@@ -5,9 +5,9 @@ afford_package(DEPENDS Threads afford_dataset afford_mrf afford_inference)
 
 # The generic learner: knows only the StructuredProblem interface.
 afford_library(afford_learning
-  SOURCES src/sparse_vector.cpp src/parallel.cpp src/working_set_qp.cpp src/cutting_plane.cpp
+  SOURCES src/parallel.cpp src/working_set_qp.cpp src/cutting_plane.cpp
           src/multiclass.cpp
-  LIBRARIES Threads::Threads)
+  LIBRARIES Threads::Threads afford_mrf::afford_sparse_vector)
 
 # The CAD-120 side: the MRF as a learning problem, model files, the high-level activity SVM.
 afford_library(afford_learning_mrf

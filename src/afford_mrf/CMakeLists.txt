@@ -3,10 +3,13 @@ project(afford_mrf VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS afford_dataset)
 
+# The one sparse vector (Psi, cutting planes): no dependencies, so the generic learner links it alone.
+afford_library(afford_sparse_vector SOURCES src/sparse_vector.cpp)
+
 afford_library(afford_mrf
   SOURCES src/model_options.cpp src/labeling.cpp src/graph.cpp src/feature_map.cpp
           src/loss.cpp src/potentials.cpp
-  LIBRARIES afford_dataset::afford_dataset)
+  LIBRARIES afford_dataset::afford_dataset afford_sparse_vector)
 
 afford_add_gtest(test_afford_mrf
   SOURCES test/test_feature_map.cpp test/test_potentials.cpp test/synthetic_video.cpp

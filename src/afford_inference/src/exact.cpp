@@ -339,233 +339,303 @@ class Predecessors {
   std::vector<int> child_;
 };
 
+// Each segment's clique and the temporal edges into it.
+struct Temporal { int e, i, j; };     // graph edge e, local i in segment s-1, local j in s
+struct Segments {
+  std::vector<Clique> cliques;
+  std::vector<std::vector<Temporal>> temporal;   // [s]: the edges from segment s-1 into s
+};
+
+Segments split_into_segments(const mrf::Graph& g) {
+  const int S = g.num_segments;
+  Segments out;
+  out.cliques.resize(S);
+  out.temporal.resize(S);
+  std::vector<int> local(g.nodes.size(), -1);
+  for (std::size_t u = 0; u < g.nodes.size(); ++u) {
+    auto& c = out.cliques[g.nodes[u].segment];
+    local[u] = static_cast<int>(c.nodes.size());
+    c.nodes.push_back(static_cast<int>(u));
+    if (static_cast<int>(c.nodes.size()) > kMaxClique)
+      throw std::invalid_argument("exact: segment " + std::to_string(g.nodes[u].segment) +
+                                  " has more than " + std::to_string(kMaxClique) + " nodes");
+  }
+  for (int e = 0; e < static_cast<int>(g.edges.size()); ++e) {
+    const int A = g.edges[e].a, B = g.edges[e].b;
+    const int sa = g.nodes[A].segment, sb = g.nodes[B].segment;
+    if (sa == sb) out.cliques[sa].edges.push_back({e, local[A], local[B]});
+    else out.temporal[sb].push_back({e, local[A], local[B]});
+  }
+  return out;
+}
+
+// The candidate states of every segment in one Viterbi pass, with each state's best value V
+// (over the labelings of the segments up to it) and the predecessor state it comes from.
+struct Lattice {
+  explicit Lattice(int S) : cand(S), V(S), from(S) {}
+  std::vector<std::vector<Candidate>> cand;
+  std::vector<std::vector<double>> V;
+  std::vector<std::vector<int>> from;
+};
+
+// One solve: the incumbent (L), the bound (U), the reparametrisation and the three steps of the
+// file comment, as run() schedules them.
+class Search {
+ public:
+  Search(const mrf::Potentials& p, const EngineOptions& o)
+      : p_(p), o_(o), P_(p), E_(static_cast<int>(p.graph.edges.size())), S_(p.graph.num_segments),
+        tol_(certificate_tolerance(p)), segments_(split_into_segments(p.graph)), cmax_(S_),
+        suffix_(S_ + 1, 0.0) {
+    start_from_unaries();
+  }
+
+  // More sweeps tighten the reparametrisation and so shrink the candidate lists; the cap
+  // grows with the sweeps so that an overflowing enumeration costs about what the next
+  // sweeps cost. Within a stage the slack grows from a fraction of the gap: the Viterbi over
+  // the few best states of every segment usually finds the optimum (a better incumbent), and
+  // every labeling outside the lists scores below U' - slack, so incumbent >= U' - slack
+  // proves it optimal.
+  Result run() {
+    const int schedule[] = {3, 10, 30, 100, 300, 1000, 3000};
+    const std::size_t caps[] = {2'000, 5'000, 20'000, 50'000, 200'000, 1'000'000, kMaxCandidates};
+    for (int stage = 0; stage < 7; ++stage) {
+      run_sweeps(schedule[stage]);
+      const std::string mplp = std::to_string(sweeps_) + " MPLP sweeps";
+      if (ub_ - lb_ <= tol_) return certified("optimal (LP certificate, " + mplp + ")");
+      const double useg = segment_bound();
+      ub_ = std::min(ub_, useg);
+      if (ub_ - lb_ <= tol_) return certified("optimal (segment certificate, " + mplp + ")");
+      std::size_t total = 0;
+      if (search_segments(useg, caps[stage], total))
+        return certified("optimal (segment search, " + mplp + ", " + std::to_string(total) +
+                         " candidate states)");
+      if (late()) break;
+    }
+    const bool out_of_time = late();
+    return finish(ub_, false,
+                  std::string("not certified: ") +
+                      (out_of_time ? "time limit" : "too many candidate states") + " (gap " +
+                      std::to_string(ub_ - lb_) + ")");
+  }
+
+ private:
+  bool late() const { return clock_.seconds() > o_.time_limit_seconds; }
+
+  // The first incumbent: every node's best unary label, polished.
+  void start_from_unaries() {
+    best_x_.assign(P_.num_nodes, 0);
+    for (int u = 0; u < P_.num_nodes; ++u)
+      best_x_[u] = static_cast<int>(std::max_element(p_.unary[u].begin(), p_.unary[u].end()) -
+                                    p_.unary[u].begin());
+    P_.polish(best_x_);
+    lb_ = mrf::score(p_, best_x_);
+  }
+
+  // A labeling, polished, replaces the incumbent if it scores higher.
+  void offer(std::vector<int> x) {
+    P_.polish(x);
+    const double s = mrf::score(p_, x);
+    if (s > lb_) {
+      lb_ = s;
+      best_x_ = std::move(x);
+    }
+  }
+
+  // 1. MPLP sweeps up to `target` in all, alternating direction.
+  void run_sweeps(int target) {
+    double prev = kInf;
+    for (; sweeps_ < target && E_ > 0; ++sweeps_) {
+      if (sweeps_ % 2 == 0)
+        for (int e = 0; e < E_; ++e) P_.update(e);
+      else
+        for (int e = E_ - 1; e >= 0; --e) P_.update(e);
+      ub_ = P_.bound();
+      if (sweeps_ < 4 || sweeps_ % 4 == 3) offer(P_.decode());   // ICM costs about a sweep
+      if (ub_ - lb_ <= tol_) return;
+      if (prev - ub_ < 1e-9 * std::max(1.0, std::fabs(ub_)) && sweeps_ >= 4) return;   // converged
+      prev = ub_;
+      if (late()) return;
+    }
+    if (E_ == 0) ub_ = P_.bound();
+  }
+
+  // 2. The segment bound U': cmax_[s] = max C_s with the current reparametrisation.
+  double segment_bound() {
+    double useg = p_.constant;
+    std::array<int, kMaxClique> xl{};
+    for (int s = 0; s < S_; ++s) {
+      const Clique& c = segments_.cliques[s];
+      CliqueSearch cs(P_, c);
+      for (std::size_t i = 0; i < c.nodes.size(); ++i) xl[i] = best_x_[c.nodes[i]];
+      cmax_[s] = cs.maximum(cs.value(xl.data()));   // the incumbent's state is reached
+      useg += cmax_[s];
+    }
+    for (int s = S_ - 1; s >= 0; --s) suffix_[s] = suffix_[s + 1] + cmax_[s];
+    return useg;
+  }
+
+  // 3. Viterbi passes with a growing slack until the incumbent is proven optimal (true), the
+  // candidate states overflow `cap` or time runs out (false).
+  bool search_segments(double useg, std::size_t cap, std::size_t& total) {
+    double slack = (useg - lb_) / 16;
+    while (true) {
+      slack = std::min(slack, useg - lb_ + tol_);
+      if (!viterbi(slack, cap, total)) return false;
+      if (lb_ >= useg - slack - tol_) return true;
+      slack *= 4;
+      if (late()) return false;
+    }
+  }
+
+  // Viterbi over the candidate states of every segment, those within `slack` of its maximum,
+  // with the temporal terms: the best labeling made of them is offered as incumbent. A state is
+  // enumerated only if it can still lead to the incumbent's score: its value plus the best
+  // Viterbi value of the previous segment plus the segment maxima after it. false when the
+  // states would exceed `cap` in all; `total`: how many there were.
+  bool viterbi(double slack, std::size_t cap, std::size_t& total) {
+    Lattice L(S_);
+    total = 0;
+    double top = 0;   // best Viterbi value so far
+    const double need = lb_ - p_.constant - tol_;   // a labeling must reach this to matter
+    for (int s = 0; s < S_; ++s) {
+      {
+        CliqueSearch search(P_, segments_.cliques[s]);
+        const double threshold = std::max(cmax_[s] - slack, need - top - suffix_[s + 1]);
+        if (!search.enumerate(threshold, cap - total, L.cand[s])) return false;
+        total += L.cand[s].size();
+      }
+      top = s == 0 ? start_lattice(need, L) : link_segment(s, need, top, L);
+      if (top == -kInf) return true;   // nothing in the lists reaches the incumbent
+    }
+    offer_best_path(L);
+    return true;
+  }
+
+  // The first segment's values are its states' own; returns the best of them.
+  double start_lattice(double need, Lattice& L) const {
+    const auto& cs = L.cand[0];
+    L.V[0].assign(cs.size(), -kInf);
+    L.from[0].assign(cs.size(), -1);
+    for (std::size_t k = 0; k < cs.size(); ++k)
+      if (cs[k].value + suffix_[1] >= need) L.V[0][k] = cs[k].value;
+    return cs.empty() ? -kInf : std::max_element(L.V[0].begin(), L.V[0].end())[0];
+  }
+
+  // Every state of segment s gets its best predecessor among the surviving states of s-1 (a
+  // branch and bound over their trie); returns the best value in segment s.
+  double link_segment(int s, double need, double top, Lattice& L) const {
+    const auto& cs = L.cand[s];
+    L.V[s].assign(cs.size(), -kInf);
+    L.from[s].assign(cs.size(), -1);
+    std::vector<std::array<int, kMaxClique>> prev_x;
+    std::vector<double> prev_v;
+    std::vector<int> prev_id;
+    for (std::size_t k = 0; k < L.cand[s - 1].size(); ++k)
+      if (L.V[s - 1][k] > -kInf) {
+        prev_x.emplace_back();
+        decode_code(s - 1, L.cand[s - 1][k].code, prev_x.back());
+        prev_v.push_back(L.V[s - 1][k]);
+        prev_id.push_back(static_cast<int>(k));
+      }
+    const int mp = static_cast<int>(segments_.cliques[s - 1].nodes.size());
+    Predecessors pred;
+    pred.build(mp, prev_x, prev_v);
+    std::array<int, kMaxClique> xs{};
+    Predecessors::Terms tau{};
+    std::array<double, kMaxClique + 1> rest{};
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      if (top + cs[k].value + suffix_[s + 1] < need) continue;
+      decode_code(s, cs[k].code, xs);
+      temporal_terms(s, xs, tau, rest);
+      if (top + rest[0] + cs[k].value + suffix_[s + 1] < need) continue;
+      const auto [best, arg] = pred.best(tau, rest);
+      const double total_v = best + cs[k].value;
+      if (arg < 0 || total_v + suffix_[s + 1] < need) continue;   // cannot beat the incumbent
+      L.V[s][k] = total_v;
+      L.from[s][k] = prev_id[arg];
+    }
+    return L.V[s].empty() ? -kInf : *std::max_element(L.V[s].begin(), L.V[s].end());
+  }
+
+  // tau[i][l]: the temporal term between label l of segment s-1's node i and the state xs of
+  // segment s; rest[d] bounds the terms of nodes >= d.
+  void temporal_terms(int s, const std::array<int, kMaxClique>& xs, Predecessors::Terms& tau,
+                      std::array<double, kMaxClique + 1>& rest) const {
+    const auto& prev = segments_.cliques[s - 1].nodes;
+    const int mp = static_cast<int>(prev.size());
+    for (int i = 0; i < mp; ++i) std::fill(tau[i].begin(), tau[i].begin() + P_.K[prev[i]], 0.0);
+    for (const auto& t : segments_.temporal[s])
+      for (int l = 0; l < P_.K[prev[t.i]]; ++l) tau[t.i][l] = P_.t(t.e, l, xs[t.j]);
+    rest[mp] = 0;
+    for (int i = mp - 1; i >= 0; --i)
+      rest[i] = rest[i + 1] + *std::max_element(tau[i].begin(), tau[i].begin() + P_.K[prev[i]]);
+  }
+
+  // The best labeling in the lattice, traced back from the last segment, is offered.
+  void offer_best_path(const Lattice& L) {
+    int arg = -1;
+    double best = -kInf;
+    if (S_ > 0)
+      for (std::size_t k = 0; k < L.cand[S_ - 1].size(); ++k)
+        if (L.V[S_ - 1][k] > best) {
+          best = L.V[S_ - 1][k];
+          arg = static_cast<int>(k);
+        }
+    if (arg < 0) return;
+    std::vector<int> x(P_.num_nodes);
+    std::array<int, kMaxClique> xs{};
+    for (int s = S_ - 1; s >= 0; --s) {
+      decode_code(s, L.cand[s][arg].code, xs);
+      const auto& nodes = segments_.cliques[s].nodes;
+      for (std::size_t i = 0; i < nodes.size(); ++i) x[nodes[i]] = xs[i];
+      arg = L.from[s][arg];
+    }
+    offer(std::move(x));
+  }
+
+  // A candidate's mixed-radix code -> its labels (local order).
+  void decode_code(int s, std::uint32_t code, std::array<int, kMaxClique>& x) const {
+    const auto& nodes = segments_.cliques[s].nodes;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const auto k = static_cast<std::uint32_t>(P_.K[nodes[i]]);
+      x[i] = static_cast<int>(code % k);
+      code /= k;
+    }
+  }
+
+  Result certified(std::string status) const { return finish(lb_, true, std::move(status)); }
+
+  Result finish(double bound, bool is_certified, std::string status) const {
+    Result r;
+    r.labeling = mrf::labeling_from_nodes(p_.graph, best_x_);
+    r.score = lb_;
+    r.bound = bound;
+    r.certified = is_certified;
+    r.status = std::move(status);
+    r.seconds = clock_.seconds();
+    return r;
+  }
+
+  const mrf::Potentials& p_;
+  const EngineOptions& o_;
+  Stopwatch clock_;
+  Problem P_;
+  const int E_, S_;
+  const double tol_;
+  const Segments segments_;
+  std::vector<int> best_x_;
+  double lb_ = -kInf, ub_ = kInf;
+  int sweeps_ = 0;
+  std::vector<double> cmax_, suffix_;   // max C_s per segment; suffix_[s] = sum of cmax_ over >= s
+};
+
 class Exact final : public Engine {
  public:
   explicit Exact(const EngineOptions& o) : o_(o) {}
   std::string name() const override { return "exact"; }
-
-  Result solve(const mrf::Potentials& p) const override {
-    Stopwatch clock;
-    Problem P(p);
-    const auto& g = p.graph;
-    const int E = static_cast<int>(g.edges.size());
-    const double tol = certificate_tolerance(p);
-
-    std::vector<int> best_x(P.num_nodes, 0);
-    for (int u = 0; u < P.num_nodes; ++u)
-      best_x[u] = static_cast<int>(std::max_element(p.unary[u].begin(), p.unary[u].end()) -
-                                   p.unary[u].begin());
-    P.polish(best_x);
-    double lb = mrf::score(p, best_x);
-    double ub = kInf;
-    auto offer = [&](std::vector<int> x) {
-      P.polish(x);
-      const double s = mrf::score(p, x);
-      if (s > lb) {
-        lb = s;
-        best_x = std::move(x);
-      }
-    };
-    // segment cliques
-    const int S = g.num_segments;
-    std::vector<Clique> cl(S);
-    std::vector<int> local(P.num_nodes, -1);
-    for (int u = 0; u < P.num_nodes; ++u) {
-      auto& c = cl[g.nodes[u].segment];
-      local[u] = static_cast<int>(c.nodes.size());
-      c.nodes.push_back(u);
-      if (static_cast<int>(c.nodes.size()) > kMaxClique)
-        throw std::invalid_argument("exact: segment " + std::to_string(g.nodes[u].segment) +
-                                    " has more than " + std::to_string(kMaxClique) + " nodes");
-    }
-    struct Temporal { int e, i, j; };     // local i in s-1, local j in s
-    std::vector<std::vector<Temporal>> temporal(S);
-    for (int e = 0; e < E; ++e) {
-      const int A = g.edges[e].a, B = g.edges[e].b;
-      const int sa = g.nodes[A].segment, sb = g.nodes[B].segment;
-      if (sa == sb) cl[sa].edges.push_back({e, local[A], local[B]});
-      else temporal[sb].push_back({e, local[A], local[B]});
-    }
-    // 1. MPLP sweeps, alternating direction
-    int sweeps = 0;
-    auto run_sweeps = [&](int target) {
-      double prev = kInf;
-      for (; sweeps < target && E > 0; ++sweeps) {
-        if (sweeps % 2 == 0)
-          for (int e = 0; e < E; ++e) P.update(e);
-        else
-          for (int e = E - 1; e >= 0; --e) P.update(e);
-        ub = P.bound();
-        if (sweeps < 4 || sweeps % 4 == 3) offer(P.decode());   // ICM costs about a sweep
-        if (ub - lb <= tol) return;
-        if (prev - ub < 1e-9 * std::max(1.0, std::fabs(ub)) && sweeps >= 4) return;   // converged
-        prev = ub;
-        if (clock.seconds() > o_.time_limit_seconds) return;
-      }
-      if (E == 0) ub = P.bound();
-    };
-
-    // 2. segment bound: cmax[s] = max C_s with the current reparametrisation
-    std::vector<double> cmax(S), suffix(S + 1, 0.0);
-    auto segment_bound = [&] {
-      double useg = p.constant;
-      std::array<int, kMaxClique> xl{};
-      for (int s = 0; s < S; ++s) {
-        CliqueSearch cs(P, cl[s]);
-        for (std::size_t i = 0; i < cl[s].nodes.size(); ++i) xl[i] = best_x[cl[s].nodes[i]];
-        cmax[s] = cs.maximum(cs.value(xl.data()));   // the incumbent's state is reached
-        useg += cmax[s];
-      }
-      for (int s = S - 1; s >= 0; --s) suffix[s] = suffix[s + 1] + cmax[s];
-      return useg;
-    };
-    // 3. Viterbi over the candidate states of every segment, those within `slack` of its
-    // maximum, with the temporal terms: the best labeling made of them is offered as incumbent.
-    // A state is enumerated only if it can still lead to the incumbent's score: its value plus
-    // the best Viterbi value of the previous segment plus the segment maxima after it. false when
-    // the states would exceed `cap` in all; `total`: how many there were.
-    auto viterbi = [&](double slack, std::size_t cap, std::size_t& total) {
-      std::vector<std::vector<Candidate>> cand(S);
-      total = 0;
-      double top = 0;   // best Viterbi value so far
-      auto decode_code = [&](int s, std::uint32_t code, std::array<int, kMaxClique>& x) {
-        for (std::size_t i = 0; i < cl[s].nodes.size(); ++i) {
-          const auto k = static_cast<std::uint32_t>(P.K[cl[s].nodes[i]]);
-          x[i] = static_cast<int>(code % k);
-          code /= k;
-        }
-      };
-      const double need = lb - p.constant - tol;   // a labeling must reach this to matter
-      std::vector<std::vector<double>> V(S);
-      std::vector<std::vector<int>> from(S);
-      std::array<int, kMaxClique> xs{};
-      std::vector<std::array<int, kMaxClique>> prev_x;
-      std::vector<double> prev_v;
-      std::vector<int> prev_id;
-      Predecessors pred;
-      Predecessors::Terms tau{};
-      std::array<double, kMaxClique + 1> rest{};
-      for (int s = 0; s < S; ++s) {
-        {
-          CliqueSearch search(P, cl[s]);
-          const double threshold = std::max(cmax[s] - slack, need - top - suffix[s + 1]);
-          if (!search.enumerate(threshold, cap - total, cand[s])) return false;
-          total += cand[s].size();
-        }
-        const auto& cs = cand[s];
-        V[s].assign(cs.size(), -kInf);
-        from[s].assign(cs.size(), -1);
-        if (s == 0) {
-          for (std::size_t k = 0; k < cs.size(); ++k)
-            if (cs[k].value + suffix[1] >= need) V[0][k] = cs[k].value;
-          top = cs.empty() ? -kInf : std::max_element(V[0].begin(), V[0].end())[0];
-          if (top == -kInf) return true;
-          continue;
-        }
-        prev_x.clear();
-        prev_v.clear();
-        prev_id.clear();
-        for (std::size_t k = 0; k < cand[s - 1].size(); ++k)
-          if (V[s - 1][k] > -kInf) {
-            prev_x.emplace_back();
-            decode_code(s - 1, cand[s - 1][k].code, prev_x.back());
-            prev_v.push_back(V[s - 1][k]);
-            prev_id.push_back(static_cast<int>(k));
-          }
-        const int mp = static_cast<int>(cl[s - 1].nodes.size());
-        pred.build(mp, prev_x, prev_v);
-        for (std::size_t k = 0; k < cs.size(); ++k) {
-          if (top + cs[k].value + suffix[s + 1] < need) continue;
-          decode_code(s, cs[k].code, xs);
-          // tau[i][l]: the temporal term between label l of the previous segment's node i and
-          // this state; rest[d] bounds the terms of nodes >= d
-          for (int i = 0; i < mp; ++i) std::fill(tau[i].begin(), tau[i].begin() + P.K[cl[s - 1].nodes[i]], 0.0);
-          for (const auto& t : temporal[s])
-            for (int l = 0; l < P.K[cl[s - 1].nodes[t.i]]; ++l) tau[t.i][l] = P.t(t.e, l, xs[t.j]);
-          rest[mp] = 0;
-          for (int i = mp - 1; i >= 0; --i)
-            rest[i] = rest[i + 1] + *std::max_element(tau[i].begin(), tau[i].begin() + P.K[cl[s - 1].nodes[i]]);
-          if (top + rest[0] + cs[k].value + suffix[s + 1] < need) continue;
-          const auto [best, arg] = pred.best(tau, rest);
-          const double total_v = best + cs[k].value;
-          if (arg < 0 || total_v + suffix[s + 1] < need) continue;   // cannot beat the incumbent
-          V[s][k] = total_v;
-          from[s][k] = prev_id[arg];
-        }
-        top = V[s].empty() ? -kInf : *std::max_element(V[s].begin(), V[s].end());
-        if (top == -kInf) return true;   // nothing in the lists reaches the incumbent
-      }
-      int arg = -1;
-      double best = -kInf;
-      if (S > 0)
-        for (std::size_t k = 0; k < cand[S - 1].size(); ++k)
-          if (V[S - 1][k] > best) {
-            best = V[S - 1][k];
-            arg = static_cast<int>(k);
-          }
-      if (arg < 0) return true;
-      std::vector<int> x(P.num_nodes);
-      for (int s = S - 1; s >= 0; --s) {
-        decode_code(s, cand[s][arg].code, xs);
-        for (std::size_t i = 0; i < cl[s].nodes.size(); ++i) x[cl[s].nodes[i]] = xs[i];
-        arg = from[s][arg];
-      }
-      offer(std::move(x));
-      return true;
-    };
-
-    // More sweeps tighten the reparametrisation and so shrink the candidate lists; the cap
-    // grows with the sweeps so that an overflowing enumeration costs about what the next
-    // sweeps cost. Within a stage the slack grows from a fraction of the gap: the Viterbi over
-    // the few best states of every segment usually finds the optimum (a better incumbent), and
-    // every labeling outside the lists scores below U' - slack, so incumbent >= U' - slack
-    // proves it optimal.
-    const int schedule[] = {3, 10, 30, 100, 300, 1000, 3000};
-    const std::size_t caps[] = {2'000, 5'000, 20'000, 50'000, 200'000, 1'000'000, kMaxCandidates};
-    std::size_t last_total = 0;
-    for (int stage = 0; stage < 7; ++stage) {
-      run_sweeps(schedule[stage]);
-      const std::string mplp = std::to_string(sweeps) + " MPLP sweeps";
-      if (ub - lb <= tol)
-        return finish(p, best_x, lb, lb, true, "optimal (LP certificate, " + mplp + ")", clock);
-      const double useg = segment_bound();
-      ub = std::min(ub, useg);
-      if (ub - lb <= tol)
-        return finish(p, best_x, lb, lb, true, "optimal (segment certificate, " + mplp + ")", clock);
-      double slack = (useg - lb) / 16;
-      while (true) {
-        slack = std::min(slack, useg - lb + tol);
-        if (!viterbi(slack, caps[stage], last_total)) break;
-        if (lb >= useg - slack - tol)
-          return finish(p, best_x, lb, lb, true,
-                        "optimal (segment search, " + mplp + ", " + std::to_string(last_total) +
-                            " candidate states)",
-                        clock);
-        slack *= 4;
-        if (clock.seconds() > o_.time_limit_seconds) break;
-      }
-      if (clock.seconds() > o_.time_limit_seconds) break;
-    }
-    const bool late = clock.seconds() > o_.time_limit_seconds;
-    return finish(p, best_x, lb, ub, false,
-                  std::string("not certified: ") +
-                      (late ? "time limit" : "too many candidate states") + " (gap " +
-                      std::to_string(ub - lb) + ")",
-                  clock);
-  }
+  Result solve(const mrf::Potentials& p) const override { return Search(p, o_).run(); }
 
  private:
-  Result finish(const mrf::Potentials& p, const std::vector<int>& x, double score, double bound,
-                bool certified, std::string status, const Stopwatch& clock) const {
-    Result r;
-    r.labeling = mrf::labeling_from_nodes(p.graph, x);
-    r.score = score;
-    r.bound = bound;
-    r.certified = certified;
-    r.status = std::move(status);
-    r.seconds = clock.seconds();
-    return r;
-  }
   EngineOptions o_;
 };
 

@@ -7,13 +7,6 @@
 
 namespace afford::learning {
 
-SparseVector to_learning(mrf::SparseVector v) {
-  SparseVector out;
-  out.index = std::move(v.index);
-  out.value = std::move(v.value);
-  return out;
-}
-
 MrfProblem::MrfProblem(std::vector<const dataset::Video*> videos,
                        const mrf::FeatureMap& feature_map,
                        std::shared_ptr<const inference::Engine> oracle)
@@ -24,7 +17,7 @@ MrfProblem::MrfProblem(std::vector<const dataset::Video*> videos,
 }
 
 SparseVector MrfProblem::psi_truth(int i) const {
-  return to_learning(feature_map_.psi(*videos_[i], truth_[i]));
+  return feature_map_.psi(*videos_[i], truth_[i]);
 }
 
 std::shared_ptr<const mrf::TransposedWeights> MrfProblem::weights_for(
@@ -42,10 +35,10 @@ Separation MrfProblem::separate(int i, const std::vector<double>& w) const {
   const auto result = oracle_->solve(potentials);
   Separation s;
   if (result.relaxed) {
-    s.psi = to_learning(feature_map_.psi(video, *result.relaxed));
+    s.psi = feature_map_.psi(video, *result.relaxed);
     s.loss = mrf::loss(video, truth_[i], *result.relaxed);
   } else {
-    s.psi = to_learning(feature_map_.psi(video, result.labeling));
+    s.psi = feature_map_.psi(video, result.labeling);
     s.loss = mrf::loss(video, truth_[i], result.labeling);
   }
   return s;

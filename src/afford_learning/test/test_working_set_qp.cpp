@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "afford_learning/parallel.hpp"
-#include "afford_learning/sparse_vector.hpp"
 #include "afford_learning/working_set_qp.hpp"
 
 using namespace afford::learning;
@@ -164,17 +163,6 @@ TEST(WorkingSetQP, MatchesIndependentSolverOnRandomProblems) {
     EXPECT_NEAR(2.0 * (qp.linear_term() - qp.dual_objective()),
                 std::inner_product(w.begin(), w.end(), w.begin(), 0.0), 1e-9);
   }
-}
-
-TEST(SparseVector, CanonicalSortsAndMerges) {
-  auto v = canonical({5, 1, 5, 3, 3}, {1.0, 2.0, 0.5, 1.0, -1.0});
-  ASSERT_EQ(v.index, (std::vector<int>{1, 5}));
-  EXPECT_EQ(v.value, (std::vector<double>{2.0, 1.5}));
-  std::vector<double> w(6, 1.0);
-  EXPECT_DOUBLE_EQ(dot(w, v), 3.5);
-  add_scaled(w, v, 2.0);
-  EXPECT_DOUBLE_EQ(w[5], 4.0);
-  EXPECT_EQ(sparse_from_dense({0.0, 3.0, 0.0}).index, std::vector<int>{1});
 }
 
 TEST(ParallelFor, RunsEveryIndexOnceAndRethrows) {

@@ -79,12 +79,6 @@ class Accumulator {
 };
 }  // namespace
 
-double SparseVector::dot(const std::vector<double>& w) const {
-  double s = 0;
-  for (std::size_t j = 0; j < index.size(); ++j) s += w.at(index[j]) * value[j];
-  return s;
-}
-
 namespace detail {
 
 void check_video(const dataset::Video& v, const dataset::FeatureLayout& L) {

@@ -1,4 +1,4 @@
-// Psi layout (feature_map.hpp), dimensions, ablations, loss (loss.hpp).
+// The sparse vector (sparse_vector.hpp), Psi layout (feature_map.hpp), dimensions, ablations, loss (loss.hpp).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -8,10 +8,22 @@
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/graph.hpp"
 #include "afford_mrf/loss.hpp"
+#include "afford_mrf/sparse_vector.hpp"
 #include "synthetic_video.hpp"
 
 namespace afford::mrf {
 namespace {
+
+TEST(SparseVector, CanonicalSortsAndMerges) {
+  auto v = canonical({5, 1, 5, 3, 3}, {1.0, 2.0, 0.5, 1.0, -1.0});
+  ASSERT_EQ(v.index, (std::vector<int>{1, 5}));
+  EXPECT_EQ(v.value, (std::vector<double>{2.0, 1.5}));
+  std::vector<double> w(6, 1.0);
+  EXPECT_DOUBLE_EQ(dot(w, v), 3.5);
+  add_scaled(w, v, 2.0);
+  EXPECT_DOUBLE_EQ(w[5], 4.0);
+  EXPECT_EQ(sparse_from_dense({0.0, 3.0, 0.0}).index, std::vector<int>{1});
+}
 
 TEST(FeatureMap, ReleasedLayoutHasSpecDimension) {
   EXPECT_EQ(FeatureMap(dataset::FeatureLayout{}, ModelOptions::full()).dimension(), 107020);

@@ -40,7 +40,7 @@ TEST(Potentials, ScoreEqualsWeightsDotPsi) {
       const Potentials p = build_potentials(v, fm, w);
       for (int k = 0; k < 5; ++k) {
         const Labeling y = random_labeling(rng, v, k % 2 == 1);
-        const double expect = fm.psi(v, y).dot(w);
+        const double expect = dot(w, fm.psi(v, y));
         EXPECT_NEAR(score(p, y), expect, 1e-9 * (1 + std::abs(expect))) << o.name();
       }
     }
@@ -57,7 +57,7 @@ TEST(Potentials, FractionalScoreEqualsWeightsDotPsi) {
   FractionalLabeling f = to_fractional(p.graph, truth_of(v));
   for (auto& row : f.node) for (auto& x : row) x = u(rng);
   for (auto& row : f.edge) for (auto& x : row) x = u(rng);
-  const double expect = fm.psi(v, f).dot(w);
+  const double expect = dot(w, fm.psi(v, f));
   EXPECT_NEAR(score(p, f), expect, 1e-9 * (1 + std::abs(expect)));
 }
 
@@ -73,10 +73,10 @@ TEST(Potentials, LossAugmentationAddsDelta) {
   EXPECT_TRUE(p.loss_augmented);
   for (int k = 0; k < 10; ++k) {
     const Labeling y = random_labeling(rng, v, k % 3 == 0);
-    const double expect = fm.psi(v, y).dot(w) + loss(v, truth, y);
+    const double expect = dot(w, fm.psi(v, y)) + loss(v, truth, y);
     EXPECT_NEAR(score(p, y), expect, 1e-9 * (1 + std::abs(expect)));
   }
-  EXPECT_NEAR(score(p, truth), fm.psi(v, truth).dot(w), 1e-9);
+  EXPECT_NEAR(score(p, truth), dot(w, fm.psi(v, truth)), 1e-9);
 }
 
 TEST(Potentials, WrongWeightCountIsAnError) {

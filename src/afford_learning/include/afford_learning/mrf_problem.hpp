@@ -20,8 +20,6 @@
 
 namespace afford::learning {
 
-SparseVector to_learning(mrf::SparseVector v);
-
 class MrfProblem : public StructuredProblem {
  public:
   // The videos must outlive the problem.

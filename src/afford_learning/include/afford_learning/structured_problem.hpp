@@ -6,9 +6,18 @@
 
 #include <vector>
 
-#include "afford_learning/sparse_vector.hpp"
+#include "afford_mrf/sparse_vector.hpp"
 
 namespace afford::learning {
+
+// Psi and the planes are the tree's one sparse vector (afford_mrf/sparse_vector.hpp): the MRF's
+// feature map hands its Psi to the learner as is.
+using mrf::SparseVector;
+using mrf::add_scaled;
+using mrf::canonical;
+using mrf::dot;
+using mrf::sparse_from_dense;
+using mrf::squared_norm;
 
 // What the separation oracle found for one example: argmax_y Delta(y_i, y) + w . Psi(x_i, y).
 // A relaxation (LP/QPBO) may return a fractional y: then psi and loss are those of the relaxed

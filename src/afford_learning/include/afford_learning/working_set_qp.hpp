@@ -12,8 +12,6 @@
 
 #include <vector>
 
-#include "afford_learning/sparse_vector.hpp"
-
 namespace afford::learning {
 
 class WorkingSetQP {

@@ -19,14 +19,9 @@
 #include "afford_dataset/video.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_mrf/model_options.hpp"
+#include "afford_mrf/sparse_vector.hpp"
 
 namespace afford::mrf {
-
-struct SparseVector {        // sorted, unique indices
-  std::vector<int> index;
-  std::vector<double> value;
-  double dot(const std::vector<double>& w) const;
-};
 
 // Offsets of the blocks inside Psi; -1 for a block the model does not have.
 struct BlockOffsets {

@@ -1,10 +1,13 @@
-// Sparse vectors as the learner sees them: the joint feature maps Psi(x, y) and the averaged
-// cutting planes. Indices sorted ascending and unique; values may be fractional (relaxed labelings).
+// The tree's one sparse vector: the joint feature maps Psi(x, y) that FeatureMap builds and the
+// structural SVM learner averages into cutting planes. Indices sorted ascending and unique; values
+// may be fractional (relaxed labelings). Its own small library (afford_mrf::afford_sparse_vector,
+// no dependencies), so that the generic learner uses it without linking the CAD-120 model.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
-namespace afford::learning {
+namespace afford::mrf {
 
 struct SparseVector {
   std::vector<int> index;
@@ -13,7 +16,7 @@ struct SparseVector {
   std::size_t size() const { return index.size(); }
 };
 
-// w . v for a dense w (indices must lie inside w).
+// w . v for a dense w (indices must lie inside w), summed in index order.
 double dot(const std::vector<double>& w, const SparseVector& v);
 // w += scale * v.
 void add_scaled(std::vector<double>& w, const SparseVector& v, double scale);
@@ -23,4 +26,4 @@ SparseVector sparse_from_dense(const std::vector<double>& dense);
 SparseVector canonical(std::vector<int> index, std::vector<double> value);
 double squared_norm(const SparseVector& v);
 
-}  // namespace afford::learning
+}  // namespace afford::mrf

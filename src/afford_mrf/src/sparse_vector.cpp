@@ -1,9 +1,9 @@
-#include "afford_learning/sparse_vector.hpp"
+#include "afford_mrf/sparse_vector.hpp"
 
 #include <algorithm>
 #include <numeric>
 
-namespace afford::learning {
+namespace afford::mrf {
 
 double dot(const std::vector<double>& w, const SparseVector& v) {
   double s = 0.0;
@@ -54,4 +54,4 @@ double squared_norm(const SparseVector& v) {
   return s;
 }
 
-}  // namespace afford::learning
+}  // namespace afford::mrf
