@@ -23,43 +23,34 @@
 #include "afford_assist/msg_conversions.hpp"
 #include "afford_assist/streamed_labeling.hpp"
 #include "afford_composition/component.hpp"
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 
 namespace afford_components {
 
-using afford::lifecycle::CallbackReturn;
-using afford::lifecycle::State;
 using LabelUpdate = afford_msgs::msg::LabelUpdate;
 using ActivityEstimate = afford_msgs::msg::ActivityEstimate;
 
-class Activity : public afford::lifecycle::LifecycleNode {
+class Activity : public PipelineComponent {
  public:
   Activity(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& o)
-      : LifecycleNode(std::move(ctx), "activity", o) {
+      : PipelineComponent(std::move(ctx), "activity", o) {
     model_path_ = declare_parameter<std::string>("model", "");
     max_videos_ = declare_parameter<int64_t>("max_videos", 256);
   }
 
  protected:
   CallbackReturn on_configure(const State&) override {
-    if (model_path_.empty()) {
-      get_logger().error("parameter 'model' is empty: give the model file the labeling stage loads");
-      return CallbackReturn::FAILURE;
-    }
-    if (max_videos_ < 1) {
-      get_logger().error("parameter 'max_videos' must be at least 1, not " + std::to_string(max_videos_));
-      return CallbackReturn::FAILURE;
-    }
+    if (model_path_.empty()) return refuse("parameter 'model' is empty: give the model file the labeling stage loads");
+    if (max_videos_ < 1)
+      return refuse("parameter 'max_videos' must be at least 1, not " + std::to_string(max_videos_));
     try {
       classifier_ = afford::assist::load_activity_classifier(model_path_);
     } catch (const std::exception& e) {
-      get_logger().error(std::string("cannot use the model: ") + e.what());
-      return CallbackReturn::FAILURE;
+      return refuse(std::string("cannot use the model: ") + e.what());
     }
     pub_ = create_lifecycle_publisher<ActivityEstimate>("activity", afford::runtime::QoS(100));
     sub_ = create_subscription<LabelUpdate>(
-        "labels", afford::runtime::QoS(100),
-        std::function<void(const LabelUpdate&)>([this](const LabelUpdate& m) { on_labels(m); }));
+        "labels", afford::runtime::QoS(100), [this](const LabelUpdate& m) { on_labels(m); });
     get_logger().info("activity classifier of " + model_path_ + " (features " +
                       classifier_->features.describe() + ")");
     return CallbackReturn::SUCCESS;
@@ -81,7 +72,7 @@ class Activity : public afford::lifecycle::LifecycleNode {
 
   void on_labels(const LabelUpdate& m) {
     // Updates count only while Active (a subscription has no lifecycle of its own).
-    if (get_current_state().id != afford::lifecycle::state::kActive || !classifier_) return;
+    if (!active() || !classifier_) return;
     try {
       auto update = afford::assist::view_of(m);
       // Applied to a copy: a refused update leaves the video (or its absence) as it was.
@@ -101,10 +92,8 @@ class Activity : public afford::lifecycle::LifecycleNode {
       out.is_final(v.labels.is_final());
       pub_->publish(out);
     } catch (const std::exception& e) {
-      ++dropped_;
-      get_logger().warn("dropped labels of video '" + m.video_id() + "' (segment " +
-                        std::to_string(m.new_segment()) + "): " + e.what() + " [" +
-                        std::to_string(dropped_) + " dropped so far]");
+      count_drop(dropped_, "unusable",
+                 "labels of video '" + m.video_id() + "' (segment " + std::to_string(m.new_segment()) + ")", e.what());
     }
   }
 
@@ -134,7 +123,7 @@ class Activity : public afford::lifecycle::LifecycleNode {
   std::optional<afford::learning::ActivityClassifier> classifier_;
   std::map<std::string, Video> videos_;
   std::list<std::string> recency_;  // most recent first
-  uint64_t dropped_ = 0;
+  DropCounts dropped_;
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<ActivityEstimate>> pub_;
   std::shared_ptr<afford::runtime::Subscription<LabelUpdate>> sub_;
 };

@@ -18,7 +18,7 @@ using namespace std::chrono_literals;
 
 FeatureSource::FeatureSource(std::shared_ptr<afford::runtime::Context> ctx,
                              const afford::runtime::NodeOptions& o)
-    : LifecycleNode(std::move(ctx), "feature_source", o) {
+    : PipelineComponent(std::move(ctx), "feature_source", o) {
   declare_parameter<std::string>("features_folder", "../shared/cad120/features/groundtruth");
   declare_parameter<std::string>("folds_folder", "../shared/cad120/folds");
   declare_parameter<std::string>("annotations_folder", "../shared/cad120/annotations");
@@ -33,9 +33,7 @@ FeatureSource::FeatureSource(std::shared_ptr<afford::runtime::Context> ctx,
                                                              QoS(1).reliable().transient_local());
 }
 
-FeatureSource::~FeatureSource() {
-  if (timer_) timer_->cancel();
-}
+FeatureSource::~FeatureSource() { release_while_active(); }
 
 FeatureSource::CallbackReturn FeatureSource::on_configure(const State&) {
   const fs::path features = get_parameter_as<std::string>("features_folder");
@@ -44,10 +42,8 @@ FeatureSource::CallbackReturn FeatureSource::on_configure(const State&) {
   rate_ = get_parameter_as<double>("rate");
   wait_for_subscribers_ = get_parameter_as<int64_t>("wait_for_subscribers");
   segmentation_ = get_parameter_as<std::string>("segmentation");
-  if (rate_ < 0) {
-    get_logger().error("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as taken)");
-    return CallbackReturn::FAILURE;
-  }
+  if (rate_ < 0)
+    return refuse("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as taken)");
   if (segmentation_.empty()) {
     const auto folder = fs::is_directory(features) ? features : features.parent_path();
     segmentation_ = fs::absolute(folder).lexically_normal().filename().string();
@@ -96,13 +92,7 @@ FeatureSource::CallbackReturn FeatureSource::on_activate(const State&) {
             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                 std::chrono::duration<double>(rate_ > 0 ? played_seconds_ / rate_ : 0));
   if (!stamp_base_) stamp_base_ = std::chrono::system_clock::now();
-  timer_ = create_wall_timer(2ms, [this] { tick(); });
-  return CallbackReturn::SUCCESS;
-}
-
-FeatureSource::CallbackReturn FeatureSource::on_deactivate(const State&) {
-  if (timer_) timer_->cancel();
-  timer_.reset();
+  run_while_active(2ms, [this] { tick(); });
   return CallbackReturn::SUCCESS;
 }
 

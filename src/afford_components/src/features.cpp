@@ -24,14 +24,8 @@ namespace fs = std::filesystem;
 namespace ft = afford::features;
 using afford::runtime::QoS;
 
-std::size_t FeaturesCounts::dropped_total() const {
-  std::size_t n = 0;
-  for (const auto& [problem, count] : dropped) n += count;
-  return n;
-}
-
 Features::Features(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& o)
-    : LifecycleNode(std::move(ctx), "features", o) {
+    : PipelineComponent(std::move(ctx), "features", o) {
   declare_parameter<std::string>("stumps_folder", "");
   declare_parameter<std::string>("calibration_folder", "");
   declare_parameter<int64_t>("max_video_frames", 54000);
@@ -76,8 +70,7 @@ Features::CallbackReturn Features::on_configure(const State&) {
       }
     }
   } catch (const std::exception& e) {
-    get_logger().error(std::string("cannot configure the features: ") + e.what());
-    return CallbackReturn::FAILURE;
+    return refuse(std::string("cannot configure the features: ") + e.what());
   }
   get_logger().info("features with the thresholds of " + stumps.string() + ", " + std::to_string(transforms_.size()) +
                     " calibrated videos");
@@ -85,29 +78,15 @@ Features::CallbackReturn Features::on_configure(const State&) {
 }
 
 Features::CallbackReturn Features::on_activate(const State&) {
-  skeleton_sub_ = create_subscription<afford_msgs::msg::Skeleton>(
-      "skeleton", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::Skeleton&)>([this](const afford_msgs::msg::Skeleton& m) { on_skeleton(m); }));
-  tracks_sub_ = create_subscription<afford_msgs::msg::ObjectTrackArray>(
-      "object_tracks", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::ObjectTrackArray&)>(
-          [this](const afford_msgs::msg::ObjectTrackArray& m) { on_tracks(m); }));
-  segments_sub_ = create_subscription<afford_msgs::msg::TemporalSegment>(
-      "segments", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::TemporalSegment&)>(
-          [this](const afford_msgs::msg::TemporalSegment& m) { on_segment(m); }));
-  end_sub_ = create_subscription<afford_msgs::msg::TemporalSegment>(
-      "video_end", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::TemporalSegment&)>(
-          [this](const afford_msgs::msg::TemporalSegment& m) { on_video_end(m); }));
-  return CallbackReturn::SUCCESS;
-}
-
-Features::CallbackReturn Features::on_deactivate(const State&) {
-  skeleton_sub_.reset();
-  tracks_sub_.reset();
-  segments_sub_.reset();
-  end_sub_.reset();
+  const auto qos = QoS().keep_all().reliable();
+  subscribe_while_active<afford_msgs::msg::Skeleton>(
+      "skeleton", qos, [this](const afford_msgs::msg::Skeleton& m) { on_skeleton(m); });
+  subscribe_while_active<afford_msgs::msg::ObjectTrackArray>(
+      "object_tracks", qos, [this](const afford_msgs::msg::ObjectTrackArray& m) { on_tracks(m); });
+  subscribe_while_active<afford_msgs::msg::TemporalSegment>(
+      "segments", qos, [this](const afford_msgs::msg::TemporalSegment& m) { on_segment(m); });
+  subscribe_while_active<afford_msgs::msg::TemporalSegment>(
+      "video_end", qos, [this](const afford_msgs::msg::TemporalSegment& m) { on_video_end(m); });
   return CallbackReturn::SUCCESS;
 }
 
@@ -119,22 +98,16 @@ Features::CallbackReturn Features::on_cleanup(const State&) {
   return CallbackReturn::SUCCESS;
 }
 
-void Features::drop(const std::string& problem, const std::string& what) {
-  ++counts_.dropped[problem];
-  if (logged_drops_++ < 20 || logged_drops_ % 100 == 0)
-    get_logger().warn("dropped (" + problem + ", " + std::to_string(counts_.dropped_total()) + " so far): " + what);
-}
-
 void Features::on_skeleton(const afford_msgs::msg::Skeleton& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string where = "skeleton of video '" + m.video_id() + "' frame " + std::to_string(m.frame());
-  if (m.video_id().empty()) return drop("malformed", where + ": empty video id");
-  if (finished_.count(m.video_id())) return drop("after_end", where + ": the video is over");
+  if (m.video_id().empty()) return count_drop(counts_.dropped, "malformed", where + ": empty video id");
+  if (finished_.count(m.video_id())) return count_drop(counts_.dropped, "after_end", where + ": the video is over");
   afford::raw::SkeletonFrame f;
   try {
     f = from_message(m);
   } catch (const std::exception& e) {
-    return drop("malformed", where + ": " + e.what());
+    return count_drop(counts_.dropped, "malformed", where + ": " + e.what());
   }
   // A frame of another video: the videos before it are over (when no video_end said so).
   for (auto& [id, v] : videos_)
@@ -151,18 +124,18 @@ void Features::on_skeleton(const afford_msgs::msg::Skeleton& m) {
 void Features::on_tracks(const afford_msgs::msg::ObjectTrackArray& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string where = "tracks of video '" + m.video_id() + "' frame " + std::to_string(m.frame());
-  if (m.video_id().empty()) return drop("malformed", where + ": empty video id");
-  if (finished_.count(m.video_id())) return drop("after_end", where + ": the video is over");
+  if (m.video_id().empty()) return count_drop(counts_.dropped, "malformed", where + ": empty video id");
+  if (finished_.count(m.video_id())) return count_drop(counts_.dropped, "after_end", where + ": the video is over");
   std::vector<TrackedObject> objects;
   try {
     objects = from_message(m);
   } catch (const std::exception& e) {
-    return drop("malformed", where + ": " + e.what());
+    return count_drop(counts_.dropped, "malformed", where + ": " + e.what());
   }
   std::sort(objects.begin(), objects.end(), [](const auto& a, const auto& b) { return a.slot < b.slot; });
   for (std::size_t k = 0; k < objects.size(); ++k)
     if (objects[k].slot != static_cast<int>(k) + 1)
-      return drop("malformed", where + ": track ids must be the object slots 1.." + std::to_string(objects.size()));
+      return count_drop(counts_.dropped, "malformed", where + ": track ids must be the object slots 1.." + std::to_string(objects.size()));
   auto& v = videos_[m.video_id()];
   v.tracks[static_cast<int>(m.frame())] = std::move(objects);
   pair_frames(m.video_id(), v);
@@ -176,12 +149,12 @@ void Features::pair_frames(const std::string& id, Video& v) {
     auto t = v.tracks.begin();
     const std::string where = "video " + id + " frame ";
     if (s->first < t->first) {
-      drop("unpaired", where + std::to_string(s->first) + ": skeleton without object tracks");
+      count_drop(counts_.dropped, "unpaired", where + std::to_string(s->first) + ": skeleton without object tracks");
       v.skeletons.erase(s);
       continue;
     }
     if (t->first < s->first) {
-      drop("unpaired", where + std::to_string(t->first) + ": object tracks without skeleton");
+      count_drop(counts_.dropped, "unpaired", where + std::to_string(t->first) + ": object tracks without skeleton");
       v.tracks.erase(t);
       continue;
     }
@@ -212,9 +185,9 @@ void Features::pair_frames(const std::string& id, Video& v) {
       v.last_paired = frame;
       ++counts_.frames;
     } catch (const std::length_error& e) {
-      drop("too_long", where + std::to_string(frame) + ": " + e.what());
+      count_drop(counts_.dropped, "too_long", where + std::to_string(frame) + ": " + e.what());
     } catch (const std::exception& e) {
-      drop("malformed", where + std::to_string(frame) + ": " + e.what());
+      count_drop(counts_.dropped, "malformed", where + std::to_string(frame) + ": " + e.what());
     }
     v.skeletons.erase(s);
     v.tracks.erase(t);
@@ -235,12 +208,12 @@ void Features::on_video_end(const afford_msgs::msg::TemporalSegment& m) {
 void Features::on_segment(const afford_msgs::msg::TemporalSegment& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string where = "segment " + std::to_string(m.index()) + " of video '" + m.video_id() + "'";
-  if (m.video_id().empty()) return drop("malformed", where + ": empty video id");
-  if (finished_.count(m.video_id())) return drop("after_end", where + ": the video's last segment is done");
-  if (m.sampled_frames().empty()) return drop("malformed", where + ": no sampled frame");
+  if (m.video_id().empty()) return count_drop(counts_.dropped, "malformed", where + ": empty video id");
+  if (finished_.count(m.video_id())) return count_drop(counts_.dropped, "after_end", where + ": the video's last segment is done");
+  if (m.sampled_frames().empty()) return count_drop(counts_.dropped, "malformed", where + ": no sampled frame");
   auto& v = videos_[m.video_id()];
   const uint32_t expected = v.next_index + static_cast<uint32_t>(v.segments.size());
-  if (m.index() != expected) return drop("out_of_order", where + ": expected segment " + std::to_string(expected));
+  if (m.index() != expected) return count_drop(counts_.dropped, "out_of_order", where + ": expected segment " + std::to_string(expected));
   v.segments.push_back(m);
   compute_ready(m.video_id(), v);
 }
@@ -253,7 +226,7 @@ void Features::compute_ready(const std::string& id, Video& v) {
     // The occlusion features cover the whole video: its last segment waits for every frame.
     if (!arrived || (m.last_in_video() && !v.over)) {
       if (!arrived && v.last_paired > sampled.back()) {
-        drop("frames_missing", "segment " + std::to_string(m.index()) + " of video " + id + ": a sampled frame never arrived");
+        count_drop(counts_.dropped, "frames_missing", "segment " + std::to_string(m.index()) + " of video " + id + ": a sampled frame never arrived");
         ++v.next_index;
         v.segments.pop_front();
         continue;
@@ -281,7 +254,7 @@ void Features::compute_ready(const std::string& id, Video& v) {
       message = to_message(v.done, planned, layout_, context);
       message->segment().sampled_frames(m.sampled_frames());
     } catch (const std::exception& e) {
-      drop("malformed", "segment " + std::to_string(m.index()) + " of video " + id + ": " + e.what());
+      count_drop(counts_.dropped, "malformed", "segment " + std::to_string(m.index()) + " of video " + id + ": " + e.what());
     }
     const bool last = m.last_in_video();
     ++v.next_index;

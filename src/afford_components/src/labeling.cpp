@@ -20,14 +20,8 @@ afford::learning::MrfModel load_labeling_model(const std::filesystem::path& mode
   return afford::learning::load_model_folder(model).model;
 }
 
-std::size_t LabelingCounts::dropped_total() const {
-  std::size_t n = 0;
-  for (const auto& [problem, count] : dropped) n += count;
-  return n;
-}
-
 Labeling::Labeling(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& o)
-    : LifecycleNode(std::move(ctx), "labeling", o) {
+    : PipelineComponent(std::move(ctx), "labeling", o) {
   declare_parameter<std::string>("model", "");
   declare_parameter<std::string>("engine", "exact");
   declare_parameter<int64_t>("window", 0);
@@ -35,9 +29,7 @@ Labeling::Labeling(std::shared_ptr<afford::runtime::Context> ctx, const afford::
   pub_ = create_lifecycle_publisher<afford_msgs::msg::LabelUpdate>("labels", QoS().keep_all().reliable());
 }
 
-Labeling::~Labeling() {
-  if (idle_timer_) idle_timer_->cancel();
-}
+Labeling::~Labeling() { release_while_active(); }
 
 LabelingCounts Labeling::counts() const {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -62,8 +54,7 @@ Labeling::CallbackReturn Labeling::on_configure(const State&) {
                       " object slots; engine " + options.engine + ", window " +
                       (options.window > 0 ? std::to_string(options.window) + " segments" : "whole video"));
   } catch (const std::exception& e) {
-    get_logger().error(std::string("cannot label: ") + e.what());
-    return CallbackReturn::FAILURE;
+    return refuse(std::string("cannot label: ") + e.what());
   }
   return CallbackReturn::SUCCESS;
 }
@@ -73,19 +64,9 @@ Labeling::CallbackReturn Labeling::on_activate(const State&) {
   // Subscribed only while Active: a source waiting for subscribers (FeatureSource's
   // wait_for_subscribers) then starts only once segments will be labeled, whatever the bring-up
   // order.
-  sub_ = create_subscription<afford_msgs::msg::SegmentFeatures>(
-      "features", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
-          [this](const afford_msgs::msg::SegmentFeatures& m) { on_segment(m); }));
-  if (video_timeout_ > 0)
-    idle_timer_ = create_wall_timer(std::chrono::milliseconds(500), [this] { drop_idle_videos(); });
-  return CallbackReturn::SUCCESS;
-}
-
-Labeling::CallbackReturn Labeling::on_deactivate(const State&) {
-  if (idle_timer_) idle_timer_->cancel();
-  idle_timer_.reset();
-  sub_.reset();
+  subscribe_while_active<afford_msgs::msg::SegmentFeatures>(
+      "features", QoS().keep_all().reliable(), [this](const afford_msgs::msg::SegmentFeatures& m) { on_segment(m); });
+  if (video_timeout_ > 0) run_while_active(std::chrono::milliseconds(500), [this] { drop_idle_videos(); });
   return CallbackReturn::SUCCESS;
 }
 
@@ -101,7 +82,7 @@ void Labeling::forget(const std::string& id) { wire_.erase(id); }
 void Labeling::on_segment(const afford_msgs::msg::SegmentFeatures& message) {
   const auto received = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(mutex_);
-  if (get_current_state().id != afford::lifecycle::state::kActive || !labeler_) {
+  if (!active() || !labeler_) {
     ++counts_.inactive;
     if (!inactive_logged_)
       get_logger().warn("segments arrive while the node is not Active: dropped (and counted)");
@@ -128,12 +109,10 @@ void Labeling::on_segment(const afford_msgs::msg::SegmentFeatures& message) {
     out.latency_ms(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - received).count());
     pub_->publish(out);
   } catch (const st::StreamError& e) {
-    ++counts_.dropped[st::to_string(e.problem())];
-    get_logger().warn(std::string("segment dropped: ") + e.what());
+    count_drop(counts_.dropped, st::to_string(e.problem()), "a segment", e.what());
   } catch (const std::exception& e) {
-    ++counts_.dropped["error"];
-    get_logger().error("video " + video + " segment " + std::to_string(message.segment().index()) +
-                       ": segment dropped: " + e.what());
+    count_drop(counts_.dropped, "error", "video " + video + " segment " + std::to_string(message.segment().index()),
+               e.what());
   }
 }
 

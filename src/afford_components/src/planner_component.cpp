@@ -37,14 +37,12 @@
 
 #include "afford_composition/component.hpp"
 #include "afford_dataset/labels.hpp"
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 #include "afford_planning/affordance_memory.hpp"
 #include "afford_planning/planner.hpp"
 
 namespace afford_components {
 
-using afford::lifecycle::CallbackReturn;
-using afford::lifecycle::State;
 namespace planning = afford::planning;
 namespace msg = afford_msgs::msg;
 
@@ -118,10 +116,10 @@ std::optional<std::string> activity_problem(const msg::ActivityEstimate& m) {
 
 }  // namespace
 
-class Planner : public afford::lifecycle::LifecycleNode {
+class Planner : public PipelineComponent {
  public:
   Planner(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& o)
-      : LifecycleNode(std::move(ctx), "planner", o) {
+      : PipelineComponent(std::move(ctx), "planner", o) {
     const planning::DecisionOptions defaults;
     afford::runtime::ParameterDescriptor d;
     d.description = "act only when the top activity score beats the runner-up by this much";
@@ -140,24 +138,21 @@ class Planner : public afford::lifecycle::LifecycleNode {
     const auto min_segments = get_parameter_as<int64_t>("min_segments");
     remember_across_videos_ = get_parameter_as<bool>("remember_across_videos");
     max_videos_ = get_parameter_as<int64_t>("max_videos");
-    if (!std::isfinite(options_.min_margin) || min_segments < 0 || max_videos_ < 1) {
-      get_logger().error("planner: bad parameters: min_margin must be finite, min_segments >= 0, "
-                         "max_videos >= 1");
-      return CallbackReturn::FAILURE;
-    }
+    if (!std::isfinite(options_.min_margin) || min_segments < 0 || max_videos_ < 1)
+      return refuse("planner: bad parameters: min_margin must be finite, min_segments >= 0, max_videos >= 1");
     options_.min_segments = static_cast<int>(min_segments);
     const afford::runtime::QoS qos(100);
     assist_ = create_lifecycle_publisher<msg::AssistiveTask>("assist", qos);
     labels_sub_ = create_subscription<msg::LabelUpdate>(
         "labels", qos,
-        std::function<void(const msg::LabelUpdate&)>([this](const msg::LabelUpdate& m) {
+        [this](const msg::LabelUpdate& m) {
           if (active()) on_labels(m);
-        }));
+        });
     activity_sub_ = create_subscription<msg::ActivityEstimate>(
         "activity", qos,
-        std::function<void(const msg::ActivityEstimate&)>([this](const msg::ActivityEstimate& m) {
+        [this](const msg::ActivityEstimate& m) {
           if (active()) on_activity(m);
-        }));
+        });
     return CallbackReturn::SUCCESS;
   }
   CallbackReturn on_cleanup(const State&) override {
@@ -176,8 +171,6 @@ class Planner : public afford::lifecycle::LifecycleNode {
     bool finished = false;
   };
 
-  bool active() const { return get_current_state().id == afford::lifecycle::state::kActive; }
-
   void release() {
     labels_sub_.reset();
     activity_sub_.reset();
@@ -194,9 +187,7 @@ class Planner : public afford::lifecycle::LifecycleNode {
   }
 
   void drop(const std::string& what, const std::string& video, const std::string& problem) {
-    ++dropped_;
-    get_logger().warn("planner: dropped " + what + " for video '" + video + "': " + problem + " (" +
-                      std::to_string(dropped_) + " dropped so far)");
+    count_drop(dropped_, "malformed " + what, what + " for video '" + video + "'", problem);
   }
 
   VideoState& video(const std::string& id) {
@@ -304,7 +295,7 @@ class Planner : public afford::lifecycle::LifecycleNode {
   planning::AffordanceMemory per_video_;     // key video#track
   planning::AffordanceMemory per_type_;      // key object type; observations video#track
   std::set<std::string> acted_;              // videos whose decision to act was logged
-  std::uint64_t dropped_ = 0;
+  DropCounts dropped_;
 };
 
 }  // namespace afford_components

@@ -26,7 +26,7 @@ using namespace std::chrono_literals;
 
 RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
                                  const afford::runtime::NodeOptions& o)
-    : LifecycleNode(std::move(ctx), "recording_source", o) {
+    : PipelineComponent(std::move(ctx), "recording_source", o) {
   declare_parameter<std::string>("recordings_folder", "recordings");
   declare_parameter<std::vector<std::string>>("videos", {});
   declare_parameter<double>("rate", 1.0);
@@ -42,19 +42,15 @@ RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
   end_pub_ = create_lifecycle_publisher<std_msgs::msg::Bool>("stream_end", QoS(1).reliable().transient_local());
 }
 
-RecordingSource::~RecordingSource() {
-  if (timer_) timer_->cancel();
-}
+RecordingSource::~RecordingSource() { release_while_active(); }
 
 RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
   const std::string folder = get_parameter_as<std::string>("recordings_folder");
   rate_ = get_parameter_as<double>("rate");
   wait_for_subscribers_ = get_parameter_as<int64_t>("wait_for_subscribers");
   frame_id_ = get_parameter_as<std::string>("frame_id");
-  if (rate_ < 0) {
-    get_logger().error("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as possible)");
-    return CallbackReturn::FAILURE;
-  }
+  if (rate_ < 0)
+    return refuse("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as possible)");
   try {
     player_.emplace(folder, get_parameter_as<std::vector<std::string>>("videos"));
   } catch (const std::exception& e) {
@@ -84,13 +80,7 @@ void RecordingSource::reanchor() {
 RecordingSource::CallbackReturn RecordingSource::on_activate(const State&) {
   reanchor();   // the pace continues from the stream time already played
   if (!stamp_base_) stamp_base_ = std::chrono::system_clock::now();
-  timer_ = create_wall_timer(2ms, [this] { tick(); });
-  return CallbackReturn::SUCCESS;
-}
-
-RecordingSource::CallbackReturn RecordingSource::on_deactivate(const State&) {
-  if (timer_) timer_->cancel();
-  timer_.reset();
+  run_while_active(2ms, [this] { tick(); });
   return CallbackReturn::SUCCESS;
 }
 

@@ -14,14 +14,8 @@ namespace afford_components {
 using afford::runtime::QoS;
 namespace seg = afford::segmentation;
 
-std::size_t SegmentationCounts::dropped_total() const {
-  std::size_t n = 0;
-  for (const auto& [problem, count] : dropped) n += count;
-  return n;
-}
-
 Segmentation::Segmentation(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& o)
-    : LifecycleNode(std::move(ctx), "segmentation", o) {
+    : PipelineComponent(std::move(ctx), "segmentation", o) {
   declare_parameter<std::string>("method", "graph");
   declare_parameter<int64_t>("graph_method", 1);
   declare_parameter<double>("k", 500.0);
@@ -47,10 +41,6 @@ Segmentation::CallbackReturn Segmentation::on_configure(const State&) {
   const auto method = get_parameter_as<std::string>("method");
   const auto filter = get_parameter_as<std::string>("filter");
   const auto distance = get_parameter_as<std::string>("distance");
-  auto refuse = [&](const std::string& why) {
-    get_logger().error(why);
-    return CallbackReturn::FAILURE;
-  };
   if (method != "graph" && method != "uniform") return refuse("method '" + method + "': graph or uniform");
   o.graph = method == "graph";
   auto& g = o.graph_options;
@@ -84,19 +74,10 @@ Segmentation::CallbackReturn Segmentation::on_configure(const State&) {
 Segmentation::CallbackReturn Segmentation::on_activate(const State&) {
   // Subscribed only while Active: a source waiting for subscribers starts only when segments
   // will be made.
-  skeleton_sub_ = create_subscription<afford_msgs::msg::Skeleton>(
-      "skeleton", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::Skeleton&)>([this](const afford_msgs::msg::Skeleton& m) { on_skeleton(m); }));
-  end_sub_ = create_subscription<afford_msgs::msg::TemporalSegment>(
-      "video_end", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::TemporalSegment&)>(
-          [this](const afford_msgs::msg::TemporalSegment& m) { on_video_end(m); }));
-  return CallbackReturn::SUCCESS;
-}
-
-Segmentation::CallbackReturn Segmentation::on_deactivate(const State&) {
-  skeleton_sub_.reset();
-  end_sub_.reset();
+  subscribe_while_active<afford_msgs::msg::Skeleton>(
+      "skeleton", QoS().keep_all().reliable(), [this](const afford_msgs::msg::Skeleton& m) { on_skeleton(m); });
+  subscribe_while_active<afford_msgs::msg::TemporalSegment>(
+      "video_end", QoS().keep_all().reliable(), [this](const afford_msgs::msg::TemporalSegment& m) { on_video_end(m); });
   return CallbackReturn::SUCCESS;
 }
 
@@ -109,27 +90,20 @@ Segmentation::CallbackReturn Segmentation::on_cleanup(const State&) {
   return CallbackReturn::SUCCESS;
 }
 
-void Segmentation::drop(const std::string& problem, const std::string& what) {
-  ++counts_.dropped[problem];
-  // The first drops in full, then one line per 100: a flood of bad frames must not flood the log.
-  if (logged_drops_++ < 20 || logged_drops_ % 100 == 0)
-    get_logger().warn("frame dropped (" + problem + ", " + std::to_string(counts_.dropped_total()) + " so far): " + what);
-}
-
 void Segmentation::on_skeleton(const afford_msgs::msg::Skeleton& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string where = "video '" + m.video_id() + "' frame " + std::to_string(m.frame());
-  if (get_current_state().id != afford::lifecycle::state::kActive) {
+  if (!active()) {
     ++counts_.inactive;
     return;
   }
-  if (m.video_id().empty()) return drop("malformed", where + ": empty video id");
-  if (finished_.count(m.video_id())) return drop("after_end", where + ": the video is already finished");
+  if (m.video_id().empty()) return count_drop(counts_.dropped, "malformed", where + ": empty video id");
+  if (finished_.count(m.video_id())) return count_drop(counts_.dropped, "after_end", where + ": the video is already finished");
   afford::raw::SkeletonFrame frame;
   try {
     frame = from_message(m);
   } catch (const std::exception& e) {
-    return drop("malformed", where + ": " + e.what());
+    return count_drop(counts_.dropped, "malformed", where + ": " + e.what());
   }
   auto it = videos_.find(m.video_id());
   if (it == videos_.end()) {
@@ -144,7 +118,7 @@ void Segmentation::on_skeleton(const afford_msgs::msg::Skeleton& m) {
   try {
     out = v.segmenter.push(frame);
   } catch (const std::exception& e) {
-    return drop("out_of_order", where + ": " + e.what());
+    return count_drop(counts_.dropped, "out_of_order", where + ": " + e.what());
   }
   ++counts_.frames;
   v.last_seen = counts_.frames;

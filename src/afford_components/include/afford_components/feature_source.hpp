@@ -31,12 +31,12 @@
 
 #include "afford_dataset/label_files.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 #include "afford_streaming/playback_plan.hpp"
 
 namespace afford_components {
 
-class FeatureSource : public afford::lifecycle::LifecycleNode {
+class FeatureSource : public PipelineComponent {
  public:
   FeatureSource(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& options);
   ~FeatureSource() override;
@@ -46,11 +46,8 @@ class FeatureSource : public afford::lifecycle::LifecycleNode {
   const afford::streaming::PlaybackPlan* plan() const { return plan_ ? &*plan_ : nullptr; }
 
  protected:
-  using CallbackReturn = afford::lifecycle::CallbackReturn;
-  using State = afford::lifecycle::State;
   CallbackReturn on_configure(const State&) override;
   CallbackReturn on_activate(const State&) override;
-  CallbackReturn on_deactivate(const State&) override;
   CallbackReturn on_cleanup(const State&) override;
 
  private:
@@ -61,7 +58,6 @@ class FeatureSource : public afford::lifecycle::LifecycleNode {
 
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::SegmentFeatures>> features_pub_;
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<std_msgs::msg::Bool>> end_pub_;
-  std::shared_ptr<afford::runtime::Timer> timer_;
 
   double rate_ = 1.0;
   int64_t wait_for_subscribers_ = 1;

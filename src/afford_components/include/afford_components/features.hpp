@@ -44,27 +44,22 @@
 #include "afford_dataset/feature_layout.hpp"
 #include "afford_dataset/video.hpp"
 #include "afford_features/online_features.hpp"
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 
 namespace afford_components {
 
-struct FeaturesCounts {
-  std::size_t frames = 0, segments = 0, videos_finished = 0, inactive = 0;
-  std::map<std::string, std::size_t> dropped;   // problem -> messages dropped
-  std::size_t dropped_total() const;
+struct FeaturesCounts : StageCounts {   // dropped: problem -> messages dropped
+  std::size_t frames = 0, segments = 0, videos_finished = 0;
 };
 
-class Features : public afford::lifecycle::LifecycleNode {
+class Features : public PipelineComponent {
  public:
   Features(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& options);
   FeaturesCounts counts() const;
 
  protected:
-  using CallbackReturn = afford::lifecycle::CallbackReturn;
-  using State = afford::lifecycle::State;
   CallbackReturn on_configure(const State&) override;
   CallbackReturn on_activate(const State&) override;
-  CallbackReturn on_deactivate(const State&) override;
   CallbackReturn on_cleanup(const State&) override;
 
  private:
@@ -86,21 +81,16 @@ class Features : public afford::lifecycle::LifecycleNode {
   void on_video_end(const afford_msgs::msg::TemporalSegment& m);
   void pair_frames(const std::string& id, Video& v);
   void compute_ready(const std::string& id, Video& v);
-  void drop(const std::string& problem, const std::string& what);
 
   afford::features::BinStumps stumps_;
   afford::dataset::FeatureLayout layout_;
   std::map<std::string, Eigen::Matrix4d> transforms_;
   int64_t max_video_frames_ = 54000;
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::SegmentFeatures>> pub_;
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::Skeleton>> skeleton_sub_;
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::ObjectTrackArray>> tracks_sub_;
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::TemporalSegment>> segments_sub_, end_sub_;
   mutable std::mutex mutex_;
   std::map<std::string, Video> videos_;
   std::set<std::string> finished_;
   FeaturesCounts counts_;
-  std::size_t logged_drops_ = 0;
 };
 
 }  // namespace afford_components

@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "afford_learning/model_file.hpp"
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 #include "afford_streaming/online_labeler.hpp"
 
 namespace afford_components {
@@ -40,24 +40,19 @@ namespace afford_components {
 // replace this function alone).
 afford::learning::MrfModel load_labeling_model(const std::filesystem::path& model);
 
-struct LabelingCounts {
-  std::size_t segments_labeled = 0, videos_finished = 0, videos_abandoned = 0, inactive = 0;
-  std::map<std::string, std::size_t> dropped;   // streaming::to_string(Problem) -> count
-  std::size_t dropped_total() const;
+struct LabelingCounts : StageCounts {   // dropped: streaming::to_string(Problem) -> count
+  std::size_t segments_labeled = 0, videos_finished = 0, videos_abandoned = 0;
 };
 
-class Labeling : public afford::lifecycle::LifecycleNode {
+class Labeling : public PipelineComponent {
  public:
   Labeling(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& options);
   ~Labeling() override;
   LabelingCounts counts() const;
 
  protected:
-  using CallbackReturn = afford::lifecycle::CallbackReturn;
-  using State = afford::lifecycle::State;
   CallbackReturn on_configure(const State&) override;
   CallbackReturn on_activate(const State&) override;
-  CallbackReturn on_deactivate(const State&) override;
   CallbackReturn on_cleanup(const State&) override;
 
  private:
@@ -65,9 +60,7 @@ class Labeling : public afford::lifecycle::LifecycleNode {
   void drop_idle_videos();
   void forget(const std::string& video_id);
 
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::SegmentFeatures>> sub_;
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::LabelUpdate>> pub_;
-  std::shared_ptr<afford::runtime::Timer> idle_timer_;
 
   mutable std::mutex mutex_;   // the subscription and the idle timer may run on two threads
   double video_timeout_ = 60;

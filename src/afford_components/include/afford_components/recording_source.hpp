@@ -40,12 +40,12 @@
 #include <optional>
 #include <string>
 
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 #include "afford_streaming/recording_player.hpp"
 
 namespace afford_components {
 
-class RecordingSource : public afford::lifecycle::LifecycleNode {
+class RecordingSource : public PipelineComponent {
  public:
   RecordingSource(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& options);
   ~RecordingSource() override;
@@ -57,11 +57,8 @@ class RecordingSource : public afford::lifecycle::LifecycleNode {
   bool finished() const { return finished_; }
 
  protected:
-  using CallbackReturn = afford::lifecycle::CallbackReturn;
-  using State = afford::lifecycle::State;
   CallbackReturn on_configure(const State&) override;
   CallbackReturn on_activate(const State&) override;
-  CallbackReturn on_deactivate(const State&) override;
   CallbackReturn on_cleanup(const State&) override;
 
  private:
@@ -79,7 +76,6 @@ class RecordingSource : public afford::lifecycle::LifecycleNode {
   Pub<afford_msgs::msg::TemporalSegment> video_end_pub_;
   Pub<rosgraph_msgs::msg::Clock> clock_pub_;
   Pub<std_msgs::msg::Bool> end_pub_;
-  std::shared_ptr<afford::runtime::Timer> timer_;
 
   double rate_ = 1.0;
   int64_t wait_for_subscribers_ = 1;

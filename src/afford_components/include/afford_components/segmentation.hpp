@@ -40,29 +40,24 @@
 #include <set>
 #include <string>
 
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 #include "afford_segmentation/online_segmentation.hpp"
 
 namespace afford_components {
 
-struct SegmentationCounts {
+struct SegmentationCounts : StageCounts {   // dropped: problem -> frames dropped
   std::size_t frames = 0, segments = 0, videos_finished = 0, forced_cuts = 0;
-  std::size_t videos_without_end = 0, inactive = 0;
-  std::map<std::string, std::size_t> dropped;   // problem -> frames dropped
-  std::size_t dropped_total() const;
+  std::size_t videos_without_end = 0;
 };
 
-class Segmentation : public afford::lifecycle::LifecycleNode {
+class Segmentation : public PipelineComponent {
  public:
   Segmentation(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& options);
   SegmentationCounts counts() const;
 
  protected:
-  using CallbackReturn = afford::lifecycle::CallbackReturn;
-  using State = afford::lifecycle::State;
   CallbackReturn on_configure(const State&) override;
   CallbackReturn on_activate(const State&) override;
-  CallbackReturn on_deactivate(const State&) override;
   CallbackReturn on_cleanup(const State&) override;
 
  private:
@@ -74,7 +69,6 @@ class Segmentation : public afford::lifecycle::LifecycleNode {
   };
   void on_skeleton(const afford_msgs::msg::Skeleton& m);
   void on_video_end(const afford_msgs::msg::TemporalSegment& m);
-  void drop(const std::string& problem, const std::string& what);
   void publish(const std::string& id, Video& v, const std::vector<afford::segmentation::OnlineSegment>& segments);
   void finish(const std::string& id);
   void finish_forgotten(const std::string& playing);
@@ -82,14 +76,11 @@ class Segmentation : public afford::lifecycle::LifecycleNode {
   afford::segmentation::OnlineOptions options_;
   std::string name_;
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::TemporalSegment>> pub_;
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::Skeleton>> skeleton_sub_;
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::TemporalSegment>> end_sub_;
   mutable std::mutex mutex_;
   std::map<std::string, Video> videos_;
   std::map<std::string, uint32_t> early_ends_;    // video_end before any frame of the video
   std::set<std::string> finished_;
   SegmentationCounts counts_;
-  std::size_t logged_drops_ = 0;
 };
 
 }  // namespace afford_components
