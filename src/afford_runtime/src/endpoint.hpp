@@ -3,8 +3,10 @@
 // QoS events.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <fastdds/dds/core/status/DeadlineMissedStatus.hpp>
 #include <fastdds/dds/core/status/IncompatibleQosStatus.hpp>
@@ -21,6 +23,14 @@
 namespace afford::runtime::detail {
 namespace dds = eprosima::fastdds::dds;
 
+inline std::string dds_name_for(const std::string& fq_topic, const QoS& qos) {
+  // avoid_ros_namespace_conventions: the name is used on DDS as given (no "rt", no leading '/').
+  if (qos.avoid_ros_namespace_conventions) {
+    return fq_topic[0] == '/' ? fq_topic.substr(1) : fq_topic;
+  }
+  return dds_topic_name("rt", fq_topic);
+}
+
 inline QoSEvent incompatible(QoSEvent::Kind k, const dds::IncompatibleQosStatus& s) {
   QoSEvent e{k};
   e.total_count = static_cast<int>(s.total_count);
@@ -35,6 +45,45 @@ inline QoSEvent deadline(QoSEvent::Kind k, uint32_t total, uint32_t change) {
   e.total_count_change = static_cast<int>(change);
   return e;
 }
+
+template <class MatchedStatus>
+QoSEvent matched(const MatchedStatus& s) {
+  QoSEvent e{QoSEvent::Kind::Matched};
+  e.total_count = s.total_count;
+  e.total_count_change = s.total_count_change;
+  e.current_count = s.current_count;
+  return e;
+}
+
+// What a Publisher's and a Subscription's DDS side hold alike: the context, the topic, its DDS
+// name, the options with their QoS-event callback.
+template <class Options>
+struct EndpointCore {
+  std::shared_ptr<Context> ctx;
+  dds::Topic* topic = nullptr;
+  std::string dds_name;
+  Options options;
+
+  EndpointCore(std::shared_ptr<Context> c, const std::string& fq_topic, const QoS& qos, Options o)
+      : ctx(std::move(c)), dds_name(dds_name_for(fq_topic, qos)), options(std::move(o)) {}
+  void emit(const QoSEvent& e) {
+    if (options.on_event) options.on_event(e);
+  }
+  // A match or unmatch: reported, and the executor woken (waiters on the match count).
+  template <class MatchedStatus>
+  void on_matched(const MatchedStatus& s) {
+    emit(matched(s));
+    ctx->wake().notify();
+  }
+  // Undoes create_endpoint (after the graph entry is removed): no more listener calls, the
+  // entity deleted by `remove(entity)`, the topic released.
+  template <class Entity, class Remove>
+  void destroy(Entity* entity, Remove remove) {
+    entity->set_listener(nullptr);
+    remove(entity);
+    ctx->release_topic(topic);
+  }
+};
 
 template <class Qos>
 EndpointInfo local_endpoint(const std::string& topic, const std::string& type,
@@ -52,14 +101,6 @@ EndpointInfo local_endpoint(const std::string& topic, const std::string& type,
   e.durability = q.durability().kind == dds::VOLATILE_DURABILITY_QOS ? Durability::Volatile
                                                                        : Durability::TransientLocal;
   return e;
-}
-
-inline std::string dds_name_for(const std::string& fq_topic, const QoS& qos) {
-  // avoid_ros_namespace_conventions: the name is used on DDS as given (no "rt", no leading '/').
-  if (qos.avoid_ros_namespace_conventions) {
-    return fq_topic[0] == '/' ? fq_topic.substr(1) : fq_topic;
-  }
-  return dds_topic_name("rt", fq_topic);
 }
 
 // What a DataWriter and a DataReader are made the same way from: the topic (acquired), the

@@ -12,16 +12,10 @@ namespace dds = eprosima::fastdds::dds;
 using detail::deadline;
 using detail::incompatible;
 
-struct PublisherBase::Impl : dds::DataWriterListener {
-  std::shared_ptr<Context> ctx;
-  dds::Topic* topic = nullptr;
+struct PublisherBase::Impl : dds::DataWriterListener, detail::EndpointCore<PublisherOptions> {
+  using EndpointCore::EndpointCore;
   dds::DataWriter* writer = nullptr;
-  std::string dds_name;
-  PublisherOptions options;
 
-  void emit(const QoSEvent& e) {
-    if (options.on_event) options.on_event(e);
-  }
   void on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) override {
     emit(deadline(QoSEvent::Kind::OfferedDeadlineMissed, s.total_count, s.total_count_change));
   }
@@ -32,21 +26,13 @@ struct PublisherBase::Impl : dds::DataWriterListener {
     emit(deadline(QoSEvent::Kind::LivelinessLost, s.total_count, s.total_count_change));
   }
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
-    QoSEvent e{QoSEvent::Kind::Matched};
-    e.total_count = s.total_count;
-    e.total_count_change = s.total_count_change;
-    e.current_count = s.current_count;
-    emit(e);
-    ctx->wake().notify();
+    on_matched(s);
   }
 };
 
 PublisherBase::PublisherBase(std::shared_ptr<Context> ctx, const std::string& fq_topic,
                              const TypeInfo& type, const QoS& qos, PublisherOptions options)
-    : impl_(std::make_unique<Impl>()), topic_(fq_topic) {
-  impl_->ctx = std::move(ctx);
-  impl_->options = std::move(options);
-  impl_->dds_name = detail::dds_name_for(fq_topic, qos);
+    : impl_(std::make_unique<Impl>(std::move(ctx), fq_topic, qos, std::move(options))), topic_(fq_topic) {
   auto* pub = impl_->ctx->dds_publisher();
   impl_->writer = detail::create_endpoint(
       *impl_->ctx, impl_->dds_name, type, qos, dds::DATAWRITER_QOS_DEFAULT, "writer",
@@ -59,9 +45,7 @@ PublisherBase::PublisherBase(std::shared_ptr<Context> ctx, const std::string& fq
 
 PublisherBase::~PublisherBase() {
   impl_->ctx->graph().remove_endpoint(detail::gid_string(impl_->writer->guid()));
-  impl_->writer->set_listener(nullptr);
-  impl_->ctx->dds_publisher()->delete_datawriter(impl_->writer);
-  impl_->ctx->release_topic(impl_->topic);
+  impl_->destroy(impl_->writer, [&](dds::DataWriter* w) { impl_->ctx->dds_publisher()->delete_datawriter(w); });
 }
 
 const std::string& PublisherBase::dds_topic_name() const { return impl_->dds_name; }

@@ -36,12 +36,9 @@ thread_local const void* t_listener = nullptr;
 const void*& listener_in_progress() { return t_listener; }
 }  // namespace
 
-struct SubscriptionBase::Impl : dds::DataReaderListener {
-  std::shared_ptr<Context> ctx;
-  dds::Topic* topic = nullptr;
+struct SubscriptionBase::Impl : dds::DataReaderListener, detail::EndpointCore<SubscriptionOptions> {
+  using EndpointCore::EndpointCore;
   dds::DataReader* reader = nullptr;
-  std::string dds_name;
-  SubscriptionOptions options;
   std::mutex reason_mutex;
   std::string last_reason;
   SubscriptionBase* owner = nullptr;
@@ -53,9 +50,6 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
   // a transient-local topic arrive while the reader is still being constructed.
   bool detached = true;
 
-  void emit(const QoSEvent& e) {
-    if (options.on_event) options.on_event(e);
-  }
   bool on_listener_thread_or_notified() {
     return options.on_listener_thread || notified.exchange(false);
   }
@@ -120,12 +114,10 @@ struct SubscriptionBase::Impl : dds::DataReaderListener {
     emit(e);
   }
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
-    QoSEvent e{QoSEvent::Kind::Matched};
-    e.total_count = s.total_count;
-    e.total_count_change = s.total_count_change;
-    e.current_count = s.current_count;
-    emit(e);
-    ctx->wake().notify();
+    on_matched(s);
+  }
+  void destroy_reader() {
+    destroy(reader, [this](dds::DataReader* r) { ctx->dds_subscriber()->delete_datareader(r); });
   }
 };
 
@@ -133,11 +125,10 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> ctx, const std::stri
                                    const TypeInfo& type, const QoS& qos,
                                    SubscriptionOptions options,
                                    std::shared_ptr<CallbackGroup> group)
-    : Waitable(std::move(group)), impl_(std::make_unique<Impl>()), topic_(fq_topic) {
-  impl_->ctx = std::move(ctx);
-  impl_->options = std::move(options);
+    : Waitable(std::move(group)),
+      impl_(std::make_unique<Impl>(std::move(ctx), fq_topic, qos, std::move(options))),
+      topic_(fq_topic) {
   impl_->owner = this;
-  impl_->dds_name = detail::dds_name_for(fq_topic, qos);
   auto* sub = impl_->ctx->dds_subscriber();
   impl_->reader = detail::create_endpoint(
       *impl_->ctx, impl_->dds_name, type, qos, dds::DATAREADER_QOS_DEFAULT, "reader",
@@ -155,16 +146,10 @@ SubscriptionBase::~SubscriptionBase() {
     // reference): Fast DDS cannot remove a listener or delete a reader from that listener, so
     // another thread does it once the listener has returned. `detached` keeps the listener
     // from touching this object meanwhile; the Impl (the listener) lives until then.
-    std::thread([impl = std::shared_ptr<Impl>(std::move(impl_))] {
-      impl->reader->set_listener(nullptr);
-      impl->ctx->dds_subscriber()->delete_datareader(impl->reader);
-      impl->ctx->release_topic(impl->topic);
-    }).detach();
+    std::thread([impl = std::shared_ptr<Impl>(std::move(impl_))] { impl->destroy_reader(); }).detach();
     return;
   }
-  impl_->reader->set_listener(nullptr);
-  impl_->ctx->dds_subscriber()->delete_datareader(impl_->reader);
-  impl_->ctx->release_topic(impl_->topic);
+  impl_->destroy_reader();
 }
 
 // Lock order: Fast DDS calls on_data_available holding the reader's own mutex, and the listener
