@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_streaming VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS afford_dataset afford_mrf afford_inference afford_learning afford_raw afford_features)
+afford_package(DEPENDS afford_dataset afford_mrf afford_inference afford_learning afford_raw afford_features
+  afford_assist)
 
 afford_library(afford_streaming
   SOURCES src/playback_plan.cpp src/segment_check.cpp src/window_potentials.cpp
@@ -9,7 +10,7 @@ afford_library(afford_streaming
           src/recording_player.cpp
   LIBRARIES afford_learning::afford_learning_mrf afford_mrf::afford_mrf
             afford_inference::afford_inference afford_dataset::afford_dataset
-            afford_features::afford_features afford_raw::afford_raw)
+            afford_features::afford_features afford_raw::afford_raw afford_assist::afford_assist)
 
 afford_add_gtest(test_afford_streaming
   SOURCES test/test_playback_plan.cpp test/test_segment_check.cpp test/test_online_labeler.cpp

@@ -12,5 +12,6 @@
   <depend>afford_learning</depend>
   <depend>afford_raw</depend>
   <depend>afford_features</depend>
+  <depend>afford_assist</depend>
   <export><build_type>cmake</build_type></export>
 </package>

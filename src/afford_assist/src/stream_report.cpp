@@ -27,17 +27,13 @@ void score_segments(const std::vector<TruthSegment>& truth, const mrf::Labeling&
   for (size_t k = 0; k < truth.size(); ++k) {
     const auto& t = truth[k];
     if (t.index == 0) continue;  // its features were not seen
+    static const std::vector<int> none;
     const bool labelled = k < labels.sub_activity.size();
-    if (t.sub_activity >= 0) {
-      ++sub_activity.total;
-      if (labelled && labels.sub_activity[k] == t.sub_activity) ++sub_activity.correct;
-    }
-    for (size_t o = 0; o < t.affordances.size(); ++o) {
-      if (t.affordances[o] < 0) continue;
-      ++affordance.total;
-      if (labelled && o < labels.affordance[k].size() && labels.affordance[k][o] == t.affordances[o])
-        ++affordance.correct;
-    }
+    LabelAccuracy a;
+    a.add(t.sub_activity, t.affordances, labelled ? labels.sub_activity[k] : -1,
+          labelled && k < labels.affordance.size() ? labels.affordance[k] : none);
+    sub_activity += a.sub_activity;
+    affordance += a.affordance;
   }
 }
 

@@ -1,17 +1,16 @@
 #include "afford_streaming/stream_accuracy.hpp"
 
+#include "afford_assist/label_accuracy.hpp"
+
 namespace afford::streaming {
 
 void Accuracy::add(const dataset::Segment& truth, int sub_activity, const std::vector<int>& affordances) {
-  if (truth.sub_activity >= 0) {
-    ++sub_activity_total;
-    sub_activity_right += sub_activity == truth.sub_activity;
-  }
-  for (std::size_t o = 0; o < truth.affordances.size(); ++o)
-    if (truth.affordances[o] >= 0) {
-      ++affordance_total;
-      affordance_right += o < affordances.size() && affordances[o] == truth.affordances[o];
-    }
+  assist::LabelAccuracy a;   // the one count, shared with `afford assist report`
+  a.add(truth.sub_activity, truth.affordances, sub_activity, affordances);
+  sub_activity_right += a.sub_activity.correct;
+  sub_activity_total += a.sub_activity.total;
+  affordance_right += a.affordance.correct;
+  affordance_total += a.affordance.total;
 }
 
 void StreamAccuracy::observe(const std::string& video_id, int segment, int sub_activity,

@@ -5,9 +5,7 @@
 // accuracy of the stream:
 //   causal: each segment's first published label (what was known when the segment ended);
 //   final:  the labels after the video's last segment (what offline labeling gives).
-// Accuracy = correct / labelled nodes (segments for sub-activities, object-segments for
-// affordances), a node without a label counting as wrong: the paper's micro precision/recall
-// when every node is predicted. DDS-free: `afford assist report` feeds it its messages.
+// Accuracy as label_accuracy.hpp counts it. DDS-free: `afford assist report` feeds it its messages.
 #pragma once
 
 #include <map>
@@ -15,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "afford_assist/label_accuracy.hpp"
 #include "afford_assist/streamed_labeling.hpp"
 
 namespace afford::assist {
@@ -45,12 +44,6 @@ struct PlanView {
   std::string reason;
   int segments_observed = 0;
   bool is_final = false;
-};
-
-struct Accuracy {
-  long correct = 0, total = 0;
-  double value() const { return total ? static_cast<double>(correct) / total : 0.0; }
-  Accuracy& operator+=(const Accuracy& o) { correct += o.correct; total += o.total; return *this; }
 };
 
 struct VideoReport {

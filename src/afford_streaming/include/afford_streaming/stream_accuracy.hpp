@@ -1,8 +1,8 @@
 // Scoring a stream of label updates against the ground truth: the causal labels (each segment's
 // labels when first published, from the segments before it and itself only) and the final labels
 // (the latest published, after the video's last segment), as micro accuracy of the sub-activity
-// nodes and of the affordance nodes (unlabelled true nodes and nodes without a prediction skipped,
-// as `afford label` and the evaluation count them).
+// nodes and of the affordance nodes, counted by afford_assist/label_accuracy.hpp (unlabelled true
+// nodes skipped, a node without a prediction wrong), as `afford assist report` counts them.
 #pragma once
 
 #include <map>
