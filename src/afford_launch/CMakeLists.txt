@@ -4,7 +4,7 @@ find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS afford_runtime afford_composition composition_interfaces rcl_interfaces yaml-cpp)
 
 afford_library(afford_launch
-  SOURCES src/launch_file.cpp src/launcher.cpp
+  SOURCES src/launch_file.cpp src/launcher.cpp src/run.cpp
   LIBRARIES afford_runtime::afford_runtime afford_composition::afford_composition
     composition_interfaces::composition_interfaces
   PRIVATE_LIBRARIES yaml-cpp)

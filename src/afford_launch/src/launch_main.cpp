@@ -1,27 +1,18 @@
-// afford_launch FILE [--domain N] [name:=value ...]: runs a YAML launch file until Ctrl-C
-// (SIGINT), SIGTERM or the exit of an on_exit: shutdown process, then tears everything down (see
-// launcher.hpp) and exits with that process's status. `afford launch` is the same front end.
-#include <signal.h>
-
+// afford_launch FILE [--domain N] [name:=value ...]: `afford launch` for callers without the CLI
+// (test/launch runs the installed one); both are argument parsing in front of
+// run_launch_file() (run.hpp), which does the work.
 #include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include "afford_launch/launcher.hpp"
-
-namespace {
-afford::launch::Launcher* g_launcher = nullptr;
-extern "C" void on_signal(int) {
-  if (g_launcher) g_launcher->request_stop();  // an atomic store: async-signal-safe
-}
-}  // namespace
+#include "afford_launch/run.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::cout << "usage: afford_launch FILE [--domain N] [name:=value ...]\n"
                  "Starts the containers, components, lifecycle managers and processes of a YAML\n"
-                 "launch file, supervises them, and stops them all on Ctrl-C.\n";
+                 "launch file, supervises them, and stops them all on Ctrl-C (as `afford launch`).\n";
     return argc < 2 ? 2 : 0;
   }
   int domain = -1;
@@ -30,23 +21,10 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--domain") && i + 1 < argc) domain = std::atoi(argv[++i]);
     else words.push_back(argv[i]);
   }
-  int code = 0;
   try {
-    afford::launch::Launcher l(
-        afford::launch::load_launch_file(argv[1], afford::launch::parse_launch_arguments(words)));
-    g_launcher = &l;
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-    l.start(domain);
-    l.supervise();
-    l.stop();
-    code = l.exit_code();
-    g_launcher = nullptr;
-  } catch (const std::exception& e) {
+    return afford::launch::run_launch_file(argv[1], words, domain);
+  } catch (const afford::launch::RunError& e) {
     std::cerr << "afford_launch: " << e.what() << "\n";
-    return 1;
+    return e.exit_code;
   }
-  return code;
 }
