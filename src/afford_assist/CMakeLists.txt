@@ -11,6 +11,6 @@ afford_library(afford_assist
 
 afford_add_gtest(test_afford_assist
   SOURCES test/test_streamed_labeling.cpp test/test_activity_estimate.cpp test/test_stream_report.cpp
-  LIBRARIES afford_assist afford_learning::afford_learning_mrf)
+  LIBRARIES afford_assist afford_learning::afford_learning_mrf afford_test_support::data)
 
 afford_install_package()

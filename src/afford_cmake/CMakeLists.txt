@@ -8,7 +8,6 @@ install(FILES
   cmake/afford_append_include.cmake
   cmake/afford_package_config.cmake.in
   DESTINATION share/afford_cmake/cmake)
-install(DIRECTORY include/ DESTINATION include)
 # colcon.meta gives every package the same options; this one compiles nothing, so mark them used
 # (otherwise CMake warns about them on every build).
 set(_afford_cmake_options_seen "${AFFORD_WARNINGS}${CMAKE_CXX_STANDARD}")

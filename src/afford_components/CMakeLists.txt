@@ -47,7 +47,7 @@ afford_pipeline_component(afford_features_component CLASS afford_components::Fea
 # --- labeling --------------------------------------------------------------------------------
 afford_pipeline_component(afford_labeling_component CLASS afford_components::Labeling
   SOURCES src/labeling.cpp
-  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf)
+  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf afford_test_support::data)
 
 # --- activity --------------------------------------------------------------------------------
 find_package(afford_assist REQUIRED)
@@ -65,11 +65,12 @@ afford_pipeline_component(afford_planner_component CLASS afford_components::Plan
 # --- tests -----------------------------------------------------------------------------------
 # activity (domain 120): loads the component library (dlopen, as a container does).
 afford_add_gtest(test_activity_component SOURCES test/test_activity_component.cpp
-  LIBRARIES afford_activity_component afford_learning::afford_learning_mrf ${CMAKE_DL_LIBS} TIMEOUT 120
+  LIBRARIES afford_activity_component afford_learning::afford_learning_mrf afford_test_support::data ${CMAKE_DL_LIBS}
+    TIMEOUT 120
   DEFINITIONS "AFFORD_ACTIVITY_LIBRARY=\"$<TARGET_FILE:afford_activity_component>\"")
 # streaming (feature source + labeling): DDS domains 110-119.
 afford_add_gtest(test_segment_messages SOURCES test/test_segment_messages.cpp
-  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf)
+  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf afford_test_support::data)
 afford_add_gtest(test_streamed_labeling SOURCES test/test_streamed_labeling.cpp
   LIBRARIES afford_feature_source_component afford_labeling_component afford_components_segment_messages
     afford_learning::afford_learning_mrf TIMEOUT 600)
@@ -77,7 +78,7 @@ afford_add_gtest(test_feature_source SOURCES test/test_feature_source.cpp
   LIBRARIES afford_feature_source_component afford_components_segment_messages TIMEOUT 120)
 afford_add_gtest(test_labeling_faults SOURCES test/test_labeling_faults.cpp
   LIBRARIES afford_labeling_component afford_components_segment_messages
-    afford_learning::afford_learning_mrf TIMEOUT 120)
+    afford_learning::afford_learning_mrf afford_test_support::data TIMEOUT 120)
 # Planner: real DDS on domain 130 (the component loaded with dlopen, as a container does).
 afford_add_gtest(test_planner_component SOURCES test/test_planner_component.cpp
   LIBRARIES afford_composition::afford_composition afford_lifecycle::afford_lifecycle

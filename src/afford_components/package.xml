@@ -23,5 +23,6 @@
   <depend>afford_segmentation</depend>
   <depend>afford_features</depend>
   <test_depend>afford_simulator</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -9,5 +9,6 @@
   <build_depend>libmatio-dev</build_depend>
   <build_depend>zlib</build_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

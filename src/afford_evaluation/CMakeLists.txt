@@ -25,5 +25,5 @@ afford_add_gtest(test_afford_evaluation
   LIBRARIES afford_evaluation_metrics)
 afford_add_gtest(test_afford_evaluation_protocol
   SOURCES test/test_protocol.cpp
-  LIBRARIES afford_evaluation)
+  LIBRARIES afford_evaluation afford_test_support::data)
 afford_install_package()

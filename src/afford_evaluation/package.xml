@@ -11,5 +11,6 @@
   <depend>afford_inference</depend>
   <depend>afford_learning</depend>
   <depend>libopencv-dev</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

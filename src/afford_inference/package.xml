@@ -9,5 +9,6 @@
   <depend>afford_mrf</depend>
   <depend>glpk</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

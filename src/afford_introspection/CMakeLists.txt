@@ -12,18 +12,14 @@ afford_library(afford_introspection
     std_srvs::std_srvs
   PRIVATE_LIBRARIES yaml-cpp)
 
-# The runtime's test helpers (a context on the binary's own domain, unique topics, the watchdog).
-set(_runtime_test_dir "${CMAKE_CURRENT_SOURCE_DIR}/../afford_runtime/test")
-set(_test_libs afford_introspection afford_runtime::afford_runtime std_msgs::std_msgs
+# afford_runtime::testing: the runtime's test helpers (a context on the binary's own domain,
+# unique topics, the watchdog).
+set(_test_libs afford_introspection afford_runtime::testing std_msgs::std_msgs
   std_srvs::std_srvs sensor_msgs::sensor_msgs)
 afford_add_gtest(test_introspection_tools SOURCES test/test_tools.cpp LIBRARIES ${_test_libs} TIMEOUT 60
   DEFINITIONS "AFFORD_INTERFACES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../interfaces\"")
 afford_add_gtest(test_introspection_idl_codec SOURCES test/test_idl_codec.cpp
   LIBRARIES ${_test_libs} yaml-cpp TIMEOUT 60
   DEFINITIONS "AFFORD_INTERFACES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../interfaces\"")
-if(TARGET test_introspection_tools)
-  target_include_directories(test_introspection_tools PRIVATE "${_runtime_test_dir}")
-  target_include_directories(test_introspection_idl_codec PRIVATE "${_runtime_test_dir}")
-endif()
 
 afford_install_package()

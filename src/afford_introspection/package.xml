@@ -13,5 +13,6 @@
   <depend>rcl_interfaces</depend>
   <depend>rmw_dds_common</depend>
   <depend>yaml-cpp</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

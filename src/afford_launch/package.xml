@@ -12,5 +12,6 @@
   <depend>composition_interfaces</depend>
   <depend>rcl_interfaces</depend>
   <depend>yaml-cpp</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

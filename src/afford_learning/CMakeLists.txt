@@ -23,5 +23,5 @@ afford_add_gtest(test_afford_learning
 afford_add_gtest(test_afford_learning_mrf
   SOURCES test/test_model_file.cpp test/test_activity_classifier.cpp test/test_mrf_problem.cpp
           test/test_model_folder.cpp
-  LIBRARIES afford_learning_mrf)
+  LIBRARIES afford_learning_mrf afford_test_support::data)
 afford_install_package()

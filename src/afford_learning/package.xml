@@ -9,5 +9,6 @@
   <depend>afford_dataset</depend>
   <depend>afford_mrf</depend>
   <depend>afford_inference</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -15,11 +15,11 @@ afford_executable(afford_lifecycle_manager SOURCES src/lifecycle_manager_main.cp
 afford_add_gtest(test_lifecycle_state_machine SOURCES test/test_state_machine.cpp
   LIBRARIES afford_lifecycle TIMEOUT 30)
 afford_add_gtest(test_lifecycle_node SOURCES test/test_lifecycle_node.cpp
-  LIBRARIES afford_lifecycle std_msgs::std_msgs TIMEOUT 60)
+  LIBRARIES afford_lifecycle afford_runtime::testing std_msgs::std_msgs TIMEOUT 60)
 afford_executable(afford_lifecycle_test_node NO_INSTALL SOURCES test/managed_node_main.cpp
   LIBRARIES afford_lifecycle)
 afford_add_gtest(test_lifecycle_manager SOURCES test/test_lifecycle_manager.cpp
-  LIBRARIES afford_lifecycle TIMEOUT 90
+  LIBRARIES afford_lifecycle afford_runtime::testing TIMEOUT 90
   DEFINITIONS AFFORD_MANAGED_NODE_BIN="$<TARGET_FILE:afford_lifecycle_test_node>")
 
 afford_install_package()

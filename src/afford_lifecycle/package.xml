@@ -12,5 +12,6 @@
   <depend>std_srvs</depend>
   <depend>std_msgs</depend>
   <depend>bond</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -8,5 +8,6 @@
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>afford_dataset</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

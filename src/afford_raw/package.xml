@@ -8,5 +8,6 @@
   <buildtool_depend>afford_cmake</buildtool_depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -21,9 +21,21 @@ afford_library(afford_runtime_bench SOURCES bench/runtime_bench.cpp
 afford_executable(afford_runtime_bench_main SOURCES bench/bench_main.cpp LIBRARIES afford_runtime_bench
   NO_INSTALL)
 
+# afford_runtime::testing: the DDS test helpers of every package's tests (header-only,
+# testing/include/afford_runtime/{testing,test_watchdog}.hpp; its users also get
+# afford_test_support::core through afford_add_gtest).
+add_library(afford_runtime_testing INTERFACE)
+add_library(afford_runtime::testing ALIAS afford_runtime_testing)
+set_target_properties(afford_runtime_testing PROPERTIES EXPORT_NAME testing)
+target_include_directories(afford_runtime_testing INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/testing/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(afford_runtime_testing INTERFACE afford_runtime std_msgs::std_msgs)
+install(TARGETS afford_runtime_testing EXPORT ${PROJECT_NAME}Targets)
+install(DIRECTORY testing/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
 # Each test binary uses its own ROS_DOMAIN_ID (set in its main) and per-test topic names, so
 # tests running in parallel never see each other's samples.
-set(_test_libs afford_runtime std_msgs::std_msgs std_srvs::std_srvs sensor_msgs::sensor_msgs)
+set(_test_libs afford_runtime_testing std_msgs::std_msgs std_srvs::std_srvs sensor_msgs::sensor_msgs)
 afford_add_gtest(test_runtime_names SOURCES test/test_names.cpp LIBRARIES ${_test_libs} TIMEOUT 30)
 afford_add_gtest(test_runtime_parameters SOURCES test/test_parameters.cpp LIBRARIES ${_test_libs} TIMEOUT 60)
 afford_add_gtest(test_runtime_pubsub SOURCES test/test_pubsub.cpp LIBRARIES ${_test_libs} TIMEOUT 60)

@@ -13,5 +13,6 @@
   <depend>afford_raw</depend>
   <depend>afford_features</depend>
   <depend>afford_assist</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -8,5 +8,6 @@
   <buildtool_depend>afford_cmake</buildtool_depend>
   <test_depend>afford_tools</test_depend>
   <test_depend>afford_dataset</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

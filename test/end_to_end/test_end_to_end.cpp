@@ -3,7 +3,7 @@
 // `afford` command line as a user runs it.
 #include <gtest/gtest.h>
 
-#include <afford_testing/run_command.hpp>
+#include <afford_test_support/run_command.hpp>
 
 #include <array>
 #include <cstdio>

@@ -21,6 +21,6 @@ afford_add_gtest(test_assist_faults SOURCES test/test_assist_faults.cpp
   LIBRARIES ${_libs} afford_components::afford_components_segment_messages TIMEOUT 300 DEFINITIONS ${_defs})
 # Domain 123.
 afford_add_gtest(test_activity_faults SOURCES test/test_activity_faults.cpp LIBRARIES ${_libs}
-  TIMEOUT 180 DEFINITIONS ${_defs})
+  afford_test_support::data TIMEOUT 180 DEFINITIONS ${_defs})
 
 afford_install_package()

@@ -18,5 +18,6 @@
   <depend>afford_components</depend>
   <depend>afford_streaming</depend>
   <depend>afford_tools</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

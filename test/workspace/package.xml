@@ -6,5 +6,6 @@
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

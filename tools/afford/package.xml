@@ -23,5 +23,6 @@
   <depend>std_msgs</depend>
   <depend>afford_assist</depend>
   <depend>afford_planning</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -17,7 +17,6 @@ include(CMakePackageConfigHelpers)
 include(GoogleTest)
 
 set(_AFFORD_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
-get_filename_component(_AFFORD_CMAKE_INCLUDE_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../include" ABSOLUTE)
 
 macro(afford_package)
   cmake_parse_arguments(_AP "" "" "DEPENDS" ${ARGN})
@@ -42,6 +41,11 @@ macro(afford_package)
   if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
     enable_testing()
     find_package(GTest REQUIRED)
+    # Every test links afford_test_support::core (afford_add_gtest); the package itself is the
+    # one that defines it.
+    if(NOT PROJECT_NAME STREQUAL "afford_test_support")
+      find_package(afford_test_support QUIET)
+    endif()
   endif()
 endmacro()
 
@@ -82,8 +86,9 @@ function(afford_executable name)
 endfunction()
 
 # A GoogleTest binary whose tests ctest discovers one by one, so colcon's summary names them.
-# Tests find the real data through afford_testing/cad120.hpp ($AFFORD_CAD120_DIR at run time, else
-# ../shared/cad120 beside the workspace, compiled in here). DEFINITIONS are added as compile
+# Each links afford_test_support::core (temporary folders, run_command, wait_until, the CAD-120
+# skip helper). Tests find the real data through afford_test_support/cad120.hpp
+# ($AFFORD_CAD120_DIR at run time, else ../shared/cad120 beside the workspace, compiled in here). DEFINITIONS are added as compile
 # definitions (e.g. the path of a binary under test: AFFORD_BIN="$<TARGET_FILE:afford>").
 function(afford_add_gtest name)
   cmake_parse_arguments(_AT "" "TIMEOUT" "SOURCES;LIBRARIES;DEFINITIONS" ${ARGN})
@@ -95,7 +100,11 @@ function(afford_add_gtest name)
   endif()
   add_executable(${name} ${_AT_SOURCES})
   target_link_libraries(${name} PRIVATE ${_AT_LIBRARIES} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_include_directories(${name} PRIVATE "${_AFFORD_CMAKE_INCLUDE_DIR}")
+  # A package whose tests include its headers lists <test_depend>afford_test_support</test_depend>
+  # (so colcon builds it first); one that does not need not.
+  if(TARGET afford_test_support::core)
+    target_link_libraries(${name} PRIVATE afford_test_support::core)
+  endif()
   # colcon's build dirs sit at <ws>/build/<pkg>; the data sits beside the workspace.
   get_filename_component(_data "${CMAKE_BINARY_DIR}/../../../shared/cad120" ABSOLUTE)
   target_compile_definitions(${name} PRIVATE AFFORD_DEFAULT_CAD120_DIR="${_data}" ${_AT_DEFINITIONS})

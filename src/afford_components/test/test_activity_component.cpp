@@ -20,7 +20,7 @@
 #include "afford_composition/component.hpp"
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/model_training.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_runtime/executor.hpp"

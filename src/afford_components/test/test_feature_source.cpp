@@ -16,7 +16,7 @@
 #include "afford_dataset/label_files.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_runtime/executor.hpp"
-#include "afford_testing/cad120.hpp"
+#include "afford_test_support/cad120.hpp"
 
 using namespace afford;
 using namespace std::chrono_literals;

@@ -14,7 +14,9 @@
 #include "afford_components/labeling.hpp"
 #include "afford_components/segment_messages.hpp"
 #include "afford_learning/model_training.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/random_model.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
+#include "afford_test_support/temp_dir.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_runtime/executor.hpp"
 #include "streamed_labeling_harness.hpp"
@@ -27,39 +29,11 @@ namespace {
 
 constexpr int kDomain = 112;
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("afford_labeling_faults_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
+using afford::testing::TempDir;
 
-dataset::Dataset synthetic() {
-  auto d = learning::synthetic::make_dataset(12, 17);
-  for (auto& v : d.videos) {
-    const auto n = static_cast<std::size_t>(v.num_objects);
-    for (auto& s : v.segments) {
-      s.object_node.resize(n);
-      s.object_sub_activity.resize(n);
-      s.affordances.resize(n);
-      s.object_object.resize(n);
-      for (auto& row : s.object_object) row.resize(n);
-    }
-    for (auto& t : v.temporal) t.object.resize(n);
-  }
-  return d;
-}
+dataset::Dataset synthetic() { return learning::synthetic::make_trimmed_dataset(12, 17); }
 
-learning::MrfModel random_model(const dataset::FeatureLayout& layout) {
-  learning::MrfModel m;
-  m.layout = layout;
-  m.options = mrf::ModelOptions::full();
-  m.segmentation = "synthetic";
-  std::mt19937 rng(3);
-  std::normal_distribution<double> g;
-  m.w.resize(mrf::FeatureMap(layout, m.options).dimension());
-  for (auto& x : m.w) x = g(rng);
-  return m;
-}
+learning::MrfModel random_model(const dataset::FeatureLayout& layout) { return test_support::random_model(layout, 3); }
 
 afford_msgs::msg::SegmentFeatures message(const dataset::Dataset& d, const dataset::Video& v, std::size_t s) {
   streaming::PlannedSegment p;

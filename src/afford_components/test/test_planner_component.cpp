@@ -20,6 +20,7 @@
 #include "afford_dataset/labels.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_runtime/executor.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace std::chrono_literals;
 using namespace afford;
@@ -38,14 +39,7 @@ std::shared_ptr<runtime::Context> make_context() {
   return runtime::Context::create(std::move(o));
 }
 
-bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t = 10000ms) {
-  const auto until = std::chrono::steady_clock::now() + t;
-  while (!p()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
+using afford::testing::wait_until;
 
 struct Obj {
   std::uint32_t track;

@@ -3,7 +3,7 @@
 #include <afford_msgs/msg/Labels.h>
 
 #include "afford_components/segment_messages.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
 
 using namespace afford;
 using afford_components::from_message;
@@ -11,19 +11,7 @@ using afford_components::to_message;
 
 namespace {
 dataset::Dataset dataset_of_readers_sizes(int videos, unsigned seed) {
-  auto d = learning::synthetic::make_dataset(videos, seed);
-  for (auto& v : d.videos) {   // the generator pads to max_objects; readers give num_objects
-    const auto n = static_cast<std::size_t>(v.num_objects);
-    for (auto& s : v.segments) {
-      s.object_node.resize(n);
-      s.object_sub_activity.resize(n);
-      s.affordances.resize(n);
-      s.object_object.resize(n);
-      for (auto& row : s.object_object) row.resize(n);
-    }
-    for (auto& t : v.temporal) t.object.resize(n);
-  }
-  return d;
+  return learning::synthetic::make_trimmed_dataset(videos, seed);
 }
 
 streaming::PlannedSegment planned(const dataset::Video& v, std::size_t s) {

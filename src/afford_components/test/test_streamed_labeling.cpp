@@ -19,7 +19,7 @@
 #include "afford_dataset/mat_file.hpp"
 #include "afford_learning/model_training.hpp"
 #include "afford_streaming/stream_accuracy.hpp"
-#include "afford_testing/cad120.hpp"
+#include "afford_test_support/cad120.hpp"
 #include "streamed_labeling_harness.hpp"
 
 using namespace afford;

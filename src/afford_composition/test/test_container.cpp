@@ -18,6 +18,7 @@
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "afford_lifecycle/state_machine.hpp"
 #include "afford_runtime/ros_types.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace std::chrono_literals;
 using namespace afford;
@@ -31,14 +32,7 @@ std::shared_ptr<runtime::Context> make_context(int domain = kDomain) {
   o.domain_id = domain;
   return runtime::Context::create(std::move(o));
 }
-bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t = 5000ms) {
-  const auto until = std::chrono::steady_clock::now() + t;
-  while (!p()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
+using afford::testing::wait_until;
 
 struct Container {
   std::shared_ptr<runtime::Context> ctx;

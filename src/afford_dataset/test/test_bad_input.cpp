@@ -11,12 +11,12 @@
 #include <matio.h>
 #include <zlib.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_dataset/text_format.hpp"
-#include "temp_dir.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 namespace ad = afford::dataset;
 namespace fs = std::filesystem;
@@ -131,7 +131,7 @@ std::string id_of_cell(const fs::path& mat, int i) {
 
 TEST(BadMat, TruncatedFile) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   const std::string bytes = slurp(mat);
   for (const std::size_t keep : {std::size_t{0}, std::size_t{100}, std::size_t{200}, bytes.size() / 2, bytes.size() - 1}) {
     SCOPED_TRACE(keep);
@@ -144,7 +144,7 @@ TEST(BadMat, TruncatedFile) {
 
 TEST(BadMat, CorruptCompressedData) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   const std::string bytes = slurp(mat);
   // Bytes inside X (the first half of the file), inside Xt, and near the end (small variables).
   for (const double where : {0.25, 0.6, 0.995}) {
@@ -166,7 +166,7 @@ TEST(BadMat, CorruptCompressedData) {
 
 TEST(BadMat, MissingVariable) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   for (const std::string name : {"Yhigh", "Xt"}) {
     const fs::path bad = dir / ("no_" + name + ".mat");
     rewrite(mat, bad, {name}, [](matvar_t*) { return false; });
@@ -177,7 +177,7 @@ TEST(BadMat, MissingVariable) {
 
 TEST(BadMat, WrongDimensions) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   // FEATURE_LENGTH that no CAD-120 layout has.
   rewrite(mat, dir / "fl.mat", {"FEATURE_LENGTH"}, [](matvar_t* v) {
     if (std::string(v->name) == "FEATURE_LENGTH") *static_cast<double*>(v->data) = 7531;
@@ -205,7 +205,7 @@ TEST(BadMat, WrongDimensions) {
 
 TEST(BadMat, UnknownOrInconsistentLabels) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   // Sub-activity 11 (there are 10).
   rewrite(mat, dir / "y.mat", {"Y", "Yt"}, [](matvar_t* v) {
     if (std::string(v->name) == "Y") cell_data(v, 1)[0] = 11;
@@ -250,7 +250,7 @@ TEST(BadMat, UnknownOrInconsistentLabels) {
 // Xt's segment part must equal X: flip one bit of X in video 1's second segment.
 TEST(BadMat, XtDisagreesWithX) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   rewrite(mat, dir / "x.mat", {"X"}, [](matvar_t* v) {
     if (std::string(v->name) == "X") {
       double* x = cell_data(v, 0);
@@ -268,15 +268,15 @@ TEST(BadText, SegmentFiles) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
   ad::Dataset ds = ad::read_mat(mat);
   ds.videos = {*ds.find("0126141638")};
-  ad::testing::TempDir dir;
-  ad::write_text_format(ds, dir.path());
+  afford::testing::TempDir dir;
+  ad::write_text_format(ds, dir.path);
   const fs::path seg = dir / "data/0126141638_2.txt";
   const std::string good = slurp(seg);
   const std::string body = good.substr(good.find('\n'));
   const auto expect_error = [&](const std::string& content, const std::string& fragment) {
     spit(seg, content);
     try {
-      ad::read_text_format(dir.path());
+      ad::read_text_format(dir.path);
       ADD_FAILURE() << "no error for: " << fragment;
     } catch (const ad::Error& e) {
       EXPECT_EQ(e.file(), seg.string()) << e.what();
@@ -300,7 +300,7 @@ TEST(BadText, SegmentFiles) {
   // A video file naming a file that does not exist.
   fs::remove(dir / "data/0126141638_1_2.txt");
   try {
-    ad::read_text_format(dir.path());
+    ad::read_text_format(dir.path);
     ADD_FAILURE() << "no error";
   } catch (const ad::Error& e) {
     EXPECT_EQ(e.video(), "0126141638");
@@ -314,7 +314,7 @@ TEST(MatLayouts, UncompressedVariables) {
   AFFORD_REQUIRE_CAD120(mat, kMat);
   ad::Dataset ds = ad::read_mat(mat);
   ds.videos.resize(4);  // a small file keeps the uncompressed copy quick
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   ad::write_mat(ds, dir / "small.mat");
   rewrite(dir / "small.mat", dir / "plain.mat", {"X", "Xt", "Y", "A", "vid_id", "Yhigh"},
           [](matvar_t*) { return true; }, MAT_COMPRESSION_NONE);

@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/label_files.hpp"
 #include "afford_dataset/labels.hpp"
 #include "afford_dataset/mat_file.hpp"
-#include "temp_dir.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 namespace ad = afford::dataset;
 namespace fs = std::filesystem;
@@ -101,7 +101,7 @@ TEST(LabelFiles, AgreeWithGroundTruthFeatures) {
 // fails naming file, video and line.
 TEST(LabelFiles, QuirksOnDamagedCopies) {
   AFFORD_REQUIRE_CAD120(folder, "annotations/Subject1_annotations/having_meal");
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   fs::copy(folder / "activityLabel.txt", dir / "activityLabel.txt");
   std::string lab = slurp(folder / "labeling.txt");
   const ad::LabelSet clean = [&] { ad::LabelSet s; ad::read_label_folder(folder, s); return s; }();
@@ -114,7 +114,7 @@ TEST(LabelFiles, QuirksOnDamagedCopies) {
   first = first.substr(0, last_comma) + ",eatable";
   std::ofstream(dir / "labeling.txt") << first << "\n" << lab.substr(first_nl + 1) << "END\n";
   ad::LabelSet set;
-  ad::read_label_folder(dir.path(), set);
+  ad::read_label_folder(dir.path, set);
   EXPECT_EQ(set.num_segments(), clean.num_segments());
   EXPECT_EQ(set.eatable_count, 1);
   EXPECT_TRUE(notes_mention(set.notes, "eatable"));
@@ -125,7 +125,7 @@ TEST(LabelFiles, QuirksOnDamagedCopies) {
   std::ofstream(dir / "labeling.txt") << first.substr(0, first.rfind(',')) << ",edible\n";
   try {
     ad::LabelSet bad;
-    ad::read_label_folder(dir.path(), bad);
+    ad::read_label_folder(dir.path, bad);
     FAIL() << "no error";
   } catch (const ad::Error& e) {
     EXPECT_EQ(e.file(), (dir / "labeling.txt").string());
@@ -135,10 +135,10 @@ TEST(LabelFiles, QuirksOnDamagedCopies) {
   }
   // An unknown sub-activity and an unknown activity.
   std::ofstream(dir / "labeling.txt") << video << ",1,10,dancing,stationary\n";
-  EXPECT_THROW({ ad::LabelSet s; ad::read_label_folder(dir.path(), s); }, ad::Error);
+  EXPECT_THROW({ ad::LabelSet s; ad::read_label_folder(dir.path, s); }, ad::Error);
   std::ofstream(dir / "labeling.txt") << lab;
   std::ofstream(dir / "activityLabel.txt") << video << ",juggling,subject1,1:cup,\n";
-  EXPECT_THROW({ ad::LabelSet s; ad::read_label_folder(dir.path(), s); }, ad::Error);
+  EXPECT_THROW({ ad::LabelSet s; ad::read_label_folder(dir.path, s); }, ad::Error);
 }
 
 TEST(Folds, ProtocolOfTheAuthors) {
@@ -173,21 +173,21 @@ TEST(Folds, ProtocolOfTheAuthors) {
 
 TEST(Folds, BadListsFail) {
   AFFORD_REQUIRE_CAD120(folds_dir, "folds");
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   for (const auto& e : fs::directory_iterator(folds_dir)) fs::copy(e.path(), dir / e.path().filename().string());
   // A video in two folds.
   const std::string id = slurp(dir / "fold1.txt").substr(0, slurp(dir / "fold1.txt").find('\n'));
   std::ofstream(dir / "cvfold2.txt", std::ios::app) << id << "\n";
-  EXPECT_THROW(ad::read_folds(dir.path()), ad::Error);
+  EXPECT_THROW(ad::read_folds(dir.path), ad::Error);
   // A missing list.
   fs::remove(dir / "cvfold2.txt");
   try {
-    ad::read_folds(dir.path());
+    ad::read_folds(dir.path);
     FAIL() << "no error";
   } catch (const ad::Error& e) {
     EXPECT_NE(e.file().find("cvfold2.txt"), std::string::npos) << e.what();
   }
   // A line that names no video file.
   std::ofstream(dir / "cvfold2.txt") << "not-a-video\n";
-  EXPECT_THROW(ad::read_folds(dir.path()), ad::Error);
+  EXPECT_THROW(ad::read_folds(dir.path), ad::Error);
 }

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <matio.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 #include "afford_dataset/labels.hpp"
 

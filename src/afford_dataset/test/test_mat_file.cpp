@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/labels.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_dataset/summary.hpp"
-#include "temp_dir.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 namespace ad = afford::dataset;
 namespace fs = std::filesystem;
@@ -185,9 +185,9 @@ TEST(MatFile, KnownVideo) {
 TEST(MatFile, WriteReadRoundTripIsExact) {
   AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
   const auto& ds = groundtruth();
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   ad::write_mat(ds, dir / "CAD120.mat");
-  const ad::Dataset back = ad::read_features(dir.path());
+  const ad::Dataset back = ad::read_features(dir.path);
   EXPECT_EQ(back.layout, ds.layout);
   ASSERT_EQ(back.videos.size(), ds.videos.size());
   for (std::size_t i = 0; i < ds.videos.size(); ++i)
@@ -198,7 +198,7 @@ TEST(MatFile, WriteReadRoundTripIsExact) {
 TEST(MatFile, RoundTripOfAnAutomaticSegmentation) {
   AFFORD_REQUIRE_CAD120(mat, "features/uniform_20_0/CAD120.mat");
   const ad::Dataset ds = ad::read_mat(mat);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   ad::write_mat(ds, dir / "out.mat");
   EXPECT_TRUE(ad::read_mat(dir / "out.mat").videos == ds.videos);
 }
@@ -222,7 +222,7 @@ TEST(MatFile, RoundTripOfUnlabelledNodes) {
   }
   v.temporal = {ad::TemporalLink{{{0, 39}, {}}, {159}}};
   ds.videos.push_back(v);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   ad::write_mat(ds, dir / "x.mat");
   const ad::Dataset back = ad::read_mat(dir / "x.mat");
   ASSERT_EQ(back.videos.size(), 1u);
@@ -236,7 +236,7 @@ TEST(MatFile, WriteRejectsWhatTheFormatCannotHold) {
   v.num_objects = 6;  // 5 slots
   v.segments.resize(1);
   ds.videos.push_back(v);
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   try {
     ad::write_mat(ds, dir / "x.mat");
     FAIL() << "no error";
@@ -287,7 +287,7 @@ TEST(MatFile, RoundTripOfThePapersSkeletonBlock) {
   seg.affordances = {1};
   v.segments = {seg};
   ds.videos = {v};
-  ad::testing::TempDir dir;
+  afford::testing::TempDir dir;
   ad::write_mat(ds, dir / "p.mat");
   const ad::Dataset back = ad::read_mat(dir / "p.mat");
   EXPECT_EQ(back.layout.sub_activity_node, 1030);

@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_dataset/text_format.hpp"
-#include "temp_dir.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 namespace ad = afford::dataset;
 namespace fs = std::filesystem;
@@ -40,9 +40,9 @@ void spit(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 TEST(TextFormat, MatAndTextGiveTheSameDataset) {
   AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
   const ad::Dataset ds = ad::read_mat(mat);
-  ad::testing::TempDir dir;
-  ad::write_text_format(ds, dir.path());
-  const ad::Dataset back = ad::read_text_format(dir.path());
+  afford::testing::TempDir dir;
+  ad::write_text_format(ds, dir.path);
+  const ad::Dataset back = ad::read_text_format(dir.path);
   ASSERT_EQ(back.videos.size(), ds.videos.size());
   for (std::size_t i = 0; i < ds.videos.size(); ++i)
     EXPECT_TRUE(back.videos[i] == features_only(ds.videos[i])) << ds.videos[i].id;
@@ -60,8 +60,8 @@ TEST(TextFormat, WrittenFilesFollowSpec) {
   ad::Dataset ds = ad::read_mat(mat);
   const ad::Video v = *ds.find("0126141638");
   ds.videos = {v};
-  ad::testing::TempDir dir;
-  ad::write_text_format(ds, dir.path());
+  afford::testing::TempDir dir;
+  ad::write_text_format(ds, dir.path);
   std::istringstream seg(slurp(dir / "data/0126141638_2.txt"));
   std::string line;
   std::getline(seg, line);
@@ -99,8 +99,8 @@ TEST(TextFormat, ReadsOriginalToolQuirks) {
   ad::Dataset ds = ad::read_mat(mat);
   const ad::Video v = features_only(*ds.find("0126141638"));
   ds.videos = {v};
-  ad::testing::TempDir dir;
-  ad::write_text_format(ds, dir.path());
+  afford::testing::TempDir dir;
+  ad::write_text_format(ds, dir.path);
   // Reverse the 3 object node lines and drop every ":0" token of segment 1.
   const fs::path f = dir / "data/0126141638_1.txt";
   std::istringstream in(slurp(f));
@@ -148,9 +148,9 @@ TEST(TextFormat, PapersSkeletonBlock) {
   v.segments = {seg, seg};
   v.temporal = {ad::TemporalLink{{{39}, {}}, {0, 159}}};
   ds.videos = {v};
-  ad::testing::TempDir dir;
-  ad::write_text_format(ds, dir.path());
-  const ad::Dataset back = ad::read_text_format(dir.path());
+  afford::testing::TempDir dir;
+  ad::write_text_format(ds, dir.path);
+  const ad::Dataset back = ad::read_text_format(dir.path);
   EXPECT_EQ(back.layout.sub_activity_node, 1030);
   ASSERT_EQ(back.videos.size(), 1u);
   EXPECT_TRUE(back.videos[0] == v);

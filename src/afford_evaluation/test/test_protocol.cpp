@@ -7,14 +7,14 @@
 #include <map>
 #include <set>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/protocol.hpp"
 #include "afford_learning/cross_subject.hpp"
 #include "afford_learning/model_training.hpp"
 #include "afford_learning/node_classifier.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
 
 using namespace afford;
 using namespace afford::evaluation;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "afford_evaluation/results.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 using namespace afford::evaluation;
 namespace fs = std::filesystem;
@@ -44,11 +45,7 @@ RowResult two_fold_row() {
   return r;
 }
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("afford_eval_test_" + std::to_string(std::random_device{}()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
+using afford::testing::TempDir;
 
 }  // namespace
 

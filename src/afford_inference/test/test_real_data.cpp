@@ -6,7 +6,7 @@
 // `afford bench inference` runs glpk uncapped.
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 #include <cmath>
 #include <random>
 

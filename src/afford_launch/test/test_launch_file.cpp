@@ -7,18 +7,18 @@
 #include <fstream>
 
 #include "afford_launch/launch_file.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using afford::launch::load_launch_file;
 
 namespace {
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("afford_launch_test_" + std::to_string(getpid()));
+// A launch tree (bringup/, config/) in a temporary folder.
+struct TempDir : afford::testing::TempDir {
+  const fs::path& dir = path;
   TempDir() { fs::create_directories(dir / "bringup"); fs::create_directories(dir / "config"); }
-  ~TempDir() { fs::remove_all(dir); }
-  std::string write(const std::string& rel, const std::string& text) {
-    std::ofstream(dir / rel) << text;
-    return (dir / rel).string();
+  std::string write(const std::string& rel, const std::string& text) const {
+    return afford::testing::TempDir::write(rel, text).string();
   }
 };
 std::string error_of(const std::string& path) {

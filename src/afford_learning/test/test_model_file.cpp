@@ -11,7 +11,8 @@
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/mrf_problem.hpp"
 #include "afford_mrf/feature_map.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 using namespace afford;
 using namespace afford::learning;
@@ -19,15 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("afford_model_test_" + std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using afford::testing::TempDir;
 
 MrfModel trained_model(const dataset::Dataset& data) {
   MrfModel m;

@@ -10,8 +10,9 @@
 #include <sstream>
 
 #include "afford_learning/model_folder.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 using namespace afford;
 using namespace afford::learning;
@@ -19,11 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("afford_folder_test_" + std::to_string(std::random_device{}()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
+using afford::testing::TempDir;
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -8,7 +8,7 @@
 #include "afford_inference/engine.hpp"
 #include "afford_learning/mrf_problem.hpp"
 #include "afford_mrf/loss.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
 
 using namespace afford;
 using namespace afford::learning;

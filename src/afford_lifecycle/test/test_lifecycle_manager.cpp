@@ -15,10 +15,10 @@
 #include "afford_lifecycle/lifecycle_manager.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_lifecycle/lifecycle_types.hpp"
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
 
 using namespace afford::lifecycle;
-using namespace afford::lifecycle::testing;
+using namespace afford::runtime::testing;
 using Manager = LifecycleManager;
 
 namespace {

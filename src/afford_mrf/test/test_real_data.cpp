@@ -2,7 +2,7 @@
 // from the videos' sparse features independently of FeatureMap, and .mat vs text format.
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 #include <filesystem>
 #include <random>
 

@@ -8,7 +8,7 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_planning/plan_evaluation.hpp"
-#include "afford_testing/cad120.hpp"
+#include "afford_test_support/cad120.hpp"
 
 using namespace afford;
 using namespace afford::planning;

@@ -1,13 +1,15 @@
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 #include <algorithm>
 #include <map>
 #include <set>
 
 #include "afford_raw/label_files.hpp"
 #include "afford_raw/parse_error.hpp"
-#include "temp_dir.hpp"
+#include "afford_test_support/temp_dir.hpp"
+
+using afford::testing::TempDir;
 
 using namespace afford::raw;
 namespace fs = std::filesystem;

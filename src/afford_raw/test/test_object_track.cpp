@@ -3,7 +3,9 @@
 #include "afford_raw/global_transform.hpp"
 #include "afford_raw/object_track.hpp"
 #include "afford_raw/parse_error.hpp"
-#include "temp_dir.hpp"
+#include "afford_test_support/temp_dir.hpp"
+
+using afford::testing::TempDir;
 
 using namespace afford::raw;
 

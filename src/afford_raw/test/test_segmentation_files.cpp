@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 #include <map>
 
 #include "afford_raw/parse_error.hpp"
 #include "afford_raw/segmentation_files.hpp"
-#include "temp_dir.hpp"
+#include "afford_test_support/temp_dir.hpp"
+
+using afford::testing::TempDir;
 
 using namespace afford::raw;
 

@@ -2,7 +2,8 @@
 // SIGINT.
 #include <csignal>
 
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

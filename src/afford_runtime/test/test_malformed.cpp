@@ -12,7 +12,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <sensor_msgs/msg/Image.h>
 
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

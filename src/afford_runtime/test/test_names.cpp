@@ -1,5 +1,6 @@
 // Name expansion and remapping (rcl's rules), and --ros-args parsing, alone and on real nodes.
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

@@ -6,7 +6,8 @@
 #include <fstream>
 
 #include "afford_runtime/ros_types.hpp"
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

@@ -20,7 +20,8 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include "../src/participant_qos.hpp"
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 namespace fdds = eprosima::fastdds::dds;

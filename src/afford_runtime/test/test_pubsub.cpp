@@ -5,7 +5,8 @@
 
 #include <sensor_msgs/msg/Image.h>
 
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

@@ -11,7 +11,8 @@
 #include <sensor_msgs/msg/CameraInfoPubSubTypes.h>
 #include <std_srvs/srv/Trigger.h>
 
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 // The old registration lines, as components written before the generated registration have them.
 AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)

@@ -1,6 +1,9 @@
 // Service round trips between participants, client timeouts when the server is gone, async
 // calls, and replies that reach only the client that asked.
-#include "test_support.hpp"
+#include <std_srvs/srv/Trigger.h>
+
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

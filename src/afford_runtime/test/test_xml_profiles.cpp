@@ -2,7 +2,8 @@
 // profile the runtime picks up, and nodes on it still talk; a named data_writer profile is used.
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

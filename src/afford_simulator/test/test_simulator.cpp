@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 #include <algorithm>
 #include <random>
 #include <map>

@@ -6,44 +6,16 @@
 #include <random>
 #include <vector>
 
-#include "afford_learning/model_file.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
-#include "afford_mrf/feature_map.hpp"
 #include "afford_streaming/online_labeler.hpp"
+#include "afford_test_support/random_model.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
 
 namespace afford::streaming::test {
 
-inline learning::MrfModel random_model(const dataset::FeatureLayout& layout, unsigned seed,
-                                       mrf::ModelOptions options = mrf::ModelOptions::full()) {
-  learning::MrfModel m;
-  m.layout = layout;
-  m.options = options;
-  m.segmentation = "synthetic";
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0.0, 1.0);
-  m.w.resize(mrf::FeatureMap(layout, options).dimension());
-  for (auto& x : m.w) x = g(rng);
-  return m;
-}
-
-// The synthetic generator pads every block list to max_objects; a reader gives num_objects.
-inline dataset::Video trimmed(dataset::Video v) {
-  const auto n = static_cast<std::size_t>(v.num_objects);
-  for (auto& s : v.segments) {
-    s.object_node.resize(n);
-    s.object_sub_activity.resize(n);
-    s.affordances.resize(n);
-    s.object_object.resize(n);
-    for (auto& row : s.object_object) row.resize(n);
-  }
-  for (auto& t : v.temporal) t.object.resize(n);
-  return v;
-}
+using test_support::random_model;   // afford_test_support/random_model.hpp
 
 inline dataset::Dataset synthetic_dataset(int videos, unsigned seed) {
-  auto d = learning::synthetic::make_dataset(videos, seed);
-  for (auto& v : d.videos) v = trimmed(std::move(v));
-  return d;
+  return learning::synthetic::make_trimmed_dataset(videos, seed);
 }
 
 inline std::optional<dataset::TemporalLink> link_into(const dataset::Video& v, std::size_t s) {

@@ -3,7 +3,7 @@
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/folds.hpp"
 #include "afford_streaming/playback_plan.hpp"
-#include "afford_testing/cad120.hpp"
+#include "afford_test_support/cad120.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "test_helpers.hpp"
 

@@ -8,7 +8,7 @@
 #include "afford_dataset/mat_file.hpp"
 #include "afford_learning/model_training.hpp"
 #include "afford_streaming/online_labeler.hpp"
-#include "afford_testing/cad120.hpp"
+#include "afford_test_support/cad120.hpp"
 #include "test_helpers.hpp"
 
 using namespace afford;

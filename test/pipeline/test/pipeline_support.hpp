@@ -32,7 +32,7 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "afford_testing/cad120.hpp"
+#include "afford_test_support/cad120.hpp"
 
 namespace afford::pipeline_testing {
 

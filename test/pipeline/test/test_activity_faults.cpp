@@ -15,7 +15,7 @@
 
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/model_training.hpp"
-#include "afford_learning/testing/synthetic_videos.hpp"
+#include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_runtime/node.hpp"
 #include "pipeline_support.hpp"

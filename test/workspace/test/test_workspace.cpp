@@ -2,7 +2,7 @@
 // the README's test command exactly, and the setup script knows what it installs.
 #include <gtest/gtest.h>
 
-#include <afford_testing/run_command.hpp>
+#include <afford_test_support/run_command.hpp>
 
 #include <array>
 #include <cstdio>

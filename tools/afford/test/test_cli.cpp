@@ -1,7 +1,7 @@
 // Runs the installed-to-be `afford` binary as a user would and checks what it prints.
 #include <gtest/gtest.h>
 
-#include <afford_testing/run_command.hpp>
+#include <afford_test_support/run_command.hpp>
 
 #include <array>
 #include <cstdio>

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include <afford_testing/run_command.hpp>
+#include <afford_test_support/run_command.hpp>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 namespace {
 

@@ -2,9 +2,9 @@
 // arguments, damaged models, and labeling real videos with a saved model.
 #include <gtest/gtest.h>
 
-#include <afford_testing/run_command.hpp>
+#include <afford_test_support/run_command.hpp>
 
-#include <afford_testing/cad120.hpp>
+#include <afford_test_support/cad120.hpp>
 
 #include <array>
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/model_folder.hpp"
 #include "afford_mrf/feature_map.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -28,11 +29,7 @@ Run run(const std::string& args) {
   return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("afford_verbs_" + std::to_string(std::random_device{}()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
+using afford::testing::TempDir;
 
 }  // namespace
 

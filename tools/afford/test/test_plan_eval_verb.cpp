@@ -4,8 +4,8 @@
 // predicted constraints are known: every instance movable and none kept upright, no task chosen.
 #include <gtest/gtest.h>
 
-#include <afford_testing/cad120.hpp>
-#include <afford_testing/run_command.hpp>
+#include <afford_test_support/cad120.hpp>
+#include <afford_test_support/run_command.hpp>
 
 #include <filesystem>
 #include <map>
@@ -17,6 +17,7 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_learning/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
+#include "afford_test_support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,11 +27,7 @@ afford::testing::CommandResult run(const std::string& args) {
   return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("afford_plan_eval_" + std::to_string(std::random_device{}()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
+using afford::testing::TempDir;
 
 // Stand-in fold models: all-movable labels; `trained_on` goes into fold 2's training videos;
 // `meal_always`: an activity classifier that says having_meal (margin 1) for every video.

@@ -1,4 +1,4 @@
-// Runs a shell command as a user would and returns its exit code and its output (stdout and
+// afford_test_support::core. Runs a shell command as a user would and returns its exit code and its output (stdout and
 // stderr together): for tests of the `afford` command and of the workspace scripts.
 #pragma once
 

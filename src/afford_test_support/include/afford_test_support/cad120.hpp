@@ -1,4 +1,4 @@
-// Where tests find the real CAD-120 files: $AFFORD_CAD120_DIR, else ../shared/cad120 beside the
+// afford_test_support::core. Where tests find the real CAD-120 files: $AFFORD_CAD120_DIR, else ../shared/cad120 beside the
 // workspace (compiled in by afford_add_gtest). Tests that need a file call AFFORD_REQUIRE_CAD120
 // and are skipped, with a message naming what is missing, when it is absent.
 #pragma once

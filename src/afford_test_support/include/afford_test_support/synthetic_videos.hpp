@@ -1,4 +1,4 @@
-// Installed for the tests of this and later packages (afford_evaluation); not used by the libraries.
+// afford_test_support::data (README.md): for tests only.
 // Small synthetic CAD-120-like videos for the MRF-side tests: a reduced feature layout where each
 // node has one "tell-tale" bit equal to its label plus random noise bits, so separating weights
 // exist and the learner must reach zero training loss.
@@ -74,6 +74,27 @@ inline dataset::Dataset make_dataset(int videos, unsigned seed, double noise = 0
     video.occlusion.assign(10, 0.0);
     d.videos.push_back(std::move(video));
   }
+  return d;
+}
+
+// make_dataset pads every block list to max_objects; a reader (and the wire) gives num_objects.
+inline dataset::Video trimmed(dataset::Video v) {
+  const auto n = static_cast<std::size_t>(v.num_objects);
+  for (auto& s : v.segments) {
+    s.object_node.resize(n);
+    s.object_sub_activity.resize(n);
+    s.affordances.resize(n);
+    s.object_object.resize(n);
+    for (auto& row : s.object_object) row.resize(n);
+  }
+  for (auto& t : v.temporal) t.object.resize(n);
+  return v;
+}
+
+// make_dataset with every video trimmed to its objects.
+inline dataset::Dataset make_trimmed_dataset(int videos, unsigned seed) {
+  auto d = make_dataset(videos, seed);
+  for (auto& v : d.videos) v = trimmed(std::move(v));
   return d;
 }
 

@@ -1,25 +1,30 @@
-// Shared by the runtime tests: a context on this binary's own domain, topic names unique per
-// test and process (ctest runs tests in parallel), and polling helpers with short deadlines.
+// afford_runtime::testing (an exported header-only target, for tests only): the DDS test
+// helpers every package's tests share: a context on a test binary's own domain, topic names
+// unique per test and process (ctest runs tests in parallel), an executor spinning on its own
+// thread, and wait_until (afford_test_support/wait_until.hpp). It lives here, not in
+// afford_test_support, so that afford_test_support depends on nothing and builds first, and no
+// package's tests wait for afford_runtime unless they use DDS.
 #pragma once
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <functional>
+#include <cctype>
+#include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <std_msgs/msg/String.h>
-#include <std_srvs/srv/Trigger.h>
 
 #include "afford_runtime/executor.hpp"
 #include "afford_runtime/node.hpp"
-#include "test_watchdog.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 namespace afford::runtime::testing {
 
 using namespace std::chrono_literals;
+using afford::testing::wait_until;
 
 inline std::shared_ptr<Context> make_context(int domain, std::vector<std::string> args = {}) {
   Context::Options o;
@@ -38,16 +43,6 @@ inline std::string unique_topic(const std::string& suffix = "") {
   return "/" + (suffix.empty() ? name : name + "_" + suffix);
 }
 
-inline bool wait_until(const std::function<bool()>& pred,
-                       std::chrono::milliseconds timeout = 10000ms) {  // generous: CI is 2 loaded cores
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
-
 inline NodeOptions in_namespace(const std::string& ns) {
   NodeOptions o;
   o.name_space = ns;
@@ -59,5 +54,23 @@ inline std_msgs::msg::String text(const std::string& s) {
   m.data(s);
   return m;
 }
+
+// An executor spinning on its own thread until destroyed.
+class Spinner {
+ public:
+  explicit Spinner(std::shared_ptr<Context> ctx, size_t threads = 1) : exec_(std::move(ctx), threads) {}
+  ~Spinner() { stop(); }
+  void add(std::shared_ptr<Node> n) { exec_.add_node(std::move(n)); }
+  void start() { thread_ = std::thread([this] { exec_.spin(); }); }
+  void stop() {
+    if (!thread_.joinable()) return;
+    exec_.cancel();
+    thread_.join();
+  }
+
+ private:
+  Executor exec_;
+  std::thread thread_;
+};
 
 }  // namespace afford::runtime::testing
