@@ -10,5 +10,6 @@
   <depend>std_msgs</depend>
   <depend>builtin_interfaces</depend>
   <test_depend>cyclonedds-dev</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

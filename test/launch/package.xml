@@ -11,5 +11,6 @@
   <depend>afford_composition</depend>
   <depend>afford_launch</depend>
   <depend>std_msgs</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

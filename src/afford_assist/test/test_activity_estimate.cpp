@@ -12,6 +12,7 @@
 #include "afford_assist/streamed_labeling.hpp"
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/model_training.hpp"
+#include "afford_test_support/activity_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"
 
@@ -25,20 +26,7 @@ struct Fixture {
   learning::MrfModel model;
   fs::path file = fs::temp_directory_path() / ("afford_assist_model_" + std::to_string(::getpid()));
   Fixture() {
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<learning::ActivityExample> train;
-    for (auto& v : data.videos) {
-      for (auto& o : v.occlusion) o = u(rng);
-      const auto t = mrf::truth_of(v);
-      train.push_back({t.sub_activity, t.affordance, v.occlusion, v.activity, v.subject});
-    }
-    model.layout = data.layout;
-    model.options = mrf::ModelOptions::full();
-    model.w.assign(mrf::FeatureMap(model.layout, model.options).dimension(), 0.0);
-    learning::ActivityTrainingOptions o;
-    o.C_grid = {1.0};
-    model.activity = learning::train_activity_classifier(train, train, o);
+    model = test_support::activity_model(data, 3);
   }
   ~Fixture() { fs::remove(file); }
 };

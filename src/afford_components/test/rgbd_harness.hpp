@@ -14,6 +14,7 @@
 
 #include "afford_runtime/executor.hpp"
 #include "afford_simulator/simulator.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 namespace rgbd_test {
 
@@ -92,12 +93,7 @@ struct Bench {
 };
 
 inline bool wait_for(const std::function<bool()>& done, std::chrono::seconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
+  return afford::testing::wait_until(done, limit);
 }
 
 }  // namespace rgbd_test

@@ -20,7 +20,9 @@
 #include "afford_composition/component.hpp"
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/model_training.hpp"
+#include "afford_test_support/activity_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
+#include "afford_test_support/wait_until.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_runtime/executor.hpp"
@@ -34,14 +36,7 @@ using afford_msgs::msg::LabelUpdate;
 namespace {
 constexpr int kDomain = 120;
 
-bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t = 10000ms) {
-  const auto until = std::chrono::steady_clock::now() + t;
-  while (!p()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
+using afford::testing::wait_until;
 
 // A synthetic dataset and a model whose activity classifier was trained on its truth.
 struct Model {
@@ -49,20 +44,7 @@ struct Model {
   learning::MrfModel model;
   fs::path file = fs::temp_directory_path() / ("afford_activity_component_" + std::to_string(getpid()));
   Model() {
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<learning::ActivityExample> train;
-    for (auto& v : data.videos) {
-      for (auto& o : v.occlusion) o = u(rng);
-      const auto t = mrf::truth_of(v);
-      train.push_back({t.sub_activity, t.affordance, v.occlusion, v.activity, v.subject});
-    }
-    model.layout = data.layout;
-    model.options = mrf::ModelOptions::full();
-    model.w.assign(mrf::FeatureMap(model.layout, model.options).dimension(), 0.0);
-    learning::ActivityTrainingOptions o;
-    o.C_grid = {1.0};
-    model.activity = learning::train_activity_classifier(train, train, o);
+    model = test_support::activity_model(data, 5);
     learning::save_model(model, file);
   }
   ~Model() { fs::remove(file); }

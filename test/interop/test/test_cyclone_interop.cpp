@@ -22,6 +22,7 @@
 extern "C" {
 #include "cyclone/std_msgs/msg/Header.h"
 #include "cyclone/std_msgs/msg/String.h"
+#include "afford_test_support/wait_until.hpp"
 }
 
 using namespace std::chrono_literals;
@@ -31,14 +32,7 @@ namespace {
 
 constexpr int kDomain = 67;
 
-bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout = 8000ms) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
+using afford::testing::wait_until;
 
 std::string topic_name(const char* what) {
   return std::string("/interop_") + what + "_" + std::to_string(getpid());

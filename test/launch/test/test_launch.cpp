@@ -19,20 +19,14 @@
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "afford_lifecycle/state_machine.hpp"
 #include "afford_runtime/node.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 constexpr int kDomain = 73;
-bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t) {
-  const auto until = Clock::now() + t;
-  while (!p()) {
-    if (Clock::now() > until) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
+using afford::testing::wait_until;
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;

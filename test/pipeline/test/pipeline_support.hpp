@@ -33,6 +33,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "afford_test_support/cad120.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 namespace afford::pipeline_testing {
 
@@ -41,14 +42,7 @@ namespace fdds = eprosima::fastdds::dds;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-inline bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t) {
-  const auto until = Clock::now() + t;
-  while (!p()) {
-    if (Clock::now() > until) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
-}
+using afford::testing::wait_until;
 
 inline std::string slurp(const fs::path& p) {
   std::ifstream in(p);
