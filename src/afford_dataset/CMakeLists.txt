@@ -33,8 +33,4 @@ afford_add_gtest(test_afford_dataset
   # libmatio and zlib make the damaged copies of the real files.
   LIBRARIES afford_dataset PkgConfig::MATIO ZLIB::ZLIB)
 
-# Read speed against a libmatio-only baseline, measured in one run (not a test: timings).
-afford_executable(bench_read_mat NO_INSTALL SOURCES bench/bench_read_mat.cpp
-  LIBRARIES afford_dataset PkgConfig::MATIO)
-
 afford_install_package()

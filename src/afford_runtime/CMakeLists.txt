@@ -18,8 +18,6 @@ afford_library(afford_runtime
 # The two-process benchmark behind `afford bench runtime` (a library so the CLI stays DDS-free).
 afford_library(afford_runtime_bench SOURCES bench/runtime_bench.cpp
   LIBRARIES afford_runtime std_msgs::std_msgs sensor_msgs::sensor_msgs)
-afford_executable(afford_runtime_bench_main SOURCES bench/bench_main.cpp LIBRARIES afford_runtime_bench
-  NO_INSTALL)
 
 # afford_runtime::testing: the DDS test helpers of every package's tests (header-only,
 # testing/include/afford_runtime/{testing,test_watchdog}.hpp; its users also get

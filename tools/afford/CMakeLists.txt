@@ -4,6 +4,9 @@ find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
   afford_introspection afford_lifecycle afford_composition afford_launch afford_msgs std_msgs afford_assist afford_planning)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
 set(AFFORD_VERB_SOURCES
@@ -22,6 +25,7 @@ set(AFFORD_VERB_SOURCES
   src/verbs/bench.cpp
   src/verbs/bench_inference.cpp
   src/verbs/bench_runtime.cpp
+  src/verbs/bench_mat.cpp
   src/verbs/topic.cpp
   src/verbs/service.cpp
   src/verbs/param.cpp
@@ -49,6 +53,7 @@ set(AFFORD_VERB_LIBRARIES
   afford_msgs::afford_msgs
   std_msgs::std_msgs
   afford_planning::afford_planning_evaluation
+  PkgConfig::MATIO   # bench mat: libmatio alone is its baseline
 )
 
 afford_executable(afford

@@ -6,6 +6,7 @@
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
+  <build_depend>libmatio-dev</build_depend>
   <depend>afford_runtime</depend>
   <depend>afford_introspection</depend>
   <depend>afford_lifecycle</depend>
