@@ -26,7 +26,8 @@ struct Fixture {
   learning::MrfModel model;
   fs::path file = fs::temp_directory_path() / ("afford_assist_model_" + std::to_string(::getpid()));
   Fixture() {
-    model = test_support::activity_model(data, 3);
+    test_support::random_occlusion(data, 3);
+    model = test_support::activity_model(data);
   }
   ~Fixture() { fs::remove(file); }
 };

@@ -44,7 +44,8 @@ struct Model {
   learning::MrfModel model;
   fs::path file = fs::temp_directory_path() / ("afford_activity_component_" + std::to_string(getpid()));
   Model() {
-    model = test_support::activity_model(data, 5);
+    test_support::random_occlusion(data, 5);
+    model = test_support::activity_model(data);
     learning::save_model(model, file);
   }
   ~Model() { fs::remove(file); }

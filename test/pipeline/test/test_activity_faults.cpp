@@ -15,6 +15,7 @@
 
 #include "afford_learning/model_file.hpp"
 #include "afford_learning/model_training.hpp"
+#include "afford_test_support/activity_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_runtime/node.hpp"
@@ -34,17 +35,7 @@ struct SyntheticModel {
   learning::MrfModel model;
   fs::path file = fs::temp_directory_path() / ("afford_faults_model_" + std::to_string(getpid()));
   SyntheticModel() {
-    std::vector<learning::ActivityExample> train;
-    for (auto& v : data.videos) {
-      const auto t = mrf::truth_of(v);
-      train.push_back({t.sub_activity, t.affordance, v.occlusion, v.activity, v.subject});
-    }
-    model.layout = data.layout;
-    model.options = mrf::ModelOptions::full();
-    model.w.assign(mrf::FeatureMap(model.layout, model.options).dimension(), 0.0);
-    learning::ActivityTrainingOptions o;
-    o.C_grid = {1.0};
-    model.activity = learning::train_activity_classifier(train, train, o);
+    model = test_support::activity_model(data);
     learning::save_model(model, file);
   }
   ~SyntheticModel() { fs::remove(file); }

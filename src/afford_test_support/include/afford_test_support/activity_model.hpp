@@ -1,6 +1,6 @@
 // afford_test_support::data (README.md): a model whose activity classifier is trained on the
-// truth of `data` (MRF weights zero), for tests of the activity stage. The videos get random
-// occlusion features (seeded) first, as the classifier reads them.
+// truth of `data` (MRF weights zero), for tests of the activity stage; random_occlusion() first
+// gives the videos occlusion features the classifier can use (make_dataset leaves them 0).
 #pragma once
 
 #include <random>
@@ -13,12 +13,16 @@
 
 namespace afford::test_support {
 
-inline learning::MrfModel activity_model(dataset::Dataset& data, unsigned occlusion_seed) {
-  std::mt19937 rng(occlusion_seed);
+inline void random_occlusion(dataset::Dataset& data, unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<learning::ActivityExample> train;
-  for (auto& v : data.videos) {
+  for (auto& v : data.videos)
     for (auto& o : v.occlusion) o = u(rng);
+}
+
+inline learning::MrfModel activity_model(const dataset::Dataset& data) {
+  std::vector<learning::ActivityExample> train;
+  for (const auto& v : data.videos) {
     const auto t = mrf::truth_of(v);
     train.push_back({t.sub_activity, t.affordance, v.occlusion, v.activity, v.subject});
   }
