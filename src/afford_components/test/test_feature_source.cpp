@@ -66,10 +66,10 @@ TEST(FeatureSource, PlaysChosenVideosAtTheRecordingsPaceAndPausesWithoutLoss) {
   listener.on_listener_thread = true;
   auto sub = collector->create_subscription<afford_msgs::msg::SegmentFeatures>(
       "features", runtime::QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::SegmentFeatures&)>([&](const afford_msgs::msg::SegmentFeatures& m) {
+      [&](const afford_msgs::msg::SegmentFeatures& m) {
         std::lock_guard<std::mutex> lock(mutex);
         got.push_back({m, std::chrono::steady_clock::now()});
-      }),
+      },
       listener);
   runtime::Executor executor(ctx, 1);
   executor.add_node(source);
@@ -100,10 +100,10 @@ TEST(FeatureSource, PlaysChosenVideosAtTheRecordingsPaceAndPausesWithoutLoss) {
   bool ended = false;
   auto end = collector->create_subscription<std_msgs::msg::Bool>(
       "stream_end", runtime::QoS(1).reliable().transient_local(),
-      std::function<void(const std_msgs::msg::Bool&)>([&](const std_msgs::msg::Bool& b) {
+      [&](const std_msgs::msg::Bool& b) {
         std::lock_guard<std::mutex> lock(mutex);
         ended = b.data();
-      }),
+      },
       listener);
   for (int i = 0; i < 500; ++i) {
     {

@@ -116,10 +116,10 @@ TEST(LabelingFaults, BadSegmentsAreDroppedCountedAndTheGoodVideoIsStillExact) {
   listener.on_listener_thread = true;
   auto sub = sender->create_subscription<afford_msgs::msg::LabelUpdate>(
       "labels", runtime::QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::LabelUpdate&)>([&](const afford_msgs::msg::LabelUpdate& u) {
+      [&](const afford_msgs::msg::LabelUpdate& u) {
         std::lock_guard<std::mutex> lock(mutex);
         updates.push_back(u);
-      }),
+      },
       listener);
   runtime::Executor executor(ctx, 2);
   executor.add_node(node);

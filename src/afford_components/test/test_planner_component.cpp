@@ -116,10 +116,10 @@ class PlannerTest : public ::testing::Test {
     activity_pub_ = driver_->create_publisher<msg::ActivityEstimate>("activity", runtime::QoS(100));
     assist_sub_ = driver_->create_subscription<msg::AssistiveTask>(
         "assist", runtime::QoS(100),
-        std::function<void(const msg::AssistiveTask&)>([this](const msg::AssistiveTask& m) {
+        [this](const msg::AssistiveTask& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           received_.push_back(m);
-        }));
+        });
     driver_exec_.add_node(driver_);
     driver_spin_ = std::thread([this] { driver_exec_.spin(); });
     ASSERT_TRUE(wait_until([&] {

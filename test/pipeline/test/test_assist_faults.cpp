@@ -63,16 +63,16 @@ TEST(AssistFaults, BadFeaturesAreHandledTheStagesStayActiveAndAGoodVideoStillGet
   so.on_listener_thread = true;
   auto est_sub = node->create_subscription<afford_msgs::msg::ActivityEstimate>(
       "/assist_faults/activity", runtime::QoS(1000),
-      std::function<void(const afford_msgs::msg::ActivityEstimate&)>([&](const auto& e) {
+      [&](const auto& e) {
         std::lock_guard<std::mutex> lock(m);
         estimates.push_back(e);
-      }), so);
+      }, so);
   auto task_sub = node->create_subscription<afford_msgs::msg::AssistiveTask>(
       "/assist_faults/assist", runtime::QoS(1000),
-      std::function<void(const afford_msgs::msg::AssistiveTask&)>([&](const auto& t) {
+      [&](const auto& t) {
         std::lock_guard<std::mutex> lock(m);
         tasks.push_back(t);
-      }), so);
+      }, so);
   const std::vector<std::string> stages = {"/assist_faults/labeling", "/assist_faults/activity",
                                            "/assist_faults/planner"};
   auto all_active = [&] {

@@ -93,17 +93,17 @@ int run(const Options& o) {
   so.on_listener_thread = true;
   const auto qos = rt::QoS(1000);
   auto labels = node->create_subscription<afford_msgs::msg::LabelUpdate>(
-      "labels", qos, std::function<void(const afford_msgs::msg::LabelUpdate&)>(
-          [&](const auto& m) { c.add("labels", [&](auto& s) { s.add_labels(assist::view_of(m)); }); }), so);
+      "labels", qos,
+          [&](const auto& m) { c.add("labels", [&](auto& s) { s.add_labels(assist::view_of(m)); }); }, so);
   auto activity = node->create_subscription<afford_msgs::msg::ActivityEstimate>(
-      "activity", qos, std::function<void(const afford_msgs::msg::ActivityEstimate&)>(
-          [&](const auto& m) { c.add("activity", [&](auto& s) { s.add_activity(assist::view_of(m)); }); }), so);
+      "activity", qos,
+          [&](const auto& m) { c.add("activity", [&](auto& s) { s.add_activity(assist::view_of(m)); }); }, so);
   auto plans = node->create_subscription<afford_msgs::msg::AssistiveTask>(
-      "assist", qos, std::function<void(const afford_msgs::msg::AssistiveTask&)>(
-          [&](const auto& m) { c.add("assist", [&](auto& s) { s.add_plan(assist::view_of(m)); }); }), so);
+      "assist", qos,
+          [&](const auto& m) { c.add("assist", [&](auto& s) { s.add_plan(assist::view_of(m)); }); }, so);
   auto end = node->create_subscription<std_msgs::msg::Bool>(
-      "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
-          [&](const auto& m) { if (m.data()) c.add("stream_end", [](auto& s) { s.end_stream(); }); }), so);
+      "stream_end", rt::QoS(1).transient_local(),
+          [&](const auto& m) { if (m.data()) c.add("stream_end", [](auto& s) { s.end_stream(); }); }, so);
   // The features subscription comes last, once this participant has matched every other writer
   // and discovered the features writer: the feature source starts the stream when it sees this
   // reader, and a volatile reader that matched a writer only after the writer had matched it
@@ -118,11 +118,11 @@ int run(const Options& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   auto features = node->create_subscription<afford_msgs::msg::SegmentFeatures>(
-      "features", qos, std::function<void(const afford_msgs::msg::SegmentFeatures&)>(
+      "features", qos,
           [&](const auto& m) {
             c.features_arrived();
             c.add("features", [&](auto& s) { s.add_truth(assist::truth_of(m)); });
-          }), so);
+          }, so);
   std::cerr << "[assist report] listening on " << features->topic_name() << ", " << labels->topic_name()
             << ", " << activity->topic_name() << ", " << plans->topic_name() << ", " << end->topic_name()
             << std::endl;

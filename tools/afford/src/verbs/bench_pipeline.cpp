@@ -111,7 +111,7 @@ void run(const Options& o) {
   using Features = afford_msgs::msg::SegmentFeatures;
   using Labels = afford_msgs::msg::LabelUpdate;
   using Task = afford_msgs::msg::AssistiveTask;
-  auto features = node->create_subscription<Features>("features", qos, rt::Subscription<Features>::Callback(
+  auto features = node->create_subscription<Features>("features", qos,
       [&](const Features& m, const rt::MessageInfo& info) {
         r.add([&] {
           r.last_features = Clock::now();
@@ -121,8 +121,8 @@ void run(const Options& o) {
               static_cast<int>(s.end_frame()) - static_cast<int>(s.start_frame()) + 1;
           r.score.add_truth(assist::truth_of(m));
         });
-      }), so);
-  auto labels = node->create_subscription<Labels>("labels", qos, rt::Subscription<Labels>::Callback(
+      }, so);
+  auto labels = node->create_subscription<Labels>("labels", qos,
       [&](const Labels& m, const rt::MessageInfo& info) {
         r.add([&] {
           r.latency.labeled(m.video_id(), static_cast<int>(m.new_segment()), info.received_timestamp_ns);
@@ -131,20 +131,20 @@ void run(const Options& o) {
           if (f != r.frames.end()) r.inferred_frames += f->second;
           r.score.add_labels(assist::view_of(m));
         });
-      }), so);
-  auto tasks = node->create_subscription<Task>("assist", qos, rt::Subscription<Task>::Callback(
+      }, so);
+  auto tasks = node->create_subscription<Task>("assist", qos,
       [&](const Task& m, const rt::MessageInfo& info) {
         r.add([&] {
           r.latency.planned(m.video_id(), static_cast<int>(m.segments_observed()), info.received_timestamp_ns);
           r.score.add_plan(assist::view_of(m));
         });
-      }), so);
+      }, so);
   auto activity = node->create_subscription<afford_msgs::msg::ActivityEstimate>(
-      "activity", qos, std::function<void(const afford_msgs::msg::ActivityEstimate&)>(
-          [&](const auto& m) { r.add([&] { r.score.add_activity(assist::view_of(m)); }); }), so);
+      "activity", qos,
+          [&](const auto& m) { r.add([&] { r.score.add_activity(assist::view_of(m)); }); }, so);
   auto end = node->create_subscription<std_msgs::msg::Bool>(
-      "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
-          [&](const auto& m) { if (m.data()) r.add([&] { r.score.end_stream(); }); }), so);
+      "stream_end", rt::QoS(1).transient_local(),
+          [&](const auto& m) { if (m.data()) r.add([&] { r.score.end_stream(); }); }, so);
 
   afford::launch::Launcher l(d, [](const std::string& m) { std::cerr << "[launch] " << m << "\n"; });
   const auto t0 = Clock::now();
