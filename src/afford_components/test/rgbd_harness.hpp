@@ -45,10 +45,10 @@ struct Inbox {
   void listen(afford::runtime::Node& node, const std::string& topic, const afford::runtime::QoS& qos) {
     afford::runtime::SubscriptionOptions o;
     o.on_listener_thread = true;
-    sub = node.create_subscription<T>(topic, qos, std::function<void(const T&)>([this](const T& m) {
+    sub = node.create_subscription<T>(topic, qos, [this](const T& m) {
       std::lock_guard<std::mutex> lock(mutex);
       got.emplace_back(m, std::chrono::steady_clock::now());
-    }), o);
+    }, o);
   }
   std::size_t size() {
     std::lock_guard<std::mutex> lock(mutex);

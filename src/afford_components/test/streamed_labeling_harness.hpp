@@ -67,18 +67,18 @@ inline StreamRun run_stream(const StreamSetup& s) {
   listener.on_listener_thread = true;
   auto labels = collector->create_subscription<afford_msgs::msg::LabelUpdate>(
       "labels", afford::runtime::QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::LabelUpdate&)>([&](const afford_msgs::msg::LabelUpdate& u) {
+      [&](const afford_msgs::msg::LabelUpdate& u) {
         std::lock_guard<std::mutex> lock(mutex);
         run.updates.push_back(u);
         if (u.is_final()) run.finished.insert(u.video_id());
-      }),
+      },
       listener);
   auto end = collector->create_subscription<std_msgs::msg::Bool>(
       "stream_end", afford::runtime::QoS(1).reliable().transient_local(),
-      std::function<void(const std_msgs::msg::Bool&)>([&](const std_msgs::msg::Bool& b) {
+      [&](const std_msgs::msg::Bool& b) {
         std::lock_guard<std::mutex> lock(mutex);
         run.stream_end = run.stream_end || b.data();
-      }),
+      },
       listener);
 
   afford::runtime::Executor executor(ctx, 2);

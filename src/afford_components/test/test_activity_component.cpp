@@ -109,10 +109,10 @@ struct Harness {
     peer = std::make_shared<runtime::Node>(ctx, "activity_test_peer");
     labels = peer->create_publisher<LabelUpdate>("/labels", runtime::QoS(100));
     sub = peer->create_subscription<ActivityEstimate>(
-        "/activity", runtime::QoS(100), std::function<void(const ActivityEstimate&)>([this](const ActivityEstimate& e) {
+        "/activity", runtime::QoS(100), [this](const ActivityEstimate& e) {
           std::lock_guard<std::mutex> lock(m);
           received.push_back(e);
-        }));
+        });
     exec = std::make_unique<runtime::SingleThreadedExecutor>(ctx);
     exec->add_node(activity);
     exec->add_node(peer);
