@@ -1,6 +1,7 @@
 // afford_launch FILE [--domain N] [name:=value ...]: `afford launch` for callers without the CLI
 // (test/launch runs the installed one); both are argument parsing in front of
 // run_launch_file() (run.hpp), which does the work.
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
