@@ -6,6 +6,7 @@
 
 #include <sensor_msgs/msg/CameraInfo.h>
 #include <sensor_msgs/msg/Image.h>
+#include <std_srvs/srv/Trigger.h>
 
 #include "afford_introspection/tools.hpp"
 #include "afford_runtime/testing.hpp"

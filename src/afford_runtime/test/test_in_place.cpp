@@ -37,11 +37,11 @@ struct Remote {
 };
 
 // Runs `exec.spin()` on a thread of its own; cancels and joins on destruction.
-struct Spinner {
+struct ExecutorThread {
   Executor& exec;
   std::thread t;
-  explicit Spinner(Executor& e) : exec(e), t([this] { exec.spin(); }) {}
-  ~Spinner() {
+  explicit ExecutorThread(Executor& e) : exec(e), t([this] { exec.spin(); }) {}
+  ~ExecutorThread() {
     exec.cancel();
     t.join();
   }
@@ -75,7 +75,7 @@ TEST(InPlace, SingleThreadedExecutorNeverOverlapsCallbacks) {
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1 && sub->publisher_count() == 1; }));
   {
-    Spinner spinner(exec);
+    ExecutorThread spinner(exec);
     const std::thread::id spin_thread = spinner.t.get_id();
     for (int i = 0; i < 200; ++i) {
       remote.pub->publish(text("m" + std::to_string(i)));
@@ -110,7 +110,7 @@ TEST(InPlace, MutuallyExclusiveGroupHoldsAcrossThreads) {
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1 && sub->publisher_count() == 1; }));
   {
-    Spinner spinner(exec);
+    ExecutorThread spinner(exec);
     for (int i = 0; i < 200; ++i) {
       remote.pub->publish(text("m"));
       std::this_thread::sleep_for(300us);
@@ -136,7 +136,7 @@ TEST(InPlace, SubscriptionMayDropItselfFromItsCallback) {
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1; }));
   {
-    Spinner spinner(exec);
+    ExecutorThread spinner(exec);
     remote.pub->publish(text("once"));
     ASSERT_TRUE(wait_until([&] { return got > 0; }));
     // Gone from the graph: the reader was deleted (off the listener thread).
