@@ -21,16 +21,16 @@ struct LabelAccuracy {
   Accuracy sub_activity, affordance;
 
   // One segment: its true labels, and the predicted ones (-1 / empty when none was published).
-  void add(int true_sub_activity, const std::vector<int>& true_affordances, int sub_activity,
-           const std::vector<int>& affordances) {
+  void add(int true_sub_activity, const std::vector<int>& true_affordances, int predicted_sub_activity,
+           const std::vector<int>& predicted_affordances) {
     if (true_sub_activity >= 0) {
       ++sub_activity.total;
-      sub_activity.correct += sub_activity == true_sub_activity;
+      sub_activity.correct += predicted_sub_activity == true_sub_activity;
     }
     for (std::size_t o = 0; o < true_affordances.size(); ++o) {
       if (true_affordances[o] < 0) continue;
       ++affordance.total;
-      affordance.correct += o < affordances.size() && affordances[o] == true_affordances[o];
+      affordance.correct += o < predicted_affordances.size() && predicted_affordances[o] == true_affordances[o];
     }
   }
 };
