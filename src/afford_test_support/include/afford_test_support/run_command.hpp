@@ -17,7 +17,8 @@ struct CommandResult {
 
 inline CommandResult run_command(const std::string& command) {
   CommandResult r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  // Braces: the stderr of every command of a compound one (a; b), not only of the last.
+  FILE* p = popen(("{ " + command + "\n} 2>&1").c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf{};
   size_t n;
