@@ -43,7 +43,7 @@ StreamScore::Video& StreamScore::video(const std::string& id) {
   auto it = videos_.find(id);
   if (it == videos_.end()) {
     order_.push_back(id);
-    it = videos_.emplace(id, Video{}).first;
+    it = videos_.try_emplace(id).first;
     it->second.labels = StreamedLabeling(id);
   }
   return it->second;
