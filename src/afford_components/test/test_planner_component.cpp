@@ -244,7 +244,7 @@ TEST_F(PlannerTest, RevisedSegmentReplacesItsLabel) {
 }
 
 TEST_F(PlannerTest, BadInputIsDroppedCountedAndLoggedAndTheComponentStaysActive) {
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   labels_pub_->publish(labels("v4", 1, {{0, "plate", aff("reachable")}}));
   // Would make the plate movable, but its second object has no such affordance id: all dropped.
   labels_pub_->publish(labels("v4", 2, {{0, "plate", aff("movable")}, {1, "box", -1, 40}}));
@@ -264,7 +264,7 @@ TEST_F(PlannerTest, BadInputIsDroppedCountedAndLoggedAndTheComponentStaysActive)
     const auto* plate = find_object(t, 0);
     return plate && plate->keep_upright();
   });
-  const std::string log = testing::internal::GetCapturedStderr();
+  const std::string log = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(t.objects().size(), 1u);  // the box came only in the dropped message
   EXPECT_FALSE(find_object(t, 0)->movable());
   EXPECT_EQ(token(t), "no_target") << t.reason();
