@@ -11,5 +11,6 @@
   <depend>afford_learning</depend>
   <depend>afford_raw</depend>
   <depend>afford_segmentation</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -25,5 +25,6 @@
   <depend>afford_perception</depend>
   <depend>vision_msgs</depend>
   <test_depend>afford_simulator</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

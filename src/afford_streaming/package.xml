@@ -12,5 +12,7 @@
   <depend>afford_learning</depend>
   <depend>afford_raw</depend>
   <depend>afford_features</depend>
+  <depend>afford_assist</depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -15,5 +15,6 @@
   <test_depend>afford_components</test_depend>
   <test_depend>cyclonedds-dev</test_depend>
   <test_depend>iproute2</test_depend>
+  <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

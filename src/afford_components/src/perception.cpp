@@ -126,22 +126,22 @@ Perception::CallbackReturn Perception::on_activate(const State&) {
   // only when frames will be perceived.
   skeleton_sub_ = create_subscription<afford_msgs::msg::Skeleton>(
       "skeleton", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::Skeleton&)>([this](const auto& m) { on_skeleton(m); }));
+      [this](const auto& m) { on_skeleton(m); });
   // Best effort, as the camera publishes; the reader's queue is ours: deeper than the camera's 5
   // when a paced source may run ahead of a frame being perceived.
   const auto images = QoS::sensor_data().keep_last(static_cast<std::size_t>(image_queue_depth_));
   color_sub_ = create_subscription<sensor_msgs::msg::Image>(
       "camera/color/image_raw", images,
-      std::function<void(const sensor_msgs::msg::Image&)>([this](const auto& m) { on_color(m); }));
+      [this](const auto& m) { on_color(m); });
   depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
       "camera/depth/image_raw", images,
-      std::function<void(const sensor_msgs::msg::Image&)>([this](const auto& m) { on_depth(m); }));
+      [this](const auto& m) { on_depth(m); });
   info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
       "camera/color/camera_info", QoS::sensor_data(),
-      std::function<void(const sensor_msgs::msg::CameraInfo&)>([this](const auto& m) { on_camera_info(m); }));
+      [this](const auto& m) { on_camera_info(m); });
   end_sub_ = create_subscription<afford_msgs::msg::TemporalSegment>(
       "video_end", QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::TemporalSegment&)>([this](const auto& m) { on_video_end(m); }));
+      [this](const auto& m) { on_video_end(m); });
   timer_ = create_wall_timer(50ms, [this] { on_timer(); });
   return CallbackReturn::SUCCESS;
 }

@@ -26,7 +26,7 @@ using namespace std::chrono_literals;
 
 RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
                                  const afford::runtime::NodeOptions& o)
-    : LifecycleNode(std::move(ctx), "recording_source", o) {
+    : PipelineComponent(std::move(ctx), "recording_source", o) {
   declare_parameter<std::string>("recordings_folder", "recordings");
   declare_parameter<std::vector<std::string>>("videos", {});
   declare_parameter<double>("rate", 1.0);
@@ -50,9 +50,7 @@ RecordingSource::make_tracks_publisher() {
   return create_lifecycle_publisher<afford_msgs::msg::ObjectTrackArray>("object_tracks", QoS().keep_all().reliable());
 }
 
-RecordingSource::~RecordingSource() {
-  if (timer_) timer_->cancel();
-}
+RecordingSource::~RecordingSource() { release_while_active(); }
 
 RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
   const std::string folder = get_parameter_as<std::string>("recordings_folder");
@@ -65,14 +63,10 @@ RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
   else if (!tracks_pub_) tracks_pub_ = make_tracks_publisher();
   pace_topic_ = get_parameter_as<std::string>("pace_topic");
   max_frames_ahead_ = get_parameter_as<int64_t>("max_frames_ahead");
-  if (!pace_topic_.empty() && max_frames_ahead_ < 1) {
-    get_logger().error("max_frames_ahead " + std::to_string(max_frames_ahead_) + " must be >= 1");
-    return CallbackReturn::FAILURE;
-  }
-  if (rate_ < 0) {
-    get_logger().error("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as possible)");
-    return CallbackReturn::FAILURE;
-  }
+  if (!pace_topic_.empty() && max_frames_ahead_ < 1)
+    return refuse("max_frames_ahead " + std::to_string(max_frames_ahead_) + " must be >= 1");
+  if (rate_ < 0)
+    return refuse("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as possible)");
   try {
     player_.emplace(folder, get_parameter_as<std::vector<std::string>>("videos"));
   } catch (const std::exception& e) {
@@ -106,16 +100,9 @@ RecordingSource::CallbackReturn RecordingSource::on_activate(const State&) {
     // The camera topics are best effort: played as fast as possible, a slower consumer would lose
     // images. Paced, frames go out at most max_frames_ahead ahead of what that consumer has made.
     pace_sub_ = create_subscription<afford_msgs::msg::ObjectTrackArray>(
-        pace_topic_, QoS().keep_all().reliable(),
-        std::function<void(const afford_msgs::msg::ObjectTrackArray&)>([this](const auto&) { ++frames_done_; }));
+        pace_topic_, QoS().keep_all().reliable(), [this](const afford_msgs::msg::ObjectTrackArray&) { ++frames_done_; });
   }
-  timer_ = create_wall_timer(2ms, [this] { tick(); });
-  return CallbackReturn::SUCCESS;
-}
-
-RecordingSource::CallbackReturn RecordingSource::on_deactivate(const State&) {
-  if (timer_) timer_->cancel();
-  timer_.reset();
+  run_while_active(2ms, [this] { tick(); });
   return CallbackReturn::SUCCESS;
 }
 

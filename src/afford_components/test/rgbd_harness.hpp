@@ -14,6 +14,7 @@
 
 #include "afford_runtime/executor.hpp"
 #include "afford_simulator/simulator.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 namespace rgbd_test {
 
@@ -44,10 +45,10 @@ struct Inbox {
   void listen(afford::runtime::Node& node, const std::string& topic, const afford::runtime::QoS& qos) {
     afford::runtime::SubscriptionOptions o;
     o.on_listener_thread = true;
-    sub = node.create_subscription<T>(topic, qos, std::function<void(const T&)>([this](const T& m) {
+    sub = node.create_subscription<T>(topic, qos, [this](const T& m) {
       std::lock_guard<std::mutex> lock(mutex);
       got.emplace_back(m, std::chrono::steady_clock::now());
-    }), o);
+    }, o);
   }
   std::size_t size() {
     std::lock_guard<std::mutex> lock(mutex);
@@ -92,12 +93,7 @@ struct Bench {
 };
 
 inline bool wait_for(const std::function<bool()>& done, std::chrono::seconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
+  return afford::testing::wait_until(done, limit);
 }
 
 }  // namespace rgbd_test

@@ -20,6 +20,7 @@
 #include "afford_dataset/labels.hpp"
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_runtime/executor.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace std::chrono_literals;
 using namespace afford;
@@ -38,14 +39,7 @@ std::shared_ptr<runtime::Context> make_context() {
   return runtime::Context::create(std::move(o));
 }
 
-bool wait_until(const std::function<bool()>& p, std::chrono::milliseconds t = 10000ms) {
-  const auto until = std::chrono::steady_clock::now() + t;
-  while (!p()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
+using afford::testing::wait_until;
 
 struct Obj {
   std::uint32_t track;
@@ -122,10 +116,10 @@ class PlannerTest : public ::testing::Test {
     activity_pub_ = driver_->create_publisher<msg::ActivityEstimate>("activity", runtime::QoS(100));
     assist_sub_ = driver_->create_subscription<msg::AssistiveTask>(
         "assist", runtime::QoS(100),
-        std::function<void(const msg::AssistiveTask&)>([this](const msg::AssistiveTask& m) {
+        [this](const msg::AssistiveTask& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           received_.push_back(m);
-        }));
+        });
     driver_exec_.add_node(driver_);
     driver_spin_ = std::thread([this] { driver_exec_.spin(); });
     ASSERT_TRUE(wait_until([&] {
@@ -250,7 +244,7 @@ TEST_F(PlannerTest, RevisedSegmentReplacesItsLabel) {
 }
 
 TEST_F(PlannerTest, BadInputIsDroppedCountedAndLoggedAndTheComponentStaysActive) {
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   labels_pub_->publish(labels("v4", 1, {{0, "plate", aff("reachable")}}));
   // Would make the plate movable, but its second object has no such affordance id: all dropped.
   labels_pub_->publish(labels("v4", 2, {{0, "plate", aff("movable")}, {1, "box", -1, 40}}));
@@ -270,7 +264,7 @@ TEST_F(PlannerTest, BadInputIsDroppedCountedAndLoggedAndTheComponentStaysActive)
     const auto* plate = find_object(t, 0);
     return plate && plate->keep_upright();
   });
-  const std::string log = testing::internal::GetCapturedStderr();
+  const std::string log = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(t.objects().size(), 1u);  // the box came only in the dropped message
   EXPECT_FALSE(find_object(t, 0)->movable());
   EXPECT_EQ(token(t), "no_target") << t.reason();

@@ -6,9 +6,11 @@
 
 #include <sensor_msgs/msg/CameraInfo.h>
 #include <sensor_msgs/msg/Image.h>
+#include <std_srvs/srv/Trigger.h>
 
 #include "afford_introspection/tools.hpp"
-#include "test_support.hpp"
+#include "afford_runtime/testing.hpp"
+#include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

@@ -13,7 +13,7 @@
 
 #include <map>
 
-#include "afford_testing/cad120.hpp"
+#include "afford_test_support/cad120.hpp"
 #include "netns.hpp"
 
 using namespace afford::network_test;
