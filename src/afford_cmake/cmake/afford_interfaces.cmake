@@ -77,42 +77,93 @@ function(afford_interfaces)
     list(APPEND _includes -I "${_dir}")
   endforeach()
 
+  # One fastddsgen run per subfolder (msg, srv) of the package, not one per IDL: each run starts
+  # a JVM and parses every included IDL again, which costs seconds of CPU per run. The run writes
+  # the types its IDLs include too (into a scratch folder); only the package's own four files per
+  # IDL are kept, so each type is compiled once, in its own package. Within one run, types of the
+  # same run are included as "X.h" (same folder), others as "pkg/msg/X.h".
   set(_sources)
-  set(_headers)
+  set(_subs)
   foreach(_idl IN LISTS _AI_IDLS)
     get_filename_component(_name "${_idl}" NAME_WE)
     get_filename_component(_sub "${_idl}" DIRECTORY)          # msg or srv
     configure_file("${CMAKE_CURRENT_SOURCE_DIR}/${_idl}" "${_idl_root}/${_pkg}/${_idl}" COPYONLY)
-    # fastddsgen also writes the types an IDL includes; generate in a scratch folder and keep
-    # only this IDL's own four files, so each type is compiled once, in its own package.
-    set(_tmp "${CMAKE_CURRENT_BINARY_DIR}/fastddsgen/${_sub}/${_name}")
     set(_out "${_gen_root}/${_pkg}/${_sub}")
-    set(_files "${_out}/${_name}.h" "${_out}/${_name}.cxx"
-               "${_out}/${_name}PubSubTypes.h" "${_out}/${_name}PubSubTypes.cxx")
     _afford_write_traits(${_pkg} ${_sub} ${_name} "${_out}")
-    add_custom_command(
-      OUTPUT ${_files}
-      COMMAND ${CMAKE_COMMAND} -E make_directory "${_tmp}" "${_out}"
-      COMMAND ${AFFORD_FASTDDSGEN} -typeros2 -replace ${_includes} -d "${_tmp}"
-              "${_idl_root}/${_pkg}/${_idl}" > "${_tmp}/fastddsgen.log"
-      COMMAND ${CMAKE_COMMAND} -E copy "${_tmp}/${_name}.h" "${_tmp}/${_name}.cxx"
-              "${_tmp}/${_name}PubSubTypes.h" "${_tmp}/${_name}PubSubTypes.cxx" "${_out}"
-      # The type's header brings its runtime registration with it.
-      COMMAND ${CMAKE_COMMAND} -DHEADER=${_out}/${_name}.h -DINCLUDE=${_name}Traits.h
-              -P "${_AFFORD_INTERFACES_DIR}/afford_append_include.cmake"
-      DEPENDS "${_idl_root}/${_pkg}/${_idl}" "${_AFFORD_INTERFACES_DIR}/afford_append_include.cmake"
-      COMMENT "fastddsgen -typeros2 ${_pkg}/${_idl}"
-      VERBATIM)
+    if(NOT _sub IN_LIST _subs)
+      list(APPEND _subs ${_sub})
+      set(_names_${_sub})
+    endif()
+    list(APPEND _names_${_sub} ${_name})
     list(APPEND _sources "${_out}/${_name}.cxx" "${_out}/${_name}PubSubTypes.cxx"
                          "${_out}/${_name}Traits.cxx")
-    list(APPEND _headers "${_out}/${_name}.h" "${_out}/${_name}PubSubTypes.h" "${_out}/${_name}Traits.h")
     install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/${_idl}" DESTINATION share/${_pkg}/${_sub})
     install(FILES "${_out}/${_name}.h" "${_out}/${_name}PubSubTypes.h" "${_out}/${_name}Traits.h"
             DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${_pkg}/${_sub})
   endforeach()
 
+  # A run's scratch folder holds the types its IDLs include too: a dependency's type named like
+  # one of this run's would overwrite it there.
+  set(_dep_names)
+  foreach(_dir IN LISTS _idl_dirs)
+    file(GLOB _dep_idls "${_dir}/*/*/*.idl")
+    foreach(_f IN LISTS _dep_idls)
+      get_filename_component(_n "${_f}" NAME_WE)
+      list(APPEND _dep_names ${_n})
+    endforeach()
+  endforeach()
+  foreach(_sub IN LISTS _subs)
+    foreach(_name IN LISTS _names_${_sub})
+      set(_others ${_dep_names})
+      foreach(_s IN LISTS _subs)
+        if(NOT _s STREQUAL _sub)
+          list(APPEND _others ${_names_${_s}})
+        endif()
+      endforeach()
+      if(_name IN_LIST _others)
+        message(FATAL_ERROR "afford_interfaces: ${_pkg}/${_sub}/${_name}.idl is named like a type of "
+          "another folder or dependency; fastddsgen would write both to one scratch folder")
+      endif()
+    endforeach()
+  endforeach()
+
+  foreach(_sub IN LISTS _subs)
+    set(_tmp "${CMAKE_CURRENT_BINARY_DIR}/fastddsgen/${_sub}")
+    set(_out "${_gen_root}/${_pkg}/${_sub}")
+    set(_idl_files)
+    set(_generated)
+    set(_files)
+    set(_append)
+    foreach(_name IN LISTS _names_${_sub})
+      list(APPEND _idl_files "${_idl_root}/${_pkg}/${_sub}/${_name}.idl")
+      foreach(_f ${_name}.h ${_name}.cxx ${_name}PubSubTypes.h ${_name}PubSubTypes.cxx)
+        list(APPEND _generated "${_tmp}/${_f}")
+        list(APPEND _files "${_out}/${_f}")
+      endforeach()
+      # The type's header brings its runtime registration with it.
+      list(APPEND _append COMMAND ${CMAKE_COMMAND} -DHEADER=${_out}/${_name}.h
+           -DINCLUDE=${_name}Traits.h -P "${_AFFORD_INTERFACES_DIR}/afford_append_include.cmake")
+    endforeach()
+    list(LENGTH _names_${_sub} _count)
+    add_custom_command(
+      OUTPUT ${_files}
+      COMMAND ${CMAKE_COMMAND} -E rm -rf "${_tmp}"
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${_tmp}" "${_out}"
+      COMMAND ${AFFORD_FASTDDSGEN} -typeros2 -replace ${_includes} -d "${_tmp}" ${_idl_files}
+              > "${_tmp}/fastddsgen.log"
+      COMMAND ${CMAKE_COMMAND} -E copy ${_generated} "${_out}"
+      ${_append}
+      DEPENDS ${_idl_files} "${_AFFORD_INTERFACES_DIR}/afford_append_include.cmake"
+      COMMENT "fastddsgen -typeros2 ${_pkg}/${_sub} (${_count} IDL files)"
+      VERBATIM)
+  endforeach()
+
   add_library(${_pkg} SHARED ${_sources})
   add_library(${_pkg}::${_pkg} ALIAS ${_pkg})
+  # The generated files are compiled in batches (a type's three files parse the same Fast DDS and
+  # Fast CDR headers; the generated code is unity-safe: no file-local names).
+  set_target_properties(${_pkg} PROPERTIES UNITY_BUILD ${AFFORD_UNITY_BUILD}
+    UNITY_BUILD_BATCH_SIZE ${AFFORD_INTERFACES_UNITY_BATCH_SIZE})
   # The generated sources include their own header as "X.h" and dependencies as "pkg/msg/X.h".
   target_include_directories(${_pkg} PUBLIC
     $<BUILD_INTERFACE:${_gen_root}>

@@ -35,6 +35,21 @@ macro(afford_package)
   set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
   list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   option(AFFORD_WARNINGS "Build with -Wall -Wextra" ON)
+  # Build time: CI compiles the whole workspace from scratch on 2 cores, and most of a small
+  # source file's cost is parsing the heavy headers it includes (Fast DDS, Eigen, CLI11) and
+  # compiling the inline code they bring. A unity build compiles a target's sources in batches
+  # (one translation unit per AFFORD_UNITY_BATCH_SIZE files), so those are parsed once a batch.
+  # Sources of one batch share a translation unit: file-local names (anonymous namespaces,
+  # static functions, namespace aliases, `using namespace`) must not clash between the files of
+  # a target. A target that cannot: NO_UNITY (afford_library, afford_executable), or
+  # -DAFFORD_UNITY_BUILD=OFF for the whole package. Tests (afford_add_gtest) are not batched.
+  option(AFFORD_UNITY_BUILD "Compile each target's sources in unity batches" ON)
+  set(AFFORD_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity translation unit")
+  set(AFFORD_INTERFACES_UNITY_BATCH_SIZE 24 CACHE STRING
+    "Generated interface source files per unity translation unit (3 per type)")
+  set(CMAKE_UNITY_BUILD ${AFFORD_UNITY_BUILD})
+  option(AFFORD_PRECOMPILED_HEADERS "Precompile the headers every test of a package parses" ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${AFFORD_UNITY_BATCH_SIZE})
   set(AFFORD_PACKAGE_DEPENDS ${_AP_DEPENDS})
   foreach(_dep IN LISTS _AP_DEPENDS)
     find_package(${_dep} REQUIRED)
@@ -53,8 +68,11 @@ function(afford_target_warnings target)
 endfunction()
 
 function(afford_library name)
-  cmake_parse_arguments(_AL "" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
+  cmake_parse_arguments(_AL "NO_UNITY" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
   add_library(${name} SHARED ${_AL_SOURCES})
+  if(_AL_NO_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  endif()
   add_library(${PROJECT_NAME}::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -72,8 +90,11 @@ function(afford_library name)
 endfunction()
 
 function(afford_executable name)
-  cmake_parse_arguments(_AE "NO_INSTALL" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(_AE "NO_INSTALL;NO_UNITY" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${_AE_SOURCES})
+  if(_AE_NO_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  endif()
   target_link_libraries(${name} PRIVATE ${_AE_LIBRARIES})
   afford_target_warnings(${name})
   if(NOT _AE_NO_INSTALL)
@@ -94,6 +115,9 @@ function(afford_add_gtest name)
     set(_AT_TIMEOUT 300)
   endif()
   add_executable(${name} ${_AT_SOURCES})
+  # Test sources each keep file-local helpers and constants (a test's DDS domain id, kDomain)
+  # under the same names: never batched.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(${name} PRIVATE ${_AT_LIBRARIES} GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE "${_AFFORD_CMAKE_INCLUDE_DIR}")
   # colcon's build dirs sit at <ws>/build/<pkg>; the data sits beside the workspace.
@@ -101,6 +125,29 @@ function(afford_add_gtest name)
   target_compile_definitions(${name} PRIVATE AFFORD_DEFAULT_CAD120_DIR="${_data}" ${_AT_DEFINITIONS})
   afford_target_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_AT_TIMEOUT})
+  # The package's tests share one precompiled gtest/gmock header (decided once the directory is
+  # read, see _afford_gtest_pch).
+  get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)
+  if(NOT _tests)
+    cmake_language(DEFER CALL _afford_gtest_pch)
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY AFFORD_GTESTS ${name})
+endfunction()
+
+# Every test source parses gtest and gmock: with two tests or more in a directory, the first
+# precompiles them and the others reuse its header (same flags: the test targets of a directory
+# differ only in definitions that gtest does not read). A single test gains nothing from it.
+function(_afford_gtest_pch)
+  get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)
+  list(LENGTH _tests _count)
+  if(_count LESS 2 OR NOT AFFORD_PRECOMPILED_HEADERS)
+    return()
+  endif()
+  list(POP_FRONT _tests _first)
+  target_precompile_headers(${_first} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  foreach(_t IN LISTS _tests)
+    target_precompile_headers(${_t} REUSE_FROM ${_first})
+  endforeach()
 endfunction()
 
 # Writes <pkg>Config.cmake and the exported targets so other packages find_package() this one.

@@ -25,7 +25,7 @@
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
-namespace {
+namespace assist_report_verb {
 
 namespace rt = afford::runtime;
 namespace assist = afford::assist;
@@ -182,4 +182,4 @@ void add_assist(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("assist", add_assist);
 
-}  // namespace
+}  // namespace assist_report_verb

@@ -14,8 +14,8 @@ CLI::App* bench_command(CLI::App& root) {
   return bench;
 }
 
-namespace {
+namespace bench_verb {
 AFFORD_REGISTER_VERB("bench", [](CLI::App& root) { bench_command(root); });
-}  // namespace
+}  // namespace bench_verb
 
 }  // namespace afford::cli

@@ -18,7 +18,7 @@
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 
-namespace {
+namespace bench_features_verb {
 
 using namespace afford;
 namespace fs = std::filesystem;
@@ -159,4 +159,4 @@ void add_bench_features(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("bench features", add_bench_features);
 
-}  // namespace
+}  // namespace bench_features_verb

@@ -25,7 +25,7 @@
 #include "verbs/bench.hpp"
 
 namespace afford::cli {
-namespace {
+namespace bench_inference_verb {
 
 struct Options {
   std::string features;
@@ -273,5 +273,5 @@ void add_bench_inference(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("bench inference", add_bench_inference);
 
-}  // namespace
+}  // namespace bench_inference_verb
 }  // namespace afford::cli

@@ -27,7 +27,7 @@
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 
-namespace {
+namespace bench_pipeline_verb {
 
 namespace rt = afford::runtime;
 namespace assist = afford::assist;
@@ -226,4 +226,4 @@ void add_bench_pipeline(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("bench pipeline", add_bench_pipeline);
 
-}  // namespace
+}  // namespace bench_pipeline_verb

@@ -6,7 +6,7 @@
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 
-namespace {
+namespace bench_runtime_verb {
 
 using afford::cli::ExitError;
 
@@ -33,4 +33,4 @@ void add_bench_runtime(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("bench runtime", add_bench_runtime);
 
-}  // namespace
+}  // namespace bench_runtime_verb

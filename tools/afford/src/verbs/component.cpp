@@ -12,7 +12,7 @@
 #include "afford_runtime/ros_types.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace component_verb {
 
 using namespace std::chrono_literals;
 namespace ci = composition_interfaces::srv;
@@ -109,4 +109,4 @@ void add_component(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("component", add_component);
 
-}  // namespace
+}  // namespace component_verb

@@ -8,7 +8,7 @@
 #include "afford_dataset/dataset.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace dataset_verb {
 
 namespace fs = std::filesystem;
 using namespace afford;
@@ -85,4 +85,4 @@ void add_dataset(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("dataset", add_dataset);
 
-}  // namespace
+}  // namespace dataset_verb

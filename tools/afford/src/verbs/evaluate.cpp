@@ -15,7 +15,7 @@
 #include "afford_learning/training_options.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace evaluate_verb {
 
 namespace fs = std::filesystem;
 using namespace afford;
@@ -195,4 +195,4 @@ void add_evaluate(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("evaluate", add_evaluate);
 
-}  // namespace
+}  // namespace evaluate_verb

@@ -9,7 +9,7 @@
 #include "afford_raw/parse_error.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace featurize_verb {
 
 using namespace afford;
 
@@ -93,4 +93,4 @@ void add_featurize(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("featurize", add_featurize);
 
-}  // namespace
+}  // namespace featurize_verb

@@ -13,7 +13,7 @@
 #include "afford_learning/model_training.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace label_verb {
 
 namespace fs = std::filesystem;
 using namespace afford;
@@ -108,4 +108,4 @@ void add_label(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("label", add_label);
 
-}  // namespace
+}  // namespace label_verb

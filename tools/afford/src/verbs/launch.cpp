@@ -8,7 +8,7 @@
 #include "afford_launch/launcher.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace launch_verb {
 
 afford::launch::Launcher* g_launcher = nullptr;
 extern "C" void on_stop_signal(int) {
@@ -54,4 +54,4 @@ void add_launch(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("launch", add_launch);
 
-}  // namespace
+}  // namespace launch_verb

@@ -6,7 +6,7 @@
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace lifecycle_verb {
 
 using namespace std::chrono_literals;
 namespace srvs = lifecycle_msgs::srv;
@@ -68,4 +68,4 @@ void add_lifecycle(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("lifecycle", add_lifecycle);
 
-}  // namespace
+}  // namespace lifecycle_verb

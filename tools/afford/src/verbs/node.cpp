@@ -6,7 +6,7 @@
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
-namespace {
+namespace node_verb {
 
 namespace rt = afford::introspection;
 using afford::cli::guarded;
@@ -41,4 +41,4 @@ void add_node(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("node", add_node);
 
-}  // namespace
+}  // namespace node_verb

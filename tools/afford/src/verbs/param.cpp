@@ -7,7 +7,7 @@
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
-namespace {
+namespace param_verb {
 
 namespace rt = afford::introspection;
 using afford::cli::ExitError;
@@ -70,4 +70,4 @@ void add_param(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("param", add_param);
 
-}  // namespace
+}  // namespace param_verb

@@ -12,7 +12,7 @@
 #include "afford_planning/plan_evaluation.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace plan_eval_verb {
 
 namespace fs = std::filesystem;
 using namespace afford;
@@ -149,4 +149,4 @@ void add_plan_eval(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("plan-eval", add_plan_eval);
 
-}  // namespace
+}  // namespace plan_eval_verb

@@ -6,7 +6,7 @@
 #include "afford_segmentation/segment_recordings.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace segment_verb {
 
 using namespace afford;
 
@@ -90,4 +90,4 @@ void add_segment(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("segment", add_segment);
 
-}  // namespace
+}  // namespace segment_verb

@@ -6,7 +6,7 @@
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
-namespace {
+namespace service_verb {
 
 namespace rt = afford::introspection;
 using afford::cli::guarded;
@@ -47,4 +47,4 @@ void add_service(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("service", add_service);
 
-}  // namespace
+}  // namespace service_verb

@@ -7,7 +7,7 @@
 #include "afford_simulator/simulator.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace simulate_verb {
 
 using namespace afford;
 
@@ -72,4 +72,4 @@ void add_simulate(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("simulate", add_simulate);
 
-}  // namespace
+}  // namespace simulate_verb

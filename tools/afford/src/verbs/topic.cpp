@@ -11,7 +11,7 @@
 #include "verb_registry.hpp"
 #include "verbs/guarded.hpp"
 
-namespace {
+namespace topic_verb {
 
 namespace rt = afford::introspection;
 using afford::cli::ExitError;
@@ -154,4 +154,4 @@ void add_topic(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("topic", add_topic);
 
-}  // namespace
+}  // namespace topic_verb

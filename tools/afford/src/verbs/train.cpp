@@ -14,7 +14,7 @@
 #include "afford_mrf/model_options.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace train_verb {
 
 namespace fs = std::filesystem;
 using namespace afford;
@@ -187,4 +187,4 @@ void add_train(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("train", add_train);
 
-}  // namespace
+}  // namespace train_verb

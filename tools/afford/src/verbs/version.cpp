@@ -3,7 +3,7 @@
 
 #include "verb_registry.hpp"
 
-namespace {
+namespace version_verb {
 
 void add_version(CLI::App& root) {
   auto* cmd = root.add_subcommand("version", "Print the afford version and build facts");
@@ -15,4 +15,4 @@ void add_version(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("version", add_version);
 
-}  // namespace
+}  // namespace version_verb
