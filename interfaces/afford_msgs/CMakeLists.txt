@@ -12,6 +12,9 @@ afford_interfaces(
   INCLUDE_DIRS include)
 
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+  # Here, at directory level: afford_interfaces enables testing in its own function scope only,
+  # which leaves ctest without a test file for this package.
+  enable_testing()
   # Test-only dependencies (package.xml <test_depend>): every interface package, so that the
   # malformed-payload test covers every generated type, and afford_dataset for the label order.
   set(_test_interfaces sensor_msgs rcl_interfaces std_srvs rmw_dds_common lifecycle_msgs

@@ -51,7 +51,7 @@ set(AFFORD_VERB_LIBRARIES
   afford_planning::afford_planning_evaluation
 )
 
-afford_executable(afford
+afford_executable(afford UNITY
   SOURCES src/main.cpp src/verb_registry.cpp ${AFFORD_VERB_SOURCES}
   LIBRARIES CLI11::CLI11 ${AFFORD_VERB_LIBRARIES})
 target_include_directories(afford PRIVATE src)

@@ -39,17 +39,16 @@ macro(afford_package)
   # source file's cost is parsing the heavy headers it includes (Fast DDS, Eigen, CLI11) and
   # compiling the inline code they bring. A unity build compiles a target's sources in batches
   # (one translation unit per AFFORD_UNITY_BATCH_SIZE files), so those are parsed once a batch.
-  # Sources of one batch share a translation unit: file-local names (anonymous namespaces,
-  # static functions, namespace aliases, `using namespace`) must not clash between the files of
-  # a target. A target that cannot: NO_UNITY (afford_library, afford_executable), or
-  # -DAFFORD_UNITY_BUILD=OFF for the whole package. Tests (afford_add_gtest) are not batched.
-  option(AFFORD_UNITY_BUILD "Compile each target's sources in unity batches" ON)
+  # Generated interface code always is (afford_interfaces.cmake); a library or executable of ours
+  # opts in with UNITY (afford_library, afford_executable): the sources of one batch share a
+  # translation unit, so their file-local names (anonymous namespaces, static functions,
+  # namespace aliases, `using namespace`) must not clash. -DAFFORD_UNITY_BUILD=OFF turns it off.
+  # Tests (afford_add_gtest) are never batched.
+  option(AFFORD_UNITY_BUILD "Compile interface code and UNITY targets in unity batches" ON)
   set(AFFORD_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity translation unit")
   set(AFFORD_INTERFACES_UNITY_BATCH_SIZE 24 CACHE STRING
     "Generated interface source files per unity translation unit (3 per type)")
-  set(CMAKE_UNITY_BUILD ${AFFORD_UNITY_BUILD})
   option(AFFORD_PRECOMPILED_HEADERS "Precompile the headers every test of a package parses" ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${AFFORD_UNITY_BATCH_SIZE})
   set(AFFORD_PACKAGE_DEPENDS ${_AP_DEPENDS})
   foreach(_dep IN LISTS _AP_DEPENDS)
     find_package(${_dep} REQUIRED)
@@ -67,11 +66,17 @@ function(afford_target_warnings target)
   endif()
 endfunction()
 
+# Compiles the target's sources in unity batches (see afford_package).
+function(afford_target_unity target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${AFFORD_UNITY_BUILD}
+    UNITY_BUILD_BATCH_SIZE ${AFFORD_UNITY_BATCH_SIZE})
+endfunction()
+
 function(afford_library name)
-  cmake_parse_arguments(_AL "NO_UNITY" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
+  cmake_parse_arguments(_AL "UNITY" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
   add_library(${name} SHARED ${_AL_SOURCES})
-  if(_AL_NO_UNITY)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  if(_AL_UNITY)
+    afford_target_unity(${name})
   endif()
   add_library(${PROJECT_NAME}::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC
@@ -90,10 +95,10 @@ function(afford_library name)
 endfunction()
 
 function(afford_executable name)
-  cmake_parse_arguments(_AE "NO_INSTALL;NO_UNITY" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(_AE "NO_INSTALL;UNITY" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${_AE_SOURCES})
-  if(_AE_NO_UNITY)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  if(_AE_UNITY)
+    afford_target_unity(${name})
   endif()
   target_link_libraries(${name} PRIVATE ${_AE_LIBRARIES})
   afford_target_warnings(${name})
@@ -115,9 +120,6 @@ function(afford_add_gtest name)
     set(_AT_TIMEOUT 300)
   endif()
   add_executable(${name} ${_AT_SOURCES})
-  # Test sources each keep file-local helpers and constants (a test's DDS domain id, kDomain)
-  # under the same names: never batched.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(${name} PRIVATE ${_AT_LIBRARIES} GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE "${_AFFORD_CMAKE_INCLUDE_DIR}")
   # colcon's build dirs sit at <ws>/build/<pkg>; the data sits beside the workspace.
