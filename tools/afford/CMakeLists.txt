@@ -61,7 +61,7 @@ set(AFFORD_VERB_LIBRARIES
   PkgConfig::MATIO   # bench mat: libmatio alone is its baseline
 )
 
-afford_executable(afford
+afford_executable(afford UNITY
   SOURCES src/main.cpp src/verb_registry.cpp ${AFFORD_VERB_SOURCES}
   LIBRARIES CLI11::CLI11 ${AFFORD_VERB_LIBRARIES})
 target_include_directories(afford PRIVATE src)

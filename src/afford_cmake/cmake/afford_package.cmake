@@ -34,6 +34,20 @@ macro(afford_package)
   set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
   list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   option(AFFORD_WARNINGS "Build with -Wall -Wextra" ON)
+  # Build time: CI compiles the whole workspace from scratch on 2 cores, and most of a small
+  # source file's cost is parsing the heavy headers it includes (Fast DDS, Eigen, CLI11) and
+  # compiling the inline code they bring. A unity build compiles a target's sources in batches
+  # (one translation unit per AFFORD_UNITY_BATCH_SIZE files), so those are parsed once a batch.
+  # Generated interface code always is (afford_interfaces.cmake); a library or executable of ours
+  # opts in with UNITY (afford_library, afford_executable): the sources of one batch share a
+  # translation unit, so their file-local names (anonymous namespaces, static functions,
+  # namespace aliases, `using namespace`) must not clash. -DAFFORD_UNITY_BUILD=OFF turns it off.
+  # Tests (afford_add_gtest) are never batched.
+  option(AFFORD_UNITY_BUILD "Compile interface code and UNITY targets in unity batches" ON)
+  set(AFFORD_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity translation unit")
+  set(AFFORD_INTERFACES_UNITY_BATCH_SIZE 24 CACHE STRING
+    "Generated interface source files per unity translation unit (3 per type)")
+  option(AFFORD_PRECOMPILED_HEADERS "Precompile the headers every test of a package parses" ON)
   set(AFFORD_PACKAGE_DEPENDS ${_AP_DEPENDS})
   foreach(_dep IN LISTS _AP_DEPENDS)
     find_package(${_dep} REQUIRED)
@@ -56,9 +70,18 @@ function(afford_target_warnings target)
   endif()
 endfunction()
 
+# Compiles the target's sources in unity batches (see afford_package).
+function(afford_target_unity target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${AFFORD_UNITY_BUILD}
+    UNITY_BUILD_BATCH_SIZE ${AFFORD_UNITY_BATCH_SIZE})
+endfunction()
+
 function(afford_library name)
-  cmake_parse_arguments(_AL "" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
+  cmake_parse_arguments(_AL "UNITY" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
   add_library(${name} SHARED ${_AL_SOURCES})
+  if(_AL_UNITY)
+    afford_target_unity(${name})
+  endif()
   add_library(${PROJECT_NAME}::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -76,8 +99,11 @@ function(afford_library name)
 endfunction()
 
 function(afford_executable name)
-  cmake_parse_arguments(_AE "NO_INSTALL" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(_AE "NO_INSTALL;UNITY" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${_AE_SOURCES})
+  if(_AE_UNITY)
+    afford_target_unity(${name})
+  endif()
   target_link_libraries(${name} PRIVATE ${_AE_LIBRARIES})
   afford_target_warnings(${name})
   if(NOT _AE_NO_INSTALL)
@@ -110,6 +136,29 @@ function(afford_add_gtest name)
   target_compile_definitions(${name} PRIVATE AFFORD_DEFAULT_CAD120_DIR="${_data}" ${_AT_DEFINITIONS})
   afford_target_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_AT_TIMEOUT})
+  # The package's tests share one precompiled gtest/gmock header (decided once the directory is
+  # read, see _afford_gtest_pch).
+  get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)
+  if(NOT _tests)
+    cmake_language(DEFER CALL _afford_gtest_pch)
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY AFFORD_GTESTS ${name})
+endfunction()
+
+# Every test source parses gtest and gmock: with two tests or more in a directory, the first
+# precompiles them and the others reuse its header (same flags: the test targets of a directory
+# differ only in definitions that gtest does not read). A single test gains nothing from it.
+function(_afford_gtest_pch)
+  get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)
+  list(LENGTH _tests _count)
+  if(_count LESS 2 OR NOT AFFORD_PRECOMPILED_HEADERS)
+    return()
+  endif()
+  list(POP_FRONT _tests _first)
+  target_precompile_headers(${_first} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  foreach(_t IN LISTS _tests)
+    target_precompile_headers(${_t} REUSE_FROM ${_first})
+  endforeach()
 endfunction()
 
 # Writes <pkg>Config.cmake and the exported targets so other packages find_package() this one.

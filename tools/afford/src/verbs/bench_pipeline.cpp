@@ -28,7 +28,7 @@
 #include "verbs/bench.hpp"
 #include "verbs/bench_pipeline_rgbd.hpp"
 
-namespace {
+namespace bench_pipeline_verb {
 
 namespace rt = afford::runtime;
 namespace assist = afford::assist;
@@ -243,4 +243,4 @@ void add_bench_pipeline(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("bench pipeline", add_bench_pipeline);
 
-}  // namespace
+}  // namespace bench_pipeline_verb

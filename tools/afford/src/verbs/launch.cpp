@@ -5,7 +5,7 @@
 #include "afford_launch/run.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace launch_verb {
 
 void add_launch(CLI::App& root) {
   auto* cmd = root.add_subcommand(
@@ -30,4 +30,4 @@ void add_launch(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("launch", add_launch);
 
-}  // namespace
+}  // namespace launch_verb
