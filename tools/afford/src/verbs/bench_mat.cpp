@@ -19,7 +19,7 @@
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 
-namespace {
+namespace bench_mat_verb {
 
 namespace fs = std::filesystem;
 using afford::cli::ExitError;
@@ -112,4 +112,4 @@ void add_bench_mat(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("bench mat", add_bench_mat);
 
-}  // namespace
+}  // namespace bench_mat_verb

@@ -15,7 +15,7 @@
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 
-namespace {
+namespace bench_perception_verb {
 
 using namespace afford;
 namespace fs = std::filesystem;
@@ -101,4 +101,4 @@ void add_bench_perception(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("bench perception", add_bench_perception);
 
-}  // namespace
+}  // namespace bench_perception_verb

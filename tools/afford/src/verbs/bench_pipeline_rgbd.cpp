@@ -29,7 +29,7 @@ namespace afford::cli {
 namespace rt = afford::runtime;
 using Clock = std::chrono::steady_clock;
 
-namespace {
+namespace bench_pipeline_rgbd_verb {
 
 constexpr double kPaperEndToEndFps = 16.0;   // paper: RGB-D to labels, 2.93 GHz CPU
 constexpr double kGoalFps = 300.0;
@@ -58,7 +58,8 @@ struct Run {
   bool ended = false;
 };
 
-}  // namespace
+}  // namespace bench_pipeline_rgbd_verb
+using namespace bench_pipeline_rgbd_verb;  // inside afford::cli only
 
 void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
   auto d = afford::launch::load_launch_file(

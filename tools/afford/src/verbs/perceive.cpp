@@ -13,7 +13,7 @@
 #include "verbs/guarded.hpp"
 #include "verbs/perception_args.hpp"
 
-namespace {
+namespace perceive_verb {
 
 using namespace afford;
 namespace fs = std::filesystem;
@@ -83,4 +83,4 @@ void add_perceive(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("perceive", add_perceive);
 
-}  // namespace
+}  // namespace perceive_verb

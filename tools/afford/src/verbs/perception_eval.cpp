@@ -14,7 +14,7 @@
 #include "verbs/guarded.hpp"
 #include "verbs/perception_args.hpp"
 
-namespace {
+namespace perception_eval_verb {
 
 using namespace afford;
 namespace fs = std::filesystem;
@@ -113,4 +113,4 @@ void add_perception_eval(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("perception-eval", add_perception_eval);
 
-}  // namespace
+}  // namespace perception_eval_verb

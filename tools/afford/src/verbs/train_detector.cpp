@@ -8,7 +8,7 @@
 #include "afford_raw/parse_error.hpp"
 #include "verb_registry.hpp"
 
-namespace {
+namespace train_detector_verb {
 
 using namespace afford;
 
@@ -93,4 +93,4 @@ void add_train_detector(CLI::App& root) {
 
 AFFORD_REGISTER_VERB("train-detector", add_train_detector);
 
-}  // namespace
+}  // namespace train_detector_verb
