@@ -23,5 +23,6 @@
   <depend>std_msgs</depend>
   <depend>afford_assist</depend>
   <depend>afford_planning</depend>
+  <depend>afford_bag</depend>
   <export><build_type>cmake</build_type></export>
 </package>

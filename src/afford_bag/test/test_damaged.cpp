@@ -1,0 +1,148 @@
+// Damaged bags: a clear error naming the file and what is wrong, and everything readable still read.
+#include <fstream>
+
+#include <sqlite3.h>
+
+#include "afford_bag/bag_error.hpp"
+#include "afford_bag/bag_reader.hpp"
+#include "afford_bag/bag_writer.hpp"
+#include "bag_test_support.hpp"
+
+namespace afford::bag {
+namespace {
+
+using testing::cdr_message;
+using testing::TempDir;
+
+// 10 s of one 30 Hz topic, chunks of about a second.
+std::filesystem::path write_mcap(const std::filesystem::path& dir, const std::string& compression = "zstd") {
+  StorageOptions storage;
+  storage.compression = compression;
+  storage.chunk_size = 1 << 30;
+  BagWriter writer(dir / "bag", storage);
+  writer.create_topic({"/skeleton", "afford_msgs/msg/Skeleton", "cdr", "", ""}, {});
+  for (int i = 0; i < 300; ++i) writer.write(cdr_message("/skeleton", 1'000'000'000 + i * 33'333'333LL, 300, i));
+  writer.close();
+  return dir / "bag";
+}
+
+std::vector<char> read_all(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_all(const std::filesystem::path& f, const std::vector<char>& bytes) {
+  std::ofstream out(f, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::uint64_t count(StorageReader& r) {
+  BagMessage m;
+  std::uint64_t n = 0;
+  while (r.read_next(m)) ++n;
+  return n;
+}
+
+TEST(Damaged, TruncatedMcapKeepsEveryCompleteChunk) {
+  TempDir tmp;
+  const auto bag = write_mcap(tmp.path);
+  const auto file = bag / "bag_0.mcap";
+  const auto bytes = read_all(file);
+  for (const double keep : {0.25, 0.5, 0.9}) {
+    SCOPED_TRACE(keep);
+    std::vector<char> cut(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() * keep));
+    write_all(tmp.path / "cut.mcap", cut);
+    auto reader = open_storage(tmp.path / "cut.mcap");
+    ASSERT_FALSE(reader->problems().empty());
+    EXPECT_NE(reader->problems().front().find("truncated"), std::string::npos) << reader->problems().front();
+    const auto n = count(*reader);
+    EXPECT_EQ(n, reader->summary().message_count);
+    // Chunks hold about a second (30 messages) and the bytes are spread evenly over them: at
+    // most the cut chunk is lost, plus one chunk of slack for the uneven split.
+    EXPECT_GE(static_cast<double>(n) + 60, 300 * keep) << n;
+    EXPECT_GT(n, 0u);
+    std::filesystem::remove(tmp.path / "cut.mcap");
+  }
+}
+
+TEST(Damaged, ACorruptChunkIsNamedAndTheOthersAreRead) {
+  TempDir tmp;
+  const auto bag = write_mcap(tmp.path);
+  const auto file = bag / "bag_0.mcap";
+  auto bytes = read_all(file);
+  // Overwrite bytes in the middle of the file: inside some chunk's compressed records.
+  for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 64; ++i) bytes[i] = static_cast<char>(0xA5);
+  write_all(file, bytes);
+  BagReader reader(bag);
+  BagMessage m;
+  std::uint64_t n = 0;
+  while (reader.read_next(m)) ++n;
+  ASSERT_FALSE(reader.problems().empty());
+  EXPECT_NE(reader.problems().front().find("bag_0.mcap: chunk at byte"), std::string::npos) << reader.problems().front();
+  EXPECT_LT(n, 300u);
+  EXPECT_GE(n, 300u - 2 * 31);  // one chunk lost (two if the damage straddles a boundary)
+}
+
+TEST(Damaged, Sqlite3WithoutItsMessagesTable) {
+  TempDir tmp;
+  StorageOptions storage;
+  storage.storage_id = "sqlite3";
+  {
+    BagWriter writer(tmp.path / "bag", storage);
+    writer.create_topic({"/a", "std_msgs/msg/String", "cdr", "", ""}, {});
+    writer.write(cdr_message("/a", 5, 8, 1));
+  }
+  const auto file = tmp.path / "bag" / "bag_0.db3";
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE messages", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  BagReader reader(tmp.path / "bag");
+  ASSERT_FALSE(reader.problems().empty());
+  EXPECT_NE(reader.problems().front().find("no `messages` table"), std::string::npos) << reader.problems().front();
+  EXPECT_EQ(reader.topics().size(), 1u);  // the topics are still read
+  const auto disagree = reader.check_metadata();
+  ASSERT_FALSE(disagree.empty());
+  EXPECT_NE(disagree.front().find("says 1 messages, the files hold 0"), std::string::npos) << disagree.front();
+}
+
+TEST(Damaged, MetadataThatDisagreesWithTheFiles) {
+  TempDir tmp;
+  const auto bag = write_mcap(tmp.path);
+  BagMetadata m = read_metadata(bag);
+  m.message_count = 299;
+  m.topics_with_message_count[0].message_count = 301;
+  m.topics_with_message_count[0].topic_metadata.type = "std_msgs/msg/String";
+  write_metadata(m, bag);
+  const auto lines = BagReader(bag).check_metadata();
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_NE(lines[0].find("says 299 messages, the files hold 300"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("/skeleton: metadata.yaml says 301"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find("says type std_msgs/msg/String, the files say afford_msgs/msg/Skeleton"), std::string::npos)
+      << lines[2];
+}
+
+TEST(Damaged, MalformedMetadataAndNonBagFilesNameTheFile) {
+  TempDir tmp;
+  std::filesystem::create_directories(tmp.path / "b");
+  std::ofstream(tmp.path / "b" / "metadata.yaml") << "rosbag2_bagfile_information:\n  version: 5\n";
+  try {
+    BagReader reader(tmp.path / "b");
+    FAIL();
+  } catch (const BagError& e) {
+    EXPECT_NE(std::string(e.what()).find("metadata.yaml: metadata has no \"storage_identifier\""), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(tmp.path / "notes.mcap") << "hello, not a bag";
+  try {
+    open_storage(tmp.path / "notes.mcap");
+    FAIL();
+  } catch (const BagError& e) {
+    EXPECT_NE(std::string(e.what()).find("notes.mcap: neither an MCAP file nor an SQLite database"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(open_storage(tmp.path / "missing.db3"), BagError);
+}
+
+}  // namespace
+}  // namespace afford::bag
