@@ -18,6 +18,7 @@ afford_library(afford_bag
     src/bag_reader.cpp
     src/bag_writer.cpp
     src/info.cpp
+    src/qos_profiles.cpp
   PRIVATE_LIBRARIES PkgConfig::BAG_CODECS yaml-cpp)
 
 # The real bags rosbag2 wrote (../shared/rosbag2 beside the workspace, or $AFFORD_ROSBAG2_DIR).

@@ -7,7 +7,7 @@ afford_package(DEPENDS afford_runtime fastcdr fastrtps yaml-cpp std_msgs std_srv
 # What the CLI's graph verbs do (the runtime itself does not need it): graph listings, any type
 # through its IDL (idl_codec.cpp), parameters of remote nodes, typed service calls.
 afford_library(afford_introspection
-  SOURCES src/tools.cpp src/idl_codec.cpp
+  SOURCES src/tools.cpp src/idl_codec.cpp src/raw_type.cpp src/raw_endpoints.cpp
   LIBRARIES afford_runtime::afford_runtime fastrtps fastcdr rcl_interfaces::rcl_interfaces
     std_srvs::std_srvs
   PRIVATE_LIBRARIES yaml-cpp)

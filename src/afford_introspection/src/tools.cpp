@@ -23,6 +23,7 @@
 #include "afford_runtime/node.hpp"
 #include "afford_runtime/ros_types.hpp"
 #include "idl_codec.hpp"
+#include "raw_type.hpp"
 
 namespace afford::introspection {
 namespace dds = eprosima::fastdds::dds;
@@ -134,42 +135,6 @@ NodeDetails node_info(Session& s, const std::string& fq_node) {
 
 // --- raw subscription ---------------------------------------------------------------------
 
-namespace {
-
-class RawType : public dds::TopicDataType {
- public:
-  explicit RawType(const std::string& name) {
-    setName(name.c_str());
-    m_typeSize = 64 * 1024;
-    m_isGetKeyDefined = false;
-    auto_fill_type_information(false);
-    auto_fill_type_object(false);
-  }
-  // The sample is the CDR bytes with their encapsulation header, written as they are.
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* p) override {
-    const auto& in = *static_cast<const std::vector<uint8_t>*>(data);
-    if (in.size() < 4 || in.size() > p->max_size) return false;
-    std::copy(in.begin(), in.end(), p->data);
-    p->length = static_cast<uint32_t>(in.size());
-    p->encapsulation = in[1] == 0x01 ? CDR_LE : CDR_BE;
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* p, void* data) override {
-    auto& out = *static_cast<std::vector<uint8_t>*>(data);
-    out.assign(p->data, p->data + p->length);
-    return true;
-  }
-  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
-    const auto size = static_cast<uint32_t>(static_cast<std::vector<uint8_t>*>(data)->size());
-    return [size] { return size; };
-  }
-  void* createData() override { return new std::vector<uint8_t>(); }
-  void deleteData(void* d) override { delete static_cast<std::vector<uint8_t>*>(d); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
-
-}  // namespace
-
 struct RawSubscription::Impl : dds::DataReaderListener {
   std::shared_ptr<Context> ctx;
   dds::Topic* topic = nullptr;
@@ -235,12 +200,6 @@ std::string quote(const std::string& s) {
   return out + "'";
 }
 
-// "pkg/msg/Name" -> "pkg::msg::dds_::Name_" (rmw's DDS type names).
-std::string dds_type_name(const std::string& ros_type) {
-  const size_t a = ros_type.find('/'), b = ros_type.rfind('/');
-  return ros_type.substr(0, a) + "::" + ros_type.substr(a + 1, b - a - 1) + "::dds_::" +
-         ros_type.substr(b + 1) + "_";
-}
 
 // "pkg/<sub>/Name" with the expected sub-folder, else an error naming the argument.
 void check_type_name(const std::string& ros_type, const std::string& sub, const std::string& example) {
@@ -274,28 +233,6 @@ std::vector<uint8_t> encode(const std::string& ros_type, const std::string& yaml
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(what + " '" + yaml + "' does not fit " + ros_type + ": " + e.what());
   }
-}
-
-TypeInfo raw_type_info(const std::string& ros_type) {
-  const std::string dds = dds_type_name(ros_type);
-  return TypeInfo{dds, ros_type, [dds] { return std::make_unique<RawType>(dds); }};
-}
-
-// The raw type must be what this participant knows the name as: a typed registration (the
-// session's own entities) would be handed byte vectors it cannot serialize.
-void register_raw(Session& s, const TypeInfo& t) {
-  auto* p = s.ctx->participant();
-  static std::mutex m;
-  static std::set<std::pair<const void*, std::string>> raw;  // (participant, type) registered raw
-  std::lock_guard<std::mutex> lock(m);
-  if (p->find_type(t.dds_name).get()) {
-    if (!raw.count({p, t.dds_name})) throw std::runtime_error("this session already uses " + t.ros_name + " with its own type");
-    return;
-  }
-  if (dds::TypeSupport(make_safe_type(t.make()).release()).register_type(p, t.dds_name) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("cannot register type " + t.ros_name);
-  }
-  raw.insert({p, t.dds_name});
 }
 
 class RawPublisher : public PublisherBase {

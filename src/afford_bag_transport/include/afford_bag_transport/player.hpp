@@ -1,0 +1,68 @@
+// Playing a bag back onto live topics, as `ros2 bag play` (rosbag2_transport Player): messages
+// released at their recorded receive times (from the bag's starting_time, plus --start-offset),
+// scaled by the rate, optionally looped; chosen topics, remapped names; each topic published with
+// the QoS its recording offered when every offer agrees (history reset to keep_last 10), else
+// the default (reliable, volatile, keep_last 10), or an override; `/clock` published at a rate.
+// Pause, resume, toggle and step work from any thread (the CLI's keyboard and services).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "afford_introspection/tools.hpp"
+#include "afford_runtime/qos.hpp"
+
+namespace afford::bag_transport {
+
+struct PlayOptions {
+  double rate = 1.0;                        // 0 or less: as fast as it goes
+  bool loop = false;
+  std::int64_t start_offset_ns = 0;         // skip messages before starting_time + this
+  std::vector<std::string> topics;          // empty: all
+  std::map<std::string, std::string> remap; // recorded name -> published name
+  double clock_hz = 0;                      // > 0: publish rosgraph_msgs/msg/Clock on /clock
+  std::map<std::string, runtime::QoS> qos_overrides;  // per recorded topic name
+  bool start_paused = false;
+  // Wait this long for each topic's first subscriber before playing (none: do not wait).
+  std::chrono::milliseconds wait_for_subscribers{0};
+};
+
+struct PlayStats {
+  std::uint64_t published = 0, refused = 0;  // refused: the writer did not take the sample
+  std::map<std::string, std::uint64_t> per_topic;
+  int loops = 0;
+};
+
+class Player {
+ public:
+  // BagError for a bag that cannot be opened; std::runtime_error for topics of different
+  // serialization formats (rosbag2 refuses them too), a type whose IDL is not installed, or a
+  // serialization format other than cdr.
+  Player(introspection::Session& session, const std::filesystem::path& bag, PlayOptions options);
+  ~Player();
+  Player(const Player&) = delete;
+  Player& operator=(const Player&) = delete;
+
+  // Blocks until the bag (every loop) is played or stop() is called.
+  PlayStats play();
+  void pause();
+  void resume();
+  void toggle_paused();
+  bool is_paused() const;
+  // While paused: publishes the next message at once; false at the end of the bag.
+  bool play_next();
+  void stop();
+  std::vector<std::string> problems() const;  // damage found in the bag's files
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace afford::bag_transport

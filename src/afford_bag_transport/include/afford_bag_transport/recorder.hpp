@@ -1,0 +1,64 @@
+// Recording live topics into a bag, as `ros2 bag record` (rosbag2_transport Recorder): topics
+// named, matched by a regex, or all, minus exclusions; new topics picked up as they appear; each
+// subscribed with the QoS its publishers offer (reliable and transient-local only when every
+// publisher is, as rosbag2's adapt_request_to_offers), the offers stored as rosbag2 stores them,
+// the type's full definition embedded. Samples are queued on the DDS listener thread and written
+// by a thread of the recorder's own, so a slow disk never blocks DDS; the bag is flushed (MCAP
+// chunk closed, sqlite3 transaction committed) at least once a second.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "afford_bag/bag_writer.hpp"
+#include "afford_introspection/tools.hpp"
+
+namespace afford::bag_transport {
+
+struct RecordOptions {
+  std::filesystem::path uri;                 // the new bag folder
+  bag::StorageOptions storage;
+  bag::SplitOptions split;
+  std::vector<std::string> topics;           // exact names ("/camera/color/image_raw")
+  bool all = false;                          // every topic (but hidden ones and exclusions)
+  std::string regex;                         // topics matching this ECMAScript regex too
+  std::string exclude_regex;                 // never these
+  std::vector<std::string> exclude_topics;
+  bool include_hidden = false;               // topics with a "/_" part
+  std::chrono::milliseconds discovery_interval{100};  // rosbag2's --polling-interval
+  std::chrono::milliseconds flush_interval{1000};
+};
+
+struct RecordStats {
+  std::uint64_t messages = 0, bytes = 0;
+  std::map<std::string, std::uint64_t> per_topic;
+  std::size_t max_queue = 0;                 // most samples waiting for the writer at once
+  std::vector<std::string> problems;         // topics that could not be recorded, and why
+};
+
+class Recorder {
+ public:
+  // BagError when the bag cannot be created; std::invalid_argument for a bad regex or nothing to record.
+  Recorder(introspection::Session& session, RecordOptions options);
+  ~Recorder();  // stop()
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  // Subscribes to what matches now and keeps discovering until stop().
+  void start();
+  // Unsubscribes, writes every queued sample, closes the bag (metadata.yaml). Idempotent.
+  void stop();
+  RecordStats stats() const;
+  std::vector<std::string> recorded_topics() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace afford::bag_transport
