@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
-  afford_introspection afford_lifecycle afford_composition afford_launch afford_msgs std_msgs afford_assist afford_planning afford_bag)
+  afford_introspection afford_lifecycle afford_composition afford_launch afford_msgs std_msgs afford_assist afford_planning afford_bag afford_bag_transport)
 
 # Each verb lives in src/verbs/<verb>.cpp and registers itself (verb_registry.hpp); a package
 # that brings a verb adds its source and its library here.
@@ -30,6 +30,7 @@ set(AFFORD_VERB_SOURCES
   src/verbs/bench_pipeline.cpp
   src/verbs/plan_eval.cpp
   src/verbs/bag.cpp
+  src/verbs/bag_record_play.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle
@@ -51,6 +52,7 @@ set(AFFORD_VERB_LIBRARIES
   std_msgs::std_msgs
   afford_planning::afford_planning_evaluation
   afford_bag::afford_bag
+  afford_bag_transport::afford_bag_transport
 )
 
 afford_executable(afford

@@ -24,5 +24,6 @@
   <depend>afford_assist</depend>
   <depend>afford_planning</depend>
   <depend>afford_bag</depend>
+  <depend>afford_bag_transport</depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -11,6 +11,8 @@
 #include "afford_bag/qos_profiles.hpp"
 #include "afford_introspection/raw_endpoints.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 namespace afford::bag_transport {
 
 namespace {
@@ -44,6 +46,32 @@ std::vector<std::uint8_t> clock_message(std::int64_t ns) {
 }
 
 }  // namespace
+
+std::map<std::string, runtime::QoS> read_qos_overrides(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(file.string() + ": not a readable YAML file: " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error(file.string() + ": expected a map of topic name to QoS");
+  std::map<std::string, runtime::QoS> out;
+  for (const auto& entry : root) {
+    const std::string topic = entry.first.as<std::string>();
+    runtime::QoS q = runtime::QoS::default_profile();
+    try {
+      const YAML::Node n = entry.second;
+      if (n["history"]) q.history = runtime::history_from_string(n["history"].as<std::string>());
+      if (n["depth"]) q.depth = n["depth"].as<std::size_t>();
+      if (n["reliability"]) q.reliability = runtime::reliability_from_string(n["reliability"].as<std::string>());
+      if (n["durability"]) q.durability = runtime::durability_from_string(n["durability"].as<std::string>());
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file.string() + ": topic " + topic + ": " + e.what());
+    }
+    out[topic] = q;
+  }
+  return out;
+}
 
 struct Player::Impl {
   introspection::Session& session;

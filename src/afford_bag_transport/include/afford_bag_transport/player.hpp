@@ -39,6 +39,10 @@ struct PlayStats {
   int loops = 0;
 };
 
+// A `--qos-profile-overrides-path` file, as rosbag2 reads it: a map of topic name to
+// {history, depth, reliability, durability}. std::runtime_error naming the file and the entry.
+std::map<std::string, runtime::QoS> read_qos_overrides(const std::filesystem::path& file);
+
 class Player {
  public:
   // BagError for a bag that cannot be opened; std::runtime_error for topics of different

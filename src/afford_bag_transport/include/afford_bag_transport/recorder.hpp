@@ -4,7 +4,7 @@
 // publisher is, as rosbag2's adapt_request_to_offers), the offers stored as rosbag2 stores them,
 // the type's full definition embedded. Samples are queued on the DDS listener thread and written
 // by a thread of the recorder's own, so a slow disk never blocks DDS; the bag is flushed (MCAP
-// chunk closed, sqlite3 transaction committed) at least once a second.
+// chunk closed, sqlite3 transaction committed) every flush_interval (half a second).
 #pragma once
 
 #include <chrono>
@@ -31,7 +31,9 @@ struct RecordOptions {
   std::vector<std::string> exclude_topics;
   bool include_hidden = false;               // topics with a "/_" part
   std::chrono::milliseconds discovery_interval{100};  // rosbag2's --polling-interval
-  std::chrono::milliseconds flush_interval{1000};
+  // The open chunk or transaction is made durable this often, so a recorder killed with SIGKILL
+  // loses at most this much (plus the samples still queued).
+  std::chrono::milliseconds flush_interval{500};
 };
 
 struct RecordStats {

@@ -6,6 +6,7 @@
 #include "afford_bag/bag_reader.hpp"
 #include "afford_bag/bag_writer.hpp"
 #include "afford_bag/mcap_layout.hpp"
+#include "bag_verbs.hpp"
 #include "guarded.hpp"
 #include "verb_registry.hpp"
 
@@ -100,8 +101,9 @@ void add_convert(CLI::App& bag) {
 }
 
 void add_bag(CLI::App& root) {
-  auto* bag = root.add_subcommand("bag", "Bags compatible with rosbag2 (MCAP and sqlite3): info, reindex, convert");
+  auto* bag = root.add_subcommand("bag", "Bags compatible with rosbag2 (MCAP and sqlite3): record, play, info, reindex, convert");
   bag->require_subcommand(1);
+  afford::cli::add_bag_record_play(*bag);
   add_info(*bag);
   add_reindex(*bag);
   add_convert(*bag);
