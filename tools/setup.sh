@@ -20,6 +20,8 @@ PACKAGES=(
   # math, vision, point clouds, optimisation, data files
   libeigen3-dev libopencv-dev libpcl-dev libflann-dev libglpk-dev glpk-utils libmatio-dev zlib1g-dev
   libyaml-cpp-dev
+  # bags: MCAP chunk compression (zstd, lz4), sqlite3 storage, CRC32 (zlib, above)
+  libzstd-dev liblz4-dev libsqlite3-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
