@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
 afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
-  afford_introspection afford_lifecycle afford_composition afford_launch afford_msgs std_msgs afford_assist afford_planning)
+  afford_introspection afford_lifecycle afford_composition afford_launch afford_msgs std_msgs afford_assist afford_planning afford_bag afford_bag_transport)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
@@ -38,6 +38,8 @@ set(AFFORD_VERB_SOURCES
   src/verbs/perceive.cpp
   src/verbs/perception_eval.cpp
   src/verbs/bench_perception.cpp
+  src/verbs/bag.cpp
+  src/verbs/bag_record_play.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle
@@ -59,6 +61,8 @@ set(AFFORD_VERB_LIBRARIES
   std_msgs::std_msgs
   afford_planning::afford_planning_evaluation
   PkgConfig::MATIO   # bench mat: libmatio alone is its baseline
+  afford_bag::afford_bag
+  afford_bag_transport::afford_bag_transport
 )
 
 afford_executable(afford UNITY

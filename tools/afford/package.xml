@@ -25,5 +25,7 @@
   <depend>afford_assist</depend>
   <depend>afford_planning</depend>
   <test_depend>afford_test_support</test_depend>
+  <depend>afford_bag</depend>
+  <depend>afford_bag_transport</depend>
   <export><build_type>cmake</build_type></export>
 </package>
