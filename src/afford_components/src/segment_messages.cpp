@@ -36,7 +36,7 @@ struct Reader {
   std::string video;
   int number;
   [[noreturn]] void fail(const std::string& what) const {
-    throw st::StreamError(st::Problem::malformed, video, number, what);
+    throw st::StreamError(st::Problem::Malformed, video, number, what);
   }
   std::vector<ds::SparseBits> blocks(const std::vector<afford_msgs::msg::FeatureBits>& list,
                                      std::size_t expected, const std::string& field) const {

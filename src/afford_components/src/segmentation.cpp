@@ -46,12 +46,12 @@ Segmentation::CallbackReturn Segmentation::on_configure(const State&) {
   auto& g = o.graph_options;
   g.method = static_cast<int>(get_parameter_as<int64_t>("graph_method"));
   g.k = get_parameter_as<double>("k");
-  if (filter == "median") g.filter = seg::Filter::kMedian;
-  else if (filter == "none") g.filter = seg::Filter::kNone;
-  else if (filter == "sequential_minimum") g.filter = seg::Filter::kSequentialMinimum;
+  if (filter == "median") g.filter = seg::Filter::Median;
+  else if (filter == "none") g.filter = seg::Filter::None;
+  else if (filter == "sequential_minimum") g.filter = seg::Filter::SequentialMinimum;
   else return refuse("filter '" + filter + "': median, none or sequential_minimum");
-  if (distance == "euclidean") g.distance = seg::Distance::kEuclidean;
-  else if (distance == "squared") g.distance = seg::Distance::kSquared;
+  if (distance == "euclidean") g.distance = seg::Distance::Euclidean;
+  else if (distance == "squared") g.distance = seg::Distance::Squared;
   else return refuse("distance '" + distance + "': euclidean or squared");
   g.drop_last_frame = get_parameter_as<bool>("drop_last_frame");
   g.float_weights = get_parameter_as<bool>("float_weights");

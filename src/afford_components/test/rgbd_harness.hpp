@@ -31,7 +31,7 @@ inline fs::path simulate(const std::string& name, std::vector<int> styles, int i
   o.activities = {afford::simulator::activity_by_name(activity)};
   const auto all = afford::simulator::default_styles();
   for (int s : styles) o.styles.push_back(all[s]);
-  o.rgbd = image_frames > 0 ? afford::simulator::RgbdOutput::kPng : afford::simulator::RgbdOutput::kNone;
+  o.rgbd = image_frames > 0 ? afford::simulator::RgbdOutput::Png : afford::simulator::RgbdOutput::None;
   o.rgbd_max_frames = image_frames;
   afford::simulator::simulate_dataset(out, o);
   return out;

@@ -36,7 +36,7 @@ using namespace rgbd_test;
 TEST(Features, StreamedBitsEqualAffordFeaturize) {
   const auto folder = simulate("features_bits", {0, 1, 2});
   segmentation::SegmentOptions so;
-  so.method = segmentation::Method::kGraph;
+  so.method = segmentation::Method::Graph;
   so.graph.k = 500;
   segmentation::segment_recordings(folder, folder / "seg", so);
   features::FeaturizeOptions fo;
@@ -110,7 +110,7 @@ TEST(Features, StreamedBitsEqualAffordFeaturize) {
 TEST(Features, DropsBadInputCountsItAndStaysActive) {
   const auto folder = simulate("features_faults", {0, 1});
   segmentation::SegmentOptions so;
-  so.method = segmentation::Method::kUniform;
+  so.method = segmentation::Method::Uniform;
   segmentation::segment_recordings(folder, folder / "seg", so);
   features::FeaturizeOptions fo;
   fo.test_subject = 1;

@@ -24,7 +24,7 @@
 #include "afford_components/segmentation.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_features/pipeline.hpp"
-#include "afford_learning/model_file.hpp"
+#include "afford_learning/cad120/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_segmentation/segment_recordings.hpp"
 #include "afford_streaming/recording_player.hpp"
@@ -255,7 +255,7 @@ TEST(Perception, ConfigureRefusesBadParameters) {
 TEST(Perception, RecordingToLabelsThroughPerception) {
   const auto folder = simulate("perception_pipeline", {0, 1}, 100000);
   segmentation::SegmentOptions so;
-  so.method = segmentation::Method::kUniform;
+  so.method = segmentation::Method::Uniform;
   segmentation::segment_recordings(folder, folder / "seg", so);
   features::FeaturizeOptions fo;
   fo.test_subject = 1;

@@ -28,7 +28,7 @@ void expect_malformed(const afford_msgs::msg::SegmentFeatures& m, const std::str
     from_message(m);
     ADD_FAILURE() << "accepted: " << words;
   } catch (const streaming::StreamError& e) {
-    EXPECT_EQ(e.problem(), streaming::Problem::malformed);
+    EXPECT_EQ(e.problem(), streaming::Problem::Malformed);
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
 }

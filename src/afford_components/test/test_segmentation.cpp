@@ -98,7 +98,7 @@ TEST(Segmentation, GraphStreamedEqualsAffordSegment) {
   // Unbounded look-ahead: exactly offline by construction (with the default bound of 300 frames
   // these recordings get 1 forced cut, the released code's m2 3, and still the same segments).
   Case c{"graph", 152, {{"method", "graph"}, {"k", 500.0}, {"max_lookahead", 0}}, {}, "m1_k500"};
-  c.offline.method = segmentation::Method::kGraph;
+  c.offline.method = segmentation::Method::Graph;
   c.offline.graph.k = 500;
   streamed_equals_offline(c);
 }
@@ -108,14 +108,14 @@ TEST(Segmentation, ReleasedCodeRateOfChangeStreamedEqualsAffordSegment) {
          {{"method", "graph"}, {"graph_method", 2}, {"k", 1000.0}, {"filter", "sequential_minimum"},
           {"distance", "squared"}, {"drop_last_frame", true}, {"float_weights", true}, {"max_lookahead", 0}},
          {}, "m2_k1000"};
-  c.offline.method = segmentation::Method::kGraph;
+  c.offline.method = segmentation::Method::Graph;
   c.offline.graph = segmentation::GraphOptions::released_code(2, 1000);
   streamed_equals_offline(c);
 }
 
 TEST(Segmentation, UniformStreamedEqualsAffordSegment) {
   Case c{"uniform", 154, {{"method", "uniform"}, {"uniform_size", 20}, {"uniform_offset", 7}}, {}, "uniform_20_o7"};
-  c.offline.method = segmentation::Method::kUniform;
+  c.offline.method = segmentation::Method::Uniform;
   c.offline.uniform_size = 20;
   c.offline.uniform_offset = 7;
   streamed_equals_offline(c);

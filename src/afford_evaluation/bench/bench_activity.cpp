@@ -32,9 +32,9 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_dataset/labels.hpp"
 #include "afford_evaluation/data_location.hpp"
-#include "afford_learning/activity_classifier.hpp"
-#include "afford_learning/model_file.hpp"
-#include "afford_learning/model_training.hpp"
+#include "afford_learning/cad120/activity_classifier.hpp"
+#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/cad120/model_training.hpp"
 
 using namespace afford;
 using learning::ActivityFeatureOptions;
@@ -51,7 +51,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-enum class Role { train, held_out, test, cross };
+enum class Role { Train, HeldOut, Test, Cross };
 
 struct FoldData {
   int subject = 0;
@@ -164,9 +164,9 @@ int main(int argc, char** argv) {
             fd[k].role.push_back(r);
           }
       };
-      add(fold.train, Role::train);
-      add(fold.held_out, Role::held_out);
-      add(fold.test(), Role::test);
+      add(fold.train, Role::Train);
+      add(fold.held_out, Role::HeldOut);
+      add(fold.test(), Role::Test);
       fd[k].predicted = learning::label_videos(model, fd[k].videos, "exact", jobs);
       if (!inner.empty())
         for (int j = 0; j < 4; ++j) {
@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
           auto pj = learning::label_videos(im, vj, "exact", jobs);
           for (std::size_t i = 0; i < vj.size(); ++i) {
             fd[k].videos.push_back(vj[i]);
-            fd[k].role.push_back(Role::cross);
+            fd[k].role.push_back(Role::Cross);
             fd[k].predicted.push_back(std::move(pj[i]));
           }
         }
@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
         for (const auto& mc : split(mc_list, ','))
           for (const auto& st : split(std_list, ',')) {
             auto to = base;
-            to.multiclass = mc == "ovr" ? learning::Multiclass::one_vs_rest : learning::Multiclass::crammer_singer;
+            to.multiclass = mc == "ovr" ? learning::Multiclass::OneVsRest : learning::Multiclass::CrammerSinger;
             to.standardize = st == "1";
             const bool gt = scheme.rfind("gt", 0) == 0;
             const bool cv = scheme == "cvfold" || scheme == "gt+cvfold" || scheme == "all-pred" || scheme == "gt+all-pred";
@@ -239,22 +239,22 @@ int main(int argc, char** argv) {
               std::vector<std::size_t> test;
               for (std::size_t i = 0; i < f.videos.size(); ++i) {
                 const auto& v = *f.videos[i];
-                if (f.role[i] == Role::test) { test.push_back(i); continue; }
+                if (f.role[i] == Role::Test) { test.push_back(i); continue; }
                 const auto pred = features_of(v, f.predicted[i], fo);
                 if (xs) {  // validated on the cross-subject rows only
-                  if (f.role[i] == Role::cross) {
+                  if (f.role[i] == Role::Cross) {
                     train.add(pred, v.activity, v.subject);
                     val.add(pred, v.activity, v.subject);
-                  } else if (xs_cv && f.role[i] == Role::held_out) {
+                  } else if (xs_cv && f.role[i] == Role::HeldOut) {
                     train.add(pred, v.activity, v.subject);
                   }
                   continue;
                 }
-                if (f.role[i] == Role::cross) continue;
+                if (f.role[i] == Role::Cross) continue;
                 if (gt) train.add(features_of(v, mrf::truth_of(v), fo), v.activity, v.subject);
-                if ((cv && f.role[i] == Role::held_out) || (resub && f.role[i] == Role::train))
+                if ((cv && f.role[i] == Role::HeldOut) || (resub && f.role[i] == Role::Train))
                   train.add(pred, v.activity, v.subject);
-                if (f.role[i] == Role::held_out) val.add(pred, v.activity, v.subject);
+                if (f.role[i] == Role::HeldOut) val.add(pred, v.activity, v.subject);
               }
               // "rbfG": Crammer-Singer on random Fourier features, gamma = G / dimension.
               std::optional<RandomFourier> rff;

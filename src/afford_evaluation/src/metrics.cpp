@@ -55,7 +55,7 @@ Scores score(const ConfusionMatrix& m, MacroAverage rule) {
     tp += m.tp(k);
     pc += m.pc(k);
     tc += m.tc(k);
-    if (rule == MacroAverage::classes_with_truth && m.tc(k) == 0) continue;
+    if (rule == MacroAverage::ClassesWithTruth && m.tc(k) == 0) continue;
     const double p = m.pc(k) ? static_cast<double>(m.tp(k)) / m.pc(k) : 0.0;
     const double r = m.tc(k) ? static_cast<double>(m.tp(k)) / m.tc(k) : 0.0;
     sum_p += p;

@@ -8,11 +8,11 @@
 #include <stdexcept>
 
 #include "afford_dataset/labels.hpp"
-#include "afford_learning/activity_classifier.hpp"
-#include "afford_learning/cross_subject.hpp"
-#include "afford_learning/model_file.hpp"
-#include "afford_learning/model_training.hpp"
-#include "afford_learning/node_classifier.hpp"
+#include "afford_learning/cad120/activity_classifier.hpp"
+#include "afford_learning/cad120/cross_subject.hpp"
+#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/cad120/node_classifier.hpp"
 
 namespace afford::evaluation {
 namespace {
@@ -174,10 +174,10 @@ Predictions predict_node_classifiers(const FoldVideos& f, NodeClassifierCache& c
   for (const auto* v : f.test)
     p.labels.push_back(learning::complete_labeling(*v, learning::label_with_node_classifiers(clf, *v, layout)));
   std::vector<learning::ActivityExample> cvfold, cross;
-  if (opt.train.activity != ActivityTraining::cross_subject)
+  if (opt.train.activity != ActivityTraining::CrossSubject)
     for (const auto* v : f.training.held_out)
       if (v->activity >= 0) cvfold.push_back(cache.example(clf, *v));
-  if (opt.train.activity != ActivityTraining::cvfold) cross = cache.cross_subject(f.training_folds);
+  if (opt.train.activity != ActivityTraining::CvFold) cross = cache.cross_subject(f.training_folds);
   const auto activity = learning::train_activity(opt.train.activity, cross, cvfold);
   fr.activity_C = activity.C;
   fr.activity_features = activity.features.describe();
@@ -232,12 +232,12 @@ void score_fold(const std::vector<const Video*>& test, const Predictions& p, con
     if (v.activity >= 0) fr.confusion[kHighLevel].add(v.activity, p.activity[j]);
   }
   if (tasks.object_nodes)
-    fr.scores[kAffordance] = score(fr.confusion[kAffordance], MacroAverage::classes_with_truth);
+    fr.scores[kAffordance] = score(fr.confusion[kAffordance], MacroAverage::ClassesWithTruth);
   if (tasks.sub_activity_nodes) {
-    fr.scores[kSubActivity] = score(fr.confusion[kSubActivity], MacroAverage::all_classes);
+    fr.scores[kSubActivity] = score(fr.confusion[kSubActivity], MacroAverage::AllClasses);
     for (int t = 0; t < 3; ++t) fr.segmental_f1[t] = seg[t].f1();
   }
-  fr.scores[kHighLevel] = score(fr.confusion[kHighLevel], MacroAverage::all_classes);
+  fr.scores[kHighLevel] = score(fr.confusion[kHighLevel], MacroAverage::AllClasses);
 }
 
 void log_fold(std::ostream& log, const RowSpec& row, const FoldVideos& f, const FoldResult& fr) {
@@ -245,17 +245,17 @@ void log_fold(std::ostream& log, const RowSpec& row, const FoldVideos& f, const 
   for (int t = 0; t < 3; ++t)
     if (fr.scores[t]) log << kTaskNames[t] << " " << 100.0 * fr.scores[t]->micro_p << "  ";
   switch (row.method) {
-    case Method::node_classifiers:
+    case Method::NodeClassifiers:
       log << "[C " << fr.node_C[0] << " sub-activity, " << fr.node_C[1] << " affordance (leave-one-subject-out)"
           << (fr.converged ? "" : ", NOT converged") << ", activity C " << fr.activity_C << " on "
           << fr.activity_features << ", " << fr.train_seconds << " s]";
       break;
-    case Method::structured_svm:
+    case Method::StructuredSvm:
       log << "[" << fr.iterations << " SSVM iterations" << (fr.converged ? "" : ", NOT converged")
           << ", activity C " << fr.activity_C << " on " << fr.activity_features << ", "
           << fr.train_seconds << " s]";
       break;
-    case Method::max_class:
+    case Method::MaxClass:
       break;
   }
   if (fr.high_level_all_training >= 0)
@@ -269,14 +269,14 @@ void log_fold(std::ostream& log, const RowSpec& row, const FoldVideos& f, const 
 
 std::vector<RowSpec> paper_rows() {
   using O = mrf::ModelOptions;
-  return {{"max class", "max_class", Method::max_class, O::full()},
-          {"SVM multiclass (nodes only)", "nodes_only", Method::structured_svm, O::nodes_only()},
-          {"SVM multiclass, C tuned (nodes only)", "nodes_only_tuned", Method::node_classifiers, O::nodes_only()},
-          {"object only", "object_only", Method::structured_svm, O::object_only()},
-          {"sub-activity only", "sub_activity_only", Method::structured_svm, O::sub_activity_only()},
-          {"no temporal interactions", "no_temporal", Method::structured_svm, O::no_temporal()},
-          {"no object interactions", "no_object_object", Method::structured_svm, O::no_object_object()},
-          {"full model", "full", Method::structured_svm, O::full()}};
+  return {{"max class", "max_class", Method::MaxClass, O::full()},
+          {"SVM multiclass (nodes only)", "nodes_only", Method::StructuredSvm, O::nodes_only()},
+          {"SVM multiclass, C tuned (nodes only)", "nodes_only_tuned", Method::NodeClassifiers, O::nodes_only()},
+          {"object only", "object_only", Method::StructuredSvm, O::object_only()},
+          {"sub-activity only", "sub_activity_only", Method::StructuredSvm, O::sub_activity_only()},
+          {"no temporal interactions", "no_temporal", Method::StructuredSvm, O::no_temporal()},
+          {"no object interactions", "no_object_object", Method::StructuredSvm, O::no_object_object()},
+          {"full model", "full", Method::StructuredSvm, O::full()}};
 }
 
 std::vector<RowSpec> select_rows(const std::string& list) {
@@ -311,15 +311,15 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
   for (int k = 0; k < 4; ++k) {
     if (opt.only_fold >= 0 && k != opt.only_fold) continue;
     // train_model reports the training videos it skips itself.
-    const auto f = fold_videos(data, folds, k, opt, row.method != Method::structured_svm);
+    const auto f = fold_videos(data, folds, k, opt, row.method != Method::StructuredSvm);
     FoldResult fr;
     fr.subject = folds.folds[k].subject;
     const auto t0 = std::chrono::steady_clock::now();
     Predictions p;
     switch (row.method) {
-      case Method::max_class: p = predict_max_class(f); break;
-      case Method::node_classifiers: p = predict_node_classifiers(f, node_classifiers, data.layout, opt, fr); break;
-      case Method::structured_svm: p = predict_structured(data, folds, row, f, inner, opt, fr); break;
+      case Method::MaxClass: p = predict_max_class(f); break;
+      case Method::NodeClassifiers: p = predict_node_classifiers(f, node_classifiers, data.layout, opt, fr); break;
+      case Method::StructuredSvm: p = predict_structured(data, folds, row, f, inner, opt, fr); break;
     }
     fr.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     score_fold(f.test, p, row.options, fr);

@@ -43,7 +43,7 @@ TEST(Scores, MicroAndMacroByHand) {
   auto m = example();
   // tp = 3 + 2 + 0 = 5; pc = 7 (one node unpredicted); tc = 8.
   // per class: P0 = 3/3, R0 = 3/4; P1 = 2/4, R1 = 2/2; P2 = 0 (pc = 0), R2 = 0/2.
-  auto s = score(m, MacroAverage::all_classes);
+  auto s = score(m, MacroAverage::AllClasses);
   EXPECT_DOUBLE_EQ(s.micro_p, 5.0 / 7.0);
   EXPECT_DOUBLE_EQ(s.micro_r, 5.0 / 8.0);
   EXPECT_DOUBLE_EQ(s.macro_p, (1.0 + 0.5 + 0.0) / 3.0);
@@ -59,11 +59,11 @@ TEST(Scores, AffordanceRuleSkipsClassesWithoutTruth) {
   m.add(1, 1);
   m.add(2, 0);
   // classes with tc > 0: 0, 1, 2. P0 = 1/2, P1 = 1, P2 = 0; R0 = 1/2, R1 = 1, R2 = 0.
-  auto s = score(m, MacroAverage::classes_with_truth);
+  auto s = score(m, MacroAverage::ClassesWithTruth);
   EXPECT_DOUBLE_EQ(s.macro_p, 0.5);
   EXPECT_DOUBLE_EQ(s.macro_r, 0.5);
   EXPECT_DOUBLE_EQ(s.micro_p, 0.5);
-  auto all = score(m, MacroAverage::all_classes);  // class 3: P = 0/1, R = 0 (tc = 0)
+  auto all = score(m, MacroAverage::AllClasses);  // class 3: P = 0/1, R = 0 (tc = 0)
   EXPECT_DOUBLE_EQ(all.macro_p, 1.5 / 4.0);
 }
 

@@ -11,9 +11,9 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/protocol.hpp"
-#include "afford_learning/cross_subject.hpp"
-#include "afford_learning/model_training.hpp"
-#include "afford_learning/node_classifier.hpp"
+#include "afford_learning/cad120/cross_subject.hpp"
+#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/cad120/node_classifier.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 
 using namespace afford;
@@ -59,7 +59,7 @@ TEST(Protocol, FullModelLearnsSyntheticLabels) {
   ProtocolOptions opt;
   opt.train.ssvm.C = 10.0;
   opt.train.jobs = 2;
-  opt.train.activity = learning::ActivityTraining::cvfold;
+  opt.train.activity = learning::ActivityTraining::CvFold;
   const auto full = evaluate_row(data, folds, select_rows("full")[0], opt);
   ASSERT_EQ(full.folds.size(), 4u);
   for (const auto& f : full.folds) {
@@ -110,8 +110,8 @@ TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestS
   EXPECT_EQ(inner.trained(), 5);
   EXPECT_THROW(learning::cross_subject_examples(inner, {2}, "exact", 2), std::invalid_argument);
   EXPECT_THROW(learning::parse_activity_training("cross"), std::invalid_argument);
-  EXPECT_EQ(learning::parse_activity_training(learning::to_string(learning::ActivityTraining::cross_subject_and_cvfold)),
-            learning::ActivityTraining::cross_subject_and_cvfold);
+  EXPECT_EQ(learning::parse_activity_training(learning::to_string(learning::ActivityTraining::CrossSubjectAndCvFold)),
+            learning::ActivityTraining::CrossSubjectAndCvFold);
 
   // train_model with the shared inner SSVMs: the pairs of outer folds 1 and 2 are reused, and the
   // model is the one a private cache gives.
@@ -131,7 +131,7 @@ TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestS
   ProtocolOptions opt;
   opt.train.ssvm.C = 10.0;
   opt.train.jobs = 2;
-  ASSERT_EQ(opt.train.activity, learning::ActivityTraining::cross_subject_and_cvfold);
+  ASSERT_EQ(opt.train.activity, learning::ActivityTraining::CrossSubjectAndCvFold);
   const auto full = evaluate_row(data, folds, select_rows("full")[0], opt);
   ASSERT_EQ(full.folds.size(), 4u);
   for (const auto& f : full.folds) {
@@ -148,10 +148,10 @@ TEST(Protocol, TunedNodeClassifiersLearnSyntheticNodeLabels) {
   const auto folds = synthetic_folds(data);
   ProtocolOptions opt;
   opt.train.jobs = 2;
-  opt.train.activity = learning::ActivityTraining::cross_subject_and_cvfold;
+  opt.train.activity = learning::ActivityTraining::CrossSubjectAndCvFold;
   const auto row = select_rows("nodes_only_tuned");
   ASSERT_EQ(row.size(), 1u);
-  ASSERT_EQ(row[0].method, Method::node_classifiers);
+  ASSERT_EQ(row[0].method, Method::NodeClassifiers);
   const auto r = evaluate_row(data, folds, row[0], opt);
   ASSERT_EQ(r.folds.size(), 4u);
   const std::vector<double> grid = learning::NodeClassifierOptions{}.C_grid;

@@ -96,16 +96,16 @@ FeaturizeResult featurize(const fs::path& recordings, const fs::path& segmentati
   std::vector<const Item*> all;
   for (const auto& i : items) all.push_back(&i);
   switch (o.fit) {
-    case StumpFit::kAllVideos:
+    case StumpFit::AllVideos:
       res.notes.push_back("bin thresholds fitted on every video, test subjects included (the original's leakage)");
       write_folder(items, all, nullptr, o, out, res);
       break;
-    case StumpFit::kGiven: {
+    case StumpFit::Given: {
       const BinStumps given = read_bin_stumps(o.stumps);
       write_folder(items, all, &given, o, out, res);
       break;
     }
-    case StumpFit::kTrainingSubjects: {
+    case StumpFit::TrainingSubjects: {
       std::set<int> subjects;
       for (const auto& i : items) subjects.insert(i.entry.label.subject);
       if (o.test_subject != 0 && !subjects.count(o.test_subject))

@@ -61,10 +61,10 @@ TEST_F(Fixture, PerFoldFeatureFoldersReadBack) {
 
 TEST_F(Fixture, AllVideosAndGivenStumps) {
   features::FeaturizeOptions o;
-  o.fit = features::StumpFit::kAllVideos;
+  o.fit = features::StumpFit::AllVideos;
   const auto a = features::featurize(root / "rec", root / "seg_gt", root / "all", o);
   ASSERT_EQ(a.written.size(), 1u);
-  o.fit = features::StumpFit::kGiven;
+  o.fit = features::StumpFit::Given;
   o.stumps = root / "all";
   features::featurize(root / "rec", root / "seg_gt", root / "given", o);
   const auto x = dataset::read_features(root / "all"), y = dataset::read_features(root / "given");
@@ -75,7 +75,7 @@ TEST_F(Fixture, AllVideosAndGivenStumps) {
 
 TEST_F(Fixture, GraphSegmentationFeedsTheFeatures) {
   segmentation::SegmentOptions s;
-  s.method = segmentation::Method::kGraph;
+  s.method = segmentation::Method::Graph;
   s.graph.k = 500;
   const auto r = segmentation::segment_recordings(root / "rec", root / "seg_m1", s);
   EXPECT_EQ(r.videos, 8);

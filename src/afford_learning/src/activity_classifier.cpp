@@ -1,4 +1,4 @@
-#include "afford_learning/activity_classifier.hpp"
+#include "afford_learning/cad120/activity_classifier.hpp"
 
 #include <cmath>
 #include <map>
@@ -192,7 +192,7 @@ LinearMulticlass train_activity_svm(const std::vector<std::vector<double>>& x0,
   cp.jobs = 1;  // tiny problems: threads cost more than they bring
   const int K = dataset::kNumActivities, block = d + 1;
   std::vector<double> w(K * block, 0.0);  // per class: weights on z, bias
-  if (options.multiclass == Multiclass::crammer_singer) {
+  if (options.multiclass == Multiclass::CrammerSinger) {
     w = train_multiclass(x, y, K, cp).weights();
   } else {
     for (int c = 0; c < K; ++c) {

@@ -1,10 +1,10 @@
-#include "afford_learning/cross_subject.hpp"
+#include "afford_learning/cad120/cross_subject.hpp"
 
 #include <ostream>
 #include <stdexcept>
 #include <utility>
 
-#include "afford_learning/model_training.hpp"
+#include "afford_learning/cad120/model_training.hpp"
 
 namespace afford::learning {
 namespace {
@@ -116,9 +116,9 @@ ActivityTrainingOptions cross_subject_activity_options() {
 
 ActivityClassifier train_activity(ActivityTraining training, const std::vector<ActivityExample>& cross,
                                   const std::vector<ActivityExample>& cvfold) {
-  if (training == ActivityTraining::cvfold) return train_activity_classifier(cvfold, cvfold);
+  if (training == ActivityTraining::CvFold) return train_activity_classifier(cvfold, cvfold);
   const auto options = cross_subject_activity_options();
-  if (training == ActivityTraining::cross_subject) return train_activity_classifier(cross, cross, options);
+  if (training == ActivityTraining::CrossSubject) return train_activity_classifier(cross, cross, options);
   auto both = cross;
   both.insert(both.end(), cvfold.begin(), cvfold.end());
   // Validated on the cross-subject rows: those carry the errors of a new subject.

@@ -1,4 +1,4 @@
-#include "afford_learning/cutting_plane.hpp"
+#include "afford_learning/ssvm/cutting_plane.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,8 +8,8 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "afford_learning/parallel.hpp"
-#include "afford_learning/working_set_qp.hpp"
+#include "afford_learning/ssvm/parallel.hpp"
+#include "afford_learning/ssvm/working_set_qp.hpp"
 
 namespace afford::learning {
 namespace {

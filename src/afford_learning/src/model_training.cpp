@@ -1,4 +1,4 @@
-#include "afford_learning/model_training.hpp"
+#include "afford_learning/cad120/model_training.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "afford_inference/engine.hpp"
-#include "afford_learning/cutting_plane.hpp"
-#include "afford_learning/mrf_problem.hpp"
-#include "afford_learning/parallel.hpp"
+#include "afford_learning/ssvm/cutting_plane.hpp"
+#include "afford_learning/cad120/mrf_problem.hpp"
+#include "afford_learning/ssvm/parallel.hpp"
 #include "afford_mrf/feature_map.hpp"
 
 namespace afford::learning {
@@ -80,8 +80,8 @@ MrfModel train_ssvm(const dataset::Dataset& data, const std::vector<const datase
 MrfModel train_model(const dataset::Dataset& data, const dataset::Folds& folds,
                      const std::vector<int>& training_folds, const mrf::ModelOptions& variant,
                      const TrainOptions& options, const std::string& segmentation, InnerModels* inner) {
-  const bool cvfold_rows = options.activity != ActivityTraining::cross_subject;
-  const bool cross_rows = options.activity != ActivityTraining::cvfold;
+  const bool cvfold_rows = options.activity != ActivityTraining::CrossSubject;
+  const bool cross_rows = options.activity != ActivityTraining::CvFold;
   if (cross_rows && training_folds.size() < 2)
     throw std::invalid_argument("activity training " + to_string(options.activity) +
                                 " needs at least 2 training subjects");

@@ -1,4 +1,4 @@
-#include "afford_learning/multiclass.hpp"
+#include "afford_learning/ssvm/multiclass.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,4 @@
-#include "afford_learning/parallel.hpp"
+#include "afford_learning/ssvm/parallel.hpp"
 
 #include <algorithm>
 #include <exception>

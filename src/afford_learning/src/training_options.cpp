@@ -1,12 +1,12 @@
-#include "afford_learning/training_options.hpp"
+#include "afford_learning/cad120/training_options.hpp"
 
 #include <stdexcept>
 
 namespace afford::learning {
 
 ActivityTraining parse_activity_training(const std::string& name) {
-  for (auto t : {ActivityTraining::cvfold, ActivityTraining::cross_subject,
-                 ActivityTraining::cross_subject_and_cvfold})
+  for (auto t : {ActivityTraining::CvFold, ActivityTraining::CrossSubject,
+                 ActivityTraining::CrossSubjectAndCvFold})
     if (name == to_string(t)) return t;
   throw std::invalid_argument("unknown activity training '" + name +
                               "' (known: cvfold, cross-subject, cross-subject+cvfold)");
@@ -14,9 +14,9 @@ ActivityTraining parse_activity_training(const std::string& name) {
 
 std::string to_string(ActivityTraining t) {
   switch (t) {
-    case ActivityTraining::cvfold: return "cvfold";
-    case ActivityTraining::cross_subject: return "cross-subject";
-    case ActivityTraining::cross_subject_and_cvfold: return "cross-subject+cvfold";
+    case ActivityTraining::CvFold: return "cvfold";
+    case ActivityTraining::CrossSubject: return "cross-subject";
+    case ActivityTraining::CrossSubjectAndCvFold: return "cross-subject+cvfold";
   }
   return "?";
 }

@@ -1,4 +1,4 @@
-#include "afford_learning/working_set_qp.hpp"
+#include "afford_learning/ssvm/working_set_qp.hpp"
 
 #include <algorithm>
 #include <limits>

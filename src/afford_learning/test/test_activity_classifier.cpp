@@ -4,7 +4,7 @@
 #include <random>
 
 #include "afford_dataset/labels.hpp"
-#include "afford_learning/activity_classifier.hpp"
+#include "afford_learning/cad120/activity_classifier.hpp"
 
 using namespace afford;
 using namespace afford::learning;
@@ -151,7 +151,7 @@ TEST(ActivityClassifier, EveryFormulationLearnsSeparableActivities) {
   std::vector<std::vector<double>> x;
   std::vector<int> y;
   separable(x, y);
-  for (auto mc : {Multiclass::crammer_singer, Multiclass::one_vs_rest})
+  for (auto mc : {Multiclass::CrammerSinger, Multiclass::OneVsRest})
     for (bool standardize : {false, true}) {
       ActivityTrainingOptions o;
       o.multiclass = mc;

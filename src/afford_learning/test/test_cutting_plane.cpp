@@ -5,8 +5,8 @@
 #include <random>
 #include <sstream>
 
-#include "afford_learning/cutting_plane.hpp"
-#include "afford_learning/multiclass.hpp"
+#include "afford_learning/ssvm/cutting_plane.hpp"
+#include "afford_learning/ssvm/multiclass.hpp"
 
 using namespace afford::learning;
 

@@ -8,8 +8,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "afford_learning/parallel.hpp"
-#include "afford_learning/working_set_qp.hpp"
+#include "afford_learning/ssvm/parallel.hpp"
+#include "afford_learning/ssvm/working_set_qp.hpp"
 
 using namespace afford::learning;
 

@@ -130,7 +130,7 @@ Term node_term(const dataset::Video& v, const Graph& g, const BlockOffsets& o,
                const dataset::FeatureLayout& L, int u) {
   const Node& nd = g.nodes[u];
   const auto& seg = v.segments[nd.segment];
-  if (nd.kind == NodeKind::object)
+  if (nd.kind == NodeKind::Object)
     return {&seg.object_node[nd.object], o.object_node, L.object_node, 1, 0};
   return {&seg.sub_activity_node, o.sub_activity_node, L.sub_activity_node, 1, 0};
 }
@@ -141,21 +141,21 @@ int edge_terms(const dataset::Video& v, const Graph& g, const BlockOffsets& o,
   const Node& a = g.nodes[ed.a];
   const Node& b = g.nodes[ed.b];
   switch (ed.kind) {
-    case EdgeKind::object_object: {
+    case EdgeKind::ObjectObject: {
       const auto& seg = v.segments[a.segment];
       out[0] = {&seg.object_object[a.object][b.object], o.object_object, L.object_object, K1, 1};
       out[1] = {&seg.object_object[b.object][a.object], o.object_object, L.object_object, 1, K1};
       return 2;
     }
-    case EdgeKind::object_sub_activity:
+    case EdgeKind::ObjectSubActivity:
       out[0] = {&v.segments[a.segment].object_sub_activity[a.object], o.object_sub_activity,
                 L.object_sub_activity, K2, 1};
       return 1;
-    case EdgeKind::temporal_object:
+    case EdgeKind::TemporalObject:
       out[0] = {&v.temporal[a.segment].object[a.object], o.temporal_object, L.temporal_object,
                 K1, 1};
       return 1;
-    case EdgeKind::temporal_sub_activity:
+    case EdgeKind::TemporalSubActivity:
       out[0] = {&v.temporal[a.segment].sub_activity, o.temporal_sub_activity,
                 L.temporal_sub_activity, K2, 1};
       return 1;

@@ -18,31 +18,31 @@ Graph build_graph(const dataset::Video& v, const ModelOptions& o) {
     if (o.object_nodes)
       for (int i = 0; i < n; ++i) {
         g.object_node[s][i] = static_cast<int>(g.nodes.size());
-        g.nodes.push_back({NodeKind::object, s, i, dataset::kNumAffordances});
+        g.nodes.push_back({NodeKind::Object, s, i, dataset::kNumAffordances});
       }
     if (o.sub_activity_nodes) {
       g.sub_activity_node[s] = static_cast<int>(g.nodes.size());
-      g.nodes.push_back({NodeKind::sub_activity, s, -1, dataset::kNumSubActivities});
+      g.nodes.push_back({NodeKind::SubActivity, s, -1, dataset::kNumSubActivities});
     }
   }
   if (o.has_object_object())
     for (int s = 0; s < g.num_segments; ++s)
       for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j)
-          g.edges.push_back({EdgeKind::object_object, g.object_node[s][i], g.object_node[s][j]});
+          g.edges.push_back({EdgeKind::ObjectObject, g.object_node[s][i], g.object_node[s][j]});
   if (o.has_object_sub_activity())
     for (int s = 0; s < g.num_segments; ++s)
       for (int i = 0; i < n; ++i)
         g.edges.push_back(
-            {EdgeKind::object_sub_activity, g.object_node[s][i], g.sub_activity_node[s]});
+            {EdgeKind::ObjectSubActivity, g.object_node[s][i], g.sub_activity_node[s]});
   if (o.has_temporal_object())
     for (int s = 1; s < g.num_segments; ++s)
       for (int i = 0; i < n; ++i)
         g.edges.push_back(
-            {EdgeKind::temporal_object, g.object_node[s - 1][i], g.object_node[s][i]});
+            {EdgeKind::TemporalObject, g.object_node[s - 1][i], g.object_node[s][i]});
   if (o.has_temporal_sub_activity())
     for (int s = 1; s < g.num_segments; ++s)
-      g.edges.push_back({EdgeKind::temporal_sub_activity, g.sub_activity_node[s - 1],
+      g.edges.push_back({EdgeKind::TemporalSubActivity, g.sub_activity_node[s - 1],
                          g.sub_activity_node[s]});
   return g;
 }
@@ -56,7 +56,7 @@ std::vector<int> node_labels(const Graph& g, const Labeling& y) {
   for (std::size_t u = 0; u < g.nodes.size(); ++u) {
     const Node& nd = g.nodes[u];
     int l = -1;
-    if (nd.kind == NodeKind::sub_activity) {
+    if (nd.kind == NodeKind::SubActivity) {
       l = y.sub_activity[nd.segment];
     } else {
       const auto& a = y.affordance[nd.segment];
@@ -76,7 +76,7 @@ Labeling labeling_from_nodes(const Graph& g, const std::vector<int>& labels) {
   y.affordance.assign(g.num_segments, std::vector<int>(g.num_objects, -1));
   for (std::size_t u = 0; u < g.nodes.size(); ++u) {
     const Node& nd = g.nodes[u];
-    if (nd.kind == NodeKind::sub_activity)
+    if (nd.kind == NodeKind::SubActivity)
       y.sub_activity[nd.segment] = labels[u];
     else
       y.affordance[nd.segment][nd.object] = labels[u];

@@ -126,7 +126,7 @@ void add_loss_augmentation(Potentials& p, const dataset::Video& v, const Labelin
   for (std::size_t u = 0; u < labels.size(); ++u) {
     if (labels[u] < 0) continue;
     // |y - y^| summed over classes = sum_k y^_k (1 - 2 y_k) + 1 for a one-hot truth y
-    const double d = p.graph.nodes[u].kind == NodeKind::object ? wo : wa;
+    const double d = p.graph.nodes[u].kind == NodeKind::Object ? wo : wa;
     for (int k = 0; k < p.graph.nodes[u].num_labels; ++k) p.unary[u][k] += k == labels[u] ? -d : d;
     p.constant += d;
   }

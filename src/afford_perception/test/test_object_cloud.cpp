@@ -19,7 +19,7 @@ struct Scene : ::testing::Test {
     o.activity = simulator::activity_by_name("making_cereal");
     o.style = simulator::default_styles()[0];
     o.seed = 11;
-    o.rgbd = simulator::RgbdOutput::kPng;
+    o.rgbd = simulator::RgbdOutput::Png;
     o.rgbd_max_frames = 1;
     video = simulator::simulate_video(o);
     const fs::path dir = fs::temp_directory_path() / ("afford_perception_" + std::to_string(std::random_device{}()));
@@ -89,7 +89,7 @@ TEST(PerceiveRecording, WritesCentroidsForTheRgbdFrames) {
   simulator::VideoOptions o;
   o.activity = simulator::activity_by_name("picking_objects");
   o.seed = 3;
-  o.rgbd = simulator::RgbdOutput::kText;
+  o.rgbd = simulator::RgbdOutput::Text;
   o.rgbd_max_frames = 2;
   const auto v = simulator::simulate_video(o);
   simulator::write_video(v, o, dir);

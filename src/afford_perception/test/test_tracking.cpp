@@ -57,7 +57,7 @@ Clip make_clip(const std::string& activity, int n, bool moving) {
   for (auto& t : v.objects) cut(t.frames);
   for (auto& t : v.true_centres) cut(t);
   for (auto& t : v.centroids) cut(t);
-  o.rgbd = simulator::RgbdOutput::kPng;
+  o.rgbd = simulator::RgbdOutput::Png;
   const fs::path dir = temp_dir("track");
   simulator::write_video(v, o, dir);
   for (const auto& s : v.skeleton.frames) c.frames.push_back(raw::read_png_pair(dir / v.id, s.frame));

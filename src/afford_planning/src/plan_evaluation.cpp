@@ -5,8 +5,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "afford_learning/activity_classifier.hpp"
-#include "afford_learning/model_training.hpp"
+#include "afford_learning/cad120/activity_classifier.hpp"
+#include "afford_learning/cad120/model_training.hpp"
 
 namespace afford::planning {
 
@@ -273,7 +273,7 @@ std::vector<ManipulationRow> manipulation_table(const PlanningEvaluation& e, Tru
     a.right += right;
   };
   for (const auto& r : e.instances) {
-    const Constraint& t = scope == TruthScope::object ? r.truth_object : r.truth_video;
+    const Constraint& t = scope == TruthScope::Object ? r.truth_object : r.truth_video;
     for (ManipulationRow* row : {&rows[r.subject], &all}) {
       count(row->movement_single, r.single.movable == t.movable);
       count(row->movement_multi, r.multi.movable == t.movable);

@@ -37,7 +37,7 @@ std::string activity_name(int a) {
 }
 
 const char* scope_text(TruthScope scope) {
-  return scope == TruthScope::object
+  return scope == TruthScope::Object
              ? "truth: the object's true affordances over all of the subject's videos with that "
                "object type"
              : "truth: the instance's own video's true affordances";
@@ -70,8 +70,8 @@ void summary_table(std::ostream& out, const PlanningEvaluation& e, TruthScope sc
 }  // namespace
 
 void write_markdown(std::ostream& out, const PlanningEvaluation& e) {
-  summary_table(out, e, TruthScope::object);
-  summary_table(out, e, TruthScope::video);
+  summary_table(out, e, TruthScope::Object);
+  summary_table(out, e, TruthScope::Video);
   out << "Assistive task chosen on each video's last segment (predicted activity):\n\n"
       << "| activity | expected task | videos | expected task chosen | acts | wrong task acted |"
          " chosen (none/clear/water/milk/move) |\n"
@@ -79,7 +79,7 @@ void write_markdown(std::ostream& out, const PlanningEvaluation& e) {
   for (const auto& r : task_table(e)) {
     out << "| " << dataset::kActivityNames[r.activity] << " | " << task_name(r.expected) << " | "
         << r.videos << " | " << r.expected_chosen << " | "
-        << (r.expected == Task::none ? std::string("-") : std::to_string(r.acted)) << " | "
+        << (r.expected == Task::None ? std::string("-") : std::to_string(r.acted)) << " | "
         << r.wrong_acts << " | ";
     for (int t = 0; t < kNumTasks; ++t) out << (t ? "/" : "") << r.chosen[t];
     out << " |\n";
@@ -111,7 +111,7 @@ void write_online_markdown(std::ostream& out, const std::vector<OnlineDecision>&
     const auto& r = rows[a];
     const Task expected = response_to(a);
     out << "| " << dataset::kActivityNames[a] << " | " << task_name(expected) << " | " << r.videos
-        << " | " << (expected == Task::none ? std::string("-") : std::to_string(r.acted)) << " | "
+        << " | " << (expected == Task::None ? std::string("-") : std::to_string(r.acted)) << " | "
         << (r.acted ? num(r.seen / r.acted) : std::string("-")) << " | " << r.wrong << " |\n";
   }
   out << "\n";

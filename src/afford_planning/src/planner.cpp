@@ -39,13 +39,13 @@ std::string describe_object(const ObjectPlan& o) {
 
 std::string_view reason_name(Reason r) {
   switch (r) {
-    case Reason::act: return "act";
-    case Reason::activity_unknown: return "activity_unknown";
-    case Reason::no_response: return "no_response";
-    case Reason::not_confident: return "not_confident";
-    case Reason::too_few_segments: return "too_few_segments";
-    case Reason::waiting_for_end: return "waiting_for_end";
-    case Reason::no_target: return "no_target";
+    case Reason::Act: return "act";
+    case Reason::ActivityUnknown: return "activity_unknown";
+    case Reason::NoResponse: return "no_response";
+    case Reason::NotConfident: return "not_confident";
+    case Reason::TooFewSegments: return "too_few_segments";
+    case Reason::WaitingForEnd: return "waiting_for_end";
+    case Reason::NoTarget: return "no_target";
   }
   return "invalid";
 }
@@ -54,14 +54,14 @@ bool is_target(Task task, const ObjectView& object) {
   const Constraint c = constraint_of(object.affordances);
   if (!c.movable) return false;  // the paper: move only objects inferred movable
   switch (task) {
-    case Task::clear_table:
+    case Task::ClearTable:
       return one_of(object.object_type, {"cup", "bowl", "plate"}) ||
              (object.object_type.empty() && looks_like_a_dish(object.affordances));
-    case Task::put_away_milk:
+    case Task::PutAwayMilk:
       return object.object_type == "milk";
-    case Task::none:
-    case Task::bring_water:
-    case Task::move_object:
+    case Task::None:
+    case Task::BringWater:
+    case Task::MoveObject:
       return false;
   }
   return false;
@@ -107,7 +107,7 @@ Plan plan(const ActivityView& activity, const std::vector<ObjectView>& objects,
   }
 
   if (p.activity < 0) {
-    p.reason = Reason::activity_unknown;
+    p.reason = Reason::ActivityUnknown;
     p.explanation = "no activity estimate yet";
     return p;
   }
@@ -116,28 +116,28 @@ Plan plan(const ActivityView& activity, const std::vector<ObjectView>& objects,
                            fixed(p.margin) + ") after " +
                            std::to_string(activity.segments_observed) + " segment(s)";
   const std::string task(task_description(p.task));
-  const bool needs_target = p.task == Task::clear_table || p.task == Task::put_away_milk;
-  if (p.task == Task::none) {
-    p.reason = Reason::no_response;
+  const bool needs_target = p.task == Task::ClearTable || p.task == Task::PutAwayMilk;
+  if (p.task == Task::None) {
+    p.reason = Reason::NoResponse;
     p.explanation = seen + ": no assistive response for this activity";
   } else if (p.margin < options.min_margin) {
-    p.reason = Reason::not_confident;
+    p.reason = Reason::NotConfident;
     p.explanation = seen + ": margin below " + fixed(options.min_margin) + ", not sure enough to " +
                     task;
   } else if (activity.segments_observed < options.min_segments) {
-    p.reason = Reason::too_few_segments;
+    p.reason = Reason::TooFewSegments;
     p.explanation = seen + ": waiting for " + std::to_string(options.min_segments) +
                     " segments before deciding to " + task;
   } else if (waits_for_end(p.task) && !activity.is_final) {
-    p.reason = Reason::waiting_for_end;
+    p.reason = Reason::WaitingForEnd;
     p.explanation = seen + ": will " + task + " once the person is done";
   } else if (needs_target && !any_target) {
-    p.reason = Reason::no_target;
+    p.reason = Reason::NoTarget;
     p.explanation = seen + ": would " + task + ", but no object in view is a movable " +
-                    (p.task == Task::clear_table ? "cup, bowl or plate" : "milk");
+                    (p.task == Task::ClearTable ? "cup, bowl or plate" : "milk");
   } else {
     p.act = true;
-    p.reason = Reason::act;
+    p.reason = Reason::Act;
     p.explanation = seen + ": " + task;
     std::string targets;
     for (const auto& o : p.objects)

@@ -88,7 +88,7 @@ TEST_F(Fixture, InstancesAggregatePerSubjectAndType) {
 
 TEST_F(Fixture, ManipulationTableCountsByHand) {
   const auto e = evaluate_planning(observed_videos());
-  const auto rows = manipulation_table(e, TruthScope::object);
+  const auto rows = manipulation_table(e, TruthScope::Object);
   ASSERT_EQ(rows.size(), 3u);  // subjects 1, 3, all
   const auto& s1 = rows[0];
   EXPECT_EQ(s1.subject, 1);
@@ -110,18 +110,18 @@ TEST_F(Fixture, ManipulationTableCountsByHand) {
 
   // Truth of the video alone: B's own labels are movable+drinkable too, A's as well: same counts
   // here, but C's truth stays not movable and D's too.
-  const auto by_video = manipulation_table(e, TruthScope::video);
+  const auto by_video = manipulation_table(e, TruthScope::Video);
   EXPECT_EQ(by_video.back().movement_single.right, 1);
 }
 
 TEST_F(Fixture, TaskTable) {
   const auto e = evaluate_planning(observed_videos());
   ASSERT_EQ(e.videos.size(), 4u);
-  EXPECT_EQ(e.videos[0].plan.task, Task::clear_table);
+  EXPECT_EQ(e.videos[0].plan.task, Task::ClearTable);
   EXPECT_TRUE(e.videos[0].plan.act);  // last segment, cup predicted movable
   EXPECT_TRUE(e.videos[0].plan.objects[0].is_target);
-  EXPECT_EQ(e.videos[1].plan.task, Task::bring_water);  // cereal misread as medicine
-  EXPECT_EQ(e.videos[3].plan.reason, Reason::activity_unknown);
+  EXPECT_EQ(e.videos[1].plan.task, Task::BringWater);  // cereal misread as medicine
+  EXPECT_EQ(e.videos[3].plan.reason, Reason::ActivityUnknown);
   const auto rows = task_table(e);
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(dataset::kNumActivities));
   const auto& meal = rows[act("having_meal")];
@@ -129,10 +129,10 @@ TEST_F(Fixture, TaskTable) {
   EXPECT_EQ(meal.expected_chosen, 1);
   EXPECT_EQ(meal.acted, 1);
   const auto& cereal = rows[act("making_cereal")];
-  EXPECT_EQ(cereal.expected, Task::put_away_milk);
+  EXPECT_EQ(cereal.expected, Task::PutAwayMilk);
   EXPECT_EQ(cereal.expected_chosen, 0);
   EXPECT_EQ(cereal.wrong_acts, 1);
-  EXPECT_EQ(cereal.chosen[static_cast<int>(Task::bring_water)], 1);
+  EXPECT_EQ(cereal.chosen[static_cast<int>(Task::BringWater)], 1);
   const auto& micro = rows[act("microwaving_food")];
   EXPECT_EQ(micro.expected_chosen, 1);  // none, as expected
   EXPECT_EQ(micro.wrong_acts, 0);

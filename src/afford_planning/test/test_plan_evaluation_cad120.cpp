@@ -82,15 +82,15 @@ TEST(PlanEvaluationCad120, TrueLabelsAsPredictionsAreRightOnEveryInstance) {
   }
   const auto e = evaluate_planning(observed);
   EXPECT_EQ(e.instances.size(), objects);
-  const auto own = manipulation_table(e, TruthScope::video).back();
+  const auto own = manipulation_table(e, TruthScope::Video).back();
   EXPECT_EQ(own.movement_single.right, own.movement_single.instances);
   EXPECT_EQ(own.constrained_single.right, own.constrained_single.instances);
-  const auto object = manipulation_table(e, TruthScope::object).back();
+  const auto object = manipulation_table(e, TruthScope::Object).back();
   EXPECT_EQ(object.movement_multi.right, object.movement_multi.instances);
   EXPECT_EQ(object.constrained_multi.right, object.constrained_multi.instances);
   EXPECT_GT(object.constrained_multi.instances, 0);
   // No activity scores: no video gets a task.
-  for (const auto& d : e.videos) EXPECT_EQ(d.plan.reason, Reason::activity_unknown);
+  for (const auto& d : e.videos) EXPECT_EQ(d.plan.reason, Reason::ActivityUnknown);
 }
 
 TEST(PlanEvaluationCad120, RefusesAModelTrainedOnItsTestSubject) {

@@ -47,9 +47,9 @@ planning::ActivityView view(int activity, double margin, int segments, bool is_f
 
 TEST(Planner, UnknownActivity) {
   const auto p = planning::plan({}, {object(0, "cup", {"movable"})});
-  EXPECT_EQ(p.reason, Reason::activity_unknown);
+  EXPECT_EQ(p.reason, Reason::ActivityUnknown);
   EXPECT_FALSE(p.act);
-  EXPECT_EQ(p.task, Task::none);
+  EXPECT_EQ(p.task, Task::None);
   EXPECT_EQ(p.activity, -1);
   ASSERT_EQ(p.objects.size(), 1u);
   EXPECT_TRUE(p.objects[0].constraint.movable);  // constraints are known before the activity
@@ -78,12 +78,12 @@ TEST(Planner, ClearTableWaitsForTheEndThenMovesCupAndBowl) {
       object(3, "plate", {"reachable"}),  // a dish never seen moved: not moved
   };
   const auto during = planning::plan(view(act("having_meal"), 1.0, 4, false), objects);
-  EXPECT_EQ(during.task, Task::clear_table);
-  EXPECT_EQ(during.reason, Reason::waiting_for_end);
+  EXPECT_EQ(during.task, Task::ClearTable);
+  EXPECT_EQ(during.reason, Reason::WaitingForEnd);
   EXPECT_FALSE(during.act);
   const auto after = planning::plan(view(act("having_meal"), 1.0, 9, true), objects);
   EXPECT_TRUE(after.act);
-  EXPECT_EQ(after.reason, Reason::act);
+  EXPECT_EQ(after.reason, Reason::Act);
   ASSERT_EQ(after.objects.size(), 4u);
   EXPECT_TRUE(after.objects[0].is_target);
   EXPECT_TRUE(after.objects[0].constraint.keep_upright);
@@ -105,14 +105,14 @@ TEST(Planner, ClearTableByAffordanceWhenTypeUnknownAndNoTarget) {
   const auto none = planning::plan(view(act("having_meal"), 1.0, 9, true),
                                    {object(0, "box", {"movable", "pourable"})});
   EXPECT_FALSE(none.act);
-  EXPECT_EQ(none.reason, Reason::no_target);
+  EXPECT_EQ(none.reason, Reason::NoTarget);
 }
 
 TEST(Planner, BringWaterActsBeforeTheEndWithoutTarget) {
   const auto p = planning::plan(view(act("taking_medicine"), 0.5, 3, false),
                                 {object(0, "medcinebox", {"movable", "openable"}),
                                  object(1, "cup", {"movable", "drinkable"})});
-  EXPECT_EQ(p.task, Task::bring_water);
+  EXPECT_EQ(p.task, Task::BringWater);
   EXPECT_TRUE(p.act);
   for (const auto& o : p.objects) EXPECT_FALSE(o.is_target);
 }
@@ -122,7 +122,7 @@ TEST(Planner, PutAwayMilkTargetsTheMilk) {
                                 {object(0, "bowl", {"movable", "pourto"}),
                                  object(1, "box", {"movable", "pourable"}),
                                  object(2, "milk", {"movable", "pourable"})});
-  EXPECT_EQ(p.task, Task::put_away_milk);
+  EXPECT_EQ(p.task, Task::PutAwayMilk);
   EXPECT_TRUE(p.act);
   EXPECT_FALSE(p.objects[0].is_target);
   EXPECT_FALSE(p.objects[1].is_target);
@@ -135,16 +135,16 @@ TEST(Planner, ThresholdsAndOtherActivities) {
   options.min_margin = 0.6;
   options.min_segments = 4;
   auto p = planning::plan(view(act("taking_medicine"), 0.5, 9, true), {}, options);
-  EXPECT_EQ(p.reason, Reason::not_confident);
+  EXPECT_EQ(p.reason, Reason::NotConfident);
   EXPECT_FALSE(p.act);
   p = planning::plan(view(act("taking_medicine"), 0.7, 3, false), {}, options);
-  EXPECT_EQ(p.reason, Reason::too_few_segments);
+  EXPECT_EQ(p.reason, Reason::TooFewSegments);
   p = planning::plan(view(act("taking_medicine"), 0.7, 4, false), {}, options);
-  EXPECT_EQ(p.reason, Reason::act);
+  EXPECT_EQ(p.reason, Reason::Act);
   p = planning::plan(view(act("stacking_objects"), 5.0, 9, true), {object(0, "bowl", {"movable"})},
                      options);
-  EXPECT_EQ(p.task, Task::none);
-  EXPECT_EQ(p.reason, Reason::no_response);
+  EXPECT_EQ(p.task, Task::None);
+  EXPECT_EQ(p.reason, Reason::NoResponse);
   EXPECT_FALSE(p.act);
   EXPECT_FALSE(p.objects[0].is_target);
 }
@@ -160,7 +160,7 @@ TEST(Planner, BadScoresThrow) {
 
 TEST(Planner, ReasonNamesDistinct) {
   std::set<std::string> names;
-  for (int r = 0; r <= static_cast<int>(Reason::no_target); ++r)
+  for (int r = 0; r <= static_cast<int>(Reason::NoTarget); ++r)
     names.emplace(planning::reason_name(static_cast<Reason>(r)));
   EXPECT_EQ(names.size(), 7u);
   EXPECT_EQ(names.count("invalid"), 0u);

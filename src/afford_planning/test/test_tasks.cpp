@@ -12,9 +12,9 @@ using namespace afford;
 using planning::Task;
 
 TEST(Tasks, PaperResponses) {
-  EXPECT_EQ(planning::response_to(*dataset::activity_index("having_meal")), Task::clear_table);
-  EXPECT_EQ(planning::response_to(*dataset::activity_index("taking_medicine")), Task::bring_water);
-  EXPECT_EQ(planning::response_to(*dataset::activity_index("making_cereal")), Task::put_away_milk);
+  EXPECT_EQ(planning::response_to(*dataset::activity_index("having_meal")), Task::ClearTable);
+  EXPECT_EQ(planning::response_to(*dataset::activity_index("taking_medicine")), Task::BringWater);
+  EXPECT_EQ(planning::response_to(*dataset::activity_index("making_cereal")), Task::PutAwayMilk);
 }
 
 TEST(Tasks, EveryOtherActivityAndBadIdsGetNone) {
@@ -23,17 +23,17 @@ TEST(Tasks, EveryOtherActivityAndBadIdsGetNone) {
     const std::string name(dataset::kActivityNames[a]);
     const Task t = planning::response_to(a);
     if (name == "having_meal" || name == "taking_medicine" || name == "making_cereal") {
-      EXPECT_NE(t, Task::none) << name;
+      EXPECT_NE(t, Task::None) << name;
       ++with_response;
     } else {
-      EXPECT_EQ(t, Task::none) << name;
+      EXPECT_EQ(t, Task::None) << name;
     }
-    EXPECT_NE(t, Task::move_object) << "no activity implies an explicit instruction";
+    EXPECT_NE(t, Task::MoveObject) << "no activity implies an explicit instruction";
   }
   EXPECT_EQ(with_response, 3);
-  EXPECT_EQ(planning::response_to(-1), Task::none);
-  EXPECT_EQ(planning::response_to(255), Task::none);
-  EXPECT_EQ(planning::response_to(dataset::kNumActivities), Task::none);
+  EXPECT_EQ(planning::response_to(-1), Task::None);
+  EXPECT_EQ(planning::response_to(255), Task::None);
+  EXPECT_EQ(planning::response_to(dataset::kNumActivities), Task::None);
 }
 
 TEST(Tasks, NamesAreDistinctAndWaitingFollowsThePaper) {
@@ -46,6 +46,6 @@ TEST(Tasks, NamesAreDistinctAndWaitingFollowsThePaper) {
   EXPECT_EQ(names.size(), static_cast<std::size_t>(planning::kNumTasks));
   EXPECT_EQ(descriptions.size(), static_cast<std::size_t>(planning::kNumTasks));
   EXPECT_EQ(names.count("invalid"), 0u);
-  EXPECT_TRUE(planning::waits_for_end(Task::clear_table));  // "after the subject finishes eating"
-  EXPECT_FALSE(planning::waits_for_end(Task::bring_water));  // the person waits for it
+  EXPECT_TRUE(planning::waits_for_end(Task::ClearTable));  // "after the subject finishes eating"
+  EXPECT_FALSE(planning::waits_for_end(Task::BringWater));  // the person waits for it
 }

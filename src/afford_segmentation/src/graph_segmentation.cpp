@@ -10,8 +10,8 @@ GraphOptions GraphOptions::released_code(int method, double k) {
   GraphOptions o;
   o.method = method;
   o.k = k;
-  o.filter = Filter::kSequentialMinimum;
-  o.distance = Distance::kSquared;
+  o.filter = Filter::SequentialMinimum;
+  o.distance = Distance::Squared;
   o.drop_last_frame = true;
   o.float_weights = true;
   return o;

@@ -100,7 +100,7 @@ Descriptor minimum_of(const Descriptor& a, const Descriptor& b, const Descriptor
   return d;
 }
 
-double finish_distance(double sq, Distance distance) { return distance == Distance::kSquared ? sq : std::sqrt(sq); }
+double finish_distance(double sq, Distance distance) { return distance == Distance::Squared ? sq : std::sqrt(sq); }
 
 }  // namespace
 
@@ -114,9 +114,9 @@ void OnlineSegmenter::update_weights(bool at_end) {
     const bool first_of_video = i == 0 && !before_raw_;
     const bool has_next = i + 1 < n;
     if (!has_next && !at_end) break;
-    if (g.filter == Filter::kNone || first_of_video || !has_next) {
+    if (g.filter == Filter::None || first_of_video || !has_next) {
       smoothed_[i] = raw_[i];
-    } else if (g.filter == Filter::kMedian) {
+    } else if (g.filter == Filter::Median) {
       smoothed_[i] = median_of(i ? raw_[i - 1] : *before_raw_, raw_[i], raw_[i + 1]);
     } else {
       smoothed_[i] = minimum_of(i ? smoothed_[i - 1] : *before_smoothed_, raw_[i], raw_[i + 1]);

@@ -14,11 +14,11 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
   std::vector<raw::SegmentLabel> labels;
   for (const auto& e : raw::find_recordings(recordings)) {
     Segments segs;
-    if (o.method == Method::kGroundTruth) {
+    if (o.method == Method::GroundTruth) {
       segs = ground_truth_segmentation(e.intervals);
     } else {
       const raw::Skeleton sk = raw::read_skeleton(e.folder / (e.label.id + ".txt"));
-      if (o.method == Method::kGraph) {
+      if (o.method == Method::Graph) {
         segs = graph_segmentation(sk, o.graph);
       } else {
         std::vector<int> frames;

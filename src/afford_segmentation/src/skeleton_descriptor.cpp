@@ -21,8 +21,8 @@ std::vector<Descriptor> skeleton_descriptors(const raw::Skeleton& s) {
 }
 
 void smooth(std::vector<Descriptor>& d, Filter filter) {
-  if (filter == Filter::kNone || d.size() < 3) return;
-  if (filter == Filter::kSequentialMinimum) {
+  if (filter == Filter::None || d.size() < 3) return;
+  if (filter == Filter::SequentialMinimum) {
     // In place: frame t's window holds the already filtered frame t-1; sorted element 0.
     for (std::size_t t = 1; t + 1 < d.size(); ++t)
       for (int c = 0; c < 24; ++c) d[t][c] = std::min({d[t - 1][c], d[t][c], d[t + 1][c]});
@@ -40,7 +40,7 @@ std::vector<double> chain_weights(const std::vector<Descriptor>& d, int method, 
   const std::size_t n = d.size();
   std::vector<double> w;
   if (n < 2) return w;
-  auto finish = [&](double sq) { return distance == Distance::kSquared ? sq : std::sqrt(sq); };
+  auto finish = [&](double sq) { return distance == Distance::Squared ? sq : std::sqrt(sq); };
   if (method == 1) {
     for (std::size_t t = 0; t + 1 < n; ++t) {
       double sq = 0;

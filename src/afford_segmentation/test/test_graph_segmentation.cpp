@@ -55,8 +55,8 @@ TEST(Smoothing, MedianAndTheCodesSequentialMinimum) {
   const double x[] = {5, 1, 7, 3, 9};
   for (int t = 0; t < 5; ++t) d[t].fill(x[t]);
   auto median = d, minimum = d;
-  smooth(median, Filter::kMedian);
-  smooth(minimum, Filter::kSequentialMinimum);
+  smooth(median, Filter::Median);
+  smooth(minimum, Filter::SequentialMinimum);
   const double m[] = {5, 5, 3, 7, 9}, mn[] = {5, 1, 1, 1, 9};
   for (int t = 0; t < 5; ++t) {
     EXPECT_EQ(median[t][0], m[t]) << t;
@@ -70,12 +70,12 @@ TEST(ChainWeights, MethodsAndDistances) {
   // One coordinate moves 0, 3, 6, 10: steps 3, 3, 4.
   d[1][0] = 3; d[2][0] = 6; d[3][0] = 10;
   d[1][1] = 4; d[2][1] = 8; d[3][1] = 12;  // steps 4, 4, 4
-  EXPECT_EQ(chain_weights(d, 1, Distance::kSquared), (std::vector<double>{25, 25, 32}));
-  const auto e = chain_weights(d, 1, Distance::kEuclidean);
+  EXPECT_EQ(chain_weights(d, 1, Distance::Squared), (std::vector<double>{25, 25, 32}));
+  const auto e = chain_weights(d, 1, Distance::Euclidean);
   EXPECT_DOUBLE_EQ(e[0], 5);
   EXPECT_DOUBLE_EQ(e[2], std::sqrt(32.0));
   // Rate of change: steps (3,4) -> (3,4) -> (4,4): 0, then 1; the last edge repeats.
-  EXPECT_EQ(chain_weights(d, 2, Distance::kSquared), (std::vector<double>{0, 1, 1}));
+  EXPECT_EQ(chain_weights(d, 2, Distance::Squared), (std::vector<double>{0, 1, 1}));
 }
 
 TEST(GraphSegmentation, CutsAtTheMotion) {
@@ -83,7 +83,7 @@ TEST(GraphSegmentation, CutsAtTheMotion) {
   for (int t = 0; t < 21; ++t) x.push_back(300);  // the hand jumps 300 mm once
   GraphOptions o;
   o.k = 100;
-  o.filter = Filter::kNone;
+  o.filter = Filter::None;
   const Segments s = graph_segmentation(chain(x), o);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].front(), 1);

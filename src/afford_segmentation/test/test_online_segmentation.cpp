@@ -99,8 +99,8 @@ TEST(OnlineSegmentation, GraphEqualsOfflineForEveryOption) {
           o.graph_options = variant == 3 ? GraphOptions::released_code(method, k) : GraphOptions{};
           o.graph_options.method = method;
           o.graph_options.k = k;
-          if (variant == 1) o.graph_options.filter = Filter::kNone, o.graph_options.distance = Distance::kSquared;
-          if (variant == 2) o.graph_options.max_segment_length = 0, o.graph_options.filter = Filter::kSequentialMinimum;
+          if (variant == 1) o.graph_options.filter = Filter::None, o.graph_options.distance = Distance::Squared;
+          if (variant == 2) o.graph_options.max_segment_length = 0, o.graph_options.filter = Filter::SequentialMinimum;
           const auto s = random_skeleton(length, static_cast<std::uint32_t>(method * 1000 + k + variant * 7 + length));
           const std::string what = "m" + std::to_string(method) + " k " + std::to_string(k) + " variant " +
                                    std::to_string(variant) + " length " + std::to_string(length);
@@ -145,7 +145,7 @@ TEST(OnlineSegmentation, LookAheadBoundForcesCutsOnAStreamThatNeverSettles) {
     s.frames.push_back(f);
   }
   OnlineOptions o;
-  o.graph_options.filter = Filter::kNone;
+  o.graph_options.filter = Filter::None;
   o.graph_options.k = 1000;
   o.graph_options.max_segment_length = 0;
   o.max_lookahead = 0;

@@ -12,15 +12,15 @@ namespace {
 using M = Motion;
 using D = Destination;
 
-Step null_step(double f = 35) { return {"null", M::kNull, -1, -1, D::kNone, f, ""}; }
-Step reach(int o, double f = 35) { return {"reaching", M::kReach, o, -1, D::kNone, f, ""}; }
-Step move(int o, D d, int target = -1, double f = 45) { return {"moving", M::kMove, o, target, d, f, ""}; }
-Step place(int o, int target = -1, double f = 35) { return {"placing", M::kPlace, o, target, D::kNone, f, ""}; }
+Step null_step(double f = 35) { return {"null", M::Null, -1, -1, D::None, f, ""}; }
+Step reach(int o, double f = 35) { return {"reaching", M::Reach, o, -1, D::None, f, ""}; }
+Step move(int o, D d, int target = -1, double f = 45) { return {"moving", M::Move, o, target, d, f, ""}; }
+Step place(int o, int target = -1, double f = 35) { return {"placing", M::Place, o, target, D::None, f, ""}; }
 
 // Pick object o up, carry it to a new spot on the table, put it down.
 void relocate(std::vector<Step>& s, int o) {
   s.push_back(reach(o));
-  s.push_back(move(o, D::kNewSpot));
+  s.push_back(move(o, D::NewSpot));
   s.push_back(place(o));
 }
 
@@ -36,11 +36,11 @@ ActivityScript arranging(int variant) {
 
 ActivityScript cleaning(int variant) {
   ActivityScript a{"cleaning_objects", "cleaning", {"microwave", "cloth"}, {}};
-  a.steps = {null_step(35), reach(0, 45), {"opening", M::kOpen, 0, -1, D::kNone, 100, ""},
-             reach(1, 25), move(1, D::kIntoTarget, 0, 40),
-             {"cleaning", M::kClean, 1, 0, D::kNone, 150, ""},
-             move(1, D::kNewSpot, -1, 25), place(1, -1, 20), reach(0, 20),
-             {"closing", M::kClose, 0, -1, D::kNone, 55, ""}};
+  a.steps = {null_step(35), reach(0, 45), {"opening", M::Open, 0, -1, D::None, 100, ""},
+             reach(1, 25), move(1, D::IntoTarget, 0, 40),
+             {"cleaning", M::Clean, 1, 0, D::None, 150, ""},
+             move(1, D::NewSpot, -1, 25), place(1, -1, 20), reach(0, 20),
+             {"closing", M::Close, 0, -1, D::None, 55, ""}};
   if (variant % 2) a.steps.push_back(null_step(25));
   return a;
 }
@@ -49,16 +49,16 @@ ActivityScript having_meal(int variant) {
   ActivityScript a{"having_meal", "eating", {variant % 2 ? "bowl" : "cup"}, {}};
   auto drink = [&] {
     a.steps.push_back(reach(0, 30));
-    a.steps.push_back(move(0, D::kMouth, -1, 40));
-    a.steps.push_back({"drinking", M::kDrink, 0, -1, D::kNone, 45, ""});
-    a.steps.push_back(move(0, D::kNewSpot, -1, 30));
+    a.steps.push_back(move(0, D::Mouth, -1, 40));
+    a.steps.push_back({"drinking", M::Drink, 0, -1, D::None, 45, ""});
+    a.steps.push_back(move(0, D::NewSpot, -1, 30));
     a.steps.push_back(place(0, -1, 28));
   };
   auto eat = [&] {
     a.steps.push_back(reach(-1, 20));  // to the food on the plate: no tracked object
-    a.steps.push_back(move(-1, D::kMouth, -1, 40));
-    a.steps.push_back({"eating", M::kEat, -1, -1, D::kNone, 60, ""});
-    a.steps.push_back(move(-1, D::kFood, -1, 40));
+    a.steps.push_back(move(-1, D::Mouth, -1, 40));
+    a.steps.push_back({"eating", M::Eat, -1, -1, D::None, 60, ""});
+    a.steps.push_back(move(-1, D::Food, -1, 40));
   };
   a.steps.push_back(null_step(25));
   if (variant % 2) { eat(); drink(); eat(); } else { drink(); a.steps.push_back(null_step(15)); eat(); drink(); }
@@ -69,9 +69,9 @@ ActivityScript making_cereal(int variant) {
   ActivityScript a{"making_cereal", "cereal", {"bowl", "box", "milk"}, {}};
   auto pour_from = [&](int o) {
     a.steps.push_back(reach(o, 30));
-    a.steps.push_back(move(o, D::kAboveTarget, 0, 40));
-    a.steps.push_back({"pouring", M::kPour, o, 0, D::kNone, 60, ""});
-    a.steps.push_back(move(o, D::kNewSpot, -1, 35));
+    a.steps.push_back(move(o, D::AboveTarget, 0, 40));
+    a.steps.push_back({"pouring", M::Pour, o, 0, D::None, 60, ""});
+    a.steps.push_back(move(o, D::NewSpot, -1, 35));
     a.steps.push_back(place(o, -1, 35));
   };
   if (variant % 2 == 0) {  // bring the bowl first, as most subjects do
@@ -86,16 +86,16 @@ ActivityScript making_cereal(int variant) {
 
 ActivityScript microwaving(int variant) {
   ActivityScript a{"microwaving_food", "microwave", {"microwave", variant % 2 ? "bowl" : "box"}, {}};
-  a.steps = {null_step(45), reach(0, 45), {"opening", M::kOpen, 0, -1, D::kNone, 130, ""},
-             reach(1, 40), move(1, D::kIntoTarget, 0, 120), place(1, 0, 65), reach(0, 35),
-             {"closing", M::kClose, 0, -1, D::kNone, 80, ""}, null_step(35)};
+  a.steps = {null_step(45), reach(0, 45), {"opening", M::Open, 0, -1, D::None, 130, ""},
+             reach(1, 40), move(1, D::IntoTarget, 0, 120), place(1, 0, 65), reach(0, 35),
+             {"closing", M::Close, 0, -1, D::None, 80, ""}, null_step(35)};
   return a;
 }
 
 ActivityScript picking(int variant) {
   static const char* types[] = {"bowl", "remote", "cup", "box"};
   ActivityScript a{"picking_objects", "bending", {types[variant % 4]}, {}};
-  a.steps = {null_step(25), reach(0, 45), move(0, D::kLift, -1, 90)};
+  a.steps = {null_step(25), reach(0, 45), move(0, D::Lift, -1, 90)};
   if (variant % 2) a.steps.push_back(null_step(25));
   return a;
 }
@@ -108,7 +108,7 @@ ActivityScript stacking(int variant) {
   // Object 0 is the base; the others go on top one by one.
   for (int o = 1; o < n; ++o) {
     a.steps.push_back(reach(o, 38));
-    a.steps.push_back(move(o, D::kOntoStack, 0, 55));
+    a.steps.push_back(move(o, D::OntoStack, 0, 55));
     a.steps.push_back(place(o, -1, 45));
   }
   return a;
@@ -119,9 +119,9 @@ ActivityScript taking_food(int variant) {
   Step reach_food = reach(1, 45);
   reach_food.target = 0;
   reach_food.target_affordance = "containable";
-  a.steps = {null_step(30), reach(0, 55), {"opening", M::kOpen, 0, -1, D::kNone, 90, ""},
-             reach_food, move(1, D::kNewSpot, -1, 65), place(1, -1, 30), reach(0, 20),
-             {"closing", M::kClose, 0, -1, D::kNone, 65, ""}};
+  a.steps = {null_step(30), reach(0, 55), {"opening", M::Open, 0, -1, D::None, 90, ""},
+             reach_food, move(1, D::NewSpot, -1, 65), place(1, -1, 30), reach(0, 20),
+             {"closing", M::Close, 0, -1, D::None, 65, ""}};
   return a;
 }
 
@@ -129,14 +129,14 @@ ActivityScript taking_medicine(int variant) {
   ActivityScript a{"taking_medicine", "medicine", {"medcinebox", "cup"}, {}};
   if (variant % 2) a.steps.push_back(null_step(25));
   a.steps.push_back(reach(0, 40));
-  a.steps.push_back({"opening", M::kOpen, 0, -1, D::kNone, 90, ""});
+  a.steps.push_back({"opening", M::Open, 0, -1, D::None, 90, ""});
   a.steps.push_back(reach(0, 15));
-  a.steps.push_back(move(-1, D::kMouth, -1, 45));  // the pill to the mouth
-  a.steps.push_back({"eating", M::kEat, -1, -1, D::kNone, 20, ""});
+  a.steps.push_back(move(-1, D::Mouth, -1, 45));  // the pill to the mouth
+  a.steps.push_back({"eating", M::Eat, -1, -1, D::None, 20, ""});
   a.steps.push_back(reach(1, 35));
-  a.steps.push_back(move(1, D::kMouth, -1, 30));
-  a.steps.push_back({"drinking", M::kDrink, 1, -1, D::kNone, 55, ""});
-  a.steps.push_back(move(1, D::kNewSpot, -1, 20));
+  a.steps.push_back(move(1, D::Mouth, -1, 30));
+  a.steps.push_back({"drinking", M::Drink, 1, -1, D::None, 55, ""});
+  a.steps.push_back(move(1, D::NewSpot, -1, 20));
   a.steps.push_back(place(1, -1, 50));
   return a;
 }
@@ -180,15 +180,15 @@ std::vector<std::string> step_affordances(const Step& s, std::size_t n) {
   std::vector<std::string> aff(n, "stationary");
   auto set = [&](int o, const char* a) { if (o >= 0 && static_cast<std::size_t>(o) < n) aff[o] = a; };
   switch (s.motion) {
-    case Motion::kNull: case Motion::kEat: break;
-    case Motion::kReach: set(s.object, "reachable"); break;
-    case Motion::kMove: set(s.object, "movable"); break;
-    case Motion::kPour: set(s.object, "pourable"); set(s.target, "pourto"); break;
-    case Motion::kPlace: set(s.object, "placeable"); set(s.target, "containable"); break;
-    case Motion::kOpen: set(s.object, "openable"); break;
-    case Motion::kClose: set(s.object, "closeable"); break;
-    case Motion::kDrink: set(s.object, "drinkable"); break;
-    case Motion::kClean: set(s.object, "cleaner"); set(s.target, "cleanable"); break;
+    case Motion::Null: case Motion::Eat: break;
+    case Motion::Reach: set(s.object, "reachable"); break;
+    case Motion::Move: set(s.object, "movable"); break;
+    case Motion::Pour: set(s.object, "pourable"); set(s.target, "pourto"); break;
+    case Motion::Place: set(s.object, "placeable"); set(s.target, "containable"); break;
+    case Motion::Open: set(s.object, "openable"); break;
+    case Motion::Close: set(s.object, "closeable"); break;
+    case Motion::Drink: set(s.object, "drinkable"); break;
+    case Motion::Clean: set(s.object, "cleaner"); set(s.target, "cleanable"); break;
   }
   if (!s.target_affordance.empty() && s.target >= 0 && static_cast<std::size_t>(s.target) < n)
     aff[s.target] = s.target_affordance;

@@ -62,7 +62,7 @@ Hit hit_object(const PlacedObject& ob, const V& o_world, const V& d_world) {
   double t;
   if (!slab(o_world, d_world, ob.lo, ob.hi, t)) return h;
   const V o = ob.rot.transpose() * (o_world - ob.centre), d = ob.rot.transpose() * d_world;
-  if (ob.look.shape == ObjectShape::kBox) {
+  if (ob.look.shape == ObjectShape::Box) {
     int axis = -1;
     if (!slab(o, d, -ob.half, ob.half, t, &axis) || axis < 0) return h;
     h.t = t;
@@ -113,8 +113,8 @@ Rgb surface_colour(const ObjectAppearance& a, const V& half, const V& p, const V
   const bool top = n.z() > 0.7, front = std::abs(n.y()) > 0.7 && !top, side = !top && !front && n.z() > -0.7;
   const Rgb white{238, 236, 228}, dark{32, 30, 34};
   switch (a.pattern) {
-    case ObjectPattern::kPlain: break;
-    case ObjectPattern::kCerealBox:
+    case ObjectPattern::Plain: break;
+    case ObjectPattern::CerealBox:
       if (front) {
         if (uz > 0.74) return a.accent;                                     // the brand band
         if (std::hypot(ux - 0.5, uz - 0.32) < 0.12) return a.accent;         // the bowl picture
@@ -122,47 +122,47 @@ Rgb surface_colour(const ObjectAppearance& a, const V& half, const V& p, const V
       }
       if (side) return scale(a.base, 0.85);
       break;
-    case ObjectPattern::kMilkBand:
+    case ObjectPattern::MilkBand:
       if (top) return a.accent;                                             // the cap
       if (side && uz > 0.35 && uz < 0.62) return a.accent;                  // the label
       break;
-    case ObjectPattern::kCupBand:
+    case ObjectPattern::CupBand:
       if (top) return {70, 42, 26};                                         // coffee
       if (uz > 0.78) return a.accent;
       break;
-    case ObjectPattern::kBowlRim:
+    case ObjectPattern::BowlRim:
       if (top) return scale(a.base, 0.55);                                  // the inside, in shadow
       if (uz > 0.78) return a.accent;
       break;
-    case ObjectPattern::kCross: {
+    case ObjectPattern::Cross: {
       const double s = top ? uy : uz;
       if ((top || front) && ((std::abs(ux - 0.5) < 0.1 && s > 0.2 && s < 0.8) || (std::abs(s - 0.5) < 0.1 && ux > 0.25 && ux < 0.75)))
         return a.accent;
       break;
     }
-    case ObjectPattern::kPlateRing: {
+    case ObjectPattern::PlateRing: {
       const double r = std::hypot(2 * ux - 1, 2 * uy - 1);
       if (!top || (r > 0.7 && r < 0.88)) return a.accent;
       break;
     }
-    case ObjectPattern::kButtons:
+    case ObjectPattern::Buttons:
       if (top) {
         if (uy < 0.12) return ux > 0.6 ? Rgb{200, 30, 30} : a.base;         // the power button
         const double cx = frac(ux * 3) - 0.5, cy = frac(uy * 7) - 0.5;
         if (cx * cx + cy * cy < 0.09) return a.accent;
       }
       break;
-    case ObjectPattern::kBookCover:
+    case ObjectPattern::BookCover:
       if (top && ux > 0.15 && ux < 0.85 && uy > 0.55 && uy < 0.78) return a.accent;  // the title
       if (!top && n.z() > -0.7 && n.x() < 0.7) return white;                         // the pages
       break;
-    case ObjectPattern::kMicrowave:
+    case ObjectPattern::Microwave:
       if (front && n.y() < 0) {
         if (ux > 0.06 && ux < 0.64 && uz > 0.14 && uz < 0.86) return dark;  // the window
         if (ux > 0.72 && ux < 0.94 && uz > 0.2 && uz < 0.8 && frac(uz * 8) < 0.4) return a.accent;
       }
       break;
-    case ObjectPattern::kChecks:
+    case ObjectPattern::Checks:
       if (top && (static_cast<int>(std::floor(p.x() / 30) + std::floor(p.y() / 30)) & 1)) return a.accent;
       break;
   }
@@ -178,16 +178,16 @@ std::uint64_t mix(std::uint64_t h) {
 ObjectAppearance object_appearance(const std::string& type, const std::string& video_id, int k) {
   ObjectAppearance a;
   auto set = [&](ObjectShape s, ObjectPattern p, Rgb base, Rgb accent) { a = {s, p, base, accent}; };
-  if (type == "bowl") set(ObjectShape::kBowl, ObjectPattern::kBowlRim, {232, 230, 222}, {60, 110, 190});
-  else if (type == "box") set(ObjectShape::kBox, ObjectPattern::kCerealBox, {225, 172, 38}, {190, 35, 40});
-  else if (type == "milk") set(ObjectShape::kCylinder, ObjectPattern::kMilkBand, {246, 246, 250}, {40, 90, 200});
-  else if (type == "cup") set(ObjectShape::kCylinder, ObjectPattern::kCupBand, {200, 40, 40}, {240, 240, 235});
-  else if (type == "medcinebox") set(ObjectShape::kBox, ObjectPattern::kCross, {240, 240, 240}, {210, 30, 40});
-  else if (type == "plate") set(ObjectShape::kCylinder, ObjectPattern::kPlateRing, {240, 240, 236}, {30, 120, 90});
-  else if (type == "remote") set(ObjectShape::kBox, ObjectPattern::kButtons, {32, 32, 34}, {170, 170, 180});
-  else if (type == "book") set(ObjectShape::kBox, ObjectPattern::kBookCover, {50, 115, 60}, {230, 200, 60});
-  else if (type == "microwave") set(ObjectShape::kBox, ObjectPattern::kMicrowave, {190, 190, 196}, {90, 220, 120});
-  else if (type == "cloth") set(ObjectShape::kBox, ObjectPattern::kChecks, {80, 150, 215}, {235, 235, 240});
+  if (type == "bowl") set(ObjectShape::Bowl, ObjectPattern::BowlRim, {232, 230, 222}, {60, 110, 190});
+  else if (type == "box") set(ObjectShape::Box, ObjectPattern::CerealBox, {225, 172, 38}, {190, 35, 40});
+  else if (type == "milk") set(ObjectShape::Cylinder, ObjectPattern::MilkBand, {246, 246, 250}, {40, 90, 200});
+  else if (type == "cup") set(ObjectShape::Cylinder, ObjectPattern::CupBand, {200, 40, 40}, {240, 240, 235});
+  else if (type == "medcinebox") set(ObjectShape::Box, ObjectPattern::Cross, {240, 240, 240}, {210, 30, 40});
+  else if (type == "plate") set(ObjectShape::Cylinder, ObjectPattern::PlateRing, {240, 240, 236}, {30, 120, 90});
+  else if (type == "remote") set(ObjectShape::Box, ObjectPattern::Buttons, {32, 32, 34}, {170, 170, 180});
+  else if (type == "book") set(ObjectShape::Box, ObjectPattern::BookCover, {50, 115, 60}, {230, 200, 60});
+  else if (type == "microwave") set(ObjectShape::Box, ObjectPattern::Microwave, {190, 190, 196}, {90, 220, 120});
+  else if (type == "cloth") set(ObjectShape::Box, ObjectPattern::Checks, {80, 150, 215}, {235, 235, 240});
   // Instance variation: brightness +-10 %, each channel +-8, fixed by the video and the object.
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a of the id: the same on every platform
   for (unsigned char ch : video_id) h = (h ^ ch) * 1099511628211ULL;
@@ -317,7 +317,7 @@ raw::ObjectFrame truth_frame(const ObjectTruth& t, int frame, int object_id) {
 }
 
 void write_rendered_frames(const SimulatedVideo& v, const VideoOptions& opt, const fs::path& dir) {
-  if (opt.rgbd == RgbdOutput::kNone) return;
+  if (opt.rgbd == RgbdOutput::None) return;
   const int n = opt.rgbd_max_frames < 0 ? static_cast<int>(v.scenes.size())
                                         : std::min<int>(opt.rgbd_max_frames, static_cast<int>(v.scenes.size()));
   std::mt19937_64 rng(opt.seed ^ 0xD1B54A32D192ED03ULL);
@@ -326,7 +326,7 @@ void write_rendered_frames(const SimulatedVideo& v, const VideoOptions& opt, con
     for (std::size_t k = 0; k < truth.size() && k < f.truth.size(); ++k)
       truth[k].frames.push_back(truth_frame(f.truth[k], f.rgbd.frame, static_cast<int>(k) + 1));
   };
-  if (opt.rgbd == RgbdOutput::kText) {
+  if (opt.rgbd == RgbdOutput::Text) {
     raw::RgbdTextWriter writer(raw::rgbd_text_path(dir, v.id));
     for (int i = 0; i < n; ++i) {
       const RenderedFrame f = render_scene(v, i, opt.noise.depth_noise, rng);

@@ -179,13 +179,13 @@ V move_destination(World& w, const Step& step, Random& r) {
   const ObjectModel* m = o >= 0 ? &w.models[o] : nullptr;
   const double h = m ? m->size.z() : 0;
   switch (step.destination) {
-    case Destination::kAboveTarget: {
+    case Destination::AboveTarget: {
       const V tc = w.centre[step.target];
       return object_goal(tc + V(0, 60, w.models[step.target].size.z() / 2 + h / 2 + 80));
     }
-    case Destination::kMouth:
+    case Destination::Mouth:
       return w.body.mouth() + (m ? V(0, -30, -h / 2) : V(0, 0, 0));
-    case Destination::kNewSpot: {
+    case Destination::NewSpot: {
       double x = w.centre[o].x() + 150;
       if (!w.free_x.empty()) {
         std::swap(w.free_x[r.bits() % w.free_x.size()], w.free_x.back());
@@ -196,18 +196,18 @@ V move_destination(World& w, const Step& step, Random& r) {
       const V spot(x, 1700 + 30 * r.gauss(), 0);
       return object_goal(V(x, spot.y(), support_height(w, o, spot, -1) + h / 2 + 100));
     }
-    case Destination::kIntoTarget: {
+    case Destination::IntoTarget: {
       const V tc = w.centre[step.target];
       return object_goal(tc + V(0, w.models[step.target].size.y() / 2 + 70, 0));
     }
-    case Destination::kOntoStack: {
+    case Destination::OntoStack: {
       const V base = w.centre[step.target];
       return object_goal(V(base.x(), base.y(), support_height(w, o, base, -1) + h / 2 + 100));
     }
-    case Destination::kLift:
+    case Destination::Lift:
       return w.body.base + V(w.side * 0.08 * w.body.height, -0.28 * w.body.height, 0.66 * w.body.height);
-    case Destination::kFood:
-    case Destination::kNone:
+    case Destination::Food:
+    case Destination::None:
       break;
   }
   return w.food + V(0, 60, 40);
@@ -218,16 +218,16 @@ StepPath plan_step(World& w, const Step& step, Random& r) {
   p.start = p.goal = w.hand;
   const int o = step.object;
   switch (step.motion) {
-    case Motion::kNull:
+    case Motion::Null:
       if (w.held < 0) p.goal = w.body.rest_hand(w.left_handed);
       break;
-    case Motion::kReach:
+    case Motion::Reach:
       p.goal = o >= 0 ? grasp_point(w, o) : w.food;
       break;
-    case Motion::kMove:
+    case Motion::Move:
       p.goal = move_destination(w, step, r);
       break;
-    case Motion::kPlace: {
+    case Motion::Place: {
       const V c = w.centre[o];
       const double z = support_height(w, o, c, step.target) + w.models[o].size.z() / 2;
       V dest(c.x(), c.y(), z);
@@ -235,10 +235,10 @@ StepPath plan_step(World& w, const Step& step, Random& r) {
       p.goal = dest - w.held_offset;
       break;
     }
-    case Motion::kOpen:
-    case Motion::kClose: {
+    case Motion::Open:
+    case Motion::Close: {
       p.door0 = w.door[o];
-      p.door1 = step.motion == Motion::kOpen ? 1.1 : 0.0;
+      p.door1 = step.motion == Motion::Open ? 1.1 : 0.0;
       const V c = w.centre[o];
       const V s = w.models[o].size;
       const double sgn = c.x() > 0 ? -1 : 1;
@@ -258,19 +258,19 @@ V hand_at(World& w, const Step& step, const StepPath& p, double tau, double secs
   const double s = min_jerk(tau);
   V hand = p.start + (p.goal - p.start) * s;
   switch (step.motion) {
-    case Motion::kNull:
+    case Motion::Null:
       hand += V(8 * std::sin(2 * kPi * secs * 0.4 + w.sway_phase), 6 * std::sin(2 * kPi * secs * 0.3), 5 * std::sin(2 * kPi * secs * 0.5));
       break;
-    case Motion::kReach:
-    case Motion::kMove:
+    case Motion::Reach:
+    case Motion::Move:
       hand.z() += 70 * std::sin(kPi * s);  // hand paths arc upwards
       break;
-    case Motion::kPour:
+    case Motion::Pour:
       hand += V(25 * std::sin(2 * kPi * 0.8 * secs), 0, -30 * std::sin(kPi * tau));
       if (w.held >= 0) w.tilt[w.held] = 1.9 * std::sin(kPi * std::min(1.0, tau * 1.15));
       break;
-    case Motion::kOpen:
-    case Motion::kClose: {
+    case Motion::Open:
+    case Motion::Close: {
       const int o = step.object;
       const ObjectModel& m = w.models[o];
       if (m.size.x() > 400) {
@@ -282,17 +282,17 @@ V hand_at(World& w, const Step& step, const StepPath& p, double tau, double secs
       }
       break;
     }
-    case Motion::kEat:
+    case Motion::Eat:
       hand = p.start + V(0, -10 * std::sin(2 * kPi * 1.2 * secs), -35 * std::abs(std::sin(2 * kPi * 0.9 * secs)));
       break;
-    case Motion::kDrink:
+    case Motion::Drink:
       hand = p.start + V(0, -8 * std::sin(kPi * tau), 10 * std::sin(kPi * tau));
       if (w.held >= 0) w.tilt[w.held] = 0.9 * std::sin(kPi * tau);
       break;
-    case Motion::kClean:
+    case Motion::Clean:
       hand = p.start + V(50 * std::sin(2 * kPi * 1.4 * secs), 0, 45 * std::cos(2 * kPi * 1.4 * secs) - 45);
       break;
-    case Motion::kPlace:
+    case Motion::Place:
       break;
   }
   return hand;
@@ -423,15 +423,15 @@ void record_objects(const World& w, const BodyPose& pose, int frame, const Noise
 // State changes at the end of a step: grasp at the end of a reach; release at the end of a place.
 void end_step(World& w, const Step& step) {
   const int o = step.object;
-  if (step.motion == Motion::kReach && o >= 0 && w.models[o].size.x() < 400) {
+  if (step.motion == Motion::Reach && o >= 0 && w.models[o].size.x() < 400) {
     w.held = o;
     w.held_offset = w.centre[o] - w.hand;
   }
-  if (step.motion == Motion::kPlace || step.motion == Motion::kClose || step.motion == Motion::kOpen) {
+  if (step.motion == Motion::Place || step.motion == Motion::Close || step.motion == Motion::Open) {
     if (w.held >= 0) w.tilt[w.held] = 0;
-    if (step.motion == Motion::kPlace) w.held = -1;
+    if (step.motion == Motion::Place) w.held = -1;
   }
-  if (step.motion == Motion::kPour || step.motion == Motion::kDrink) if (w.held >= 0) w.tilt[w.held] = 0;
+  if (step.motion == Motion::Pour || step.motion == Motion::Drink) if (w.held >= 0) w.tilt[w.held] = 0;
 }
 
 }  // namespace

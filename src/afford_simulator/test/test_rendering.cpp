@@ -71,8 +71,8 @@ TEST(Rendering, ObjectsHaveShapeAndPattern) {
   const auto a = object_appearance("bowl", v.id, 0), b2 = object_appearance("bowl", "1999999999", 0);
   EXPECT_EQ(a.base, object_appearance("bowl", v.id, 0).base);
   EXPECT_NE(a.base, b2.base);
-  EXPECT_EQ(a.shape, ObjectShape::kBowl);
-  EXPECT_EQ(object_appearance("box", v.id, 1).shape, ObjectShape::kBox);
+  EXPECT_EQ(a.shape, ObjectShape::Bowl);
+  EXPECT_EQ(object_appearance("box", v.id, 1).shape, ObjectShape::Box);
 }
 
 TEST(Rendering, DeterministicAndTheHandOccludes) {
@@ -96,7 +96,7 @@ TEST(Rendering, WriteVideoPutsTrueBoxesBesideTheFrames) {
   VideoOptions o;
   o.activity = activity_by_name("making_cereal");
   o.seed = 21;
-  o.rgbd = RgbdOutput::kPng;
+  o.rgbd = RgbdOutput::Png;
   o.rgbd_max_frames = 2;
   const auto v = simulate_video(o);
   write_video(v, o, dir);
@@ -110,7 +110,7 @@ TEST(Rendering, WriteVideoPutsTrueBoxesBesideTheFrames) {
   }
   // Without RGB-D there is no truth file.
   fs::remove_all(dir);
-  o.rgbd = RgbdOutput::kNone;
+  o.rgbd = RgbdOutput::None;
   write_video(v, o, dir);
   EXPECT_FALSE(fs::exists(raw::truth_track_path(dir, v.id, 1)));
   fs::remove_all(dir);

@@ -146,7 +146,7 @@ TEST(Simulator, SkeletonIsInOpenNICoordinatesOfTheCamera) {
 TEST(Simulator, WritesACad120FolderThatReadsBack) {
   TempDir d;
   VideoOptions o = cereal(4);
-  o.rgbd = RgbdOutput::kPng;
+  o.rgbd = RgbdOutput::Png;
   o.rgbd_max_frames = 2;
   const auto v = simulate_video(o);
   write_video(v, o, d.path);

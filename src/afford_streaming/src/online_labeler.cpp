@@ -84,7 +84,7 @@ mrf::Potentials VideoLabeler::window_potentials(int first) const {
 Update VideoLabeler::add(dataset::Segment segment, std::optional<dataset::TemporalLink> link, bool last) {
   const int number = segments_observed() + 1;
   if (finished_)
-    throw StreamError(Problem::duplicate, video_.id, number,
+    throw StreamError(Problem::Duplicate, video_.id, number,
                       "the video ended with segment " + std::to_string(number - 1));
   check_segment(segment, link, number == 1, video_.num_objects, model_->layout(), video_.id, number);
   const auto t0 = std::chrono::steady_clock::now();
@@ -153,7 +153,7 @@ Update StreamLabeler::add(const std::string& id, int number, int num_objects,
                           const dataset::FeatureLayout& layout, dataset::Segment segment,
                           std::optional<dataset::TemporalLink> link, bool last, Clock::time_point now) {
   if (layout != model_->layout())
-    throw StreamError(Problem::layout_mismatch, id, number,
+    throw StreamError(Problem::LayoutMismatch, id, number,
                       "features of " + layout_text(layout) + ", the model's are " +
                           layout_text(model_->layout()));
   // Segment 1 of a finished video starts it again (a source replaying its plan); any other
@@ -161,12 +161,12 @@ Update StreamLabeler::add(const std::string& id, int number, int num_objects,
   if (const auto done = finished_.find(id); done != finished_.end() && number == 1)
     finished_.erase(done);
   else if (done != finished_.end())
-    throw StreamError(Problem::duplicate, id, number,
+    throw StreamError(Problem::Duplicate, id, number,
                       "the video ended with segment " + std::to_string(done->second));
   auto it = videos_.find(id);
   if (it == videos_.end()) {
     if (number != 1)
-      throw StreamError(Problem::out_of_order, id, number,
+      throw StreamError(Problem::OutOfOrder, id, number,
                         "the first segment seen of the video; segments 1-" + std::to_string(number - 1) +
                             " missing");
     VideoLabeler fresh(model_, id, num_objects);
@@ -180,17 +180,17 @@ Update StreamLabeler::add(const std::string& id, int number, int num_objects,
   auto& open = it->second;
   const int observed = open.labeler.segments_observed();
   if (number <= observed)
-    throw StreamError(Problem::duplicate, id, number,
+    throw StreamError(Problem::Duplicate, id, number,
                       "already labeled (" + std::to_string(observed) + " segments so far)");
   if (number > observed + 1)
-    throw StreamError(Problem::out_of_order, id, number,
+    throw StreamError(Problem::OutOfOrder, id, number,
                       "expected segment " + std::to_string(observed + 1) + "; " +
                           (number - 1 == observed + 1
                                ? "segment " + std::to_string(observed + 1)
                                : "segments " + std::to_string(observed + 1) + "-" + std::to_string(number - 1)) +
                           " missing");
   if (num_objects != open.labeler.video().num_objects)
-    throw StreamError(Problem::malformed, id, number,
+    throw StreamError(Problem::Malformed, id, number,
                       std::to_string(num_objects) + " objects, the video's earlier segments have " +
                           std::to_string(open.labeler.video().num_objects));
   auto update = open.labeler.add(std::move(segment), std::move(link), last);

@@ -4,11 +4,11 @@ namespace afford::streaming {
 
 const char* to_string(Problem p) {
   switch (p) {
-    case Problem::layout_mismatch: return "layout mismatch";
-    case Problem::malformed: return "malformed";
-    case Problem::out_of_order: return "out of order";
-    case Problem::duplicate: return "duplicate";
-    case Problem::unknown_video: return "unknown video";
+    case Problem::LayoutMismatch: return "layout mismatch";
+    case Problem::Malformed: return "malformed";
+    case Problem::OutOfOrder: return "out of order";
+    case Problem::Duplicate: return "duplicate";
+    case Problem::UnknownVideo: return "unknown video";
   }
   return "?";
 }
@@ -23,7 +23,7 @@ namespace {
 struct Checker {
   const std::string& video;
   int segment;
-  void fail(const std::string& what) const { throw StreamError(Problem::malformed, video, segment, what); }
+  void fail(const std::string& what) const { throw StreamError(Problem::Malformed, video, segment, what); }
 
   void bits(const dataset::SparseBits& b, int size, const std::string& block) const {
     for (std::size_t i = 0; i < b.size(); ++i) {
@@ -45,7 +45,7 @@ void check_segment(const dataset::Segment& s, const std::optional<dataset::Tempo
                    int number) {
   const Checker c{video, number};
   if (n < 1 || n > l.max_objects)
-    throw StreamError(Problem::layout_mismatch, video, number,
+    throw StreamError(Problem::LayoutMismatch, video, number,
                       std::to_string(n) + " objects, the model has " + std::to_string(l.max_objects) +
                           " object slots");
   c.count(s.object_node.size(), n, "object node blocks");

@@ -36,7 +36,7 @@ mrf::Potentials condition_on_first_segment(const mrf::Potentials& context, const
   std::vector<int> fixed_label(offset, -1);
   for (int u = 0; u < offset; ++u) {
     const auto& nd = cg.nodes[u];
-    fixed_label[u] = nd.kind == mrf::NodeKind::sub_activity ? fixed.sub_activity.at(0)
+    fixed_label[u] = nd.kind == mrf::NodeKind::SubActivity ? fixed.sub_activity.at(0)
                                                             : fixed.affordance.at(0).at(nd.object);
   }
   // Edges come kind by kind, segment by segment within a kind: dropping those that touch the

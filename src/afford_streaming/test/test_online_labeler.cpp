@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "afford_learning/model_training.hpp"
+#include "afford_learning/cad120/model_training.hpp"
 #include "afford_mrf/graph.hpp"
 #include "afford_streaming/node_scores.hpp"
 #include "afford_streaming/online_labeler.hpp"
@@ -231,7 +231,7 @@ struct Stream {
       return e.problem();
     }
     ADD_FAILURE() << "accepted";
-    return Problem::unknown_video;
+    return Problem::UnknownVideo;
   }
 };
 const dataset::Video& longest(const dataset::Dataset& d) {
@@ -245,33 +245,33 @@ TEST(StreamLabeler, RefusesOutOfOrderDuplicateAndMismatchedSegmentsAndStillEqual
   Stream st;
   const auto& v = longest(st.d);
   ASSERT_GE(v.segments.size(), 3u);
-  EXPECT_EQ(st.refused([&] { st.add(v, 2); }), Problem::out_of_order);  // no segment 1 yet
+  EXPECT_EQ(st.refused([&] { st.add(v, 2); }), Problem::OutOfOrder);  // no segment 1 yet
   st.add(v, 1);
-  EXPECT_EQ(st.refused([&] { st.add(v, 1); }), Problem::duplicate);
-  EXPECT_EQ(st.refused([&] { st.add(v, 3); }), Problem::out_of_order);
+  EXPECT_EQ(st.refused([&] { st.add(v, 1); }), Problem::Duplicate);
+  EXPECT_EQ(st.refused([&] { st.add(v, 3); }), Problem::OutOfOrder);
   auto layout = st.d.layout;
   layout.object_node += 1;
   EXPECT_EQ(st.refused([&] {
     st.labeler.add(v.id, 2, v.num_objects, layout, v.segments[1], v.temporal[0], false);
-  }), Problem::layout_mismatch);
+  }), Problem::LayoutMismatch);
   auto bad = v.segments[1];
   bad.sub_activity_node.push_back(static_cast<std::uint16_t>(st.d.layout.sub_activity_node));
   EXPECT_EQ(st.refused([&] {
     st.labeler.add(v.id, 2, v.num_objects, st.d.layout, bad, v.temporal[0], false);
-  }), Problem::malformed);
+  }), Problem::Malformed);
   EXPECT_EQ(st.refused([&] {
     st.labeler.add(v.id, 2, v.num_objects, st.d.layout, v.segments[1], std::nullopt, false);
-  }), Problem::malformed);
+  }), Problem::Malformed);
   const int other = v.num_objects == 1 ? 2 : 1;
   EXPECT_EQ(st.refused([&] {
     st.labeler.add(v.id, 2, other, st.d.layout, v.segments[1], v.temporal[0], false);
-  }), Problem::malformed);
+  }), Problem::Malformed);
   ASSERT_EQ(st.labeler.find(v.id)->segments_observed(), 1);
   Update last;
   for (int k = 2; k <= static_cast<int>(v.segments.size()); ++k) last = st.add(v, k);
   EXPECT_TRUE(last.is_final);
   EXPECT_EQ(st.labeler.open_videos(), 0u);
-  EXPECT_EQ(st.refused([&] { st.add(v, 2); }), Problem::duplicate);   // a late copy
+  EXPECT_EQ(st.refused([&] { st.add(v, 2); }), Problem::Duplicate);   // a late copy
   const auto offline = learning::label_videos(st.model->model(), {&v}, "exact", 1)[0];
   // The rejected segments changed nothing: replaying the video (segment 1 starts it again)
   // gives the offline labels again.
@@ -311,7 +311,7 @@ TEST(StreamLabeler, DropsVideosThatNeverEnd) {
   EXPECT_EQ(dropped[0].segments_observed, 2);
   EXPECT_NEAR(dropped[0].idle_seconds, 7.0, 1e-9);
   EXPECT_EQ(st.labeler.open_videos(), 0u);
-  EXPECT_EQ(st.refused([&] { st.add(v, 3); }), Problem::out_of_order);  // forgotten
+  EXPECT_EQ(st.refused([&] { st.add(v, 3); }), Problem::OutOfOrder);  // forgotten
 }
 
 TEST(StreamAccuracy, CausalIsTheFirstPublicationFinalTheLatestAndMissingCountsAsWrong) {

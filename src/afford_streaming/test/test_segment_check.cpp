@@ -14,7 +14,7 @@ void expect_malformed(const dataset::Segment& s, const std::optional<dataset::Te
     check_segment(s, link, first, n, l, "0123456789", 4);
     ADD_FAILURE() << "accepted: " << words;
   } catch (const StreamError& e) {
-    EXPECT_EQ(e.problem(), Problem::malformed) << e.what();
+    EXPECT_EQ(e.problem(), Problem::Malformed) << e.what();
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("video 0123456789 segment 4"), std::string::npos) << e.what();
   }
@@ -67,6 +67,6 @@ TEST(SegmentCheck, NamesEachKindOfMalformedSegment) {
     check_segment(good, link, false, l.max_objects + 1, l, "v", 2);
     ADD_FAILURE();
   } catch (const StreamError& e) {
-    EXPECT_EQ(e.problem(), Problem::layout_mismatch);
+    EXPECT_EQ(e.problem(), Problem::LayoutMismatch);
   }
 }

@@ -37,7 +37,7 @@ class ConfusionMatrix {
   std::vector<long> unpredicted_;
 };
 
-enum class MacroAverage { classes_with_truth, all_classes };
+enum class MacroAverage { ClassesWithTruth, AllClasses };
 
 // Fractions in [0, 1].
 struct Scores {

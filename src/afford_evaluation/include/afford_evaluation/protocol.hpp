@@ -16,22 +16,22 @@
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/video.hpp"
 #include "afford_evaluation/results.hpp"
-#include "afford_learning/training_options.hpp"
+#include "afford_learning/cad120/training_options.hpp"
 #include "afford_mrf/model_options.hpp"
 
 namespace afford::evaluation {
 
 // How a row predicts.
 enum class Method {
-  max_class,         // the most frequent training label of each node kind and activity
-  structured_svm,    // learning::train_model with the row's model variant
-  node_classifiers,  // per-node linear SVMs, C chosen on the training subjects (node_classifier.hpp)
+  MaxClass,         // the most frequent training label of each node kind and activity
+  StructuredSvm,    // learning::train_model with the row's model variant
+  NodeClassifiers,  // per-node linear SVMs, C chosen on the training subjects (node_classifier.hpp)
 };
 
 struct RowSpec {
   std::string name;  // as printed
   std::string key;   // for --rows
-  Method method = Method::structured_svm;
+  Method method = Method::StructuredSvm;
   mrf::ModelOptions options;  // which node kinds the row labels (and the SSVM's variant)
 };
 

@@ -7,8 +7,8 @@
 // authors' fold files: 1, 3, 4, 5) on every video of the other subjects. Each fold then gets its
 // own folder, <out>/fold<k>/ with CAD120.mat and the binStumps*.txt it was coded with, and the
 // fold-k results of `afford evaluate <out>/fold<k>` are the honest ones. With a test subject
-// given, only that fold is written, to <out>/. StumpFit::kAllVideos is the original's choice
-// (every video, test subjects included: leakage, kept for comparison); kGiven applies saved stumps.
+// given, only that fold is written, to <out>/. StumpFit::AllVideos is the original's choice
+// (every video, test subjects included: leakage, kept for comparison); Given applies saved stumps.
 #pragma once
 
 #include <filesystem>
@@ -39,13 +39,13 @@ dataset::Video build_video(const raw::RecordingEntry& entry, const VideoRaw& raw
                            const std::vector<raw::SegmentLabel>& labels, const BinStumps& stumps,
                            const dataset::FeatureLayout& layout, std::vector<std::string>& notes);
 
-enum class StumpFit { kTrainingSubjects, kAllVideos, kGiven };
+enum class StumpFit { TrainingSubjects, AllVideos, Given };
 
 struct FeaturizeOptions {
   FeatureOptions features;
-  StumpFit fit = StumpFit::kTrainingSubjects;
-  std::filesystem::path stumps;  // kGiven: folder with binStumps*.txt
-  int test_subject = 0;          // kTrainingSubjects: 0 = one folder per fold
+  StumpFit fit = StumpFit::TrainingSubjects;
+  std::filesystem::path stumps;  // Given: folder with binStumps*.txt
+  int test_subject = 0;          // TrainingSubjects: 0 = one folder per fold
   bool text_format = false;      // also write the text format (text_format.hpp) under <folder>/text
 };
 

@@ -25,8 +25,8 @@
 
 namespace afford::mrf {
 
-enum class NodeKind { object, sub_activity };
-enum class EdgeKind { object_object, object_sub_activity, temporal_object, temporal_sub_activity };
+enum class NodeKind { Object, SubActivity };
+enum class EdgeKind { ObjectObject, ObjectSubActivity, TemporalObject, TemporalSubActivity };
 
 struct Node {
   NodeKind kind;

@@ -15,7 +15,7 @@
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/label_files.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_learning/model_file.hpp"
+#include "afford_learning/cad120/model_file.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_planning/planner.hpp"
 
@@ -52,8 +52,8 @@ AffordanceTally tally_slot(const mrf::Labeling& labels, int slot);
 
 // Whose labels say what the right constraint of an instance is.
 enum class TruthScope {
-  object,  // the object's: true labels of every video of the subject with an object of that type
-  video,   // the instance's own: true labels of that video's slot only
+  Object,  // the object's: true labels of every video of the subject with an object of that type
+  Video,   // the instance's own: true labels of that video's slot only
 };
 
 struct InstanceResult {
@@ -72,7 +72,7 @@ struct VideoDecision {
   std::string video_id;
   int subject = 0;
   int activity = -1;   // true
-  Task expected = Task::none;  // response_to(true activity)
+  Task expected = Task::None;  // response_to(true activity)
   Plan plan;           // on the video's last segment, single observation of its objects
 };
 
@@ -103,7 +103,7 @@ std::vector<ManipulationRow> manipulation_table(const PlanningEvaluation&, Truth
 // chosen.
 struct TaskRow {
   int activity = -1;
-  Task expected = Task::none;
+  Task expected = Task::None;
   int videos = 0, expected_chosen = 0, acted = 0, wrong_acts = 0;
   std::array<int, kNumTasks> chosen{};  // videos per chosen task
 };
@@ -117,7 +117,7 @@ struct OnlineDecision {
   std::string video_id;
   int subject = 0;
   int activity = -1;           // true
-  Task expected = Task::none;  // response_to(true activity)
+  Task expected = Task::None;  // response_to(true activity)
   int segments = 0;            // of the video
   int first_act = 0;           // first prefix (segments) whose plan acts with the expected task; 0: never
   int wrong_act = 0;           // first prefix whose plan acts with another task; 0: never

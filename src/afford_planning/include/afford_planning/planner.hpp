@@ -40,13 +40,13 @@ struct DecisionOptions {
 };
 
 enum class Reason : std::uint8_t {
-  act = 0,           // all conditions hold: carry the task out
-  activity_unknown,  // no activity estimate yet
-  no_response,       // the activity calls for no task
-  not_confident,     // margin below DecisionOptions::min_margin
-  too_few_segments,  // fewer than DecisionOptions::min_segments segments seen
-  waiting_for_end,   // the task waits until the person is done (waits_for_end)
-  no_target,         // the task needs an object to act on and none in view qualifies
+  Act = 0,           // all conditions hold: carry the task out
+  ActivityUnknown,  // no activity estimate yet
+  NoResponse,       // the activity calls for no task
+  NotConfident,     // margin below DecisionOptions::min_margin
+  TooFewSegments,  // fewer than DecisionOptions::min_segments segments seen
+  WaitingForEnd,   // the task waits until the person is done (waits_for_end)
+  NoTarget,         // the task needs an object to act on and none in view qualifies
 };
 std::string_view reason_name(Reason);  // "act", "activity_unknown", ...
 
@@ -59,12 +59,12 @@ struct ObjectPlan {
 };
 
 struct Plan {
-  Task task = Task::none;
+  Task task = Task::None;
   int activity = -1;          // argmax of the scores; -1 when unknown
   double activity_score = 0;  // its score
   double margin = 0;          // its score minus the runner-up's
   bool act = false;
-  Reason reason = Reason::activity_unknown;
+  Reason reason = Reason::ActivityUnknown;
   std::string explanation;    // e.g. "having_meal (margin 0.84) seen for 9 segments and ..."
   std::vector<ObjectPlan> objects;  // one per ObjectView, same order
 };

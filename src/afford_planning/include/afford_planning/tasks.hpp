@@ -12,15 +12,15 @@
 namespace afford::planning {
 
 enum class Task : std::uint8_t {
-  none = 0,           // nothing to do (or the activity is not known yet)
-  clear_table = 1,    // having_meal: move the cup and the bowl away
-  bring_water = 2,    // taking_medicine: bring a glass of water
-  put_away_milk = 3,  // making_cereal: put the milk into the fridge
-  move_object = 4,    // an explicit 'move object x' instruction (never a response to an activity)
+  None = 0,           // nothing to do (or the activity is not known yet)
+  ClearTable = 1,    // having_meal: move the cup and the bowl away
+  BringWater = 2,    // taking_medicine: bring a glass of water
+  PutAwayMilk = 3,  // making_cereal: put the milk into the fridge
+  MoveObject = 4,    // an explicit 'move object x' instruction (never a response to an activity)
 };
 inline constexpr int kNumTasks = 5;
 
-// The response to a high-level activity (0-based id of afford_dataset/labels.hpp); Task::none for
+// The response to a high-level activity (0-based id of afford_dataset/labels.hpp); Task::None for
 // every other activity and for ids out of range (e.g. -1 or 255, "unknown").
 Task response_to(int activity);
 

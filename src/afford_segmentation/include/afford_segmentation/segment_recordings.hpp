@@ -12,12 +12,12 @@
 
 namespace afford::segmentation {
 
-enum class Method { kGroundTruth, kUniform, kGraph };
+enum class Method { GroundTruth, Uniform, Graph };
 
 struct SegmentOptions {
-  Method method = Method::kGroundTruth;
-  GraphOptions graph;          // kGraph
-  int uniform_size = 20;       // kUniform
+  Method method = Method::GroundTruth;
+  GraphOptions graph;          // Graph
+  int uniform_size = 20;       // Uniform
   int uniform_offset = 0;
   MergeOptions merge;
 };

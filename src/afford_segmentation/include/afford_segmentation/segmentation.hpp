@@ -6,13 +6,13 @@
 // Graph-based (Felzenszwalb & Huttenlocher on the chain of frames):
 //   descriptor: 8 upper-body joints (neck, torso, L/R shoulder, L/R elbow, L/R hand) head-local,
 //               R_head^T (p - p_head), raw OpenNI mm (24 values per frame)
-//   smoothing:  window 3 per coordinate. kMedian (default, the paper) uses the unfiltered
-//               neighbours; kSequentialMinimum is the released code: it takes the sorted element
+//   smoothing:  window 3 per coordinate. Median (default, the paper) uses the unfiltered
+//               neighbours; SequentialMinimum is the released code: it takes the sorted element
 //               at index 3/2-1 = 0 (the minimum) and filters in place, so frame t sees the already
 //               filtered frame t-1
 //   weights:    method 1: distance between consecutive descriptors; method 2: rate of change, the
 //               distance between consecutive differences d(t-1,t) and d(t,t+1).
-//               kEuclidean (default, the paper) or kSquared (the code: the squared norm)
+//               Euclidean (default, the paper) or Squared (the code: the squared norm)
 //   merge:      edges sorted ascending; A and B merge when w <= thr(A) and w <= thr(B); thr starts at
 //               k and becomes w + k/|C| after a merge
 //   last frame: the code never assigns the last frame (vertices 0..n-2); by default we keep it
@@ -31,14 +31,14 @@ namespace afford::segmentation {
 
 using Segments = std::vector<std::vector<int>>;
 
-enum class Filter { kNone, kMedian, kSequentialMinimum };
-enum class Distance { kEuclidean, kSquared };
+enum class Filter { None, Median, SequentialMinimum };
+enum class Distance { Euclidean, Squared };
 
 struct GraphOptions {
   int method = 1;          // 1: joint-position distance, 2: rate of change
   double k = 500;
-  Filter filter = Filter::kMedian;
-  Distance distance = Distance::kEuclidean;
+  Filter filter = Filter::Median;
+  Distance distance = Distance::Euclidean;
   bool drop_last_frame = false;  // the released code's behaviour
   bool float_weights = false;    // the code's 32-bit weights (changes ties only)
   int max_segment_length = 50;   // 0: no cap

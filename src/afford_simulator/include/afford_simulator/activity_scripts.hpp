@@ -11,27 +11,27 @@
 namespace afford::simulator {
 
 enum class Motion {
-  kNull,    // hand at rest, idle sway
-  kReach,   // hand to the object's grasp point
-  kMove,    // hand (with the held object, if any) to a destination
-  kPour,    // held object tilted above the target
-  kPlace,   // held object lowered onto the table / the target, then released
-  kOpen,    // hand pulls the object's door/lid along an arc
-  kClose,   // the reverse arc
-  kEat,     // hand at the mouth, small bites
-  kDrink,   // held cup at the mouth
-  kClean,   // held cloth scrubs the target in circles
+  Null,    // hand at rest, idle sway
+  Reach,   // hand to the object's grasp point
+  Move,    // hand (with the held object, if any) to a destination
+  Pour,    // held object tilted above the target
+  Place,   // held object lowered onto the table / the target, then released
+  Open,    // hand pulls the object's door/lid along an arc
+  Close,   // the reverse arc
+  Eat,     // hand at the mouth, small bites
+  Drink,   // held cup at the mouth
+  Clean,   // held cloth scrubs the target in circles
 };
 
-// Where a kMove ends.
-enum class Destination { kNone, kAboveTarget, kMouth, kNewSpot, kIntoTarget, kOntoStack, kLift, kFood };
+// Where a Move ends.
+enum class Destination { None, AboveTarget, Mouth, NewSpot, IntoTarget, OntoStack, Lift, Food };
 
 struct Step {
   std::string sub_activity;   // classmap name
-  Motion motion = Motion::kNull;
+  Motion motion = Motion::Null;
   int object = -1;            // the object the hand works on (index into the object list), -1 none
   int target = -1;            // the second object (pour into, place into, clean), -1 none
-  Destination destination = Destination::kNone;
+  Destination destination = Destination::None;
   double frames = 30;         // base duration at 30 Hz, before the subject's speed and jitter
   std::string target_affordance;  // label of `target` when not the default rule
 };

@@ -33,12 +33,12 @@ inline constexpr double kTableMinX = -700, kTableMaxX = 700, kTableMinY = 1350, 
 // How an object type looks: a box or an upright cylinder (bowls: a cylinder with a dark inside),
 // a base colour and a second colour drawn in a per-type pattern (stripes, bands, a window,
 // buttons, checks). Instances vary a little in colour and pattern offset, fixed by the video id.
-enum class ObjectShape { kBox, kCylinder, kBowl };
-enum class ObjectPattern { kPlain, kCerealBox, kMilkBand, kCupBand, kBowlRim, kCross, kPlateRing, kButtons,
-                           kBookCover, kMicrowave, kChecks };
+enum class ObjectShape { Box, Cylinder, Bowl };
+enum class ObjectPattern { Plain, CerealBox, MilkBand, CupBand, BowlRim, Cross, PlateRing, Buttons,
+                           BookCover, Microwave, Checks };
 struct ObjectAppearance {
-  ObjectShape shape = ObjectShape::kBox;
-  ObjectPattern pattern = ObjectPattern::kPlain;
+  ObjectShape shape = ObjectShape::Box;
+  ObjectPattern pattern = ObjectPattern::Plain;
   std::array<std::uint8_t, 3> base{128, 128, 128}, accent{128, 128, 128};
 };
 // The appearance of one object of a video (type from activityLabel's object list, instance

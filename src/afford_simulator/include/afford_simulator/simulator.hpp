@@ -43,7 +43,7 @@ struct SubjectStyle {
 // The 4 styles of `afford simulate`: subjects 1, 3, 4, 5 as in CAD-120.
 std::array<SubjectStyle, 4> default_styles();
 
-enum class RgbdOutput { kNone, kText, kPng };
+enum class RgbdOutput { None, Text, Png };
 
 struct NoiseOptions {
   double joint_jitter_mm = 6;        // per-frame Gaussian on every joint
@@ -61,7 +61,7 @@ struct VideoOptions {
   std::uint64_t seed = 1;
   std::string id;          // 10 digits; empty: derived from subject, activity, variant and seed
   NoiseOptions noise;
-  RgbdOutput rgbd = RgbdOutput::kNone;
+  RgbdOutput rgbd = RgbdOutput::None;
   int rgbd_max_frames = -1;  // write RGB-D for the first N frames only (-1: all)
 };
 
@@ -95,7 +95,7 @@ struct DatasetOptions {
   int videos_per_pair = 1;  // videos per (subject, activity)
   std::uint64_t seed = 1;
   NoiseOptions noise;
-  RgbdOutput rgbd = RgbdOutput::kNone;
+  RgbdOutput rgbd = RgbdOutput::None;
   int rgbd_max_frames = -1;
   std::vector<int> activities;            // empty: all 10
   std::vector<SubjectStyle> styles;       // empty: default_styles()

@@ -16,11 +16,11 @@ namespace afford::streaming {
 
 // What went wrong with one streamed segment, for the log and the drop counters.
 enum class Problem {
-  layout_mismatch,   // block sizes or object slots differ from the model's
-  malformed,         // sizes or bit indices that break video.hpp's invariants
-  out_of_order,      // a segment skipped, or a video's object count changed mid-video
-  duplicate,         // a segment index already labeled
-  unknown_video,     // a segment of a video that is not (or no longer) being labeled
+  LayoutMismatch,   // block sizes or object slots differ from the model's
+  Malformed,         // sizes or bit indices that break video.hpp's invariants
+  OutOfOrder,      // a segment skipped, or a video's object count changed mid-video
+  Duplicate,         // a segment index already labeled
+  UnknownVideo,     // a segment of a video that is not (or no longer) being labeled
 };
 const char* to_string(Problem);
 

@@ -32,7 +32,7 @@ void run(const Args& a) {
   o.variant = 1;  // 4 objects
   o.seed = a.seed;
   o.style = simulator::default_styles()[0];
-  o.rgbd = simulator::RgbdOutput::kPng;
+  o.rgbd = simulator::RgbdOutput::Png;
   o.rgbd_max_frames = a.frames;
   std::cerr << "afford bench perception: rendering " << a.frames << " RGB-D frames of a video with 4 objects\n";
   auto v = simulator::simulate_video(o);

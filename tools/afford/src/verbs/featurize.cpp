@@ -21,12 +21,12 @@ struct Args {
 
 void run(const Args& a) {
   features::FeaturizeOptions o;
-  if (a.fit == "train") o.fit = features::StumpFit::kTrainingSubjects;
-  else if (a.fit == "all") o.fit = features::StumpFit::kAllVideos;
-  else if (a.fit == "given") o.fit = features::StumpFit::kGiven;
+  if (a.fit == "train") o.fit = features::StumpFit::TrainingSubjects;
+  else if (a.fit == "all") o.fit = features::StumpFit::AllVideos;
+  else if (a.fit == "given") o.fit = features::StumpFit::Given;
   else throw cli::ExitError{2, "--fit must be train, all or given"};
-  if (o.fit == features::StumpFit::kGiven && a.stumps.empty()) throw cli::ExitError{2, "--fit given needs --stumps DIR"};
-  if (!a.stumps.empty()) o.fit = features::StumpFit::kGiven;
+  if (o.fit == features::StumpFit::Given && a.stumps.empty()) throw cli::ExitError{2, "--fit given needs --stumps DIR"};
+  if (!a.stumps.empty()) o.fit = features::StumpFit::Given;
   o.stumps = a.stumps;
   o.test_subject = a.test_subject;
   if (a.node != 630 && a.node != 1030) throw cli::ExitError{2, "--node must be 630 (released) or 1030 (paper)"};

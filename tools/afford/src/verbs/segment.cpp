@@ -20,12 +20,12 @@ struct Args {
 void run(const Args& a) {
   segmentation::SegmentOptions o;
   if (a.method == "gt") {
-    o.method = segmentation::Method::kGroundTruth;
+    o.method = segmentation::Method::GroundTruth;
   } else if (a.method == "uniform") {
-    o.method = segmentation::Method::kUniform;
+    o.method = segmentation::Method::Uniform;
     if (a.size < 1 || a.offset < 0) throw cli::ExitError{2, "--size must be >= 1 and --offset >= 0"};
   } else if (a.method == "m1" || a.method == "m2") {
-    o.method = segmentation::Method::kGraph;
+    o.method = segmentation::Method::Graph;
     const int m = a.method == "m1" ? 1 : 2;
     if (a.k <= 0) throw cli::ExitError{2, "--k must be > 0"};
     if (a.released_code) {
@@ -33,12 +33,12 @@ void run(const Args& a) {
     } else {
       o.graph.method = m;
       o.graph.k = a.k;
-      if (a.filter == "median") o.graph.filter = segmentation::Filter::kMedian;
-      else if (a.filter == "min") o.graph.filter = segmentation::Filter::kSequentialMinimum;
-      else if (a.filter == "none") o.graph.filter = segmentation::Filter::kNone;
+      if (a.filter == "median") o.graph.filter = segmentation::Filter::Median;
+      else if (a.filter == "min") o.graph.filter = segmentation::Filter::SequentialMinimum;
+      else if (a.filter == "none") o.graph.filter = segmentation::Filter::None;
       else throw cli::ExitError{2, "--filter must be median, min or none"};
-      if (a.distance == "euclidean") o.graph.distance = segmentation::Distance::kEuclidean;
-      else if (a.distance == "squared") o.graph.distance = segmentation::Distance::kSquared;
+      if (a.distance == "euclidean") o.graph.distance = segmentation::Distance::Euclidean;
+      else if (a.distance == "squared") o.graph.distance = segmentation::Distance::Squared;
       else throw cli::ExitError{2, "--distance must be euclidean or squared"};
     }
     o.graph.max_segment_length = a.cap;

@@ -31,9 +31,9 @@ void run(const Args& a) {
     if (!i) throw cli::ExitError{2, "--activities: unknown activity '" + name + "' (folder or short names, e.g. making_cereal or cereal)"};
     o.activities.push_back(*i);
   }
-  if (a.rgbd == "none") o.rgbd = simulator::RgbdOutput::kNone;
-  else if (a.rgbd == "text") o.rgbd = simulator::RgbdOutput::kText;
-  else if (a.rgbd == "png") o.rgbd = simulator::RgbdOutput::kPng;
+  if (a.rgbd == "none") o.rgbd = simulator::RgbdOutput::None;
+  else if (a.rgbd == "text") o.rgbd = simulator::RgbdOutput::Text;
+  else if (a.rgbd == "png") o.rgbd = simulator::RgbdOutput::Png;
   else throw cli::ExitError{2, "--rgbd must be none, text or png"};
   o.rgbd_max_frames = a.rgbd_frames;
   if (a.jitter >= 0) o.noise.joint_jitter_mm = a.jitter;

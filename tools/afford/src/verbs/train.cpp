@@ -7,10 +7,10 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
-#include "afford_learning/model_file.hpp"
-#include "afford_learning/model_folder.hpp"
-#include "afford_learning/model_training.hpp"
-#include "afford_learning/training_options.hpp"
+#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/cad120/training_options.hpp"
 #include "afford_mrf/model_options.hpp"
 #include "verb_registry.hpp"
 
@@ -108,7 +108,7 @@ void run(const Args& a) {
   }
   const auto training_folds = training_folds_of(a);
   if (keep_existing(a, training_folds)) return;
-  if (options.activity != learning::ActivityTraining::cvfold && training_folds.size() < 2)
+  if (options.activity != learning::ActivityTraining::CvFold && training_folds.size() < 2)
     throw cli::ExitError{2, "--activity-training " + a.activity_training + " needs at least 2 subjects"};
   options.log = &std::cerr;
   options.progress = a.quiet ? nullptr : &std::cerr;

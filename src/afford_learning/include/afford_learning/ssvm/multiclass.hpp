@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "afford_learning/cutting_plane.hpp"
-#include "afford_learning/structured_problem.hpp"
+#include "afford_learning/ssvm/cutting_plane.hpp"
+#include "afford_learning/ssvm/structured_problem.hpp"
 
 namespace afford::learning {
 

@@ -26,9 +26,9 @@ struct SsvmOptions {
 
 // Where the high-level activity SVM gets its training rows.
 enum class ActivityTraining {
-  cvfold,                    // the SSVM's predictions for the training subjects' cvfold videos
-  cross_subject,             // each training subject labelled by an SSVM of the other ones
-  cross_subject_and_cvfold,  // both sets of rows; C still validated on the cross-subject rows
+  CvFold,                    // the SSVM's predictions for the training subjects' cvfold videos
+  CrossSubject,             // each training subject labelled by an SSVM of the other ones
+  CrossSubjectAndCvFold,  // both sets of rows; C still validated on the cross-subject rows
 };
 // "cvfold", "cross-subject", "cross-subject+cvfold"; std::invalid_argument naming the known ones.
 ActivityTraining parse_activity_training(const std::string& name);
@@ -38,7 +38,7 @@ struct TrainOptions {
   SsvmOptions ssvm;
   // cross_subject_and_cvfold measured best on the ground-truth segmentation (87.9 % high-level
   // against 79.8 % for cvfold, afford_evaluation/README.md).
-  ActivityTraining activity = ActivityTraining::cross_subject_and_cvfold;
+  ActivityTraining activity = ActivityTraining::CrossSubjectAndCvFold;
   // false: the SSVM trains on the training subjects' fold files only (63 videos, as the authors'
   // makefold.sh); true: on their cvfold files as well (93).
   bool include_cvfold = false;

@@ -10,7 +10,7 @@
 
 #include "afford_dataset/feature_layout.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_learning/multiclass.hpp"
+#include "afford_learning/ssvm/multiclass.hpp"
 #include "afford_mrf/labeling.hpp"
 
 namespace afford::learning {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "afford_learning/cutting_plane.hpp"
-#include "afford_learning/multiclass.hpp"
+#include "afford_learning/ssvm/cutting_plane.hpp"
+#include "afford_learning/ssvm/multiclass.hpp"
 
 namespace afford::learning {
 
@@ -47,8 +47,8 @@ std::vector<double> activity_features(const std::vector<int>& sub_activity,
 int activity_feature_count(const ActivityFeatureOptions& options = {});
 
 enum class Multiclass {
-  crammer_singer,  // one joint problem (SVM-multiclass), Delta 0/1
-  one_vs_rest,     // one binary SVM per activity, argmax of the scores
+  CrammerSinger,  // one joint problem (SVM-multiclass), Delta 0/1
+  OneVsRest,     // one binary SVM per activity, argmax of the scores
 };
 
 struct ActivityTrainingOptions {
@@ -56,7 +56,7 @@ struct ActivityTrainingOptions {
   std::vector<ActivityFeatureOptions> feature_candidates = {ActivityFeatureOptions{}};
   std::vector<double> C_grid = {0.0001, 0.001, 0.01, 0.1, 1.0, 10.0, 100.0};
   double epsilon = 0.001;
-  Multiclass multiclass = Multiclass::crammer_singer;
+  Multiclass multiclass = Multiclass::CrammerSinger;
   // Standardise every feature (training mean and SD) before training; the scaling is folded back
   // into the weights, so the classifier still reads the raw features.
   bool standardize = true;

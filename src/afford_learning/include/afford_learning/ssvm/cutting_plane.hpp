@@ -10,7 +10,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "afford_learning/structured_problem.hpp"
+#include "afford_learning/ssvm/structured_problem.hpp"
 
 namespace afford::learning {
 

@@ -12,8 +12,8 @@
 
 #include "afford_dataset/video.hpp"
 #include "afford_inference/engine.hpp"
-#include "afford_learning/cutting_plane.hpp"
-#include "afford_learning/structured_problem.hpp"
+#include "afford_learning/ssvm/cutting_plane.hpp"
+#include "afford_learning/ssvm/structured_problem.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_mrf/potentials.hpp"
