@@ -145,19 +145,34 @@ function(afford_add_gtest name)
   set_property(DIRECTORY APPEND PROPERTY AFFORD_GTESTS ${name})
 endfunction()
 
-# Every test source parses gtest and gmock: with two tests or more in a directory, the first
-# precompiles them and the others reuse its header (same flags: the test targets of a directory
-# differ only in definitions that gtest does not read). A single test gains nothing from it.
+# Every test source parses gtest and gmock: among the tests of a directory compiled with the same
+# definitions, the first precompiles them and the others reuse its header (GCC refuses a header
+# precompiled under other macros, so tests with DEFINITIONS of their own get their own). A test
+# alone in its group gains nothing and precompiles nothing.
 function(_afford_gtest_pch)
-  get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)
-  list(LENGTH _tests _count)
-  if(_count LESS 2 OR NOT AFFORD_PRECOMPILED_HEADERS)
+  if(NOT AFFORD_PRECOMPILED_HEADERS)
     return()
   endif()
-  list(POP_FRONT _tests _first)
-  target_precompile_headers(${_first} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)
+  set(_owners)
   foreach(_t IN LISTS _tests)
-    target_precompile_headers(${_t} REUSE_FROM ${_first})
+    get_target_property(_defs ${_t} COMPILE_DEFINITIONS)
+    string(MD5 _key "${_defs}")
+    if(NOT DEFINED _owner_${_key})
+      set(_owner_${_key} ${_t})
+      set(_group_${_key} "")
+      list(APPEND _owners ${_key})
+    else()
+      list(APPEND _group_${_key} ${_t})
+    endif()
+  endforeach()
+  foreach(_key IN LISTS _owners)
+    if(_group_${_key})
+      target_precompile_headers(${_owner_${_key}} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+      foreach(_t IN LISTS _group_${_key})
+        target_precompile_headers(${_t} REUSE_FROM ${_owner_${_key}})
+      endforeach()
+    endif()
   endforeach()
 endfunction()
 

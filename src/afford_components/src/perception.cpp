@@ -1,5 +1,7 @@
 #include "afford_components/perception.hpp"
 
+#include <Eigen/LU>  // Matrix4d::inverse()
+
 #include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
 #include <afford_msgs/msg/SkeletonPubSubTypes.h>
 #include <afford_msgs/msg/TemporalSegmentPubSubTypes.h>
