@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_folder.hpp"
 
 namespace afford::assist {
 

@@ -10,8 +10,8 @@
 
 #include "afford_assist/activity_estimate.hpp"
 #include "afford_assist/streamed_labeling.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "afford_test_support/activity_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"

@@ -4,7 +4,7 @@
 #include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 
 #include "afford_components/segment_messages.hpp"
-#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/model/model_folder.hpp"
 #include "afford_composition/component.hpp"
 
 namespace afford_components {

@@ -18,8 +18,8 @@
 #include <thread>
 
 #include "afford_composition/component.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "afford_test_support/activity_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_test_support/wait_until.hpp"

@@ -13,7 +13,7 @@
 
 #include "afford_components/labeling.hpp"
 #include "afford_components/segment_messages.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "afford_test_support/random_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_test_support/temp_dir.hpp"

@@ -24,7 +24,7 @@
 #include "afford_components/segmentation.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_features/pipeline.hpp"
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_segmentation/segment_recordings.hpp"
 #include "afford_streaming/recording_player.hpp"

@@ -17,7 +17,7 @@
 
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/mat_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "afford_streaming/stream_accuracy.hpp"
 #include "afford_test_support/cad120.hpp"
 #include "streamed_labeling_harness.hpp"

@@ -32,9 +32,9 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_dataset/labels.hpp"
 #include "afford_evaluation/data_location.hpp"
-#include "afford_learning/cad120/activity_classifier.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_training.hpp"
 
 using namespace afford;
 using learning::ActivityFeatureOptions;

@@ -27,7 +27,7 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
 #include "afford_evaluation/protocol.hpp"
-#include "afford_learning/cad120/training_options.hpp"
+#include "afford_learning/model/training_options.hpp"
 
 using namespace afford;
 

@@ -8,11 +8,11 @@
 #include <stdexcept>
 
 #include "afford_dataset/labels.hpp"
-#include "afford_learning/cad120/activity_classifier.hpp"
-#include "afford_learning/cad120/cross_subject.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
-#include "afford_learning/cad120/node_classifier.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
+#include "afford_learning/model/cross_subject.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_training.hpp"
+#include "afford_learning/model/node_classifier.hpp"
 
 namespace afford::evaluation {
 namespace {

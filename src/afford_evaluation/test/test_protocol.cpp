@@ -11,9 +11,9 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/protocol.hpp"
-#include "afford_learning/cad120/cross_subject.hpp"
-#include "afford_learning/cad120/model_training.hpp"
-#include "afford_learning/cad120/node_classifier.hpp"
+#include "afford_learning/model/cross_subject.hpp"
+#include "afford_learning/model/model_training.hpp"
+#include "afford_learning/model/node_classifier.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 
 using namespace afford;

@@ -1,4 +1,4 @@
-#include "afford_learning/cad120/activity_classifier.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
 
 #include <cmath>
 #include <map>

@@ -1,10 +1,10 @@
-#include "afford_learning/cad120/cross_subject.hpp"
+#include "afford_learning/model/cross_subject.hpp"
 
 #include <ostream>
 #include <stdexcept>
 #include <utility>
 
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_training.hpp"
 
 namespace afford::learning {
 namespace {

@@ -1,4 +1,4 @@
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/model_file.hpp"
 
 #include <array>
 #include <cstdio>

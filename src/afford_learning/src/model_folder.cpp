@@ -1,4 +1,4 @@
-#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/model/model_folder.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_training.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include "afford_inference/engine.hpp"
 #include "afford_learning/ssvm/cutting_plane.hpp"
-#include "afford_learning/cad120/mrf_problem.hpp"
+#include "afford_learning/model/mrf_problem.hpp"
 #include "afford_learning/ssvm/parallel.hpp"
 #include "afford_mrf/feature_map.hpp"
 

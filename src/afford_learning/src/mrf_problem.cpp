@@ -1,4 +1,4 @@
-#include "afford_learning/cad120/mrf_problem.hpp"
+#include "afford_learning/model/mrf_problem.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "afford_learning/cad120/node_classifier.hpp"
+#include "afford_learning/model/node_classifier.hpp"
 
 #include <set>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "afford_learning/cad120/training_options.hpp"
+#include "afford_learning/model/training_options.hpp"
 
 #include <stdexcept>
 

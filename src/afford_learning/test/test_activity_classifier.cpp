@@ -4,7 +4,7 @@
 #include <random>
 
 #include "afford_dataset/labels.hpp"
-#include "afford_learning/cad120/activity_classifier.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
 
 using namespace afford;
 using namespace afford::learning;

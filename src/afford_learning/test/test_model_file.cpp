@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "afford_inference/engine.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/mrf_problem.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/mrf_problem.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_test_support/temp_dir.hpp"

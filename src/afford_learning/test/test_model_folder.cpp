@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/model/model_folder.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_test_support/temp_dir.hpp"

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "afford_inference/engine.hpp"
-#include "afford_learning/cad120/mrf_problem.hpp"
+#include "afford_learning/model/mrf_problem.hpp"
 #include "afford_mrf/loss.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 

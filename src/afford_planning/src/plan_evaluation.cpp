@@ -5,8 +5,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "afford_learning/cad120/activity_classifier.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
+#include "afford_learning/model/model_training.hpp"
 
 namespace afford::planning {
 

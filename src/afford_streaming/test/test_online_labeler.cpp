@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "afford_mrf/graph.hpp"
 #include "afford_streaming/node_scores.hpp"
 #include "afford_streaming/online_labeler.hpp"

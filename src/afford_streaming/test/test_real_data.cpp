@@ -6,7 +6,7 @@
 
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/mat_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "afford_streaming/online_labeler.hpp"
 #include "afford_test_support/cad120.hpp"
 #include "test_helpers.hpp"

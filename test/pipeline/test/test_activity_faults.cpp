@@ -13,8 +13,8 @@
 #include <mutex>
 #include <random>
 
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "afford_test_support/activity_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"

@@ -13,8 +13,8 @@
 #include <map>
 
 #include "afford_dataset/mat_file.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "pipeline_support.hpp"
 
 using namespace afford;

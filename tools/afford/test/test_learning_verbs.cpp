@@ -14,8 +14,8 @@
 #include <sstream>
 #include <string>
 
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_folder.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_test_support/temp_dir.hpp"
 

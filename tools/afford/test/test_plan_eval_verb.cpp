@@ -15,7 +15,7 @@
 #include <string>
 
 #include "afford_dataset/dataset.hpp"
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_test_support/temp_dir.hpp"
 

@@ -1,5 +1,5 @@
 // The high-level activity of a video from its labels so far: the model's activity classifier
-// (afford_learning/cad120/activity_classifier.hpp: label histograms + occlusion features, multiclass
+// (afford_learning/model/activity_classifier.hpp: label histograms + occlusion features, multiclass
 // linear SVM) on the segments seen. On the whole video's labels it is exactly offline
 // learning::classify_activity (same features, same SVM); before the last segment the occlusion
 // features are not known yet (they cover the whole video) and count as zeros, as offline
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "afford_learning/cad120/activity_classifier.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
 #include "afford_mrf/labeling.hpp"
 
 namespace afford::assist {

@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_components/pipeline_component.hpp"
 #include "afford_streaming/online_labeler.hpp"
 

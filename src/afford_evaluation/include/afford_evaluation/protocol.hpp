@@ -16,7 +16,7 @@
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/video.hpp"
 #include "afford_evaluation/results.hpp"
-#include "afford_learning/cad120/training_options.hpp"
+#include "afford_learning/model/training_options.hpp"
 #include "afford_mrf/model_options.hpp"
 
 namespace afford::evaluation {

@@ -15,7 +15,7 @@
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/label_files.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_planning/planner.hpp"
 

@@ -33,7 +33,7 @@
 
 #include "afford_dataset/video.hpp"
 #include "afford_inference/engine.hpp"
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_mrf/potentials.hpp"

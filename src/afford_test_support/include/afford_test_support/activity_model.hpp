@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "afford_learning/cad120/activity_classifier.hpp"
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/labeling.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "afford_learning/cad120/model_file.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
 
 namespace afford::test_support {

@@ -17,8 +17,8 @@
 
 #include "afford_dataset/mat_file.hpp"
 #include "afford_inference/engine.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_folder.hpp"
 #include "afford_mrf/feature_map.hpp"
 #include "afford_mrf/potentials.hpp"
 #include "verb_registry.hpp"
@@ -65,7 +65,7 @@ std::vector<double> load_weights(const std::string& path, int dimension) {
   if (std::filesystem::is_directory(path)) return full_model_weights(path, dimension);
   std::ifstream in(path);
   if (!in) throw ExitError{2, "cannot open model file " + path};
-  {  // a model file written by `afford train` (afford_learning/cad120/model_file.hpp)?
+  {  // a model file written by `afford train` (afford_learning/model/model_file.hpp)?
     std::string first;
     while (std::getline(in, first) && first.find_first_not_of(" \t\r") == std::string::npos) {}
     const auto at = first.find_first_not_of(" \t\r");

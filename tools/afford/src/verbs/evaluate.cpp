@@ -12,7 +12,7 @@
 #include "afford_evaluation/paper_reference.hpp"
 #include "afford_evaluation/protocol.hpp"
 #include "afford_evaluation/results.hpp"
-#include "afford_learning/cad120/training_options.hpp"
+#include "afford_learning/model/training_options.hpp"
 #include "verb_registry.hpp"
 
 namespace evaluate_verb {

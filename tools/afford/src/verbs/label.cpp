@@ -8,9 +8,9 @@
 #include "afford_dataset/dataset.hpp"
 #include "afford_dataset/labels.hpp"
 #include "afford_evaluation/data_location.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_folder.hpp"
-#include "afford_learning/cad120/model_training.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_folder.hpp"
+#include "afford_learning/model/model_training.hpp"
 #include "verb_registry.hpp"
 
 namespace label_verb {

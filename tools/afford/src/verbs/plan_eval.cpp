@@ -7,8 +7,8 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_folder.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_folder.hpp"
 #include "afford_planning/plan_evaluation.hpp"
 #include "verb_registry.hpp"
 

@@ -7,10 +7,10 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/model_folder.hpp"
-#include "afford_learning/cad120/model_training.hpp"
-#include "afford_learning/cad120/training_options.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/model_folder.hpp"
+#include "afford_learning/model/model_training.hpp"
+#include "afford_learning/model/training_options.hpp"
 #include "afford_mrf/model_options.hpp"
 #include "verb_registry.hpp"
 

@@ -8,9 +8,9 @@
 
 #include "afford_dataset/folds.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_learning/cad120/cross_subject.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/training_options.hpp"
+#include "afford_learning/model/cross_subject.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/training_options.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_mrf/model_options.hpp"
 

@@ -18,7 +18,7 @@
 
 #include "afford_dataset/feature_layout.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_learning/cad120/activity_classifier.hpp"
+#include "afford_learning/model/activity_classifier.hpp"
 #include "afford_mrf/model_options.hpp"
 
 namespace afford::learning {

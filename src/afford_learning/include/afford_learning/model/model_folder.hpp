@@ -20,8 +20,8 @@
 
 #include "afford_dataset/feature_layout.hpp"
 #include "afford_dataset/video.hpp"
-#include "afford_learning/cad120/model_file.hpp"
-#include "afford_learning/cad120/training_options.hpp"
+#include "afford_learning/model/model_file.hpp"
+#include "afford_learning/model/training_options.hpp"
 
 namespace afford::learning {
 
