@@ -20,6 +20,7 @@ launch:
   - arg: {name: videos, default: "[]", description: "video ids to play; [] = all"}
   - arg: {name: namespace, default: /, description: "namespace of every node and topic"}
   - arg: {name: timeout, default: "1800", description: "seconds after which the report gives up"}
+  - arg: {name: features_readers, default: "2", description: "subscribers of features the source waits for: labeling and the report, one more per observer elsewhere (afford assist report on another host)"}
   - container:
       name: assist_rgbd_container
       namespace: $(var namespace)
@@ -52,7 +53,8 @@ launch:
         - package: afford_components
           plugin: afford_components::RecordingSource
           name: recording_source
-          parameters: [config/assist_rgbd.yaml, {recordings_folder: "$(var recordings)", rate: $(var rate), videos: $(var videos)}]
+          parameters: [config/assist_rgbd.yaml, {recordings_folder: "$(var recordings)", rate: $(var rate), videos: $(var videos),
+                        wait_for_topic: features, wait_for_topic_subscribers: $(var features_readers)}]
   # Consumers first, the source last: no frame is published before the stages that read it are
   # Active (a lifecycle manager activates node_names in order).
   - lifecycle_manager:

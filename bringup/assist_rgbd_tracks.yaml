@@ -19,7 +19,8 @@
 # videos ([] = all, sorted by id; the model's own training subjects score higher than they should),
 # rate (4 x the recording's pace; 0 = as fast as taken), namespace (/), timeout (600 s, the report's).
 # The consumers come up first; the source starts once `skeleton` has its subscribers
-# (segmentation and features; the report reads `features`, which starts with the first segment).
+# (segmentation and features) and `features` has features_readers (labeling and the report: a
+# report that came up after the first segments would miss them, volatile QoS).
 # Checked with afford launch after exactly these commands (16 videos, 8570 frames): all four load
 # from the component index, 16 videos segmented, featurized and labeled final, nothing dropped;
 # the look-ahead bound of 300 frames forced 3 cuts (those videos may differ from offline;
@@ -32,6 +33,7 @@ launch:
   - arg: {name: rate, default: "4.0", description: "times the recording's pace; 0 = as fast as taken"}
   - arg: {name: namespace, default: /, description: "namespace of every node and topic"}
   - arg: {name: timeout, default: "600", description: "seconds after which the report gives up"}
+  - arg: {name: features_readers, default: "2", description: "subscribers of features the source waits for: labeling and the report, one more per observer elsewhere (afford assist report on another host)"}
   - container:
       name: assist_rgbd_container
       namespace: $(var namespace)
@@ -46,7 +48,8 @@ launch:
            parameters: [config/assist_rgbd_tracks.yaml, {stumps_folder: "$(var stumps)", calibration_folder: "$(var recordings)"}]}
         - {package: afford_components, plugin: afford_components::Segmentation, name: segmentation, parameters: [config/assist_rgbd_tracks.yaml]}
         - {package: afford_components, plugin: afford_components::RecordingSource, name: recording_source,
-           parameters: [config/assist_rgbd_tracks.yaml, {recordings_folder: "$(var recordings)", videos: $(var videos), rate: $(var rate)}]}
+           parameters: [config/assist_rgbd_tracks.yaml, {recordings_folder: "$(var recordings)", videos: $(var videos), rate: $(var rate),
+                        wait_for_topic: features, wait_for_topic_subscribers: $(var features_readers)}]}
   - lifecycle_manager:
       name: assist_rgbd_manager
       namespace: $(var namespace)

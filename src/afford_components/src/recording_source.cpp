@@ -31,6 +31,8 @@ RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
   declare_parameter<std::vector<std::string>>("videos", {});
   declare_parameter<double>("rate", 1.0);
   declare_parameter<int64_t>("wait_for_subscribers", 1);
+  declare_parameter<std::string>("wait_for_topic", "");
+  declare_parameter<int64_t>("wait_for_topic_subscribers", 0);
   declare_parameter<std::string>("frame_id", "camera_color_optical_frame");
   declare_parameter<bool>("publish_object_tracks", true);
   declare_parameter<std::string>("pace_topic", "");
@@ -56,6 +58,9 @@ RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
   const std::string folder = get_parameter_as<std::string>("recordings_folder");
   rate_ = get_parameter_as<double>("rate");
   wait_for_subscribers_ = get_parameter_as<int64_t>("wait_for_subscribers");
+  const std::string gate = get_parameter_as<std::string>("wait_for_topic");
+  wait_for_topic_ = gate.empty() ? "" : "rt" + resolve_name(gate);
+  wait_for_topic_subscribers_ = get_parameter_as<int64_t>("wait_for_topic_subscribers");
   frame_id_ = get_parameter_as<std::string>("frame_id");
   // With a perception stage the tracks come from the camera: the recording's own must not also
   // reach `object_tracks` (the topic has one writer), so the publisher goes.
@@ -122,8 +127,14 @@ void RecordingSource::log_notes() {
 
 void RecordingSource::tick() {
   if (finished_ || !player_) return;
-  if (skeleton_pub_->subscription_count() < static_cast<std::size_t>(std::max<int64_t>(0, wait_for_subscribers_))) {
-    if (!waiting_logged_) get_logger().info("waiting for " + std::to_string(wait_for_subscribers_) + " subscriber(s) of skeleton");
+  const auto at_least = [](std::size_t n, int64_t want) { return n >= static_cast<std::size_t>(std::max<int64_t>(0, want)); };
+  if (!at_least(skeleton_pub_->subscription_count(), wait_for_subscribers_) ||
+      (!wait_for_topic_.empty() && !at_least(context()->graph().count(wait_for_topic_, false), wait_for_topic_subscribers_))) {
+    if (!waiting_logged_)
+      get_logger().info("waiting for " + std::to_string(wait_for_subscribers_) + " subscriber(s) of skeleton" +
+                        (wait_for_topic_.empty() ? std::string()
+                                                 : " and " + std::to_string(wait_for_topic_subscribers_) + " of " +
+                                                       wait_for_topic_.substr(2)));
     waiting_logged_ = true;
     reanchor();   // the pace starts when the consumers are there
     return;

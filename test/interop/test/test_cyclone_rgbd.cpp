@@ -20,6 +20,7 @@
 
 #include <map>
 #include <mutex>
+#include <thread>
 
 #include "afford_raw/recording_folders.hpp"
 #include "afford_runtime/node.hpp"
@@ -181,11 +182,25 @@ TEST(CycloneRgbd, ACycloneCameraAndTrackerGiveTheLabelsOfTheRecordingSource) {
       }), so);
 
   // 1. The recording source, the whole launch file; it ends by itself with the scored summary.
+  // A second report, started 8 s after the launch (an observer on another host that came up
+  // late), gets every video too: the source waits for the readers of `features` it was told of
+  // (features_readers: labeling, the launch's report and this one) before the first frame.
   {
     LaunchRun launch((kRepo / "bringup" / "assist_rgbd_tracks.yaml").string(),
                      {"recordings:=" + p.sim.string(), "stumps:=" + p.stumps.string(), "model:=" + p.model.string(),
-                      "videos:=" + video_list(p.test_videos), "rate:=0", "namespace:=/rgbd_ref", "timeout:=120"},
+                      "videos:=" + video_list(p.test_videos), "rate:=0", "namespace:=/rgbd_ref", "timeout:=120",
+                      "features_readers:=3"},
                      kDomain);
+    std::this_thread::sleep_for(8s);  // here the stream is over after ~5 s without the wait
+    const fs::path late_log = fs::temp_directory_path() / ("late_report_" + std::to_string(getpid()) + ".log");
+    const int late = run({AFFORD_BIN, "assist", "report", "--namespace", "/rgbd_ref", "--truth", p.sim.string(),
+                          "--timeout", "120", "--domain", std::to_string(kDomain)},
+                         late_log);
+    const std::string late_out = slurp(late_log);
+    fs::remove(late_log);
+    EXPECT_EQ(late, 0) << late_out << "\n" << launch.output();
+    EXPECT_NE(late_out.find("videos: " + std::to_string(p.test_videos.size()) + " (stream ended)"), std::string::npos)
+        << late_out;
     ASSERT_TRUE(launch.wait(150s)) << launch.output();
     EXPECT_EQ(launch.status(), 0) << launch.output();
     EXPECT_NE(launch.output().find("videos: " + std::to_string(p.test_videos.size()) + " (stream ended)"),

@@ -9,6 +9,10 @@
 //   videos               []            video ids to play, in this order; [] = all, sorted by id
 //   rate                 1.0           times the recording's pace; 0 = as fast as possible
 //   wait_for_subscribers 1             frames start once `skeleton` has this many subscribers
+//   wait_for_topic       ""            and once this topic (a relative name: e.g. `features`,
+//   wait_for_topic_subscribers 0       which a later stage writes) has this many: a whole-stream
+//                                      observer there (afford assist report) that came up after
+//                                      the stages would miss the first segments (volatile QoS)
 //   frame_id             camera_color_optical_frame   header.frame_id of every message
 //   publish_object_tracks true          false: no `object_tracks` (a perception stage makes them)
 //   pace_topic           ""            at rate 0, an ObjectTrackArray topic (e.g. the perception
@@ -90,6 +94,8 @@ class RecordingSource : public PipelineComponent {
 
   double rate_ = 1.0;
   int64_t wait_for_subscribers_ = 1;
+  std::string wait_for_topic_;  // DDS name ("rt/..."), "" = none
+  int64_t wait_for_topic_subscribers_ = 0;
   std::string frame_id_;
   std::optional<afford::streaming::RecordingPlayer> player_;
   std::size_t frames_ = 0, images_ = 0;

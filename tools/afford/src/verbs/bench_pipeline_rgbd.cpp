@@ -64,7 +64,8 @@ using namespace bench_pipeline_rgbd_verb;  // inside afford::cli only
 void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
   auto d = afford::launch::load_launch_file(
       o.launch_file, {{"model", o.model}, {"recordings", o.recordings}, {"detector", o.detector},
-                      {"rate", std::to_string(o.rate)}});
+                      {"rate", std::to_string(o.rate)},
+                      {"features_readers", "1"}});  // labeling: the bench reads what it measures before it starts
   d.processes.clear();  // the bench is its own report
   if (d.containers.empty()) throw std::runtime_error(o.launch_file + ": no container to measure");
 
