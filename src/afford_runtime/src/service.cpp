@@ -203,10 +203,14 @@ bool ServiceBase::take_request(void* request, RequestId* id) {
 
 bool ServiceBase::send_response(const RequestId& id, void* response) {
   const GUID_t to = guid_from(id.guid);
-  // Discovery is not symmetric: the client may see us before we see its reply reader. Give it
-  // a moment (rmw_fastrtps waits likewise) so the reply is not sent into the void.
+  // Discovery is not symmetric: the client may see us before we see its reply reader, and a
+  // reply written before that is sent into the void (volatile). rmw_fastrtps waits 100 ms; on a
+  // loaded 2-core machine a new client's reader took longer than 250 ms to reach a container
+  // with a few hundred endpoints (`afford lifecycle get` then saw no reply in 10 s), so wait up
+  // to 5 s: the wait ends the moment the reader is matched, and only a client that vanished
+  // right after asking costs the whole of it.
   if (to.entityId.value[3] == 0x04 || to.entityId.value[3] == 0x07) {  // a reader GUID
-    impl_->wait_matched(to, std::chrono::milliseconds(250));
+    impl_->wait_matched(to, std::chrono::seconds(5));
   }
   eprosima::fastrtps::rtps::WriteParams params;
   params.related_sample_identity().writer_guid() = to;
