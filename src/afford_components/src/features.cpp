@@ -11,7 +11,6 @@
 #include "afford_components/segment_messages.hpp"
 #include "afford_composition/component.hpp"
 #include "afford_raw/global_transform.hpp"
-#include "afford_raw/recording_folders.hpp"
 
 AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
 AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
@@ -62,13 +61,7 @@ Features::CallbackReturn Features::on_configure(const State&) {
       throw std::invalid_argument(stumps.string() + ": " + std::to_string(stumps_.skeleton.size()) + " sub-activity thresholds, expected " +
                                   std::to_string(ft::kSkeletonRaw) + " or " + std::to_string(ft::kSkeletonRawWithPose));
     transforms_.clear();
-    if (!calibration.empty()) {
-      if (!fs::exists(calibration)) throw std::invalid_argument(calibration.string() + ": no such calibration folder");
-      for (const auto& e : afford::raw::find_recordings(calibration)) {
-        const auto t = afford::raw::global_transform_path(e.folder, e.label.id);
-        if (fs::exists(t)) transforms_[e.label.id] = afford::raw::read_global_transform(t);
-      }
-    }
+    if (!calibration.empty()) transforms_ = afford::raw::read_global_transforms(calibration);
   } catch (const std::exception& e) {
     return refuse(std::string("cannot configure the features: ") + e.what());
   }

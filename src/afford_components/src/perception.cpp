@@ -16,7 +16,6 @@
 #include "afford_perception/detector.hpp"
 #include "afford_raw/camera.hpp"
 #include "afford_raw/global_transform.hpp"
-#include "afford_raw/recording_folders.hpp"
 
 AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
 AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
@@ -41,14 +40,8 @@ std::shared_ptr<const perception::DetectorModel> load_detector(const fs::path& m
 
 }  // namespace
 
-std::size_t PerceptionCounts::dropped_total() const {
-  std::size_t n = 0;
-  for (const auto& [problem, count] : dropped) n += count;
-  return n;
-}
-
 Perception::Perception(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& o)
-    : LifecycleNode(std::move(ctx), "perception", o) {
+    : PipelineComponent(std::move(ctx), "perception", o) {
   declare_parameter<std::string>("detector_model", "");
   declare_parameter<std::string>("calibration_folder", "");
   declare_parameter<int64_t>("detection_interval", 10);
@@ -63,9 +56,7 @@ Perception::Perception(std::shared_ptr<afford::runtime::Context> ctx, const affo
   detections_pub_ = create_lifecycle_publisher<vision_msgs::msg::Detection3DArray>("detections_3d", QoS(100).reliable());
 }
 
-Perception::~Perception() {
-  if (timer_) timer_->cancel();
-}
+Perception::~Perception() { release_while_active(); }
 
 PerceptionCounts Perception::counts() const {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -73,10 +64,6 @@ PerceptionCounts Perception::counts() const {
 }
 
 Perception::CallbackReturn Perception::on_configure(const State&) {
-  auto refuse = [&](const std::string& why) {
-    get_logger().error(why);
-    return CallbackReturn::FAILURE;
-  };
   perception::PerceiverOptions o;
   o.detection_interval = static_cast<int>(get_parameter_as<int64_t>("detection_interval"));
   o.max_delay_frames = static_cast<int>(get_parameter_as<int64_t>("max_delay_frames"));
@@ -102,13 +89,7 @@ Perception::CallbackReturn Perception::on_configure(const State&) {
       get_logger().warn("no detector_model: tabletop segmentation and tracking only");
     }
     transforms_.clear();
-    if (!calibration.empty()) {
-      if (!fs::exists(calibration)) throw std::invalid_argument(calibration.string() + ": no such calibration folder");
-      for (const auto& e : afford::raw::find_recordings(calibration)) {
-        const auto t = afford::raw::global_transform_path(e.folder, e.label.id);
-        if (fs::exists(t)) transforms_[e.label.id] = afford::raw::read_global_transform(t);
-      }
-    }
+    if (!calibration.empty()) transforms_ = afford::raw::read_global_transforms(calibration);
   } catch (const std::exception& e) {
     return refuse(std::string("cannot configure perception: ") + e.what());
   }
@@ -126,36 +107,20 @@ Perception::CallbackReturn Perception::on_configure(const State&) {
 Perception::CallbackReturn Perception::on_activate(const State&) {
   // Subscribed only while Active, so that a source waiting for subscribers of `skeleton` starts
   // only when frames will be perceived.
-  skeleton_sub_ = create_subscription<afford_msgs::msg::Skeleton>(
-      "skeleton", QoS().keep_all().reliable(),
-      [this](const auto& m) { on_skeleton(m); });
+  subscribe_while_active<afford_msgs::msg::Skeleton>(
+      "skeleton", QoS().keep_all().reliable(), [this](const auto& m) { on_skeleton(m); });
   // Best effort, as the camera publishes; the reader's queue is ours: deeper than the camera's 5
   // when a paced source may run ahead of a frame being perceived.
   const auto images = QoS::sensor_data().keep_last(static_cast<std::size_t>(image_queue_depth_));
-  color_sub_ = create_subscription<sensor_msgs::msg::Image>(
-      "camera/color/image_raw", images,
-      [this](const auto& m) { on_color(m); });
-  depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
-      "camera/depth/image_raw", images,
-      [this](const auto& m) { on_depth(m); });
-  info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
-      "camera/color/camera_info", QoS::sensor_data(),
-      [this](const auto& m) { on_camera_info(m); });
-  end_sub_ = create_subscription<afford_msgs::msg::TemporalSegment>(
-      "video_end", QoS().keep_all().reliable(),
-      [this](const auto& m) { on_video_end(m); });
-  timer_ = create_wall_timer(50ms, [this] { on_timer(); });
-  return CallbackReturn::SUCCESS;
-}
-
-Perception::CallbackReturn Perception::on_deactivate(const State&) {
-  if (timer_) timer_->cancel();
-  timer_.reset();
-  skeleton_sub_.reset();
-  color_sub_.reset();
-  depth_sub_.reset();
-  info_sub_.reset();
-  end_sub_.reset();
+  subscribe_while_active<sensor_msgs::msg::Image>("camera/color/image_raw", images,
+                                                  [this](const auto& m) { on_color(m); });
+  subscribe_while_active<sensor_msgs::msg::Image>("camera/depth/image_raw", images,
+                                                  [this](const auto& m) { on_depth(m); });
+  subscribe_while_active<sensor_msgs::msg::CameraInfo>("camera/color/camera_info", QoS::sensor_data(),
+                                                       [this](const auto& m) { on_camera_info(m); });
+  subscribe_while_active<afford_msgs::msg::TemporalSegment>("video_end", QoS().keep_all().reliable(),
+                                                            [this](const auto& m) { on_video_end(m); });
+  run_while_active(50ms, [this] { on_timer(); });
   return CallbackReturn::SUCCESS;
 }
 
@@ -172,14 +137,11 @@ Perception::CallbackReturn Perception::on_cleanup(const State&) {
 }
 
 void Perception::drop(const std::string& problem, const std::string& what) {
-  ++counts_.dropped[problem];
-  // The first drops in full, then one line per 100: a flood of bad frames must not flood the log.
-  if (logged_drops_++ < 20 || logged_drops_ % 100 == 0)
-    get_logger().warn(problem + " (" + std::to_string(counts_.dropped_total()) + " so far): " + what);
+  count_drop(counts_.dropped, problem, what, problem);
 }
 
 bool Perception::take_input() {
-  if (get_current_state().id == afford::lifecycle::state::kActive && pairer_) return true;
+  if (active() && pairer_) return true;
   ++counts_.inactive;
   return false;
 }
@@ -280,7 +242,7 @@ Perception::Video& Perception::video(const std::string& id) {
 void Perception::process(std::vector<PairedFrame> frames) {
   for (const auto& f : frames) perceive(f);
   if (const auto lost = pairer_->images_without_skeleton(); lost > images_without_skeleton_seen_) {
-    counts_.dropped["image_without_skeleton"] += lost - images_without_skeleton_seen_;
+    for (auto n = images_without_skeleton_seen_; n < lost; ++n) counts_.dropped.add("image_without_skeleton");
     get_logger().warn(std::to_string(lost - images_without_skeleton_seen_) +
                       " image(s) dropped: no skeleton of their stamp came");
     images_without_skeleton_seen_ = lost;
@@ -326,6 +288,9 @@ void Perception::perceive(const PairedFrame& f) {
     for (auto& out : v.perceiver->push(rgbd, skeleton ? &*skeleton : nullptr)) v.output[out.frame] = std::move(out);
     p.perceived = true;
     ++counts_.frames_perceived;
+    // The timeout counts from when the video last had our attention: a frame that took long to
+    // perceive (a loaded machine) must not make the next one look overdue.
+    v.last_seen = Clock::now();
   } catch (const std::exception& e) {
     drop("perceiver_error", where + ": " + e.what() + ": objects carried over");
   }

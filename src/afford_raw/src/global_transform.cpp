@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <stdexcept>
+
 #include "afford_raw/parse_error.hpp"
+#include "afford_raw/recording_folders.hpp"
 #include "afford_raw/text_fields.hpp"
 
 namespace afford::raw {
@@ -44,6 +47,16 @@ void write_global_transform(const Eigen::Matrix4d& t, const std::filesystem::pat
 
 std::filesystem::path global_transform_path(const std::filesystem::path& dir, const std::string& id) {
   return dir / (id + "_globalTransform.txt");
+}
+
+std::map<std::string, Eigen::Matrix4d> read_global_transforms(const std::filesystem::path& tree) {
+  if (!std::filesystem::exists(tree)) throw std::invalid_argument(tree.string() + ": no such calibration folder");
+  std::map<std::string, Eigen::Matrix4d> out;
+  for (const auto& e : find_recordings(tree)) {
+    const auto t = global_transform_path(e.folder, e.label.id);
+    if (std::filesystem::exists(t)) out[e.label.id] = read_global_transform(t);
+  }
+  return out;
 }
 
 }  // namespace afford::raw

@@ -82,3 +82,18 @@ TEST(ObjectCentroids, RoundTripAndErrors) {
   EXPECT_THROW(parse_centroids("1,2,3,4,-1\n", "c.txt"), ParseError);
   EXPECT_THROW(parse_centroids("2,2,3,4,1\n1,2,3,4,1\n", "c.txt"), ParseError);
 }
+
+TEST(GlobalTransform, EveryCalibratedVideoOfATreeByItsId) {
+  TempDir d;
+  std::filesystem::create_directories(d / "a");
+  d.write("a/activityLabel.txt", "0123456789,cereal,subject1,1:bowl,\n0123456790,cereal,subject1,1:bowl,\n");
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  t(2, 3) = 812.5;
+  write_global_transform(t, global_transform_path(d.path / "a", "0123456789"));
+  const auto all = read_global_transforms(d.path);
+  ASSERT_EQ(all.size(), 1u);  // 0123456790 has no transform: absent, not identity
+  EXPECT_EQ(all.at("0123456789"), t);
+  EXPECT_THROW(read_global_transforms(d.path / "missing"), std::invalid_argument);
+  d.write("a/0123456790_globalTransform.txt", "1,0,0\n");
+  EXPECT_THROW(read_global_transforms(d.path), ParseError);
+}

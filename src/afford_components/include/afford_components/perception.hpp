@@ -55,33 +55,28 @@
 #include <string>
 
 #include "afford_components/perception_messages.hpp"
-#include "afford_lifecycle/lifecycle_node.hpp"
+#include "afford_components/pipeline_component.hpp"
 #include "afford_perception/perceiver.hpp"
 
 namespace afford_components {
 
-struct PerceptionCounts {
+struct PerceptionCounts : StageCounts {   // dropped: problem -> messages dropped or frames degraded
   std::size_t frames_in = 0;          // skeleton frames taken
   std::size_t frames_paired = 0;      // frames out of the pairer, with or without their images
   std::size_t frames_perceived = 0;   // frames pushed through the perceiver with their images
   std::size_t frames_published = 0;   // object_tracks messages sent
-  std::size_t videos_finished = 0, inactive = 0;
-  std::map<std::string, std::size_t> dropped;   // problem -> messages dropped or frames degraded
-  std::size_t dropped_total() const;
+  std::size_t videos_finished = 0;
 };
 
-class Perception : public afford::lifecycle::LifecycleNode {
+class Perception : public PipelineComponent {
  public:
   Perception(std::shared_ptr<afford::runtime::Context> ctx, const afford::runtime::NodeOptions& options);
   ~Perception() override;
   PerceptionCounts counts() const;
 
  protected:
-  using CallbackReturn = afford::lifecycle::CallbackReturn;
-  using State = afford::lifecycle::State;
   CallbackReturn on_configure(const State&) override;
   CallbackReturn on_activate(const State&) override;
-  CallbackReturn on_deactivate(const State&) override;
   CallbackReturn on_cleanup(const State&) override;
 
  private:
@@ -126,11 +121,6 @@ class Perception : public afford::lifecycle::LifecycleNode {
 
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::ObjectTrackArray>> tracks_pub_;
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<vision_msgs::msg::Detection3DArray>> detections_pub_;
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::Skeleton>> skeleton_sub_;
-  std::shared_ptr<afford::runtime::Subscription<sensor_msgs::msg::Image>> color_sub_, depth_sub_;
-  std::shared_ptr<afford::runtime::Subscription<sensor_msgs::msg::CameraInfo>> info_sub_;
-  std::shared_ptr<afford::runtime::Subscription<afford_msgs::msg::TemporalSegment>> end_sub_;
-  std::shared_ptr<afford::runtime::Timer> timer_;
 
   mutable std::mutex mutex_;
   std::optional<FramePairer> pairer_;
@@ -138,7 +128,7 @@ class Perception : public afford::lifecycle::LifecycleNode {
   std::set<std::string> finished_;
   std::map<std::string, int> early_ends_;   // video_end before the video's first frame
   PerceptionCounts counts_;
-  std::size_t logged_drops_ = 0, images_without_skeleton_seen_ = 0;
+  std::size_t images_without_skeleton_seen_ = 0;
 };
 
 }  // namespace afford_components

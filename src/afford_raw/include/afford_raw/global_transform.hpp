@@ -5,6 +5,8 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -16,5 +18,10 @@ Eigen::Matrix4d parse_global_transform(std::string_view text, const std::filesys
 void write_global_transform(const Eigen::Matrix4d& t, const std::filesystem::path& file);
 
 std::filesystem::path global_transform_path(const std::filesystem::path& dir, const std::string& id);
+
+// The transform of every video of a recordings tree (find_recordings) that has one, by video id:
+// the calibration a stream stage reads once at configure. Throws std::invalid_argument when
+// `tree` does not exist, a ParseError for a damaged file.
+std::map<std::string, Eigen::Matrix4d> read_global_transforms(const std::filesystem::path& tree);
 
 }  // namespace afford::raw
