@@ -5,7 +5,7 @@
 // (VmHWM, against the 300 MB goal), the labeling stage's inference rate in video frames per second
 // beside the paper's, and the run's accuracy (afford_assist/stream_report.hpp). The paper's
 // 16.0 fps end to end is on RGB-D with feature computation; this path replays precomputed
-// features, so it is not comparable: the RGB-D figure waits for the perception component.
+// features, so it is not comparable: the RGB-D figure is `--recordings DIR` (bench_pipeline_rgbd.cpp).
 #include <afford_msgs/msg/ActivityEstimatePubSubTypes.h>
 #include <afford_msgs/msg/AssistiveTaskPubSubTypes.h>
 #include <afford_msgs/msg/LabelUpdatePubSubTypes.h>
@@ -30,6 +30,9 @@
 
 namespace bench_pipeline_verb {
 
+using afford::cli::kPaperEndToEndFps;
+using afford::cli::peak_rss_mb;
+
 namespace rt = afford::runtime;
 namespace assist = afford::assist;
 using Clock = std::chrono::steady_clock;
@@ -37,7 +40,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kLatencyGoalMs = 10.0;
 constexpr double kRssGoalMb = 300.0;
 constexpr double kPaperInferenceFps = 74.9;  // paper: MIP inference, 2.93 GHz CPU
-constexpr double kPaperEndToEndFps = 16.0;   // paper: RGB-D, features included
 
 struct Options {
   std::string launch_file = "bringup/assist.yaml";
@@ -48,22 +50,6 @@ struct Options {
   int domain = -1;
   double timeout = 1800;
 };
-
-// VmHWM of a process in MB (-1 when it cannot be read).
-double peak_rss_mb(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::string rest;
-    std::getline(in, rest);
-  }
-  return -1;
-}
 
 struct Run {
   std::mutex m;
@@ -189,7 +175,7 @@ void run(const Options& o) {
   }
   std::printf("end to end on RGB-D: not measured here. The paper's %.1f fps includes computing the features "
               "from RGB-D frames; this pipeline replays precomputed features, so its rates are not "
-              "comparable. The RGB-D figure waits for the perception component.\n", kPaperEndToEndFps);
+              "comparable; the RGB-D figure: afford bench pipeline --recordings DIR.\n", kPaperEndToEndFps);
   std::printf("accuracy of the run: activity %ld/%ld, sub-activity causal %.1f %% final %.1f %%, affordance "
               "causal %.1f %% final %.1f %%; inputs rejected: %ld\n",
               report.activity.correct, report.activity.total, 100 * report.sub_activity_causal.value(),

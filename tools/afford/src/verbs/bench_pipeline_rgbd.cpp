@@ -31,23 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace bench_pipeline_rgbd_verb {
 
-constexpr double kPaperEndToEndFps = 16.0;   // paper: RGB-D to labels, 2.93 GHz CPU
 constexpr double kGoalFps = 300.0;
-
-double peak_rss_mb(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::string rest;
-    std::getline(in, rest);
-  }
-  return -1;
-}
 
 struct Run {
   std::mutex m;

@@ -10,6 +10,7 @@
 #include "afford_composition/component_index.hpp"
 #include "afford_introspection/tools.hpp"
 #include "afford_runtime/ros_types.hpp"
+#include "service_call.hpp"
 #include "verb_registry.hpp"
 
 namespace component_verb {
@@ -23,14 +24,7 @@ using introspection::absolute_name;
 // ros2 component's wording when the container does not offer the service.
 template <class Srv>
 typename Srv::Response call(const std::string& service, const typename Srv::Request& req) {
-  auto session = introspection::open_session(0ms);  // waits for the one service below, not the whole graph
-  try {
-    return introspection::call<Srv>(session, service, req, 5s, 30s);
-  } catch (const introspection::ServiceNotFound& e) {
-    throw afford::cli::ExitError{1, std::string("Unable to find container: ") + e.what()};
-  } catch (const std::runtime_error& e) {
-    throw afford::cli::ExitError{1, e.what()};
-  }
+  return afford::cli::call_service<Srv>(service, req, "Unable to find container: ", 30s);
 }
 
 void add_component(CLI::App& root) {

@@ -4,6 +4,7 @@
 
 #include "afford_introspection/tools.hpp"
 #include "afford_lifecycle/lifecycle_types.hpp"
+#include "service_call.hpp"
 #include "verb_registry.hpp"
 
 namespace lifecycle_verb {
@@ -17,14 +18,7 @@ using introspection::absolute_name;
 // ros2 lifecycle's wording when the node does not offer the service.
 template <class Srv>
 typename Srv::Response call(const std::string& service, const typename Srv::Request& req) {
-  auto session = introspection::open_session(0ms);  // waits for the one service below, not the whole graph
-  try {
-    return introspection::call<Srv>(session, service, req, 5s, 10s);
-  } catch (const introspection::ServiceNotFound& e) {
-    throw afford::cli::ExitError{1, std::string("Node not found: ") + e.what()};
-  } catch (const std::runtime_error& e) {
-    throw afford::cli::ExitError{1, e.what()};
-  }
+  return afford::cli::call_service<Srv>(service, req, "Node not found: ", 10s);
 }
 
 void add_lifecycle(CLI::App& root) {
