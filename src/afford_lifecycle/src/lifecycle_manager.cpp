@@ -25,6 +25,17 @@ uint8_t goal_of(uint8_t t) {
     default: return state::kFinalized;  // the shutdowns
   }
 }
+// The primary state each transition starts from; none (255, no state's id) for the shutdowns,
+// which start from several.
+uint8_t start_of(uint8_t t) {
+  switch (t) {
+    case transition::kConfigure: return state::kUnconfigured;
+    case transition::kCleanup: return state::kInactive;
+    case transition::kActivate: return state::kInactive;
+    case transition::kDeactivate: return state::kActive;
+    default: return 255;
+  }
+}
 const char* label_of(uint8_t t) {
   switch (t) {
     case transition::kConfigure: return "configure";
@@ -233,25 +244,42 @@ bool LifecycleManager::change_one(const std::string& node, uint8_t transition) {
     else if (transition == transition::kCleanup && *s == state::kUnconfigured) return true;
     else if (transition == transition::kDeactivate && *s != state::kActive) return true;
   }
-  const auto reply = client.change_state(id, timeout);
-  bool reached = reply.value_or(false);
-  if (!reply) {
-    // Timed out: the node may still have got there (a slow on_configure). Believe get_state,
-    // asking again while the node is still in the transition state (or busy and silent).
-    // The node answers get_state only once its callback is done, so give each query more
-    // room than the change_state call had.
+  // Timed out: the node may still have got there (a slow on_configure). Believe get_state,
+  // asking again while the node is still in the transition state (or busy and silent).
+  // The node answers get_state only once its callback is done, so give each query more
+  // room than the change_state call had.
+  const auto state_after_timeout = [&] {
     std::optional<uint8_t> s;
     const auto verify_timeout = 2 * timeout + std::chrono::seconds(1);
     for (int i = 0; i < 5; ++i) {
       s = client.get_state(verify_timeout);
       if (s && is_primary(*s)) break;
     }
+    return s;
+  };
+  auto reply = client.change_state(id, timeout);
+  std::optional<uint8_t> s;
+  if (!reply) {
+    s = state_after_timeout();
+    if (s && *s == start_of(id)) {
+      // Still where it started: the request most likely never reached the node. A node that
+      // came back under the same name (a respawn) is not yet matched by this client while the
+      // dead one's endpoints still are (until its lease ends), so the call went to the dead one
+      // alone. Ask once more.
+      get_logger().warn(std::string("change_state(") + label_of(transition) + ") of " + node +
+                        " timed out and the node is still " + make_state(*s).label + ": asking again");
+      reply = client.change_state(id, timeout);
+      if (!reply) s = state_after_timeout();
+    }
+  }
+  bool reached = reply.value_or(false);
+  if (!reply) {
     reached = s && *s == goal_of(transition);
     get_logger().warn(std::string("change_state(") + label_of(transition) + ") of " + node +
                       " timed out; get_state says " + (s ? make_state(*s).label : "nothing") +
                       (reached ? ": accepted" : ": failed"));
   } else if (reached) {
-    const auto s = client.get_state(timeout);
+    s = client.get_state(timeout);
     reached = s && *s == goal_of(transition);
   }
   if (!reached) {
