@@ -1,5 +1,5 @@
 # A 5-component pipeline (talker -> 4 listeners) under one lifecycle manager: the bring-up
-# benchmark (test/launch bench_bringup) measures how long it takes to reach Active.
+# benchmark (`afford bench bringup`) measures how long it takes to reach Active.
 launch:
   - container:
       name: pipeline_container

@@ -11,12 +11,10 @@ afford_library(afford_evaluation_metrics
 target_include_directories(afford_evaluation_metrics SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 afford_library(afford_evaluation
-  SOURCES src/protocol.cpp src/data_location.cpp
+  SOURCES src/protocol.cpp src/data_location.cpp src/speed_benchmark.cpp
   LIBRARIES afford_evaluation_metrics afford_learning::afford_learning_mrf
             afford_dataset::afford_dataset afford_mrf::afford_mrf afford_inference::afford_inference)
 
-# `bench_evaluate`: wall time and peak memory of the full 4-fold training + evaluation.
-afford_executable(bench_evaluate SOURCES bench/bench_evaluate.cpp LIBRARIES afford_evaluation)
 # `bench_activity`: high-level classifier variants on the saved fold models (README table).
 afford_executable(bench_activity SOURCES bench/bench_activity.cpp LIBRARIES afford_evaluation)
 

@@ -13,8 +13,4 @@ afford_add_gtest(test_launch_talker_listener SOURCES test/test_launch.cpp LIBRAR
   TIMEOUT 90
   DEFINITIONS AFFORD_LAUNCH_BIN="${_launch_bin}" AFFORD_BRINGUP_DIR="${_bringup}")
 
-# Domain 74. Prints the bring-up time of bringup/pipeline5.yaml against the 1 s goal.
-afford_executable(bench_bringup NO_INSTALL SOURCES test/bench_bringup.cpp LIBRARIES ${_libs})
-target_compile_definitions(bench_bringup PRIVATE AFFORD_BRINGUP_DIR="${_bringup}")
-
 afford_install_package()

@@ -2,7 +2,7 @@
 <package format="3">
   <name>afford_launch_tests</name>
   <version>0.1.0</version>
-  <description>Launch test (a container with two example components and a lifecycle manager from a YAML file: Active in order, messages, clean SIGINT tear-down) and the 5-component bring-up benchmark.</description>
+  <description>Launch test (a container with two example components and a lifecycle manager from a YAML file: Active in order, messages, clean SIGINT tear-down).</description>
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>

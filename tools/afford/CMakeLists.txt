@@ -26,6 +26,8 @@ set(AFFORD_VERB_SOURCES
   src/verbs/bench_inference.cpp
   src/verbs/bench_runtime.cpp
   src/verbs/bench_mat.cpp
+  src/verbs/bench_evaluate.cpp
+  src/verbs/bench_bringup.cpp
   src/verbs/topic.cpp
   src/verbs/service.cpp
   src/verbs/param.cpp

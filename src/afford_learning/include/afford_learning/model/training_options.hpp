@@ -1,5 +1,5 @@
 // How a CAD-120 model is trained: the one place for the main job's settings. `afford train`,
-// `afford evaluate`, bench_evaluate and the pipeline read their defaults from these structs, so a
+// `afford evaluate`, `afford bench evaluate` and the pipeline read their defaults from these structs, so a
 // default-constructed TrainOptions is the configuration the README's numbers were made with.
 #pragma once
 
