@@ -5,9 +5,8 @@
 // Pipeline run, measured from outside from the start of the run (the container and manager
 // processes, their DDS participants, the components, the launcher's own participant and a fresh
 // probing participant of this tool are all created inside the interval) until
-//   active:    this tool has received, for every node in the manager's node_names, the
-//              transition_event whose goal is Active (the headline figure; its readers are made
-//              beforehand, as by any outside tool), and
+//   active:    the probe has received, for every node in the manager's node_names, the
+//              transition_event whose goal is Active (the headline figure), and
 //   is_active: the probe has seen every container's load_node and the manager's is_active
 //              answers it true (every bond formed too).
 // Baseline run: the same launch with the components left out of the containers and node_names
@@ -22,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -96,19 +96,30 @@ struct Sample {
   double active_s = -1, is_active_s = -1;
 };
 
-// What an outside tool (or a launcher) asks a fresh participant in each run, created at its
-// start like the launcher's: every container's load_node and the manager's is_active. A fresh
-// one because a participant made beforehand is slow to match a new process's service endpoints
-// (1-3 s with Fast DDS 2.9: SEDP repairs once a second), which would swamp both figures.
+// What this tool makes at the start of each run, as a launcher makes its own participant then:
+// a fresh participant with a transition_event reader for every managed node (an event sent
+// before its reader matched the writer is not seen) and clients of every container's load_node
+// and of the manager's is_active. Fresh, not made once beforehand: an old participant is slow to
+// match a new process's endpoints (often 1-3 s with Fast DDS 2.9, SEDP repairs once a second),
+// which swamped both figures and missed transition events.
 struct Prober {
-  Prober(const afford::launch::LaunchDescription& d, int domain) {
+  using OnTransition = std::function<void(const std::string& node, uint8_t goal_state)>;
+  Prober(const afford::launch::LaunchDescription& d, const std::vector<std::string>& nodes, int domain,
+         const OnTransition& on_transition) {
     rt::Context::Options co;
     co.domain_id = domain;
     ctx = rt::Context::create(co);
     rt::NodeOptions no;
     no.start_parameter_services = false;
     no.start_parameter_event_publisher = false;
-    node = std::make_shared<rt::Node>(ctx, "bench_bringup_probe", no);
+    node = std::make_shared<rt::Node>(ctx, "bench_bringup", no);
+    rt::SubscriptionOptions so;
+    so.on_listener_thread = true;
+    for (const auto& n : nodes)
+      transitions.push_back(node->create_subscription<lifecycle_msgs::msg::TransitionEvent>(
+          (n.front() == '/' ? n : "/" + n) + "/transition_event", rt::QoS(10),
+          [on_transition, n](const lifecycle_msgs::msg::TransitionEvent& e) { on_transition(n, e.goal_state().id()); },
+          so));
     const auto& manager = d.managers.front();
     is_active = node->create_client<std_srvs::srv::Trigger>(
         rt::fully_qualified_node_name(manager.name_space, manager.name) + "/is_active");
@@ -118,41 +129,16 @@ struct Prober {
   }
   std::shared_ptr<rt::Context> ctx;
   std::shared_ptr<rt::Node> node;
+  std::vector<std::shared_ptr<void>> transitions;
   std::shared_ptr<rt::Client<std_srvs::srv::Trigger>> is_active;
   std::vector<std::shared_ptr<rt::Client<composition_interfaces::srv::LoadNode>>> load_node;
 };
 
-// The outside observer of the Active transition events: one participant for every run, its
-// readers made beforehand (an event sent before a reader matched its writer is not seen).
+// The runs of one benchmark and what their transition events say.
 class Observer {
  public:
-  Observer(const Options& o, const afford::launch::LaunchDescription& d) : domain_(o.domain) {
-    const auto names = d.managers.front().parameters.at("node_names").get<std::vector<std::string>>();
-    rt::Context::Options co;
-    co.domain_id = o.domain;
-    ctx_ = rt::Context::create(co);
-    rt::NodeOptions no;
-    no.start_parameter_services = false;
-    node_ = std::make_shared<rt::Node>(ctx_, "bench_bringup", no);
-    nodes_ = names.size();
-    rt::SubscriptionOptions so;
-    so.on_listener_thread = true;
-    for (const auto& n : names) {
-      subs_.push_back(node_->create_subscription<lifecycle_msgs::msg::TransitionEvent>(
-          (n.front() == '/' ? n : "/" + n) + "/transition_event", rt::QoS(10),
-          [this, n](const lifecycle_msgs::msg::TransitionEvent& e) {
-            using afford::lifecycle::state::kActive;
-            using afford::lifecycle::state::kInactive;
-            const auto goal = e.goal_state().id();
-            if (goal != kInactive && goal != kActive) return;
-            std::lock_guard<std::mutex> lock(m_);
-            if (!timeline_) return;
-            timeline_->mark(n + (goal == kActive ? " active" : " configured"));
-            if (goal == kActive) active_at_.emplace(n, Clock::now());
-          },
-          so));
-    }
-  }
+  Observer(const Options& o, const afford::launch::LaunchDescription& d)
+      : domain_(o.domain), names_(d.managers.front().parameters.at("node_names").get<std::vector<std::string>>()) {}
 
   // One run of `d`: from its start until it is up (see the file's comment); the launcher's
   // destructor stops every process of the run before this returns.
@@ -165,7 +151,8 @@ class Observer {
       timeline_ = &tl;
     }
     Sample s;
-    Prober probe(d, domain_);
+    // The pipeline's node names in both runs: the baseline makes the same readers.
+    Prober probe(d, names_, domain_, [this](const std::string& n, uint8_t goal) { on_transition(n, goal); });
     afford::launch::Launcher l(d, [&](const std::string& msg) { tl.mark("launch: " + msg.substr(0, msg.find(" [pid"))); });
     l.start(domain_);  // a pipeline's start returns when its components are loaded
     bool containers = false;
@@ -191,7 +178,7 @@ class Observer {
     {
       std::lock_guard<std::mutex> lock(m_);
       timeline_ = nullptr;
-      if (pipeline && active_at_.size() == nodes_) {
+      if (pipeline && active_at_.size() == names_.size()) {
         Clock::time_point last = t0;
         for (const auto& [n, t] : active_at_) last = std::max(last, t);
         s.active_s = std::chrono::duration<double>(last - t0).count();
@@ -201,14 +188,22 @@ class Observer {
     return s;
   }
 
-  std::size_t nodes() const { return nodes_; }
+  std::size_t nodes() const { return names_.size(); }
 
  private:
+  // On a listener thread of the current run's prober.
+  void on_transition(const std::string& n, uint8_t goal) {
+    using afford::lifecycle::state::kActive;
+    using afford::lifecycle::state::kInactive;
+    if (goal != kInactive && goal != kActive) return;
+    std::lock_guard<std::mutex> lock(m_);
+    if (!timeline_) return;
+    timeline_->mark(n + (goal == kActive ? " active" : " configured"));
+    if (goal == kActive) active_at_.emplace(n, Clock::now());
+  }
+
   int domain_;
-  std::shared_ptr<rt::Context> ctx_;
-  std::shared_ptr<rt::Node> node_;
-  std::vector<std::shared_ptr<void>> subs_;
-  std::size_t nodes_ = 0;
+  std::vector<std::string> names_;
   // Written by the transition_event callbacks (listener threads), read by the run loop.
   std::mutex m_;
   Timeline* timeline_ = nullptr;  // the current run's
