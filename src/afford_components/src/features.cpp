@@ -12,11 +12,6 @@
 #include "afford_composition/component.hpp"
 #include "afford_raw/global_transform.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-
 namespace afford_components {
 
 namespace fs = std::filesystem;

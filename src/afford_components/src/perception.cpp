@@ -17,13 +17,6 @@
 #include "afford_raw/camera.hpp"
 #include "afford_raw/global_transform.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
-AFFORD_RUNTIME_MESSAGE(vision_msgs, msg, Detection3DArray)
-
 namespace afford_components {
 
 namespace fs = std::filesystem;

@@ -11,14 +11,6 @@
 #include "afford_components/recording_messages.hpp"
 #include "afford_composition/component.hpp"
 
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
-AFFORD_RUNTIME_MESSAGE(rosgraph_msgs, msg, Clock)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
-
 namespace afford_components {
 
 using afford::runtime::QoS;

@@ -6,9 +6,6 @@
 #include "afford_components/recording_messages.hpp"
 #include "afford_composition/component.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
-
 namespace afford_components {
 
 using afford::runtime::QoS;

@@ -24,12 +24,6 @@
 #include "afford_segmentation/segment_recordings.hpp"
 #include "rgbd_harness.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-
 using namespace afford;
 using namespace rgbd_test;
 

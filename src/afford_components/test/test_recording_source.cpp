@@ -21,14 +21,6 @@
 #include "afford_raw/recording_folders.hpp"
 #include "rgbd_harness.hpp"
 
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
-AFFORD_RUNTIME_MESSAGE(rosgraph_msgs, msg, Clock)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, Bool)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
-
 using namespace afford;
 using namespace rgbd_test;
 

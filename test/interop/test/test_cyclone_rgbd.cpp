@@ -27,10 +27,6 @@
 #include "afford_streaming/recording_player.hpp"
 #include "pipeline_support.hpp"
 
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
-
 using namespace afford;
 using namespace afford::pipeline_testing;
 
