@@ -20,6 +20,7 @@ afford_executable(afford_lifecycle_test_node NO_INSTALL SOURCES test/managed_nod
   LIBRARIES afford_lifecycle)
 afford_add_gtest(test_lifecycle_manager SOURCES test/test_lifecycle_manager.cpp
   LIBRARIES afford_lifecycle afford_runtime::testing TIMEOUT 90
-  DEFINITIONS AFFORD_MANAGED_NODE_BIN="$<TARGET_FILE:afford_lifecycle_test_node>")
+  DEFINITIONS AFFORD_MANAGED_NODE_BIN="$<TARGET_FILE:afford_lifecycle_test_node>"
+              AFFORD_UDP_ONLY_PROFILE="${CMAKE_CURRENT_SOURCE_DIR}/test/udp_loopback_only.xml")
 
 afford_install_package()

@@ -223,6 +223,9 @@ TEST(LifecycleManager, SigkilledNodeBreaksItsBondAndTheSetIsResetThenRespawned) 
   auto launch = [&] {
     const pid_t pid = fork();
     if (pid == 0) {
+      // Over UDP: Fast DDS 2.9's shared memory loses data to a port whose process was killed
+      // and started again (udp_loopback_only.xml says more).
+      setenv("FASTRTPS_DEFAULT_PROFILES_FILE", AFFORD_UDP_ONLY_PROFILE, 1);
       execl(AFFORD_MANAGED_NODE_BIN, AFFORD_MANAGED_NODE_BIN, remote.c_str(), nullptr);
       _exit(127);
     }
