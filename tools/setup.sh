@@ -11,8 +11,8 @@ PACKAGES=(
   python3-colcon-package-selection python3-colcon-parallel-executor python3-colcon-defaults
   python3-colcon-output python3-colcon-library-path python3-colcon-bash python3-colcon-metadata
   python3-colcon-recursive-crawl python3-colcon-ros  # colcon-ros: package.xml declares dependencies
-  # DDS: Fast DDS and its IDL code generator (fastddsgen needs a JRE)
-  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
+  # DDS: Fast DDS, its IDL code generator (fastddsgen needs a JRE), its tools (`fastdds shm clean`)
+  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools
   # second DDS vendor, for the cross-vendor interoperability test
   cyclonedds-dev cyclonedds-tools
   # two robots on one machine: network namespaces and a veth pair (test/network)
@@ -40,8 +40,19 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
+# Fast DDS 2.9's shared memory does not recover a port whose process was killed: a new
+# participant that reuses it loses part of what its peers write (eProsima/Fast-DDS issues 5053,
+# 2811). Killed processes (a crash, the fault tests' SIGKILL) leave such ports behind, so remove
+# the zombie ones before anything runs; ports and segments still in use are left alone.
+clean_shared_memory() {
+  if command -v fastdds >/dev/null; then
+    echo "setup: Fast DDS shared memory: $(fastdds shm clean 2>&1 | tr '\n' ' ')"
+  fi
+}
+
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "setup: all ${#PACKAGES[@]} packages present"
+  clean_shared_memory
   exit 0
 fi
 
@@ -55,4 +66,5 @@ echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+clean_shared_memory
 echo "setup: done"
