@@ -227,12 +227,15 @@ int main(int argc, char** argv) {
   }
   Writers w(domain, ns);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  // The images are best effort: a sample written before its reader matched is gone, so wait
+  // for the observer's image readers as well.
   while (Writers::matched(w.skeleton) < readers || Writers::matched(w.video_end) < readers ||
-         Writers::matched(w.tracks) < 1) {
+         Writers::matched(w.tracks) < 1 || Writers::matched(w.color) < 1 || Writers::matched(w.depth) < 1) {
     if (std::chrono::steady_clock::now() > until) {
       std::fprintf(stderr, "cyclone_recording_publisher: readers never matched (skeleton %d, video_end %d, "
-                   "object_tracks %d; wanted %d, %d, 1)\n", Writers::matched(w.skeleton),
-                   Writers::matched(w.video_end), Writers::matched(w.tracks), readers, readers);
+                   "object_tracks %d, images %d / %d; wanted %d, %d, 1, 1 / 1)\n", Writers::matched(w.skeleton),
+                   Writers::matched(w.video_end), Writers::matched(w.tracks), Writers::matched(w.color),
+                   Writers::matched(w.depth), readers, readers);
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -266,8 +269,13 @@ int main(int argc, char** argv) {
       }
       const auto c = image_message(f.rgbd->width, f.rgbd->height, "rgb8", 3, rgb, f.due_seconds);
       const auto d = image_message(f.rgbd->width, f.rgbd->height, "16UC1", 2, depth, f.due_seconds);
+      // A pause after each image: a best-effort image is hundreds of UDP fragments (Cyclone and
+      // Fast DDS share no shared memory), and a burst of two overflows a loaded receiver's
+      // socket buffer, which loses the whole sample.
       w.write(w.color, &c);
+      std::this_thread::sleep_for(std::chrono::milliseconds(15));
       w.write(w.depth, &d);
+      std::this_thread::sleep_for(std::chrono::milliseconds(15));
       ++images;
     }
     const auto s = skeleton_message(*f.skeleton, f.video_id, f.due_seconds);
