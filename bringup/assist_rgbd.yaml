@@ -3,8 +3,10 @@
 # skeleton topics -> Perception (tabletop segmentation, detectors, particle-filter tracking and the
 # paper's detection-track graph) makes the object tracks -> Segmentation (graph-based, online) ->
 # Features (the six binned feature maps, thresholds from the model folder) -> Labeling -> Activity
-# -> Planner, in one container under one lifecycle manager with bonds; `afford assist report`
-# prints the summary once the stream is over and ends the launch.
+# -> Planner, in one container under one lifecycle manager with bonds; `afford assist report
+# --truth <recordings>` scores each streamed segment against the recordings' own annotations (the
+# simulator's truth for `afford simulate` trees), prints the summary once the stream is over and
+# ends the launch.
 #
 #   afford launch bringup/assist_rgbd.yaml model:=MODEL_DIR recordings:=sim detector:=DETECTOR_FILE
 #
@@ -65,5 +67,5 @@ launch:
       bond_timeout: 4.0
   - process:
       name: assist_report
-      cmd: [afford, assist, report, --namespace, "$(var namespace)", --timeout, "$(var timeout)"]
+      cmd: [afford, assist, report, --namespace, "$(var namespace)", --truth, "$(var recordings)", --timeout, "$(var timeout)"]
       on_exit: shutdown

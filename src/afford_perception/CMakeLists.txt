@@ -21,7 +21,7 @@ afford_library(afford_perception
   SOURCES src/object_cloud.cpp src/perceive_recording.cpp src/detection.cpp src/tabletop.cpp
           src/appearance_features.cpp src/vfh_features.cpp src/detector.cpp src/detector_model.cpp
           src/detector_training.cpp src/detector_recordings.cpp src/appearance.cpp
-          src/table_clusters.cpp src/track_graph.cpp src/object_tracker.cpp src/perceiver.cpp
+          src/track_graph.cpp src/object_tracker.cpp src/perceiver.cpp
           src/perceive_video.cpp src/tracking_eval.cpp
   LIBRARIES afford_raw::afford_raw Eigen3::Eigen
   PRIVATE_LIBRARIES ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_objdetect)

@@ -13,7 +13,10 @@
 #include <sensor_msgs/msg/ImagePubSubTypes.h>
 #include <vision_msgs/msg/Detection3DArrayPubSubTypes.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "afford_components/features.hpp"
@@ -26,6 +29,8 @@
 #include "afford_features/pipeline.hpp"
 #include "afford_learning/model/model_file.hpp"
 #include "afford_mrf/feature_map.hpp"
+#include "afford_raw/object_track.hpp"
+#include "afford_raw/recording_folders.hpp"
 #include "afford_segmentation/segment_recordings.hpp"
 #include "afford_streaming/recording_player.hpp"
 #include "rgbd_harness.hpp"
@@ -250,16 +255,13 @@ TEST(Perception, ConfigureRefusesBadParameters) {
 // The RGB-D path end to end in one executor, as bringup/assist_rgbd.yaml runs it: RecordingSource
 // (paced on perception's tracks, its own tracks off) -> Perception -> Segmentation -> Features ->
 // Labeling, on a simulated recording with RGB-D in every frame. Every frame gets its tracks, in
-// order, and every segment its labels; the model's weights are random (labels come out, their
-// accuracy is not this test's).
+// order, as many as the recording has objects, each following one object (its box overlaps the
+// simulator's true box by >= 40 % on most of the frames the object is seen), and every segment
+// its labels; the model's weights are random (labels come out, their accuracy is not this
+// test's). Perception that cuts the table into more regions than objects (the person's arms, a
+// surface seen at a grazing angle) fails here: Features drops every frame with more objects than
+// the layout holds, and the track count and overlap checks fail first.
 TEST(Perception, RecordingToLabelsThroughPerception) {
-  // Known defect, found when the perception branches were merged: on this recording the
-  // Perceiver's tabletop regions give 15 tracks for the recording's 5 objects, so Features drops
-  // every frame ("15 objects, the layout holds 5") and no label comes out (measured: 598 of 598
-  // frames perceived, 598 dropped). Until perception's initial objects are the recording's
-  // objects (the trained detectors are not yet used by the Perceiver), this end-to-end case is
-  // skipped, not passed.
-  GTEST_SKIP() << "perception over-segments the table (15 tracks for 5 objects): Features drops every frame";
   const auto folder = simulate("perception_pipeline", {0, 1}, 100000);
   segmentation::SegmentOptions so;
   so.method = segmentation::Method::Uniform;
@@ -327,7 +329,40 @@ TEST(Perception, RecordingToLabelsThroughPerception) {
       EXPECT_EQ(tracks.got[k].first.frame(), static_cast<uint32_t>(video.skeleton.frames[k].frame));
       EXPECT_EQ(tracks.got[k].first.tracks().size(), tracks.got[0].first.tracks().size());
     }
-    EXPECT_GT(tracks.got[0].first.tracks().size(), 0u);
+    ASSERT_EQ(tracks.got[0].first.tracks().size(), video.objects.size()) << "perception's tracks are the recording's objects";
+    // Each true object is followed by one track: the slot overlapping it at IoU >= 0.4 on the
+    // most frames, on more than half of the frames it is visible in, and no slot twice.
+    auto iou = [](const std::array<double, 4>& a, const afford_msgs::msg::ObjectTrack& b) {
+      const double ix = std::min(a[2], double(b.x2())) - std::max(a[0], double(b.x1())) + 1;
+      const double iy = std::min(a[3], double(b.y2())) - std::max(a[1], double(b.y1())) + 1;
+      if (ix <= 0 || iy <= 0) return 0.0;
+      const double area_a = (a[2] - a[0] + 1) * (a[3] - a[1] + 1), area_b = double(b.x2() - b.x1() + 1) * (b.y2() - b.y1() + 1);
+      return ix * iy / (area_a + area_b - ix * iy);
+    };
+    fs::path video_folder;
+    for (const auto& e : raw::find_recordings(folder))
+      if (e.label.id == video.id) video_folder = e.folder;
+    ASSERT_FALSE(video_folder.empty());
+    std::vector<bool> taken(video.objects.size(), false);
+    for (std::size_t k = 0; k < video.objects.size(); ++k) {
+      const auto truth = raw::read_object_track(raw::truth_track_path(video_folder, video.id, static_cast<int>(k) + 1));
+      std::map<int, std::array<double, 4>> visible;
+      for (const auto& f : truth.frames)
+        if (f.box[2] > f.box[0]) visible[f.frame] = f.box;
+      ASSERT_FALSE(visible.empty()) << "object " << k + 1 << " is never visible";
+      std::vector<int> hits(video.objects.size(), 0);
+      for (const auto& [m, at] : tracks.got) {
+        const auto it = visible.find(static_cast<int>(m.frame()));
+        if (it == visible.end()) continue;
+        for (std::size_t slot = 0; slot < std::min(m.tracks().size(), hits.size()); ++slot)
+          if (iou(it->second, m.tracks()[slot]) >= 0.4) ++hits[slot];
+      }
+      const auto best = static_cast<std::size_t>(std::max_element(hits.begin(), hits.end()) - hits.begin());
+      EXPECT_GT(2 * hits[best], static_cast<int>(visible.size()))
+          << "object " << k + 1 << ": best track at IoU >= 0.4 on " << hits[best] << " of " << visible.size() << " frames";
+      EXPECT_FALSE(taken[best]) << "object " << k + 1 << " follows the track of another object";
+      taken[best] = true;
+    }
   }
   EXPECT_EQ(featurizer->counts().dropped_total(), 0u);
   EXPECT_EQ(featurizer->counts().videos_finished, 1u);

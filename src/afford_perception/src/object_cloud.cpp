@@ -1,4 +1,5 @@
-// The PCL segmentation translation unit of the project: plane RANSAC and Euclidean clustering.
+// The PCL segmentation translation unit of the project: plane RANSAC and Euclidean clustering
+// (the authors' extractOPC).
 #include "afford_perception/object_cloud.hpp"
 
 #include <algorithm>
@@ -11,7 +12,6 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "afford_raw/camera.hpp"
-#include "clusters.hpp"
 
 namespace afford::perception {
 
@@ -112,28 +112,3 @@ ObjectCloud object_cloud(const raw::RgbdFrame& f, const Eigen::Matrix4d& t, cons
 }
 
 }  // namespace afford::perception
-
-namespace afford::perception::detail {
-
-std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector3f>& points, double tolerance,
-                                                 int min_size) {
-  std::vector<std::vector<int>> out;
-  if (points.empty()) return out;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(points.size());
-  for (const auto& p : points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  tree->setInputCloud(cloud);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(tolerance);
-  ec.setMinClusterSize(std::max(1, min_size));
-  ec.setMaxClusterSize(static_cast<int>(cloud->size()));
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(cloud);
-  std::vector<pcl::PointIndices> clusters;
-  ec.extract(clusters);
-  for (auto& c : clusters) out.push_back(std::move(c.indices));
-  return out;
-}
-
-}  // namespace afford::perception::detail

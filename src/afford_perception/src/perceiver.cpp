@@ -1,4 +1,4 @@
-// The Perceiver: tabletop objects start the tracks, one particle filter per graph node carries
+// The Perceiver: tabletop objects (segment_tabletop, the person removed along the skeleton) start the tracks, one particle filter per graph node carries
 // them forward, detection frames add nodes (merged, isolated: tracked back over the buffered
 // frames too) and carry nodes, and every object's output follows the best path from its
 // initial node. Online, a frame's boxes are read off the best path once the frame is
@@ -15,7 +15,7 @@
 #include "afford_perception/object_cloud.hpp"
 #include "afford_raw/camera.hpp"
 #include "afford_raw/object_centroids.hpp"
-#include "table_clusters.hpp"
+#include "afford_perception/tabletop.hpp"
 
 namespace afford::perception {
 
@@ -98,8 +98,15 @@ struct Perceiver::State {
     return {std::move(r.detection), r.lost};
   }
 
-  void initialise(const raw::RgbdFrame& f) {
-    std::vector<Detection> objects = table_clusters(f, t, table);
+  // The tabletop objects of a frame whose table was searched (initial frame, detection frames,
+  // every frame in tabletop-only). The skeleton removes the person: without it the arms and the
+  // torso over the table are clusters too, and every one of them would become an object.
+  TabletopResult segment(const raw::RgbdFrame& f, const raw::SkeletonFrame* skeleton) const {
+    return segment_tabletop(f, t, skeleton, o.detection.tabletop);
+  }
+
+  void initialise(const raw::RgbdFrame& f, TabletopResult& seg) {
+    std::vector<Detection> objects = std::move(seg.objects);
     if (objects.empty()) return;
     first_frame = last_detection_frame = f.frame;
     for (Detection& d : objects) {
@@ -121,26 +128,42 @@ struct Perceiver::State {
     }
   }
 
-  std::vector<Detection> detections_near_hands(const raw::RgbdFrame& f, const raw::SkeletonFrame* skeleton) const {
+  // The detections of a detection frame, in the volume around the hands: the trained detectors'
+  // (their score, SVM probability + kNN score in [0, 2], halved) when a model is given, else the
+  // tabletop clusters there, scored later by their colour likeness to the objects.
+  std::vector<Detection> detections_near_hands(const raw::RgbdFrame& f, const raw::SkeletonFrame* skeleton,
+                                               TabletopResult& seg) const {
     std::vector<Detection> out;
     if (!skeleton) return out;  // the volume around the hands is unknown: no detection this frame
+    if (detector) {
+      DetectorOptions d = o.detection;
+      d.near_hands_only = true;
+      DetectionResult r = detect(*detector, f, t, skeleton, seg, d);
+      if (r.whole_table) return out;  // neither hand tracked: no volume to search
+      for (Detection& x : r.detections) {
+        x.score /= 2;
+        out.push_back(std::move(x));
+      }
+      return out;
+    }
     const Eigen::Vector3d hands[2] = {raw::joint_to_world(t, skeleton->joints[raw::kLeftHand].position),
                                       raw::joint_to_world(t, skeleton->joints[raw::kRightHand].position)};
-    for (Detection& d : table_clusters(f, t, table)) {
+    const double r = o.detection.hand_radius_mm;
+    for (Detection& d : seg.objects) {
       const Eigen::Vector3d c = d.world_box.min.cwiseMax(hands[0].cwiseMin(d.world_box.max));
       const Eigen::Vector3d c2 = d.world_box.min.cwiseMax(hands[1].cwiseMin(d.world_box.max));
-      if ((c - hands[0]).norm() < o.hand_radius_mm || (c2 - hands[1]).norm() < o.hand_radius_mm) out.push_back(std::move(d));
+      if ((c - hands[0]).norm() < r || (c2 - hands[1]).norm() < r) out.push_back(std::move(d));
     }
     return out;
   }
 
-  void detection_frame(const raw::RgbdFrame& f, const raw::SkeletonFrame* skeleton) {
+  void detection_frame(const raw::RgbdFrame& f, const raw::SkeletonFrame* skeleton, TabletopResult& seg) {
     const GraphOptions& go = o.graph;
-    std::vector<Detection> dets = detections_near_hands(f, skeleton);
+    std::vector<Detection> dets = detections_near_hands(f, skeleton, seg);
     std::vector<Sighting> det_s, track_s;
     for (const Detection& d : dets) {
-      Sighting s = sighting_of(f, d, 0);
-      s.score = detection_score(s.colour);
+      Sighting s = sighting_of(f, d, d.score);
+      if (!detector) s.score = detection_score(s.colour);
       det_s.push_back(std::move(s));
     }
     for (const Live& l : live) {
@@ -276,8 +299,8 @@ struct Perceiver::State {
   }
 
   // Tabletop-only: every frame's clusters, each object taking its most similar one.
-  void tabletop_frame(const raw::RgbdFrame& f) {
-    std::vector<Detection> dets = table_clusters(f, t, table);
+  void tabletop_frame(const raw::RgbdFrame& f, TabletopResult& seg) {
+    std::vector<Detection> dets = std::move(seg.objects);
     std::vector<ColourHistogram> colours;
     for (const Detection& d : dets) colours.push_back(colour_histogram(f, d.indices));
     std::vector<bool> used(dets.size(), false);
@@ -350,15 +373,14 @@ struct Perceiver::State {
     if (!depth) frame_reason[f.frame] = LostReason::NoDepth;
     const bool detection = initialised() && o.use_detection && o.use_tracking &&
                            (f.frame - first_frame) % o.detection_interval == 0;
+    TabletopResult seg;
     if (depth && (!initialised() || !o.use_tracking || detection)) {
-      const TablePlane found = find_table(f, t);
-      if (found.found) table = found;
+      seg = segment(f, skeleton);
+      if (seg.table.found) table = seg.table;
       else frame_reason[f.frame] = LostReason::NoTable;
-    } else if (!depth) {
-      // nothing to find
     }
     if (!initialised()) {
-      if (depth && !frame_reason.count(f.frame)) initialise(f);
+      if (depth && !frame_reason.count(f.frame)) initialise(f, seg);
       if (initialised()) {
         if (o.use_detection && o.use_tracking) buffer.assign(1, f);
         return emit(newest - delay());
@@ -369,7 +391,7 @@ struct Perceiver::State {
       if (frame_reason.count(f.frame)) {
         for (TrackedObject& obj : last) { obj.lost = frame_reason.at(f.frame); obj.detection.num_points = 0; obj.detection.frame = f.frame; }
       } else {
-        tabletop_frame(f);
+        tabletop_frame(f, seg);
       }
       std::vector<FrameObjects> out;
       FrameObjects fo{f.frame, last};
@@ -380,7 +402,7 @@ struct Perceiver::State {
     }
     advance(f);
     if (detection && depth) {
-      detection_frame(f, skeleton);
+      detection_frame(f, skeleton, seg);
       buffer.clear();
     }
     if (o.use_detection) buffer.push_back(f);

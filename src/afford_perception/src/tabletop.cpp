@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "afford_raw/camera.hpp"
-#include "clusters.hpp"
 
 namespace afford::perception {
 
@@ -111,36 +110,66 @@ TabletopResult segment_tabletop(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
     for (const auto& b : bones) person = person || segment_distance(p, b.a, b.b) < b.radius;
     above[i] = !person;
   }
-  // Cluster the stride grid.
-  const int s = std::max(1, o.stride);
-  std::vector<Eigen::Vector3f> grid_points;
-  std::vector<int> grid_pixel;
-  for (int v = 0; v < f.height; v += s)
-    for (int u = 0; u < f.width; u += s) {
-      const int i = raw::pixel_index(u, v);
-      if (!above[i]) continue;
-      grid_points.push_back(world[i].cast<float>());
-      grid_pixel.push_back(i);
+  // Connected regions of the stride grid: 4-neighbours on the organised image, joined when their
+  // world points are closer than max(cluster_tolerance_mm, join_factor x range x stride). The
+  // join distance grows with the range because a surface seen at a grazing angle has its grid
+  // rows far apart in depth: a microwave's top seen from a camera 200 mm above it has 50-70 mm
+  // between rows at 1.6 m, and a fixed 25 mm Euclidean tolerance (PCL's, which this replaces) cut
+  // it into four or five bands, each a "tabletop object" the Perceiver then tracked.
+  const int s = std::max(1, o.stride), gw = (f.width + s - 1) / s, gh = (f.height + s - 1) / s;
+  const Eigen::Vector3d camera = t.topRightCorner<3, 1>();
+  auto join2 = [&](const Eigen::Vector3d& p) {
+    const double j = std::max(o.cluster_tolerance_mm, o.join_factor * (p - camera).norm() * s);
+    return j * j;
+  };
+  std::vector<int> grid_region(static_cast<std::size_t>(gw) * gh, -1), region_size, stack;
+  for (int seed = 0; seed < gw * gh; ++seed) {
+    const int sp = raw::pixel_index(seed % gw * s, seed / gw * s);
+    if (!above[sp] || grid_region[seed] >= 0) continue;
+    const int r = static_cast<int>(region_size.size());
+    region_size.push_back(0);
+    grid_region[seed] = r;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const int g = stack.back();
+      stack.pop_back();
+      ++region_size[r];
+      const int gu = g % gw, gv = g / gw;
+      const Eigen::Vector3d& p = world[raw::pixel_index(gu * s, gv * s)];
+      const double limit = join2(p);
+      const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& k : nb) {
+        const int nu = gu + k[0], nv = gv + k[1];
+        if (nu < 0 || nv < 0 || nu >= gw || nv >= gh) continue;
+        const int h = nv * gw + nu, hp = raw::pixel_index(nu * s, nv * s);
+        if (!above[hp] || grid_region[h] >= 0 || (world[hp] - p).squaredNorm() > limit) continue;
+        grid_region[h] = r;
+        stack.push_back(h);
+      }
     }
-  const auto clusters = detail::euclidean_clusters(grid_points, o.cluster_tolerance_mm, o.min_cluster_points);
+  }
+  // Regions of at least min_cluster_points grid points are the clusters.
+  std::vector<int> cluster_of(region_size.size(), -1);
+  int clusters = 0;
+  for (std::size_t r = 0; r < region_size.size(); ++r)
+    if (region_size[r] >= o.min_cluster_points) cluster_of[r] = clusters++;
   std::vector<int> label(n, -1);
-  for (std::size_t c = 0; c < clusters.size(); ++c)
-    for (int gi : clusters[c]) label[grid_pixel[gi]] = static_cast<int>(c);
+  for (int g = 0; g < gw * gh; ++g)
+    if (grid_region[g] >= 0) label[raw::pixel_index(g % gw * s, g / gw * s)] = cluster_of[grid_region[g]];
   // Every full-resolution point joins its nearest labelled grid neighbour.
-  std::vector<Detection> out(clusters.size());
+  std::vector<Detection> out(static_cast<std::size_t>(clusters));
   for (auto& d : out) {
     d.frame = f.frame;
     d.image_box = {1e9, 1e9, -1e9, -1e9};
     d.world_box.min = Eigen::Vector3d::Constant(1e18);
     d.world_box.max = Eigen::Vector3d::Constant(-1e18);
   }
-  const double tol2 = o.cluster_tolerance_mm * o.cluster_tolerance_mm;
   for (int v = 0; v < f.height; ++v)
     for (int u = 0; u < f.width; ++u) {
       const int i = raw::pixel_index(u, v);
       if (!above[i]) continue;
       int best = -1;
-      double best_d = tol2;
+      double best_d = join2(world[i]);
       const int u0 = u - u % s, v0 = v - v % s;
       for (int gv : {v0, v0 + s})
         for (int gu : {u0, u0 + s}) {

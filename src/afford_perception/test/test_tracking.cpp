@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "afford_perception/detector.hpp"
 #include "afford_perception/object_cloud.hpp"
 #include "afford_perception/object_tracker.hpp"
 #include "afford_perception/perceive_video.hpp"
@@ -12,6 +13,7 @@
 #include "afford_perception/track_graph.hpp"
 #include "afford_perception/tracking_eval.hpp"
 #include "afford_raw/camera.hpp"
+#include "afford_simulator/rendering.hpp"
 #include "afford_simulator/simulator.hpp"
 
 using namespace afford;
@@ -312,6 +314,45 @@ TEST(Perceiver, BadFramesMarkTracksLostAndTheyRecover) {
     int seen = 0;
     for (const auto& obj : out[9].objects) seen += obj.lost == LostReason::None;
     EXPECT_GE(seen, static_cast<int>(n) - 1) << tracking;
+  }
+}
+
+// The tracks are the recording's objects, with and without the trained detectors: one track per
+// object of microwaving_food's first frames (a microwave, whose top the camera sees at a grazing
+// angle, and one object beside it; the person reaching over the table), each on its object. A
+// tabletop step that keeps the person's arms, or cuts the microwave's top into bands, makes more
+// tracks than objects (15 for these 2 before the fix), and Features then drops every frame.
+TEST(Perceiver, OneTrackPerObjectWithAndWithoutTheDetectors) {
+  static const Clip c = make_clip("microwaving_food", 30, false);
+  // A quick detector (three frames of another subject's video): the Perceiver's detection path
+  // with a model, not its accuracy (test_detector.cpp has that).
+  DetectorTrainer trainer;
+  {
+    simulator::VideoOptions o;
+    o.activity = simulator::activity_by_name("microwaving_food");
+    o.style = simulator::default_styles()[1];
+    o.seed = 11;
+    const auto v = simulator::simulate_video(o);
+    std::mt19937_64 rng(2);
+    for (int i : {0, 60, 120}) {
+      const auto f = simulator::render_scene(v, i, 1.4e-6, rng);
+      std::vector<LabelledBox> boxes;
+      for (std::size_t k = 0; k < f.truth.size(); ++k)
+        if (f.truth[k].visible_pixels >= 150)
+          boxes.push_back({v.activity_label.object_types[k], box_of(f.truth[k].box)});
+      trainer.add_frame(f.rgbd, v.global_transform, &v.skeleton.frames[static_cast<std::size_t>(i)], boxes);
+    }
+  }
+  const auto model = std::make_shared<const DetectorModel>(trainer.train());
+  for (const auto& detector : {std::shared_ptr<const DetectorModel>(), model}) {
+    Perceiver p(fast(PerceiverOptions{}), detector, c.video.global_transform);
+    std::vector<FrameObjects> out;
+    for (std::size_t i = 0; i < c.frames.size(); ++i)
+      for (auto& f : p.push(c.frames[i], &c.video.skeleton.frames[i])) out.push_back(std::move(f));
+    for (auto& f : p.finish()) out.push_back(std::move(f));
+    ASSERT_EQ(out.size(), c.frames.size());
+    for (const auto& f : out) ASSERT_EQ(f.objects.size(), c.video.objects.size()) << "frame " << f.frame << (detector ? ", detectors" : "");
+    EXPECT_GE(on_the_objects(c, out), 0.7) << (detector ? "detectors" : "no detectors");
   }
 }
 

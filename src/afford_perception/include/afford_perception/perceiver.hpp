@@ -1,7 +1,9 @@
-// Perception of one video, frame by frame: tabletop segmentation for the initial objects,
-// detectors every `detection_interval` frames near the hands, one particle-filter tracker per
-// object, and the paper's detection-track graph joining them (Section "Object Detection and
-// Tracking"). Online: push() returns the frames whose objects can no longer change, at most
+// Perception of one video, frame by frame: tabletop segmentation (tabletop.hpp, the person
+// removed along the skeleton) for the initial objects, detections every `detection_interval`
+// frames near the hands (the trained detectors of detector.hpp when a DetectorModel is given,
+// else the tabletop clusters there scored by their colour likeness to the objects), one
+// particle-filter tracker per object, and the paper's detection-track graph joining them
+// (Section "Object Detection and Tracking"). Online: push() returns the frames whose objects can no longer change, at most
 // delay_frames() behind the newest frame; finish() returns the rest at the end of the video.
 // The offline method (whole video, as the paper) is push() of every frame, then finish().
 #pragma once
@@ -12,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "afford_perception/detection.hpp"
+#include "afford_perception/detector.hpp"
 #include "afford_perception/object_tracker.hpp"
 #include "afford_perception/track_graph.hpp"
 #include "afford_raw/rgbd.hpp"
@@ -19,22 +22,28 @@
 
 namespace afford::perception {
 
-class DetectorModel;  // afford_perception/detector.hpp
-
 struct PerceiverOptions {
   int detection_interval = 10;   // frames between detection frames
   int max_delay_frames = 30;     // the online bound: a frame is final this many frames later
   bool use_detection = true;     // ablation switches: tabletop-only, tracking-only, combined
   bool use_tracking = true;
   bool keep_indices = false;     // keep each object's cloud indices in the output
-  double hand_radius_mm = 400;   // detections only this close to a hand (the paper's volume around the hands)
+  // The tabletop segmentation (detection.tabletop: initial objects and detection candidates, every
+  // frame in tabletop-only), the volume around the hands (detection.hand_radius_mm: candidates
+  // whose 3-D box comes this close to a hand) and the trained detectors' thresholds.
+  DetectorOptions detection = [] {
+    DetectorOptions d;
+    d.hand_radius_mm = 400;
+    return d;
+  }();
   TrackerOptions tracker;        // TrackerOptions::fast() for the faster tracker
   GraphOptions graph;
 };
 
 class Perceiver {
  public:
-  // `detector` may be null (tabletop segmentation and tracking only).
+  // `detector` may be null: detections are then the tabletop clusters near the hands, scored by
+  // their colour likeness to the objects' first appearance. The frames must be 640x480.
   Perceiver(PerceiverOptions options, std::shared_ptr<const DetectorModel> detector,
             const Eigen::Matrix4d& camera_to_world);
   ~Perceiver();

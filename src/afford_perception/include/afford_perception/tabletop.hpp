@@ -1,12 +1,17 @@
 // Tabletop segmentation (after Rusu et al. 2009, the segmenter the paper starts its tracking graph
 // from): the table plane (find_table, RANSAC), the points above it within the table's extent, the
-// person's arm points removed when a skeleton is given, and their Euclidean clusters (PCL), each
+// person's points removed along the skeleton's bones when a skeleton is given, and their connected
+// regions (on the organised depth image, neighbours joined within a range-scaled distance), each
 // returned as a Detection with its image box, world box, centroid and every pixel of it. These are
 // the paper's initial guesses and the 3-D candidate boxes the detectors search.
 //
 // Clustering runs on every `stride`-th pixel in both directions (a quarter of the points for
-// stride 2); every full-resolution pixel above the table then joins the cluster of its nearest
-// grid neighbour (within the tolerance), so indices and boxes are at full resolution.
+// stride 2): 4-neighbours on that grid join when their world points are closer than
+// max(cluster_tolerance_mm, join_factor x range x stride), so that a surface seen at a grazing
+// angle stays one region; every full-resolution pixel above the table then joins the cluster of
+// its nearest grid neighbour (within the same distance), so indices and boxes are at full
+// resolution. This is the one tabletop segmentation: the Perceiver's initial objects, its
+// detection candidates and the detectors' candidates all come from it.
 #pragma once
 
 #include <string>
@@ -26,7 +31,8 @@ struct TabletopOptions {
   double min_height_mm = 12;          // above the plane: nearer is the table itself (noise 15 mm at 2 m)
   double max_height_mm = 450;         // taller is not a tabletop object (the person's torso, the wall)
   double edge_margin_mm = 40;         // beyond the table's extent (its inliers' 2nd-98th percentile)
-  double cluster_tolerance_mm = 25;
+  double cluster_tolerance_mm = 25;  // the join distance's floor (near the camera)
+  double join_factor = 0.03;          // grid neighbours join within this x range x stride (96 mm at 1.6 m)
   int min_cluster_points = 40;        // on the stride grid (about 160 pixels for stride 2)
   int stride = 2;
   int min_box_px = 8;                 // clusters narrower or lower than this in the image are dropped
