@@ -8,7 +8,7 @@
     publish_object_tracks: false   # the perception stage writes object_tracks
     # At rate 0 ("as fast as it goes") frames go out at most 48 ahead of the object tracks
     # perception has made: more than its delay bound (max_delay_frames + image_wait_frames, or
-    # the source would wait for output that waits for input), fewer than its image queue.
+    # the source would wait for output that waits for input: 30 + 16), fewer than its image queue.
     pace_topic: object_tracks
     max_frames_ahead: 48
 /**/perception:
@@ -17,8 +17,12 @@
     max_delay_frames: 30     # a frame's objects are final 1 s (at 30 Hz) after it
     use_detection: true
     use_tracking: true
-    image_wait_frames: 5     # the sensor-data queue depth: older images cannot still come
-    image_wait: 0.5
+    # A frame's images may come this many skeleton frames (and seconds) after its skeleton: the
+    # paced source runs max_frames_ahead frames ahead on the reliable skeleton topic while the
+    # best-effort images wait behind the frame being perceived; at 5 frames / 0.5 s a loaded
+    # 2-core machine paired a quarter of the frames without their depth image.
+    image_wait_frames: 16
+    image_wait: 2.0
     video_timeout: 10.0
     image_queue_depth: 64    # holds the paced source's max_frames_ahead frames while one is perceived
 /**/segmentation:
