@@ -35,15 +35,6 @@
 #include "afford_streaming/recording_player.hpp"
 #include "rgbd_harness.hpp"
 
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, Image)
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, Skeleton)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, ObjectTrackArray)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, TemporalSegment)
-AFFORD_RUNTIME_MESSAGE(vision_msgs, msg, Detection3DArray)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, SegmentFeatures)
-AFFORD_RUNTIME_MESSAGE(afford_msgs, msg, LabelUpdate)
-
 using namespace afford;
 using namespace rgbd_test;
 using afford_components::Perception;

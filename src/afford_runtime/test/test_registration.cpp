@@ -1,9 +1,8 @@
 // Types are registered by their generated headers (afford_interfaces writes <Name>Traits.h):
 // including <pkg>/msg/<Name>.h is enough for Publisher<T>, Subscription<T>, Service<Srv> and
-// Client<Srv>, the service tag type comes with the service's header, and code still written the
-// old way (AFFORD_RUNTIME_MESSAGE / AFFORD_RUNTIME_SERVICE after the generated headers, the
-// PubSubTypes header included) compiles unchanged. Node::create_subscription takes any callable
-// of (const T&) or (const T&, const MessageInfo&), std::functions of either included.
+// Client<Srv>, and the service tag type comes with the service's header.
+// Node::create_subscription takes any callable of (const T&) or (const T&, const MessageInfo&),
+// std::functions of either included.
 #include <type_traits>
 
 #include <rcl_interfaces/msg/Log.h>
@@ -13,11 +12,6 @@
 
 #include "afford_runtime/testing.hpp"
 #include "afford_runtime/test_watchdog.hpp"
-
-// The old registration lines, as components written before the generated registration have them.
-AFFORD_RUNTIME_MESSAGE(sensor_msgs, msg, CameraInfo)
-AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)
-AFFORD_RUNTIME_SERVICE(std_srvs, Trigger)
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;

@@ -59,10 +59,3 @@ const std::string& last_deserialize_error_on_this_thread();
 }  // namespace detail
 
 }  // namespace afford::runtime
-
-// Kept for compatibility and no longer needed: types are registered by their generated headers
-// (above). Code written as `AFFORD_RUNTIME_MESSAGE(std_msgs, msg, String)` or
-// `AFFORD_RUNTIME_SERVICE(std_srvs, Trigger)` after including the generated headers still
-// compiles, and the lines can simply be deleted.
-#define AFFORD_RUNTIME_MESSAGE(PKG, SUB, NAME)
-#define AFFORD_RUNTIME_SERVICE(PKG, NAME)
