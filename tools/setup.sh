@@ -24,7 +24,11 @@ PACKAGES=(
   libzstd-dev liblz4-dev libsqlite3-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # the independent bag reader of test/bags (MCAP's TypeScript reader, Foxglove's CDR deserializer)
+  nodejs npm
 )
+# npm projects whose node_modules this script installs from their lock files (npm ci).
+NODE_PROJECTS=(test/bags/js)
 
 if [[ "${1:-}" == "--list" ]]; then printf '%s\n' "${PACKAGES[@]}"; exit 0; fi
 if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
@@ -33,26 +37,50 @@ if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
   exit 0
 fi
 
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# A package is present when it is installed or an installed package provides it (NodeSource's
+# nodejs provides npm, and conflicts with Debian's). One dpkg-query for all of them.
+declare -A present=()
+while read -r name; do present["$name"]=1; done < <(
+  dpkg-query -W -f='${db:Status-Abbrev}|${Package}|${Provides}\n' 2>/dev/null |
+    awk -F'|' '$1 ~ /^ii/ { print $2; n = split($3, p, ","); for (i = 1; i <= n; i++) { split(p[i], w, " "); if (w[1] != "") print w[1] } }')
 missing=()
 for p in "${PACKAGES[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
-    missing+=("$p")
-  fi
+  [[ -n "${present[$p]:-}" ]] || missing+=("$p")
 done
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "setup: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup: missing packages: ${missing[*]}" >&2
+    echo "setup: run as root (sudo tools/setup.sh) to install them" >&2
+    exit 1
+  fi
+  echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "setup: packages installed"
 fi
 
-if [[ $(id -u) -ne 0 ]]; then
-  echo "setup: missing packages: ${missing[*]}" >&2
-  echo "setup: run as root (sudo tools/setup.sh) to install them" >&2
-  exit 1
-fi
-
-echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# node_modules of each npm project, exactly as its package-lock.json pins them. Current when the
+# lock file's checksum matches the one recorded by the last successful `npm ci` (so a run with
+# everything present costs a checksum, not an install). Under sudo, installed as the user who
+# owns the checkout, not as root.
+for project in "${NODE_PROJECTS[@]}"; do
+  dir="$root/$project"
+  stamp="$dir/node_modules/.afford-lock-sha256"
+  sum="$(sha256sum "$dir/package-lock.json" | cut -d' ' -f1)"
+  if [[ -f "$stamp" && "$(cat "$stamp")" == "$sum" ]]; then
+    echo "setup: $project/node_modules current"
+    continue
+  fi
+  echo "setup: $project: npm ci"
+  as_user=()
+  if [[ $(id -u) -eq 0 && -n "${SUDO_USER:-}" ]]; then as_user=(runuser -u "$SUDO_USER" --); fi
+  (cd "$dir" && "${as_user[@]}" npm ci --no-audit --no-fund --loglevel=error --prefer-offline >/dev/null)
+  "${as_user[@]}" sh -c "echo '$sum' > '$stamp'"
+done
 echo "setup: done"
