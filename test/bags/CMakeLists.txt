@@ -9,9 +9,10 @@ get_filename_component(_afford_bin "${afford_tools_DIR}/../../../bin/afford" ABS
 # One executable (README.md):
 # - test_recorder_killed.cpp, domain 232: a recorder killed with SIGKILL mid-recording, recovered
 #   by reindex;
-# - test_read_by_foxglove.cpp, domain 190: afford's MCAP bags (no, lz4 and zstd chunks) read by
-#   MCAP's TypeScript reader with Foxglove's ROS 2 .msg parser and CDR deserializer (js/, run with
-#   node); skipped, with the reason, when node or js/node_modules (tools/setup.sh) is absent.
+# - test_read_by_foxglove.cpp, domain 190: afford's bags (MCAP with no, lz4 and zstd chunks;
+#   sqlite3) read by MCAP's TypeScript reader or SQLite (sql.js) with Foxglove's ROS 2 .msg parser
+#   and CDR deserializer (js/, run with node), and every interface type's embedded definition
+#   parsed; skipped, with the reason, when node or js/node_modules (tools/setup.sh) is absent.
 afford_add_gtest(test_afford_bag_tests
   SOURCES test/test_recorder_killed.cpp test/test_read_by_foxglove.cpp
   LIBRARIES afford_bag_transport::afford_bag_transport afford_bag::afford_bag afford_runtime::afford_runtime

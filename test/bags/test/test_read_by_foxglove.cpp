@@ -1,9 +1,10 @@
 // Bags we write, read by an independent reader: MCAP's TypeScript reference reader with
 // Foxglove's ROS 2 .msg parser and CDR deserializer (test/bags/js/read_bag.mjs, run with node as a
-// real process) decodes every message of afford's MCAP bags from the schemas embedded in them; the
-// test compares each decoded field with the value it published. Five types (flat, image bytes,
-// fixed and two-dimensional arrays, nested sequences of nested types, an empty sequence), recorded
-// by the Recorder from real Fast DDS participants into MCAP with no, lz4 and zstd chunks.
+// real process; sqlite3 files through SQLite compiled to WebAssembly) decodes every message of
+// afford's bags from the definitions embedded in them; the test compares each decoded field with
+// the value it published. Five types (flat, image bytes, fixed and two-dimensional arrays, nested
+// sequences of nested types, an empty sequence), recorded by the Recorder from real Fast DDS
+// participants into MCAP with no, lz4 and zstd chunks and into sqlite3.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,6 +26,8 @@
 #include <vision_msgs/msg/Detection3DArray.h>
 
 #include "afford_bag_transport/recorder.hpp"
+#include "afford_introspection/raw_endpoints.hpp"
+#include "afford_introspection/tools.hpp"
 #include "afford_runtime/testing.hpp"
 #include "afford_test_support/run_command.hpp"
 #include "afford_test_support/temp_dir.hpp"
@@ -348,7 +351,7 @@ std::string reader_missing() {
 
 }  // namespace
 
-TEST(ReadByFoxglove, EveryMessageOfOurMcapBagsDecodesToWhatWasPublished) {
+TEST(ReadByFoxglove, EveryMessageOfOurBagsDecodesToWhatWasPublished) {
   if (const auto why = reader_missing(); !why.empty()) GTEST_SKIP() << why;
   setenv("ROS_DOMAIN_ID", std::to_string(kDomain).c_str(), 1);
   afford::testing::TempDir tmp("afford_foxglove");
@@ -365,23 +368,29 @@ TEST(ReadByFoxglove, EveryMessageOfOurMcapBagsDecodesToWhatWasPublished) {
   auto p_detections = node->create_publisher<vision_msgs::msg::Detection3DArray>(t_detections, qos);
   const std::vector<std::string> topics{t_text, t_image, t_skeleton, t_labels, t_detections};
 
-  // One recorder (own participant) per compression, all recording the same publications; small
-  // chunks, so each bag has several and the reader merges them.
-  const std::vector<std::string> compressions{"", "lz4", "zstd"};
+  // One recorder (own participant) per storage, all recording the same publications: MCAP with
+  // each chunk compression (small chunks, so each bag has several and the reader merges them) and
+  // sqlite3 (schema 4: the definitions embedded in message_definitions).
+  struct Storage {
+    std::string name, id, compression, extension;
+  };
+  const std::vector<Storage> storages{{"mcap_none", "mcap", "", ".mcap"}, {"mcap_lz4", "mcap", "lz4", ".mcap"},
+                                      {"mcap_zstd", "mcap", "zstd", ".mcap"}, {"sqlite3", "sqlite3", "", ".db3"}};
   std::deque<afford::introspection::Session> sessions;  // a Recorder keeps a reference to its session
   std::vector<std::unique_ptr<bt::Recorder>> recorders;
-  for (const auto& c : compressions) {
+  for (const auto& s : storages) {
     sessions.push_back(afford::introspection::open_session(0ms));
     bt::RecordOptions o;
-    o.uri = tmp / ("bag_" + (c.empty() ? std::string("none") : c));
-    o.storage.compression = c;
+    o.uri = tmp / s.name;
+    o.storage.storage_id = s.id;
+    o.storage.compression = s.compression;
     o.storage.chunk_size = 4096;
     o.topics = topics;
     recorders.push_back(std::make_unique<bt::Recorder>(sessions.back(), o));
     recorders.back()->start();
   }
   for (auto& r : recorders) ASSERT_TRUE(wait_until([&] { return r->recorded_topics().size() == topics.size(); }, 20s));
-  const std::size_t n = compressions.size();
+  const std::size_t n = storages.size();
   ASSERT_TRUE(wait_until([&] {
     return p_text->subscription_count() == n && p_image->subscription_count() == n && p_skeleton->subscription_count() == n &&
            p_labels->subscription_count() == n && p_detections->subscription_count() == n;
@@ -403,12 +412,11 @@ TEST(ReadByFoxglove, EveryMessageOfOurMcapBagsDecodesToWhatWasPublished) {
     EXPECT_TRUE(r->stats().problems.empty());
   }
 
-  for (const auto& c : compressions) {
-    const std::string name = "bag_" + (c.empty() ? std::string("none") : c);
-    const auto file = tmp / name / (name + "_0.mcap");
+  for (const auto& s : storages) {
+    const auto file = tmp / s.name / (s.name + "_0" + s.extension);
     SCOPED_TRACE(file.string());
     ASSERT_TRUE(std::filesystem::exists(file));
-    const auto out = tmp / (name + ".txt");
+    const auto out = tmp / (s.name + ".txt");
     const auto run = afford::testing::run_command("node " + std::string(READ_BAG_DIR) + "/read_bag.mjs --flat " +
                                                   file.string() + " > " + out.string());
     ASSERT_EQ(run.code, 0) << "the independent reader refused " << file << ": " << run.out;
@@ -420,7 +428,7 @@ TEST(ReadByFoxglove, EveryMessageOfOurMcapBagsDecodesToWhatWasPublished) {
     for (const auto& topic : topics)
       for (const auto& d : differences(topic, published[topic], decoded)) ADD_FAILURE() << d;
 
-    if (c == "zstd") {
+    if (s.compression == "zstd") {
       // The comparison can fail: one changed published value is named, a missing message counted.
       auto wrong = published[t_labels];
       Leaf* changed = nullptr;
@@ -436,4 +444,50 @@ TEST(ReadByFoxglove, EveryMessageOfOurMcapBagsDecodesToWhatWasPublished) {
       EXPECT_FALSE(differences(t_labels, wrong, decoded).empty());
     }
   }
+}
+
+// Every message type of the interface packages: the definition afford embeds in bags (made from
+// the IDL) parses with Foxglove's .msg parser, names only types it defines, and decodes a message
+// of the type (every field at its default, encoded by afford). A broken definition is refused.
+TEST(ReadByFoxglove, EveryInterfaceTypesDefinitionParses) {
+  if (const auto why = reader_missing(); !why.empty()) GTEST_SKIP() << why;
+  afford::testing::TempDir tmp("afford_foxglove_definitions");
+  std::vector<std::string> types;
+  std::string files;
+  for (const auto& package : std::filesystem::directory_iterator(AFFORD_INTERFACES_DIR)) {
+    if (!std::filesystem::is_directory(package.path() / "msg")) continue;
+    for (const auto& idl : std::filesystem::directory_iterator(package.path() / "msg")) {
+      if (idl.path().extension() != ".idl") continue;
+      const std::string pkg = package.path().filename().string(), name = idl.path().stem().string();
+      types.push_back(pkg + "/msg/" + name);
+      const auto base = tmp / (pkg + ".msg." + name);
+      std::ofstream(base.string() + ".msg") << afford::introspection::ros2msg_definition(types.back());
+      const auto cdr = afford::introspection::encode_message(types.back(), "{}");
+      std::ofstream(base.string() + ".cdr", std::ios::binary).write(reinterpret_cast<const char*>(cdr.data()), cdr.size());
+      files += " " + base.string() + ".msg";
+    }
+  }
+  ASSERT_GT(types.size(), 50u) << "the interface packages were not found in " << AFFORD_INTERFACES_DIR;
+  tmp.write("broken.msg.Undefined.msg", "int32 a\nafford_msgs/NoSuchType b\n");
+
+  const auto run = afford::testing::run_command("node " + std::string(READ_BAG_DIR) + "/parse_definitions.mjs" + files +
+                                                " " + (tmp / "broken.msg.Undefined.msg").string());
+  std::map<std::string, std::string> verdict;  // type -> "ok" or the reader's reason
+  std::istringstream in(run.out);
+  for (std::string line; std::getline(in, line);) {
+    const auto a = line.find('\t');
+    if (a == std::string::npos) continue;
+    const auto b = line.find('\t', a + 1);
+    verdict[line.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1)] =
+        line.substr(0, a) == "ok" ? "ok" : line.substr(b == std::string::npos ? a + 1 : b + 1);
+  }
+  EXPECT_EQ(run.code, 1) << run.out;  // the broken one
+  for (const auto& t : types) {
+    const auto it = verdict.find(t);
+    if (it == verdict.end()) ADD_FAILURE() << t << ": no verdict from the reader\n" << run.out;
+    else EXPECT_EQ(it->second, "ok") << t << ":\n" << afford::introspection::ros2msg_definition(t);
+  }
+  ASSERT_TRUE(verdict.count("broken/msg/Undefined"));
+  EXPECT_NE(verdict["broken/msg/Undefined"].find("NoSuchType"), std::string::npos) << verdict["broken/msg/Undefined"];
+  std::cout << types.size() << " message types' definitions parsed and decoded by the independent reader\n";
 }
