@@ -25,6 +25,7 @@
 #include <std_msgs/msg/String.h>
 #include <vision_msgs/msg/Detection3DArray.h>
 
+#include "afford_bag/mcap_layout.hpp"
 #include "afford_bag_transport/recorder.hpp"
 #include "afford_introspection/raw_endpoints.hpp"
 #include "afford_introspection/tools.hpp"
@@ -416,6 +417,7 @@ TEST(ReadByFoxglove, EveryMessageOfOurBagsDecodesToWhatWasPublished) {
     const auto file = tmp / s.name / (s.name + "_0" + s.extension);
     SCOPED_TRACE(file.string());
     ASSERT_TRUE(std::filesystem::exists(file));
+    if (s.id == "mcap") EXPECT_GT(afford::bag::inspect_mcap(file).chunk_count, 3) << "the reader should merge several chunks";
     const auto out = tmp / (s.name + ".txt");
     const auto run = afford::testing::run_command("node " + std::string(READ_BAG_DIR) + "/read_bag.mjs --flat " +
                                                   file.string() + " > " + out.string());
