@@ -31,6 +31,15 @@ using afford::testing::CommandResult;
 // for subjects 1 and 3; in the canonical hand 94.4 / 94.0 % against 97.8-97.9 / 93.4-94.1 %.
 constexpr double kLeftHandedMargin = 5;
 
+// High-level activity (issue #19): the true-label reference of every honest fold must reach the
+// target (else the simulated activities are too alike to be told apart from their labels), and
+// the figure from the predicted labels may fall at most kHighLevelMargin points below it. Each
+// fold scores its subject's 10 videos, so a video is 10 points: the margin allows two more
+// videos wrong than with perfect labels (the predicted sub-activities are ~95 % right here,
+// one video in two has a wrong segment).
+constexpr double kHighLevelTarget = 80;
+constexpr double kHighLevelMargin = 20;
+
 CommandResult run_afford(const std::string& args) {
   return afford::testing::run_command(std::string(AFFORD_BIN) + " " + args);
 }
@@ -117,9 +126,13 @@ TEST_F(Pipeline, EverySegmentationMethodGivesAFeaturesFolder) {
 // Every honest fold: `afford featurize` writes fold k's folder with bins fitted without subject
 // k, and `afford evaluate --fold k` scores subject k there. The SSVM runs to convergence with the
 // paper's C and epsilon (a capped run is not a fair test of the features); this is the slow part
-// of the test, about 1 minute a fold on one core. The activity SVM is trained on cvfold
-// predictions (with one video per subject and activity those hold 3 of the 10 activities: only
-// the node labels are checked here; the cross-subject default would add 3 SSVM trainings a fold).
+// of the test, about 1 minute a fold on one core. The activity SVM is trained with
+// `--activity-training truth+cvfold`: the true labels of the training subjects' videos (every
+// activity) plus the fold SSVM's cvfold predictions (with one video per subject and activity those
+// hold 3 of the 10 activities), C chosen on the predictions; the cross-subject default would add
+// 3 SSVM trainings a fold. The high-level figure from the predicted labels is held against the
+// true-label reference `afford evaluate` prints beside it: the same activity SVM training with every
+// row's labels the true ones, scored on the test subject's true labels.
 TEST_F(Pipeline, EveryHonestFoldBeatsMaxClassAndTheLeftHandedSubjectKeepsUp) {
   const fs::path seg = root / "seg_gt", feat = root / "features_gt";
   ASSERT_EQ(run_afford("segment " + (root / "rec").string() + " -o " + seg.string() + " -q").code, 0);
@@ -129,13 +142,18 @@ TEST_F(Pipeline, EveryHonestFoldBeatsMaxClassAndTheLeftHandedSubjectKeepsUp) {
     const fs::path folder = feat / ("fold" + std::to_string(k)), results = root / ("results" + std::to_string(k));
     const CommandResult r = run_afford("evaluate " + folder.string() + " --folds " + (root / "rec" / "folds").string() +
                                        " --fold " + std::to_string(k) + " --out " + results.string() +
-                                       " --rows full --activity-training cvfold");
+                                       " --rows full --activity-training truth+cvfold");
     ASSERT_EQ(r.code, 0) << r.out;
     std::smatch m;
-    const std::regex line("fold " + std::to_string(k) + R"( \(subject ([0-9]+)\): affordance ([0-9.]+)\s+sub-activity ([0-9.]+))");
+    const std::regex line("fold " + std::to_string(k) + R"( \(subject ([0-9]+)\): affordance ([0-9.]+)\s+sub-activity ([0-9.]+)\s+high-level ([0-9.]+).*\[high-level from the true labels \(reference\): ([0-9.]+)\])");
     ASSERT_TRUE(std::regex_search(r.out, m, line)) << r.out;
     const int subject = std::stoi(m[1]);
     const double affordance = std::stod(m[2]), sub_activity = std::stod(m[3]);
+    const double high_level = std::stod(m[4]), reference = std::stod(m[5]);
+    // The simulated activities must be told apart from their true labels (else the simulator's
+    // scripts are too alike), and the predicted labels must keep the high-level figure near that.
+    EXPECT_GE(reference, kHighLevelTarget) << "true-label reference, subject " << subject << ":\n" << r.out;
+    EXPECT_GE(high_level, reference - kHighLevelMargin) << "high-level from predicted labels, subject " << subject << ":\n" << r.out;
     EXPECT_EQ(r.out.find("fold " + std::to_string(k % 4 + 1) + " (subject"), std::string::npos)
         << "--fold " << k << " evaluated another fold too:\n" << r.out;
     const auto d = dataset::read_features(folder);

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     else if (a == "--activity-training" && i + 1 < argc) activity = argv[++i];
     else if (a == "--help" || a == "-h") {
       std::cout << "bench_evaluate [FEATURES_FOLDER] [--rows full] [--jobs 2] [--folds DIR] [--verbose] [--cache 5] "
-                   "[--max-iterations 20000] [--activity-training cvfold|cross-subject|cross-subject+cvfold]\n";
+                   "[--max-iterations 20000] [--activity-training cvfold|cross-subject|cross-subject+cvfold|truth+cvfold]\n";
       return 0;
     } else features = a;
   }

@@ -13,6 +13,7 @@
 #include "afford_learning/model/model_file.hpp"
 #include "afford_learning/model/model_training.hpp"
 #include "afford_learning/model/node_classifier.hpp"
+#include "afford_mrf/labeling.hpp"
 
 namespace afford::evaluation {
 namespace {
@@ -87,6 +88,31 @@ double activity_trained_on_all(const learning::MrfModel& model, const std::vecto
   return total ? static_cast<double>(right) / total : -1;
 }
 
+// FoldResult::high_level_truth_reference: the activity rows of options.activity with true labels
+// (the training subjects' videos for the cross-subject and truth rows, their cvfold videos for the
+// cvfold rows), scored on the test subject's true labels. Labels are those of the row's node kinds.
+double truth_reference(const dataset::Dataset& data, const dataset::Folds& folds, const FoldVideos& f,
+                       const mrf::ModelOptions& variant, ActivityTraining training) {
+  const auto example = [&](const Video& v) {
+    const auto y = mrf::truth_of(v, variant);
+    return learning::ActivityExample{y.sub_activity, y.affordance, v.occlusion, v.activity, v.subject};
+  };
+  const auto truth = learning::truth_examples(data, folds, f.training_folds, variant);
+  std::vector<learning::ActivityExample> held_out;
+  for (const auto* v : f.training.held_out)
+    if (v->activity >= 0) held_out.push_back(example(*v));
+  if (truth.empty() || (training != ActivityTraining::CrossSubject && held_out.empty())) return -1;
+  const auto clf = learning::train_activity(training, truth, held_out, truth);
+  int right = 0, total = 0;
+  for (const auto* v : f.test)
+    if (v->activity >= 0) {
+      const auto e = example(*v);
+      ++total;
+      right += clf.classify(e.sub_activity, e.affordance, e.occlusion) == v->activity;
+    }
+  return total ? static_cast<double>(right) / total : -1;
+}
+
 // The tuned per-node SVMs of the nodes_only_tuned row, keyed by their training set (a bit per
 // fold), trained on first use and shared by the outer folds, as InnerModels does for SSVMs (the
 // cross-subject ones train on the fold files of their two subjects). No model files are written
@@ -121,6 +147,8 @@ class NodeClassifierCache {
     }
     return out;
   }
+  const dataset::Dataset& data() const { return data_; }
+  const dataset::Folds& folds() const { return folds_; }
   learning::ActivityExample example(const learning::NodeClassifiers& clf, const Video& v) const {
     const auto y = learning::label_with_node_classifiers(clf, v, data_.layout);
     return {y.sub_activity, y.affordance, v.occlusion, v.activity, v.subject};
@@ -177,8 +205,11 @@ Predictions predict_node_classifiers(const FoldVideos& f, NodeClassifierCache& c
   if (opt.train.activity != ActivityTraining::CrossSubject)
     for (const auto* v : f.training.held_out)
       if (v->activity >= 0) cvfold.push_back(cache.example(clf, *v));
-  if (opt.train.activity != ActivityTraining::CvFold) cross = cache.cross_subject(f.training_folds);
-  const auto activity = learning::train_activity(opt.train.activity, cross, cvfold);
+  if (learning::uses_cross_subject_rows(opt.train.activity)) cross = cache.cross_subject(f.training_folds);
+  std::vector<learning::ActivityExample> truth;
+  if (opt.train.activity == ActivityTraining::TruthAndCvFold)
+    truth = learning::truth_examples(cache.data(), cache.folds(), f.training_folds, mrf::ModelOptions::nodes_only());
+  const auto activity = learning::train_activity(opt.train.activity, cross, cvfold, truth);
   fr.activity_C = activity.C;
   fr.activity_features = activity.features.describe();
   for (std::size_t i = 0; i < f.test.size(); ++i)
@@ -258,6 +289,8 @@ void log_fold(std::ostream& log, const RowSpec& row, const FoldVideos& f, const 
     case Method::MaxClass:
       break;
   }
+  if (fr.high_level_truth_reference >= 0)
+    log << " [high-level from the true labels (reference): " << 100.0 * fr.high_level_truth_reference << "]";
   if (fr.high_level_all_training >= 0)
     log << " [high-level with the activity SVM trained on all "
         << f.training.ssvm.size() + f.training.held_out.size()
@@ -322,6 +355,8 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
       case Method::StructuredSvm: p = predict_structured(data, folds, row, f, inner, opt, fr); break;
     }
     fr.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (row.method != Method::MaxClass)
+      fr.high_level_truth_reference = truth_reference(data, folds, f, row.options, opt.train.activity);
     score_fold(f.test, p, row.options, fr);
     if (opt.train.log) log_fold(*opt.train.log, row, f, fr);
     result.folds.push_back(std::move(fr));

@@ -69,10 +69,36 @@ TEST(Protocol, FullModelLearnsSyntheticLabels) {
     EXPECT_GE(f.scores[kSubActivity]->micro_p, 0.85);
     EXPECT_GE(f.segmental_f1[2], 0.8);
     EXPECT_TRUE(f.converged);
+    // The true-label reference is measured for every row with an activity classifier.
+    EXPECT_GE(f.high_level_truth_reference, 0.0);
+    EXPECT_LE(f.high_level_truth_reference, 1.0);
   }
   const auto object_only = evaluate_row(data, folds, select_rows("object_only")[0], opt);
   EXPECT_TRUE(object_only.has(kAffordance));
   EXPECT_FALSE(object_only.has(kSubActivity));
+  EXPECT_EQ(evaluate_row(data, folds, select_rows("max_class")[0], opt).folds[0].high_level_truth_reference, -1);
+}
+
+TEST(Protocol, TrueLabelRowsAreTheTrainingSubjectsVideosInTheRowsNodeKinds) {
+  const auto data = learning::synthetic::make_dataset(24, 17, 0.1);
+  const auto folds = synthetic_folds(data);
+  const auto rows = learning::truth_examples(data, folds, {1, 2, 3}, mrf::ModelOptions::object_only());
+  ASSERT_EQ(rows.size(), 18u);  // 3 subjects x 6 videos, the test subject's none
+  std::set<std::string> test_ids;
+  for (const auto& id : folds.folds[0].test()) test_ids.insert(id);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto* v = data.find(i % 6 < 4 ? folds.folds[1 + i / 6].fold[i % 6] : folds.folds[1 + i / 6].cvfold[i % 6 - 4]);
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(test_ids.count(v->id), 0u);
+    EXPECT_EQ(rows[i].activity, v->activity);
+    EXPECT_EQ(rows[i].group, v->subject);
+    ASSERT_EQ(rows[i].affordance.size(), v->segments.size());
+    for (std::size_t s = 0; s < v->segments.size(); ++s) {
+      EXPECT_EQ(rows[i].sub_activity[s], dataset::kUnlabeled);  // object-only: no sub-activity nodes
+      for (int o = 0; o < v->num_objects; ++o) EXPECT_EQ(rows[i].affordance[s][o], v->segments[s].affordances[o]);
+    }
+  }
+  EXPECT_THROW(learning::truth_examples(data, folds, {4}, mrf::ModelOptions::full()), std::invalid_argument);
 }
 
 TEST(Protocol, CrossSubjectActivityTrainingNeverSeesTheSubjectItLabelsOrTheTestSubject) {

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "afford_learning/model/model_training.hpp"
+#include "afford_mrf/labeling.hpp"
 
 namespace afford::learning {
 namespace {
@@ -114,9 +115,29 @@ ActivityTrainingOptions cross_subject_activity_options() {
   return o;
 }
 
+std::vector<ActivityExample> truth_examples(const dataset::Dataset& data, const dataset::Folds& folds,
+                                            const std::vector<int>& training_folds,
+                                            const mrf::ModelOptions& variant) {
+  std::vector<ActivityExample> out;
+  for (int k : training_folds) {
+    mask_of({k});  // range check
+    for (const auto* v : subject_videos(data, folds, k)) {
+      const auto y = mrf::truth_of(*v, variant);
+      out.push_back({y.sub_activity, y.affordance, v->occlusion, v->activity, v->subject});
+    }
+  }
+  return out;
+}
+
 ActivityClassifier train_activity(ActivityTraining training, const std::vector<ActivityExample>& cross,
-                                  const std::vector<ActivityExample>& cvfold) {
+                                  const std::vector<ActivityExample>& cvfold,
+                                  const std::vector<ActivityExample>& truth) {
   if (training == ActivityTraining::CvFold) return train_activity_classifier(cvfold, cvfold);
+  if (training == ActivityTraining::TruthAndCvFold) {
+    auto rows = truth;
+    rows.insert(rows.end(), cvfold.begin(), cvfold.end());
+    return train_activity_classifier(rows, cvfold);
+  }
   const auto options = cross_subject_activity_options();
   if (training == ActivityTraining::CrossSubject) return train_activity_classifier(cross, cross, options);
   auto both = cross;

@@ -81,7 +81,7 @@ MrfModel train_model(const dataset::Dataset& data, const dataset::Folds& folds,
                      const std::vector<int>& training_folds, const mrf::ModelOptions& variant,
                      const TrainOptions& options, const std::string& segmentation, InnerModels* inner) {
   const bool cvfold_rows = options.activity != ActivityTraining::CrossSubject;
-  const bool cross_rows = options.activity != ActivityTraining::CvFold;
+  const bool cross_rows = uses_cross_subject_rows(options.activity);
   if (cross_rows && training_folds.size() < 2)
     throw std::invalid_argument("activity training " + to_string(options.activity) +
                                 " needs at least 2 training subjects");
@@ -103,7 +103,11 @@ MrfModel train_model(const dataset::Dataset& data, const dataset::Folds& folds,
       inner = &own.emplace(data, folds, variant, options, segmentation);
     cross = cross_subject_examples(*inner, training_folds, options.engine, options.jobs);
   }
-  if (!(cross_rows ? cross : cvfold).empty()) model.activity = train_activity(options.activity, cross, cvfold);
+  std::vector<ActivityExample> truth;
+  if (options.activity == ActivityTraining::TruthAndCvFold)
+    truth = truth_examples(data, folds, training_folds, variant);
+  if (!(cross_rows ? cross : cvfold).empty())
+    model.activity = train_activity(options.activity, cross, cvfold, truth);
   return model;
 }
 

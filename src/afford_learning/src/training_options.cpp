@@ -6,10 +6,10 @@ namespace afford::learning {
 
 ActivityTraining parse_activity_training(const std::string& name) {
   for (auto t : {ActivityTraining::CvFold, ActivityTraining::CrossSubject,
-                 ActivityTraining::CrossSubjectAndCvFold})
+                 ActivityTraining::CrossSubjectAndCvFold, ActivityTraining::TruthAndCvFold})
     if (name == to_string(t)) return t;
   throw std::invalid_argument("unknown activity training '" + name +
-                              "' (known: cvfold, cross-subject, cross-subject+cvfold)");
+                              "' (known: cvfold, cross-subject, cross-subject+cvfold, truth+cvfold)");
 }
 
 std::string to_string(ActivityTraining t) {
@@ -17,6 +17,7 @@ std::string to_string(ActivityTraining t) {
     case ActivityTraining::CvFold: return "cvfold";
     case ActivityTraining::CrossSubject: return "cross-subject";
     case ActivityTraining::CrossSubjectAndCvFold: return "cross-subject+cvfold";
+    case ActivityTraining::TruthAndCvFold: return "truth+cvfold";
   }
   return "?";
 }

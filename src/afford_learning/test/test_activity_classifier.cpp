@@ -5,6 +5,7 @@
 
 #include "afford_dataset/labels.hpp"
 #include "afford_learning/model/activity_classifier.hpp"
+#include "afford_learning/model/cross_subject.hpp"
 
 using namespace afford;
 using namespace afford::learning;
@@ -224,4 +225,35 @@ TEST(ActivityClassifier, ChoosesCByLeaveOneGroupOutOnTheValidationRows) {
   ActivitySet bad = train;
   bad.group.pop_back();
   EXPECT_THROW(train_activity_classifier(bad, validation, o), std::invalid_argument);
+}
+
+// The truth+cvfold mode of train_activity: its rows are the true-label rows and the cvfold
+// predictions, C chosen on the predictions. With the cvfold rows of two activities only, the
+// activity SVM cannot name a third; the true-label rows teach it.
+TEST(ActivityTraining, TruthAndCvFoldModeLearnsFromTheTrueLabelRowsToo) {
+  auto video = [](int activity, int subject) {
+    ActivityExample e;
+    e.sub_activity = {activity, activity, (activity + 1) % A};
+    e.affordance = {{activity}, {activity}, {activity}};
+    e.occlusion.assign(kOcclusionChunks, 0.0);
+    e.activity = activity;
+    e.group = subject;
+    return e;
+  };
+  std::vector<ActivityExample> cvfold, truth;
+  for (int subject = 1; subject <= 3; ++subject) {
+    for (int a : {0, 1}) cvfold.push_back(video(a, subject));
+    for (int a : {0, 1, 2}) truth.push_back(video(a, subject));
+  }
+  const auto test = video(2, 4);
+  const auto with = train_activity(ActivityTraining::TruthAndCvFold, {}, cvfold, truth);
+  EXPECT_EQ(with.classify(test.sub_activity, test.affordance, test.occlusion), 2);
+  // The other modes ignore the true-label rows.
+  const auto without = train_activity(ActivityTraining::CvFold, {}, cvfold, truth);
+  EXPECT_NE(without.classify(test.sub_activity, test.affordance, test.occlusion), 2);
+  const auto cross = train_activity(ActivityTraining::CrossSubject, cvfold, {}, truth);
+  EXPECT_NE(cross.classify(test.sub_activity, test.affordance, test.occlusion), 2);
+  EXPECT_EQ(parse_activity_training(to_string(ActivityTraining::TruthAndCvFold)), ActivityTraining::TruthAndCvFold);
+  EXPECT_FALSE(uses_cross_subject_rows(ActivityTraining::TruthAndCvFold));
+  EXPECT_TRUE(uses_cross_subject_rows(ActivityTraining::CrossSubjectAndCvFold));
 }

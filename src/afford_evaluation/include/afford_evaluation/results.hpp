@@ -35,6 +35,12 @@ struct FoldResult {
   // activity SVM is trained on the predictions for all training-subject videos (the SSVM's own
   // 63 training videos too) instead of the 30 held-out ones; -1 when not measured.
   double high_level_all_training = -1;
+  // The true-label reference of the high-level task: the activity classifier trained on the same
+  // videos in the same way (--activity-training, C and feature set chosen on the training subjects)
+  // but with every row's labels the true ones, scored on the test subject's true labels: what the
+  // high-level figure would be with perfect sub-activity and affordance labels. -1 for a row
+  // without an activity classifier (max class).
+  double high_level_truth_reference = -1;
 };
 
 struct RowResult {

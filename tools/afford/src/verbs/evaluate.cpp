@@ -191,7 +191,10 @@ void add_evaluate(CLI::App& root) {
                   "other training subjects, C and 1..5 chunks chosen by leave-one-subject-out on\n"
                   "them; cross-subject+cvfold = both row sets (groundtruth: 87.9 against 79.8 for\n"
                   "cvfold). The cross-subject modes cost 6 more SSVM trainings per row, on 42\n"
-                  "videos each (2 subjects), shared by the 4 folds: ~2.5-6 min each at -j 1")
+                  "videos each (2 subjects), shared by the 4 folds: ~2.5-6 min each at -j 1;\n"
+                  "truth+cvfold = the true labels of all training-subject videos plus the cvfold\n"
+                  "predictions, C chosen on the latter (no extra SSVM; the cheap choice on simulated\n"
+                  "recordings, where 30 cvfold rows are one video per activity and subject)")
       ->capture_default_str();
   cmd->add_option("--fold", a->fold,
                   "evaluate fold K (1..4) alone: e.g. the folder `afford featurize` fitted without "

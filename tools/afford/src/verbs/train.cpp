@@ -108,7 +108,7 @@ void run(const Args& a) {
   }
   const auto training_folds = training_folds_of(a);
   if (keep_existing(a, training_folds)) return;
-  if (options.activity != learning::ActivityTraining::CvFold && training_folds.size() < 2)
+  if (learning::uses_cross_subject_rows(options.activity) && training_folds.size() < 2)
     throw cli::ExitError{2, "--activity-training " + a.activity_training + " needs at least 2 subjects"};
   options.log = &std::cerr;
   options.progress = a.quiet ? nullptr : &std::cerr;
@@ -161,7 +161,8 @@ void add_train(CLI::App& root) {
                   "rows of the activity SVM: cvfold (the SSVM's predictions for the training "
                   "subjects' cvfold videos), cross-subject (each training subject labelled by an SSVM "
                   "of the other training subjects: one more SSVM training per subject, 3 with --fold, "
-                  "4 without), cross-subject+cvfold (both; as afford evaluate)")
+                  "4 without), cross-subject+cvfold (both; as afford evaluate), truth+cvfold (the true "
+                  "labels of the training subjects' videos and the cvfold predictions, C on the latter)")
       ->capture_default_str();
   cmd->add_option("--folds", a->folds, "folder with the fold lists (default: FEATURES_FOLDER/../../folds)");
   cmd->add_option("--variant", a->variant,

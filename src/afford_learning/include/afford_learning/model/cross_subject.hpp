@@ -64,14 +64,27 @@ std::vector<ActivityExample> labelled_examples(const MrfModel& model,
                                                const std::vector<const dataset::Video*>& videos,
                                                const std::string& engine, int jobs);
 
+// The true labels of the videos of `training_folds` (each fold's fold then cvfold file, known
+// activity only) as activity examples grouped by subject, the labels restricted to the node kinds
+// of `variant` (-1 elsewhere, as a model of that variant predicts them).
+std::vector<ActivityExample> truth_examples(const dataset::Dataset& data, const dataset::Folds& folds,
+                                            const std::vector<int>& training_folds,
+                                            const mrf::ModelOptions& variant);
+
 // The candidates of the cross-subject modes: frac,occ=10 with 1..5 chunks, chosen with C by the
 // leave-one-subject-out accuracy on the cross-subject rows. (The cvfold mode keeps the library's
 // fixed 3 chunks: its inner accuracy, 93-100 % on clean labels, does not tell the sets apart.)
 ActivityTrainingOptions cross_subject_activity_options();
 
-// The activity classifier of `training` from its rows: `cross` (the cross-subject rows; unused by
-// cvfold) and `cvfold` (unused by cross_subject).
+// The activity classifier of `training` from its rows: `cross` (the cross-subject rows; used by
+// the cross-subject modes), `cvfold` (unused by cross_subject) and `truth` (truth_examples of the
+// training subjects; used by truth+cvfold only, which trains on truth + cvfold and chooses C on the
+// cvfold rows, the predictions that carry labelling errors). The cvfold rows alone are a third of
+// the training subjects' videos (on the simulated recordings with 3 videos per subject and
+// activity, one video per activity and subject: 30 rows for 98 features), too few to learn 10
+// activities from (afford_evaluation/README.md, "Simulated recordings").
 ActivityClassifier train_activity(ActivityTraining training, const std::vector<ActivityExample>& cross,
-                                  const std::vector<ActivityExample>& cvfold);
+                                  const std::vector<ActivityExample>& cvfold,
+                                  const std::vector<ActivityExample>& truth = {});
 
 }  // namespace afford::learning

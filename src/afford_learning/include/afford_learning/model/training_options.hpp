@@ -29,10 +29,19 @@ enum class ActivityTraining {
   CvFold,                    // the SSVM's predictions for the training subjects' cvfold videos
   CrossSubject,             // each training subject labelled by an SSVM of the other ones
   CrossSubjectAndCvFold,  // both sets of rows; C still validated on the cross-subject rows
+  // The true labels of all the training subjects' videos plus the cvfold predictions, C validated
+  // on the cvfold predictions (the rows with labelling errors): no SSVM beyond the fold's, and
+  // every activity of the training subjects in the rows (cross_subject.hpp train_activity).
+  TruthAndCvFold,
 };
-// "cvfold", "cross-subject", "cross-subject+cvfold"; std::invalid_argument naming the known ones.
+// "cvfold", "cross-subject", "cross-subject+cvfold", "truth+cvfold"; std::invalid_argument naming
+// the known ones.
 ActivityTraining parse_activity_training(const std::string& name);
 std::string to_string(ActivityTraining training);
+// Whether `training` needs the cross-subject rows (SSVMs of pairs of training subjects).
+inline bool uses_cross_subject_rows(ActivityTraining training) {
+  return training == ActivityTraining::CrossSubject || training == ActivityTraining::CrossSubjectAndCvFold;
+}
 
 struct TrainOptions {
   SsvmOptions ssvm;
