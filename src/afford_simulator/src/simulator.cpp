@@ -530,7 +530,7 @@ int simulate_dataset(const fs::path& out, const DatasetOptions& opt,
   // Leave-one-subject-out lists in the authors' format (fold k = subject k's first ~2/3 in the
   // order above, cvfold k the rest: with 3 videos per pair, one of every activity; the activity
   // SVM of `--activity-training cvfold` trains on the cvfold rows, and an activity-major order
-  // had left 6 of the 10 activities out of them).
+  // had left 6 of the 10 activities out of them; `truth+cvfold` adds the true-label rows).
   if (styles.size() == 4) {
     fs::create_directories(out / "folds");
     for (std::size_t si = 0; si < 4; ++si) {
