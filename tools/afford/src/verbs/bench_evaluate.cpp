@@ -72,8 +72,8 @@ void add_bench_evaluate(CLI::App& root) {
   cmd->add_option("--max-iterations", train.ssvm.max_iterations, "SSVM cap on cutting planes (cached ones included)")
       ->capture_default_str();
   cmd->add_option("--activity-training", a->activity_training,
-                  "rows of the high-level activity SVM: cvfold (4 SSVMs in all), cross-subject or\n"
-                  "cross-subject+cvfold (6 more SSVMs, on the training subjects' pairs)")
+                  "rows of the high-level activity SVM: cvfold or truth+cvfold (4 SSVMs in all),\n"
+                  "cross-subject or cross-subject+cvfold (6 more SSVMs, on the training subjects' pairs)")
       ->capture_default_str();
   cmd->add_flag("--verbose,-v", a->verbose, "print every SSVM iteration");
   cmd->callback([a] { run(*a); });
