@@ -17,6 +17,9 @@
     max_delay_frames: 30     # a frame's objects are final 1 s (at 30 Hz) after it
     use_detection: true
     use_tracking: true
+    # The fast particle filter: on the simulated tracking table (afford perception-eval, 4 videos)
+    # as accurate as the paper's settings at 3x the frame rate (afford_perception README).
+    tracker: fast
     # A frame's images may come this many skeleton frames (and seconds) after its skeleton: the
     # paced source runs max_frames_ahead frames ahead on the reliable skeleton topic while the
     # best-effort images wait behind the frame being perceived; at 5 frames / 0.5 s a loaded

@@ -97,14 +97,8 @@ void Features::on_skeleton(const afford_msgs::msg::Skeleton& m) {
   } catch (const std::exception& e) {
     return count_drop(counts_.dropped, "malformed", where + ": " + e.what());
   }
-  // A frame of another video: the videos before it are over (when no video_end said so).
-  for (auto& [id, v] : videos_)
-    if (id != m.video_id() && !v.over) {
-      v.over = true;
-      compute_ready(id, v);
-      break;
-    }
-  auto& v = videos_[m.video_id()];
+  auto& v = video(m.video_id());
+  end_earlier_videos(v, false);
   v.skeletons[f.frame] = f;
   pair_frames(m.video_id(), v);
 }
@@ -124,9 +118,32 @@ void Features::on_tracks(const afford_msgs::msg::ObjectTrackArray& m) {
   for (std::size_t k = 0; k < objects.size(); ++k)
     if (objects[k].slot != static_cast<int>(k) + 1)
       return count_drop(counts_.dropped, "malformed", where + ": track ids must be the object slots 1.." + std::to_string(objects.size()));
-  auto& v = videos_[m.video_id()];
+  auto& v = video(m.video_id());
+  end_earlier_videos(v, true);
   v.tracks[static_cast<int>(m.frame())] = std::move(objects);
   pair_frames(m.video_id(), v);
+}
+
+Features::Video& Features::video(const std::string& id) {
+  auto [it, added] = videos_.try_emplace(id);
+  if (added) it->second.arrival = arrivals_++;
+  return it->second;
+}
+
+void Features::end_earlier_videos(const Video& current, bool from_tracks) {
+  // Frames of another video end the videos before it. The skeleton runs ahead of the tracks (the
+  // tracker holds frames back until they are final), so a skeleton ends only a video whose end
+  // no video_end said: one with an end frame waits for its last tracks, or for the tracks of the
+  // next video (each topic comes in frame order: its own will not come any more).
+  std::vector<std::string> over;
+  for (const auto& [id, v] : videos_)
+    if (v.arrival < current.arrival && !v.over && (from_tracks || !v.end_frame)) over.push_back(id);
+  for (const auto& id : over) {
+    const auto it = videos_.find(id);
+    if (it == videos_.end()) continue;   // finished by an earlier one's last segment
+    it->second.over = true;
+    compute_ready(id, it->second);
+  }
 }
 
 void Features::pair_frames(const std::string& id, Video& v) {
@@ -187,7 +204,7 @@ void Features::pair_frames(const std::string& id, Video& v) {
 void Features::on_video_end(const afford_msgs::msg::TemporalSegment& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_.count(m.video_id())) return;
-  auto& v = videos_[m.video_id()];
+  auto& v = video(m.video_id());
   v.end_frame = static_cast<int>(m.end_frame());
   if (v.last_paired >= *v.end_frame) v.over = true;
   compute_ready(m.video_id(), v);
@@ -199,7 +216,7 @@ void Features::on_segment(const afford_msgs::msg::TemporalSegment& m) {
   if (m.video_id().empty()) return count_drop(counts_.dropped, "malformed", where + ": empty video id");
   if (finished_.count(m.video_id())) return count_drop(counts_.dropped, "after_end", where + ": the video's last segment is done");
   if (m.sampled_frames().empty()) return count_drop(counts_.dropped, "malformed", where + ": no sampled frame");
-  auto& v = videos_[m.video_id()];
+  auto& v = video(m.video_id());
   const uint32_t expected = v.next_index + static_cast<uint32_t>(v.segments.size());
   if (m.index() != expected) return count_drop(counts_.dropped, "out_of_order", where + ": expected segment " + std::to_string(expected));
   v.segments.push_back(m);

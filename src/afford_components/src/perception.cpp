@@ -41,6 +41,7 @@ Perception::Perception(std::shared_ptr<afford::runtime::Context> ctx, const affo
   declare_parameter<int64_t>("max_delay_frames", 30);
   declare_parameter<bool>("use_detection", true);
   declare_parameter<bool>("use_tracking", true);
+  declare_parameter<std::string>("tracker", "fast");
   declare_parameter<int64_t>("image_wait_frames", 5);
   declare_parameter<double>("image_wait", 0.5);
   declare_parameter<double>("video_timeout", 10.0);
@@ -62,6 +63,9 @@ Perception::CallbackReturn Perception::on_configure(const State&) {
   o.max_delay_frames = static_cast<int>(get_parameter_as<int64_t>("max_delay_frames"));
   o.use_detection = get_parameter_as<bool>("use_detection");
   o.use_tracking = get_parameter_as<bool>("use_tracking");
+  const std::string tracker = get_parameter_as<std::string>("tracker");
+  if (tracker == "fast") o.tracker = perception::TrackerOptions::fast();
+  else if (tracker != "paper") return refuse("tracker '" + tracker + "' is neither \"fast\" nor \"paper\"");
   if (o.detection_interval < 1) return refuse("detection_interval " + std::to_string(o.detection_interval) + " must be >= 1");
   if (o.max_delay_frames < 0) return refuse("max_delay_frames " + std::to_string(o.max_delay_frames) + " must be >= 0");
   const auto wait_frames = get_parameter_as<int64_t>("image_wait_frames");
@@ -92,7 +96,7 @@ Perception::CallbackReturn Perception::on_configure(const State&) {
                   std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait)));
   get_logger().info(std::string("perception: ") + (detector_ ? "detectors of " + model.string() : "no detectors") +
                     ", detection every " + std::to_string(o.detection_interval) + " frames, delay " +
-                    std::to_string(o.max_delay_frames) + " frames, tracking " + (o.use_tracking ? "on" : "off") +
+                    std::to_string(o.max_delay_frames) + " frames, tracking " + (o.use_tracking ? tracker + " tracker" : "off") +
                     ", " + std::to_string(transforms_.size()) + " global transforms");
   return CallbackReturn::SUCCESS;
 }
@@ -130,7 +134,7 @@ Perception::CallbackReturn Perception::on_cleanup(const State&) {
 }
 
 void Perception::drop(const std::string& problem, const std::string& what) {
-  count_drop(counts_.dropped, problem, what, problem);
+  count_drop(counts_.dropped, problem, what);
 }
 
 bool Perception::take_input() {

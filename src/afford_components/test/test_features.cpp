@@ -101,85 +101,170 @@ TEST(Features, StreamedBitsEqualAffordFeaturize) {
   fs::remove_all(folder);
 }
 
-TEST(Features, DropsBadInputCountsItAndStaysActive) {
-  const auto folder = simulate("features_faults", {0, 1});
-  segmentation::SegmentOptions so;
-  so.method = segmentation::Method::Uniform;
-  segmentation::segment_recordings(folder, folder / "seg", so);
-  features::FeaturizeOptions fo;
-  fo.test_subject = 1;
-  features::featurize(folder, folder / "seg", folder / "feat", fo);
+namespace {
 
-  Bench b(157);
-  auto featurizer = b.add<afford_components::Features>({{"stumps_folder", (folder / "feat").string()}});
+// n objects in slots 1..n, boxes side by side.
+std::vector<streaming::RecordedObject> objects(int n) {
+  std::vector<streaming::RecordedObject> o(n);
+  for (int k = 0; k < n; ++k) {
+    o[k].slot = k + 1;
+    o[k].box.box = {10.0 * k, 10, 10.0 * k + 5, 20};
+    o[k].centroid.centroid = {100.0 * k, 50, 800};
+    o[k].centroid.points = 100;
+  }
+  return o;
+}
+
+afford_msgs::msg::TemporalSegment segment(const std::string& video, uint32_t index, std::vector<uint32_t> sampled,
+                                          bool last) {
+  afford_msgs::msg::TemporalSegment m;
+  m.video_id(video);
+  m.segmentation("uniform_10");
+  m.index(index);
+  m.start_frame(sampled.empty() ? 1 : sampled.front());
+  m.end_frame(sampled.empty() ? 1 : sampled.back());
+  m.sampled_frames(sampled);
+  m.last_in_video(last);
+  return m;
+}
+
+// A Features stage Active with the thresholds of two simulated videos, the test publishing its
+// four inputs and listening to its output.
+struct FeaturesFed {
+  fs::path folder = simulate("features_faults", {0, 1});
+  Bench b{157};
+  std::shared_ptr<afford_components::Features> featurizer;
   Inbox<afford_msgs::msg::SegmentFeatures> got;
-  got.listen(*b.collector, "features", runtime::QoS().keep_all().reliable());
-  auto skeletons = b.collector->create_publisher<afford_msgs::msg::Skeleton>("skeleton", runtime::QoS().keep_all().reliable());
-  auto tracks = b.collector->create_publisher<afford_msgs::msg::ObjectTrackArray>("object_tracks", runtime::QoS().keep_all().reliable());
-  auto segments = b.collector->create_publisher<afford_msgs::msg::TemporalSegment>("segments", runtime::QoS().keep_all().reliable());
-  auto ends = b.collector->create_publisher<afford_msgs::msg::TemporalSegment>("video_end", runtime::QoS().keep_all().reliable());
-  b.spin();
-  ASSERT_EQ(featurizer->configure().id, lifecycle::state::kInactive);
-  ASSERT_EQ(featurizer->activate().id, lifecycle::state::kActive);
-  ASSERT_TRUE(wait_for([&] { return segments->subscription_count() == 1 && tracks->subscription_count() == 1 &&
-                                    skeletons->subscription_count() == 1 && ends->subscription_count() == 1; }, 10s));
-  auto objects = [](int n) {
-    std::vector<streaming::RecordedObject> o(n);
-    for (int k = 0; k < n; ++k) {
-      o[k].slot = k + 1;
-      o[k].box.box = {10.0 * k, 10, 10.0 * k + 5, 20};
-      o[k].centroid.centroid = {100.0 * k, 50, 800};
-      o[k].centroid.points = 100;
-    }
-    return o;
-  };
+  std::shared_ptr<runtime::Publisher<afford_msgs::msg::Skeleton>> skeletons;
+  std::shared_ptr<runtime::Publisher<afford_msgs::msg::ObjectTrackArray>> tracks;
+  std::shared_ptr<runtime::Publisher<afford_msgs::msg::TemporalSegment>> segments, ends;
+
+  FeaturesFed() {
+    segmentation::SegmentOptions so;
+    so.method = segmentation::Method::Uniform;
+    segmentation::segment_recordings(folder, folder / "seg", so);
+    features::FeaturizeOptions fo;
+    fo.test_subject = 1;
+    features::featurize(folder, folder / "seg", folder / "feat", fo);
+    featurizer = b.add<afford_components::Features>({{"stumps_folder", (folder / "feat").string()}});
+    const auto qos = runtime::QoS().keep_all().reliable();
+    got.listen(*b.collector, "features", qos);
+    skeletons = b.collector->create_publisher<afford_msgs::msg::Skeleton>("skeleton", qos);
+    tracks = b.collector->create_publisher<afford_msgs::msg::ObjectTrackArray>("object_tracks", qos);
+    segments = b.collector->create_publisher<afford_msgs::msg::TemporalSegment>("segments", qos);
+    ends = b.collector->create_publisher<afford_msgs::msg::TemporalSegment>("video_end", qos);
+    b.spin();
+  }
+  ~FeaturesFed() { fs::remove_all(folder); }
+
+  ::testing::AssertionResult active_and_matched() {
+    if (featurizer->configure().id != lifecycle::state::kInactive ||
+        featurizer->activate().id != lifecycle::state::kActive)
+      return ::testing::AssertionFailure() << "Features did not become Active";
+    if (!wait_for([&] { return segments->subscription_count() == 1 && tracks->subscription_count() == 1 &&
+                               skeletons->subscription_count() == 1 && ends->subscription_count() == 1; }, 10s))
+      return ::testing::AssertionFailure() << "Features' readers did not match";
+    return ::testing::AssertionSuccess();
+  }
+  void skeleton(const std::string& video, int f) {
+    raw::SkeletonFrame s;
+    s.frame = f;
+    for (int j = 0; j < raw::kNumJoints; ++j) s.joints[j].position = {10.0 * j + f, 5.0 * j, 2000};
+    skeletons->publish(afford_components::to_message(s, video));
+  }
+  void track(const std::string& video, int f, int n = 2) { tracks->publish(afford_components::to_message(objects(n), video, f, f)); }
+};
+
+}  // namespace
+
+TEST(Features, DropsBadInputCountsItAndStaysActive) {
+  FeaturesFed t;
+  ASSERT_TRUE(t.active_and_matched());
   for (int f = 1; f <= 30; ++f) {
     raw::SkeletonFrame s;
     s.frame = f;
     for (int j = 0; j < raw::kNumJoints; ++j) s.joints[j].position = {10.0 * j + f, 5.0 * j, 2000};
     auto m = afford_components::to_message(s, "V");
     if (f == 7) m.position()[raw::kHead].z(std::nan(""));   // NaN: dropped, its tracks go unpaired
-    skeletons->publish(m);
-    auto t = afford_components::to_message(objects(f == 12 ? 3 : 2), "V", f, f);   // frame 12: a third object
-    tracks->publish(t);
+    t.skeletons->publish(m);
+    t.track("V", f, f == 12 ? 3 : 2);   // frame 12: a third object
   }
-  auto segment = [](uint32_t index, std::vector<uint32_t> sampled, bool last) {
-    afford_msgs::msg::TemporalSegment m;
-    m.video_id("V");
-    m.segmentation("uniform_10");
-    m.index(index);
-    m.start_frame(sampled.empty() ? 1 : sampled.front());
-    m.end_frame(sampled.empty() ? 1 : sampled.back());
-    m.sampled_frames(sampled);
-    m.last_in_video(last);
-    return m;
-  };
-  segments->publish(segment(1, {1, 3, 5}, false));
-  segments->publish(segment(3, {20, 22}, false));           // out of order: dropped
-  segments->publish(segment(2, {6, 7, 8}, false));           // frame 7 never paired: dropped
-  segments->publish(segment(3, {13, 15}, false));
-  segments->publish(segment(4, {}, false));                  // no sampled frame: dropped
-  segments->publish(segment(4, {25, 30}, true));   // waits for the video's end (the occlusion)
-  ends->publish(segment(1, {1, 30}, true));
-  ASSERT_TRUE(wait_for([&] { return featurizer->counts().videos_finished == 1; }, 20s))
-      << featurizer->counts().dropped_total() << " dropped";
-  const auto n = featurizer->counts();
+  t.segments->publish(segment("V", 1, {1, 3, 5}, false));
+  t.segments->publish(segment("V", 3, {20, 22}, false));           // out of order: dropped
+  t.segments->publish(segment("V", 2, {6, 7, 8}, false));           // frame 7 never paired: dropped
+  t.segments->publish(segment("V", 3, {13, 15}, false));
+  t.segments->publish(segment("V", 4, {}, false));                  // no sampled frame: dropped
+  t.segments->publish(segment("V", 4, {25, 30}, true));   // waits for the video's end (the occlusion)
+  t.ends->publish(segment("V", 1, {1, 30}, true));
+  ASSERT_TRUE(wait_for([&] { return t.featurizer->counts().videos_finished == 1; }, 20s))
+      << t.featurizer->counts().dropped_total() << " dropped";
+  const auto n = t.featurizer->counts();
   EXPECT_EQ(n.frames, 28u);                                   // 30 less the NaN one and the 3-object one
   EXPECT_EQ(n.dropped.at("malformed"), 3u);                   // NaN, 3 objects, no sampled frame
   EXPECT_EQ(n.dropped.at("unpaired"), 1u);                    // frame 7's tracks
   EXPECT_EQ(n.dropped.at("out_of_order"), 1u);
   EXPECT_EQ(n.dropped.at("frames_missing"), 1u);
-  EXPECT_EQ(featurizer->get_current_state().id, lifecycle::state::kActive);
-  ASSERT_TRUE(wait_for([&] { return got.size() == 3; }, 10s)) << got.size();
-  EXPECT_EQ(got.got[0].first.segment().index(), 1u);
+  EXPECT_EQ(t.featurizer->get_current_state().id, lifecycle::state::kActive);
+  ASSERT_TRUE(wait_for([&] { return t.got.size() == 3; }, 10s)) << t.got.size();
+  EXPECT_EQ(t.got.got[0].first.segment().index(), 1u);
   // Segment 2 was dropped: the features stream stays gapless for Labeling, the segment of frames
   // 13-15 goes out as number 2, linked to segment 1.
-  EXPECT_EQ(got.got[1].first.segment().index(), 2u);
-  EXPECT_EQ(got.got[1].first.segment().start_frame(), 13u);
-  EXPECT_EQ(got.got[1].first.temporal_object().size(), 2u);
-  EXPECT_TRUE(got.got[2].first.segment().last_in_video());
-  EXPECT_EQ(got.got[2].first.occlusion().size(), 10u);
-  fs::remove_all(folder);
+  EXPECT_EQ(t.got.got[1].first.segment().index(), 2u);
+  EXPECT_EQ(t.got.got[1].first.segment().start_frame(), 13u);
+  EXPECT_EQ(t.got.got[1].first.temporal_object().size(), 2u);
+  EXPECT_TRUE(t.got.got[2].first.segment().last_in_video());
+  EXPECT_EQ(t.got.got[2].first.occlusion().size(), 10u);
+}
+
+// The tracker holds frames back (perception's bounded delay), so the next video's skeleton comes
+// before a video's last tracks: a video whose end frame video_end gave waits for them; one
+// without waits for nothing (the next skeleton ends it); the next video's tracks end either.
+TEST(Features, AVideoWithAnEndFrameWaitsForItsLastTracksPastTheNextVideosSkeleton) {
+  FeaturesFed t;
+  ASSERT_TRUE(t.active_and_matched());
+  for (int f = 1; f <= 10; ++f) t.skeleton("A", f);
+  for (int f = 1; f <= 8; ++f) t.track("A", f);
+  t.segments->publish(segment("A", 1, {1, 3, 5}, false));
+  t.segments->publish(segment("A", 2, {6, 8, 10}, true));
+  t.ends->publish(segment("A", 1, {1, 10}, true));
+  std::this_thread::sleep_for(300ms);   // another topic: delivered before the next video's skeleton
+  ASSERT_TRUE(wait_for([&] { return t.featurizer->counts().frames == 8; }, 10s));
+  t.skeleton("B", 1);   // the next video starts while A's last two frames are being tracked
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(t.featurizer->counts().videos_finished, 0u) << "A ended before its last tracks";
+  t.track("A", 9);
+  t.track("A", 10);
+  ASSERT_TRUE(wait_for([&] { return t.featurizer->counts().videos_finished == 1; }, 10s));
+  EXPECT_EQ(t.featurizer->counts().frames, 10u);
+  EXPECT_EQ(t.featurizer->counts().dropped_total(), 0u);
+  ASSERT_TRUE(wait_for([&] { return t.got.size() == 2; }, 10s)) << t.got.size();
+  EXPECT_TRUE(t.got.got[1].first.segment().last_in_video());
+
+  // B's end frame is known but its last tracks never come: C's tracks end it.
+  for (int f = 2; f <= 6; ++f) t.skeleton("B", f);
+  for (int f = 1; f <= 4; ++f) t.track("B", f);
+  t.segments->publish(segment("B", 1, {1, 2, 4}, true));
+  t.ends->publish(segment("B", 1, {1, 6}, true));
+  std::this_thread::sleep_for(300ms);
+  t.skeleton("C", 1);
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(t.featurizer->counts().videos_finished, 1u);
+  t.track("C", 1);
+  ASSERT_TRUE(wait_for([&] { return t.featurizer->counts().videos_finished == 2; }, 10s));
+  ASSERT_TRUE(wait_for([&] { return t.got.size() == 3; }, 10s)) << t.got.size();
+
+  // C has no video_end: D's skeleton ends it, and C's tracks that come after are late: dropped, counted.
+  t.skeleton("C", 2);
+  t.track("C", 2);
+  t.segments->publish(segment("C", 1, {1, 2}, true));
+  ASSERT_TRUE(wait_for([&] { return t.featurizer->counts().frames == 16; }, 10s));   // A 10, B 4, C 2
+  t.skeleton("D", 1);
+  ASSERT_TRUE(wait_for([&] { return t.featurizer->counts().videos_finished == 3; }, 10s));
+  t.track("C", 3);
+  ASSERT_TRUE(wait_for([&] { return t.featurizer->counts().dropped_total() == 1; }, 10s));
+  EXPECT_EQ(t.featurizer->counts().dropped.at("after_end"), 1u);
+  EXPECT_EQ(t.got.size(), 4u);
+  EXPECT_EQ(t.featurizer->get_current_state().id, lifecycle::state::kActive);
 }
 
 TEST(Features, ConfigureRefusesMissingOrMismatchedThresholds) {

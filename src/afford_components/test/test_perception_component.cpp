@@ -237,10 +237,12 @@ TEST(Perception, ConfigureRefusesBadParameters) {
   auto bad_interval = b.add<Perception>({{"detection_interval", int64_t{0}}});
   auto missing_model = b.add<Perception>({{"detector_model", std::string("/nonexistent/detector.model")}});
   auto missing_calibration = b.add<Perception>({{"calibration_folder", std::string("/nonexistent/recordings")}});
+  auto unknown_tracker = b.add<Perception>({{"tracker", std::string("kalman")}});
   b.spin();
   EXPECT_EQ(bad_interval->configure().id, lifecycle::state::kUnconfigured);
   EXPECT_EQ(missing_model->configure().id, lifecycle::state::kUnconfigured);
   EXPECT_EQ(missing_calibration->configure().id, lifecycle::state::kUnconfigured);
+  EXPECT_EQ(unknown_tracker->configure().id, lifecycle::state::kUnconfigured);
 }
 
 // The RGB-D path end to end in one executor, as bringup/assist_rgbd.yaml runs it: RecordingSource

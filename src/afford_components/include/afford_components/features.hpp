@@ -16,8 +16,10 @@
 //   object_tracks  afford_msgs/ObjectTrackArray   in, reliable, keep all: every object slot of the video
 //   segments       afford_msgs/TemporalSegment    in (Segmentation); a segment is computed once
 //                  all its sampled frames have arrived, the last one once the whole video has
-//   video_end      afford_msgs/TemporalSegment    in (RecordingSource): the video's last frame; without
-//                  it the video is over when frames of another video come
+//   video_end      afford_msgs/TemporalSegment    in (RecordingSource): the video's last frame; the video
+//                  is over once that frame is paired, or when tracks of another video come (the
+//                  tracks lag the skeleton by the tracker's delay); without video_end, when
+//                  frames of another video come
 //   features       afford_msgs/SegmentFeatures    out, reliable, keep all; the occlusion features
 //                  (known once the video is over) go with the last segment; labels unknown
 // Faults, each dropped, counted (counts()) and logged, the component staying Active: non-finite
@@ -74,11 +76,14 @@ class Features : public PipelineComponent {
     int last_paired = 0;                                             // frame
     std::optional<int> end_frame;                                    // from video_end
     bool over = false;                                               // every frame is in
+    uint64_t arrival = 0;                                            // videos in the order they came
   };
+  Video& video(const std::string& id);
   void on_skeleton(const afford_msgs::msg::Skeleton& m);
   void on_tracks(const afford_msgs::msg::ObjectTrackArray& m);
   void on_segment(const afford_msgs::msg::TemporalSegment& m);
   void on_video_end(const afford_msgs::msg::TemporalSegment& m);
+  void end_earlier_videos(const Video& current, bool from_tracks);
   void pair_frames(const std::string& id, Video& v);
   void compute_ready(const std::string& id, Video& v);
 
@@ -90,6 +95,7 @@ class Features : public PipelineComponent {
   mutable std::mutex mutex_;
   std::map<std::string, Video> videos_;
   std::set<std::string> finished_;
+  uint64_t arrivals_ = 0;
   FeaturesCounts counts_;
 };
 

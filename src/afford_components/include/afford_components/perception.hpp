@@ -14,6 +14,9 @@
 //   max_delay_frames    30     the online bound: a frame's objects are final this many frames later
 //   use_detection       true   ablation switches (tabletop-only: both false; tracking-only:
 //   use_tracking        true   use_detection false)
+//   tracker             "fast" the particle filter's settings: "fast" (TrackerOptions::fast(): as
+//                              accurate on the simulated table, 3x the frame rate) or "paper"
+//                              (TrackerOptions defaults: more particles, finer voxels)
 //   image_wait_frames   5      a frame whose colour or depth has not come once this many later
 //   image_wait          0.5    skeletons have, or after this many seconds, goes on without images
 //   video_timeout       10.0   seconds without a frame after which an unfinished video is finished

@@ -22,16 +22,14 @@
 
 #include "afford_assist/msg_conversions.hpp"
 #include "afford_assist/segment_latency.hpp"
-#include "afford_launch/launcher.hpp"
-#include "afford_runtime/node.hpp"
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 #include "verbs/bench_pipeline_rgbd.hpp"
+#include "verbs/pipeline_under_bench.hpp"
 
 namespace bench_pipeline_verb {
 
 using afford::cli::kPaperEndToEndFps;
-using afford::cli::peak_rss_mb;
 
 namespace rt = afford::runtime;
 namespace assist = afford::assist;
@@ -78,19 +76,11 @@ void print_ratio(const char* what, const assist::Percentiles& p) {
 }
 
 void run(const Options& o) {
-  auto d = afford::launch::load_launch_file(
+  afford::cli::PipelineUnderBench bench(
       o.launch_file, {{"model", o.model}, {"subject", std::to_string(o.subject)}, {"data", o.data},
-                      {"rate", std::to_string(o.rate)}});
-  d.processes.clear();  // the bench is its own report
-  if (d.containers.empty()) throw std::runtime_error(o.launch_file + ": no container to measure");
-
-  rt::Context::Options co;
-  co.domain_id = o.domain;
-  auto ctx = rt::Context::create(co);
-  rt::NodeOptions no;
-  no.name_space = d.containers.front().name_space;
-  no.start_parameter_services = false;
-  auto node = std::make_shared<rt::Node>(ctx, "bench_pipeline", no);
+                      {"rate", std::to_string(o.rate)}},
+      o.domain, "bench_pipeline");
+  auto& node = bench.observer();
   Run r;
   rt::SubscriptionOptions so;
   so.on_listener_thread = true;
@@ -98,7 +88,7 @@ void run(const Options& o) {
   using Features = afford_msgs::msg::SegmentFeatures;
   using Labels = afford_msgs::msg::LabelUpdate;
   using Task = afford_msgs::msg::AssistiveTask;
-  auto features = node->create_subscription<Features>("features", qos,
+  auto features = node.create_subscription<Features>("features", qos,
       [&](const Features& m, const rt::MessageInfo& info) {
         r.add([&] {
           r.last_features = Clock::now();
@@ -109,7 +99,7 @@ void run(const Options& o) {
           r.score.add_truth(assist::truth_of(m));
         });
       }, so);
-  auto labels = node->create_subscription<Labels>("labels", qos,
+  auto labels = node.create_subscription<Labels>("labels", qos,
       [&](const Labels& m, const rt::MessageInfo& info) {
         r.add([&] {
           r.latency.labeled(m.video_id(), static_cast<int>(m.new_segment()), info.received_timestamp_ns);
@@ -119,26 +109,22 @@ void run(const Options& o) {
           r.score.add_labels(assist::view_of(m));
         });
       }, so);
-  auto tasks = node->create_subscription<Task>("assist", qos,
+  auto tasks = node.create_subscription<Task>("assist", qos,
       [&](const Task& m, const rt::MessageInfo& info) {
         r.add([&] {
           r.latency.planned(m.video_id(), static_cast<int>(m.segments_observed()), info.received_timestamp_ns);
           r.score.add_plan(assist::view_of(m));
         });
       }, so);
-  auto activity = node->create_subscription<afford_msgs::msg::ActivityEstimate>(
+  auto activity = node.create_subscription<afford_msgs::msg::ActivityEstimate>(
       "activity", qos,
           [&](const auto& m) { r.add([&] { r.score.add_activity(assist::view_of(m)); }); }, so);
-  auto end = node->create_subscription<std_msgs::msg::Bool>(
+  auto end = node.create_subscription<std_msgs::msg::Bool>(
       "stream_end", rt::QoS(1).transient_local(),
           [&](const auto& m) { if (m.data()) r.add([&] { r.score.end_stream(); }); }, so);
 
-  afford::launch::Launcher l(d, [](const std::string& m) { std::cerr << "[launch] " << m << "\n"; });
   const auto t0 = Clock::now();
-  l.start(o.domain);
-  pid_t container = -1;
-  for (const auto& c : l.children())
-    if (c.name == d.containers.front().name) container = c.pid;
+  bench.start();
   bool complete = false;
   auto ended_at = Clock::time_point::max();
   while (Clock::now() - t0 < std::chrono::duration<double>(o.timeout)) {
@@ -152,8 +138,8 @@ void run(const Options& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double rss = container > 0 ? peak_rss_mb(container) : -1;
-  l.stop();
+  const double rss = bench.container_peak_rss_mb();
+  bench.stop();
 
   std::lock_guard<std::mutex> lock(r.m);
   const auto report = r.score.report();

@@ -20,9 +20,8 @@
 #include <set>
 #include <thread>
 
-#include "afford_launch/launcher.hpp"
-#include "afford_runtime/node.hpp"
 #include "verb_registry.hpp"
+#include "verbs/pipeline_under_bench.hpp"
 
 namespace afford::cli {
 
@@ -46,20 +45,12 @@ struct Run {
 using namespace bench_pipeline_rgbd_verb;  // inside afford::cli only
 
 void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
-  auto d = afford::launch::load_launch_file(
-      o.launch_file, {{"model", o.model}, {"recordings", o.recordings}, {"detector", o.detector},
-                      {"rate", std::to_string(o.rate)},
-                      {"features_readers", "1"}});  // labeling: the bench reads what it measures before it starts
-  d.processes.clear();  // the bench is its own report
-  if (d.containers.empty()) throw std::runtime_error(o.launch_file + ": no container to measure");
-
-  rt::Context::Options co;
-  co.domain_id = o.domain;
-  auto ctx = rt::Context::create(co);
-  rt::NodeOptions no;
-  no.name_space = d.containers.front().name_space;
-  no.start_parameter_services = false;
-  auto node = std::make_shared<rt::Node>(ctx, "bench_pipeline_rgbd", no);
+  PipelineUnderBench bench(o.launch_file,
+                           {{"model", o.model}, {"recordings", o.recordings}, {"detector", o.detector},
+                            {"rate", std::to_string(o.rate)},
+                            {"features_readers", "1"}},  // labeling: the bench reads what it measures before it starts
+                           o.domain, "bench_pipeline_rgbd");
+  auto& node = bench.observer();
   Run r;
   rt::SubscriptionOptions so;
   so.on_listener_thread = true;
@@ -67,7 +58,7 @@ void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
   using Skeleton = afford_msgs::msg::Skeleton;
   using Tracks = afford_msgs::msg::ObjectTrackArray;
   using Labels = afford_msgs::msg::LabelUpdate;
-  auto skeleton = node->create_subscription<Skeleton>("skeleton", reliable, std::function<void(const Skeleton&)>(
+  auto skeleton = node.create_subscription<Skeleton>("skeleton", reliable, std::function<void(const Skeleton&)>(
       [&](const Skeleton& m) {
         std::lock_guard<std::mutex> lock(r.m);
         r.first_skeleton = std::min(r.first_skeleton, Clock::now());
@@ -75,7 +66,7 @@ void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
         r.videos.insert(m.video_id());
         ++r.skeletons;
       }), so);
-  auto tracks = node->create_subscription<Tracks>("object_tracks", reliable, std::function<void(const Tracks&)>(
+  auto tracks = node.create_subscription<Tracks>("object_tracks", reliable, std::function<void(const Tracks&)>(
       [&](const Tracks& m) {
         std::lock_guard<std::mutex> lock(r.m);
         r.last_message = Clock::now();
@@ -83,25 +74,21 @@ void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
         if (!m.tracks().empty()) ++r.track_messages_with_objects;
         for (const auto& t : m.tracks()) r.occluded_tracks += t.occluded();
       }), so);
-  auto labels = node->create_subscription<Labels>("labels", reliable, std::function<void(const Labels&)>(
+  auto labels = node.create_subscription<Labels>("labels", reliable, std::function<void(const Labels&)>(
       [&](const Labels& m) {
         std::lock_guard<std::mutex> lock(r.m);
         r.last_message = Clock::now();
         if (m.is_final() && r.final_videos.insert(m.video_id()).second) r.last_final = Clock::now();
       }), so);
-  auto end = node->create_subscription<std_msgs::msg::Bool>(
+  auto end = node.create_subscription<std_msgs::msg::Bool>(
       "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
           [&](const auto& m) {
             std::lock_guard<std::mutex> lock(r.m);
             r.ended = r.ended || m.data();
           }), so);
 
-  afford::launch::Launcher l(d, [](const std::string& m) { std::cerr << "[launch] " << m << "\n"; });
   const auto t0 = Clock::now();
-  l.start(o.domain);
-  pid_t container = -1;
-  for (const auto& c : l.children())
-    if (c.name == d.containers.front().name) container = c.pid;
+  bench.start();
   bool complete = false;
   while (Clock::now() - t0 < std::chrono::duration<double>(o.timeout)) {
     {
@@ -112,8 +99,8 @@ void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  const double rss = container > 0 ? peak_rss_mb(container) : -1;
-  l.stop();
+  const double rss = bench.container_peak_rss_mb();
+  bench.stop();
 
   std::lock_guard<std::mutex> lock(r.m);
   const double seconds = r.last_final > r.first_skeleton

@@ -24,7 +24,7 @@ struct PerceptionArgs {
     cmd->add_option("--interval", interval, "frames between detection frames")->capture_default_str();
     cmd->add_option("--delay", delay, "online: a frame is final this many frames later (>= --interval; a large value is the offline method)")
         ->capture_default_str();
-    cmd->add_flag("--fast", fast, "the faster tracker (30-60 particles, 20 mm voxels, every 4th pixel)");
+    cmd->add_flag("--fast", fast, "the faster tracker (TrackerOptions::fast(): 20 particles, 30 mm voxels, every 4th pixel)");
   }
 
   perception::PerceiverOptions options(const std::string& m) const {
