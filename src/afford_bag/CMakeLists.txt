@@ -24,7 +24,7 @@ afford_library(afford_bag
 # The real bags rosbag2 wrote (../shared/rosbag2 beside the workspace, or $AFFORD_ROSBAG2_DIR).
 get_filename_component(_rosbag2 "${CMAKE_BINARY_DIR}/../../../shared/rosbag2" ABSOLUTE)
 afford_add_gtest(test_afford_bag
-  SOURCES test/test_real_bags.cpp test/test_write_read.cpp test/test_damaged.cpp
+  SOURCES test/test_real_bags.cpp test/test_write_read.cpp test/test_damaged.cpp test/test_snapshot_cache.cpp
   LIBRARIES afford_bag PkgConfig::BAG_CODECS
   DEFINITIONS AFFORD_DEFAULT_ROSBAG2_DIR="${_rosbag2}")
 afford_install_package()

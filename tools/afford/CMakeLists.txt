@@ -42,6 +42,7 @@ set(AFFORD_VERB_SOURCES
   src/verbs/bench_perception.cpp
   src/verbs/bag.cpp
   src/verbs/bag_record_play.cpp
+  src/verbs/bench_bag.cpp
 )
 set(AFFORD_VERB_LIBRARIES
   afford_lifecycle::afford_lifecycle
@@ -65,6 +66,7 @@ set(AFFORD_VERB_LIBRARIES
   PkgConfig::MATIO   # bench mat: libmatio alone is its baseline
   afford_bag::afford_bag
   afford_bag_transport::afford_bag_transport
+  afford_bag_transport::afford_bag_transport_bench
 )
 
 afford_executable(afford UNITY
@@ -73,8 +75,11 @@ afford_executable(afford UNITY
 target_include_directories(afford PRIVATE src)
 target_compile_definitions(afford PRIVATE AFFORD_VERSION="${PROJECT_VERSION}")
 
-afford_add_gtest(test_afford_cli SOURCES test/test_cli.cpp
-  DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
+# test_bag_verbs.cpp: bag play / record processes driven by `afford service call` (domain 152).
+afford_add_gtest(test_afford_cli SOURCES test/test_cli.cpp test/test_bag_verbs.cpp
+  LIBRARIES afford_bag::afford_bag TIMEOUT 120
+  DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\""
+    "AFFORD_INTERFACES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../interfaces\"")
 afford_add_gtest(test_afford_dataset_verb SOURCES test/test_dataset_verb.cpp
   DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\"")
 afford_add_gtest(test_afford_learning_verbs SOURCES test/test_learning_verbs.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -79,18 +80,27 @@ struct Player::Impl {
   bag::BagReader reader;
   std::map<std::string, std::unique_ptr<introspection::RawWriter>> writers;  // by recorded name
   std::unique_ptr<introspection::RawWriter> clock;
+  std::set<std::string> clock_topics;
+  std::int64_t earliest = 0;           // the bag's starting_time, or its first message if earlier
+  std::int64_t start = 0;              // earliest + start offset: where each pass begins
+  std::int64_t play_until = -1;        // last bag time played (-1: to the end)
 
   mutable std::mutex mutex;
   std::condition_variable wake;
+  // The clock (rosbag2's TimeControllerClock): bag time `bag_ref` at steady time `steady_ref`,
+  // advancing `rate` times as fast; frozen while paused; rate 0: bag time is the last message's.
+  std::int64_t bag_ref = 0;
+  Clock::time_point steady_ref = Clock::now();
+  double rate = 1.0;
   bool paused = false, stopped = false;
-  int steps = 0;                       // play_next() requests not yet served
-  Clock::duration paused_for{};        // time spent paused in this pass
-  Clock::time_point paused_at{};
-  std::int64_t bag_now = 0;            // bag time of the last published message (for /clock)
+  // Requests of other threads, served by the play() thread in this order.
+  std::optional<std::int64_t> seek_to;
+  bool step_pending = false, step_result = false;
+  std::mutex step_callers;             // one play_next() at a time
+  PlayStats stats;
 
   Impl(introspection::Session& s, const std::filesystem::path& bag, PlayOptions o)
-      : session(s), options(std::move(o)), reader(bag), paused(options.start_paused) {
-    if (paused) paused_at = Clock::now();
+      : session(s), options(std::move(o)), reader(bag), rate(std::max(options.rate, 0.0)), paused(options.start_paused) {
     const auto selected = [&](const std::string& t) {
       return options.topics.empty() || std::find(options.topics.begin(), options.topics.end(), t) != options.topics.end();
     };
@@ -102,8 +112,12 @@ struct Player::Impl {
       throw std::runtime_error("serialization format \"" + *formats.begin() + "\": only cdr can be published");
     // The largest sample of each topic sizes its writer (one pass over the bag).
     std::map<std::string, std::size_t> largest;
+    earliest = reader.metadata().starting_time;
     bag::BagMessage m;
-    while (reader.read_next(m)) largest[m.topic] = std::max(largest[m.topic], m.data.size());
+    while (reader.read_next(m)) {
+      largest[m.topic] = std::max(largest[m.topic], m.data.size());
+      earliest = std::min(earliest, m.recv_timestamp);
+    }
     reader.rewind();
     for (const auto& t : reader.topics()) {
       if (!selected(t.name)) continue;
@@ -112,9 +126,27 @@ struct Player::Impl {
       const auto size = static_cast<std::uint32_t>(std::max<std::size_t>(largest[t.name] + 64, 64 * 1024));
       writers[t.name] = std::make_unique<introspection::RawWriter>(session, remapped, t.type, q, size);
     }
-    if (options.clock_hz > 0)
+    clock_topics.insert(options.clock_topics.begin(), options.clock_topics.end());
+    if (options.clock_hz > 0 || options.clock_topics_all || !clock_topics.empty())
       clock = std::make_unique<introspection::RawWriter>(session, "/clock", "rosgraph_msgs/msg/Clock",
                                                          runtime::QoS(1).reliable());
+    // rosbag2 ignores a negative start offset; the duration counts from the offset start, and 0
+    // plays nothing (rosbag2's configure_play_until_timestamp). A metadata.yaml whose
+    // starting_time is later than the first message (rosbag2's own wbag fixtures) would make
+    // rosbag2 skip the messages before it; here playback starts at the first message.
+    start = earliest + std::max<std::int64_t>(options.start_offset_ns, 0);
+    if (options.playback_duration_ns >= 0) play_until = options.playback_duration_ns == 0 ? 0 : start + options.playback_duration_ns;
+    bag_ref = start;
+  }
+
+  // Bag time now; the caller holds `mutex`.
+  std::int64_t now_locked() const {
+    if (paused || rate <= 0) return bag_ref;
+    return bag_ref + static_cast<std::int64_t>(static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - steady_ref).count()) * rate);
+  }
+  void jump_locked(std::int64_t t) {
+    bag_ref = t;
+    steady_ref = Clock::now();
   }
 
   void wait_for_subscribers() {
@@ -123,36 +155,116 @@ struct Player::Impl {
       while (w->subscription_count() == 0 && Clock::now() < until && !stopped) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 
-  // Waits until `due` (shifted by pauses) or a step; false when stopped.
-  bool wait_until(Clock::time_point due) {
+  void publish_clock(std::int64_t t) {
+    auto msg = clock_message(t);
+    clock->write(msg);
+  }
+
+  // Publishes `m` (with /clock first when its topic triggers one); counts it.
+  void publish(bag::BagMessage& m, introspection::RawWriter& w) {
+    if (clock && (options.clock_topics_all || clock_topics.count(m.topic))) publish_clock(m.recv_timestamp);
+    const bool ok = w.write(m.data);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (ok) {
+      ++stats.published;
+      ++stats.per_topic[m.topic];
+    } else {
+      ++stats.refused;
+    }
+  }
+
+  // The next message to play from the reader (of a played topic, not past play_until); false at the end.
+  bool next(bag::BagMessage& m, introspection::RawWriter*& w) {
+    while (reader.read_next(m)) {
+      if (play_until >= 0 && (play_until == 0 || m.recv_timestamp > play_until)) return false;
+      const auto it = writers.find(m.topic);
+      if (it == writers.end()) continue;
+      w = it->second.get();
+      return true;
+    }
+    return false;
+  }
+
+  // Rewinds and reads up to the first message at or after `t` into `m`.
+  bool position(std::int64_t t, bag::BagMessage& m, introspection::RawWriter*& w) {
+    reader.rewind();
+    while (next(m, w))
+      if (m.recv_timestamp >= t) return true;
+    return false;
+  }
+
+  // One pass over the bag, from `start`. False when stopped.
+  bool play_pass() {
+    bag::BagMessage m;
+    introspection::RawWriter* w = nullptr;
+    bool have = position(start, m, w);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      jump_locked(start);
+    }
     std::unique_lock<std::mutex> lock(mutex);
     while (!stopped) {
-      if (paused) {
-        if (steps > 0) {
-          --steps;
-          return true;
+      if (seek_to) {
+        const std::int64_t t = std::max(*seek_to, earliest);
+        seek_to.reset();
+        lock.unlock();
+        have = position(t, m, w);
+        lock.lock();
+        jump_locked(t);
+        continue;
+      }
+      if (step_pending) {
+        if (!paused || !have) {
+          step_pending = false;
+          step_result = false;
+          wake.notify_all();
+          if (!have) break;
+          continue;
         }
+        lock.unlock();
+        publish(m, *w);
+        const std::int64_t t = m.recv_timestamp;
+        have = next(m, w);
+        lock.lock();
+        jump_locked(t);
+        step_pending = false;
+        step_result = true;
+        wake.notify_all();
+        continue;
+      }
+      if (!have) break;
+      if (paused) {
         wake.wait(lock);
         continue;
       }
-      const auto shifted = due + paused_for;
-      if (options.rate <= 0 || Clock::now() >= shifted) return true;
-      wake.wait_until(lock, shifted);
+      if (rate > 0) {
+        const auto due = steady_ref + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double, std::nano>(static_cast<double>(m.recv_timestamp - bag_ref) / rate));
+        if (Clock::now() < due) {
+          wake.wait_until(lock, due);
+          continue;  // a request may have come, or the rate changed
+        }
+      }
+      lock.unlock();
+      publish(m, *w);
+      const std::int64_t t = m.recv_timestamp;
+      have = next(m, w);
+      lock.lock();
+      if (rate <= 0) jump_locked(t);
     }
-    return false;
+    return !stopped;
   }
 
   void run_clock() {
     const auto period = std::chrono::duration<double>(1.0 / options.clock_hz);
     while (true) {
-      std::int64_t now;
+      std::int64_t t;
       {
         std::unique_lock<std::mutex> lock(mutex);
         if (wake.wait_for(lock, period, [&] { return stopped; })) return;
-        now = bag_now;
+        t = now_locked();
       }
-      auto msg = clock_message(now);
-      clock->write(msg);
+      publish_clock(t);
     }
   }
 };
@@ -164,50 +276,31 @@ Player::~Player() { stop(); }
 
 PlayStats Player::play() {
   Impl& p = *impl_;
-  PlayStats stats;
   p.wait_for_subscribers();
   std::thread clock_thread;
-  if (p.clock) clock_thread = std::thread([&p] { p.run_clock(); });
-  const std::int64_t start = p.reader.metadata().starting_time + p.options.start_offset_ns;
+  if (p.clock && p.options.clock_hz > 0) clock_thread = std::thread([&p] { p.run_clock(); });
+  int loops = 0;
   do {
-    const auto base = Clock::now();
-    {
-      std::lock_guard<std::mutex> lock(p.mutex);
-      p.paused_for = {};
-      if (p.paused) p.paused_at = base;
-    }
-    bag::BagMessage m;
-    while (p.reader.read_next(m)) {
-      const auto w = p.writers.find(m.topic);
-      if (w == p.writers.end() || m.recv_timestamp < start) continue;
-      const auto offset = std::chrono::nanoseconds(static_cast<std::int64_t>((m.recv_timestamp - start) / std::max(p.options.rate, 1e-9)));
-      if (!p.wait_until(base + std::chrono::duration_cast<Clock::duration>(offset))) break;
-      if (w->second->write(m.data)) {
-        ++stats.published;
-        ++stats.per_topic[m.topic];
-      } else {
-        ++stats.refused;
-      }
-      std::lock_guard<std::mutex> lock(p.mutex);
-      p.bag_now = m.recv_timestamp;
-    }
-    ++stats.loops;
-    p.reader.rewind();
-  } while (p.options.loop && !p.stopped);
+    const bool more = p.play_pass();
+    ++loops;
+    if (!more) break;
+  } while (p.options.loop);
   {
     std::lock_guard<std::mutex> lock(p.mutex);
     p.stopped = true;
+    p.stats.loops = loops;
   }
   p.wake.notify_all();
   if (clock_thread.joinable()) clock_thread.join();
-  return stats;
+  std::lock_guard<std::mutex> lock(p.mutex);
+  return p.stats;
 }
 
 void Player::pause() {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   if (impl_->paused) return;
+  impl_->bag_ref = impl_->now_locked();
   impl_->paused = true;
-  impl_->paused_at = Clock::now();
 }
 
 void Player::resume() {
@@ -215,7 +308,7 @@ void Player::resume() {
     std::lock_guard<std::mutex> lock(impl_->mutex);
     if (!impl_->paused) return;
     impl_->paused = false;
-    impl_->paused_for += Clock::now() - impl_->paused_at;
+    impl_->steady_ref = Clock::now();
   }
   impl_->wake.notify_all();
 }
@@ -230,13 +323,54 @@ bool Player::is_paused() const {
 }
 
 bool Player::play_next() {
+  Impl& p = *impl_;
+  std::lock_guard<std::mutex> one_at_a_time(p.step_callers);
+  std::unique_lock<std::mutex> lock(p.mutex);
+  if (!p.paused || p.stopped) return false;
+  p.step_pending = true;
+  p.wake.notify_all();
+  // Served by play() (which may not have started yet, as rosbag2's play_next waits for it).
+  p.wake.wait(lock, [&] { return !p.step_pending || p.stopped; });
+  if (p.step_pending) {
+    p.step_pending = false;
+    return false;
+  }
+  return p.step_result;
+}
+
+std::size_t Player::burst(std::size_t n) {
+  std::size_t played = 0;
+  while (played < n && play_next()) ++played;
+  return played;
+}
+
+bool Player::set_rate(double rate) {
+  if (!(rate > 0)) return false;
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    if (!impl_->paused || impl_->stopped) return false;
-    ++impl_->steps;
+    impl_->jump_locked(impl_->now_locked());
+    impl_->rate = rate;
   }
   impl_->wake.notify_all();
   return true;
+}
+
+double Player::get_rate() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->rate;
+}
+
+void Player::seek(std::int64_t bag_time_ns) {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->seek_to = bag_time_ns;
+  }
+  impl_->wake.notify_all();
+}
+
+std::int64_t Player::now() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->now_locked();
 }
 
 void Player::stop() {

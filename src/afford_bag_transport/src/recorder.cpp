@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <regex>
 #include <set>
 #include <stdexcept>
 #include <thread>
 
 #include "afford_bag/qos_profiles.hpp"
+#include "afford_bag/snapshot_cache.hpp"
 #include "afford_introspection/raw_endpoints.hpp"
 
 namespace afford::bag_transport {
@@ -56,16 +58,22 @@ struct Recorder::Impl {
   mutable std::mutex mutex;             // guards queue, stats, readers' map
   std::mutex write_mutex;               // guards writer: topics are created while messages are written
   std::condition_variable wake;
+  std::condition_variable snapshot_written;
   std::vector<bag::BagMessage> queue;
   RecordStats stats;
   std::map<std::string, std::unique_ptr<introspection::RawReader>> readers;
   std::set<std::string> refused;        // topics tried and failed (not retried)
   bool running = false, stopping = false, readers_gone = false, closed = false;
   bool write_failed = false;
+  std::optional<bag::SnapshotCache> cache;   // snapshot mode; only the writing thread touches it
+  std::uint64_t snapshots_requested = 0;     // take_snapshot() calls; the writing thread serves them
+  std::uint64_t served = 0;                  // ... up to this one
   std::thread discovery, writing;
 
   Impl(introspection::Session& s, RecordOptions o)
       : session(s), options(std::move(o)), writer(options.uri, options.storage, options.split) {
+    if (options.snapshot_mode)
+      cache.emplace(options.max_cache_size, static_cast<std::int64_t>(options.max_cache_duration) * 1'000'000'000);
     if (!options.regex.empty()) include.emplace(options.regex);
     if (!options.exclude_regex.empty()) exclude.emplace(options.exclude_regex);
   }
@@ -121,6 +129,7 @@ struct Recorder::Impl {
               {
                 std::lock_guard<std::mutex> lock(mutex);
                 queue.push_back(std::move(m));
+                ++stats.received;
                 stats.max_queue = std::max(stats.max_queue, queue.size());
               }
               wake.notify_one();
@@ -148,40 +157,65 @@ struct Recorder::Impl {
     }
   }
 
-  void write_loop() {
-    auto last_flush = std::chrono::steady_clock::now();
-    std::unique_lock<std::mutex> lock(mutex);
-    while (true) {
-      wake.wait_for(lock, options.flush_interval, [&] { return readers_gone || !queue.empty(); });
-      std::vector<bag::BagMessage> batch;
-      batch.swap(queue);
-      const bool done = readers_gone && batch.empty();
-      lock.unlock();
-      // Receive times of different readers interleave: write each batch in time order.
-      std::stable_sort(batch.begin(), batch.end(), [](const auto& a, const auto& b) { return a.recv_timestamp < b.recv_timestamp; });
-      try {
-        if (!write_failed) {
-          std::lock_guard<std::mutex> guard(write_mutex);
-          for (const auto& m : batch) writer.write(m);
-          if (std::chrono::steady_clock::now() - last_flush >= options.flush_interval) {
-            writer.flush();
-            last_flush = std::chrono::steady_clock::now();
-          }
+  // Writes `batch`, flushing when flush_interval has passed (or `flush_now`); counts what was written.
+  void write(const std::vector<bag::BagMessage>& batch, std::chrono::steady_clock::time_point& last_flush, bool flush_now) {
+    if (write_failed) return;
+    try {
+      {
+        std::lock_guard<std::mutex> guard(write_mutex);
+        for (const auto& m : batch) writer.write(m);
+        if (flush_now || std::chrono::steady_clock::now() - last_flush >= options.flush_interval) {
+          writer.flush();
+          last_flush = std::chrono::steady_clock::now();
         }
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> guard(mutex);
-        write_failed = true;  // e.g. disk full: say so once, keep draining so DDS is never blocked
-        stats.problems.push_back(std::string("writing stopped: ") + e.what());
       }
-      lock.lock();
-      if (write_failed) {
-        if (done) return;
-        continue;
-      }
+      std::lock_guard<std::mutex> lock(mutex);
       for (const auto& m : batch) {
         ++stats.messages;
         stats.bytes += m.data.size();
         ++stats.per_topic[m.topic];
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> guard(mutex);
+      write_failed = true;  // e.g. disk full: say so once, keep draining so DDS is never blocked
+      stats.problems.push_back(std::string("writing stopped: ") + e.what());
+    }
+  }
+
+  void write_loop() {
+    auto last_flush = std::chrono::steady_clock::now();
+    std::uint64_t snapshots_served = 0, refused_by_cache = 0;
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      wake.wait_for(lock, options.flush_interval,
+                    [&] { return readers_gone || !queue.empty() || snapshots_requested > snapshots_served; });
+      std::vector<bag::BagMessage> batch;
+      batch.swap(queue);
+      const bool done = readers_gone && batch.empty();
+      const std::uint64_t requested = snapshots_requested;
+      lock.unlock();
+      // Receive times of different readers interleave: write each batch in time order.
+      std::stable_sort(batch.begin(), batch.end(), [](const auto& a, const auto& b) { return a.recv_timestamp < b.recv_timestamp; });
+      if (!cache) {
+        write(batch, last_flush, false);
+      } else {
+        for (auto& m : batch)
+          if (!cache->push(std::move(m))) ++refused_by_cache;
+        if (requested > snapshots_served) {
+          // Every request made until now is served by this one write (rosbag2 too writes the
+          // buffer once however often it was asked in between).
+          auto held = cache->take();
+          write(std::vector<bag::BagMessage>(std::make_move_iterator(held.begin()), std::make_move_iterator(held.end())), last_flush, true);
+        }
+      }
+      lock.lock();
+      if (cache) {
+        if (requested > snapshots_served && !write_failed) ++stats.snapshots;
+        snapshots_served = requested;
+        stats.evicted = cache->evicted() + refused_by_cache;
+        stats.cached = cache->size();
+        served = snapshots_served;
+        snapshot_written.notify_all();
       }
       if (done) return;
     }
@@ -191,6 +225,8 @@ struct Recorder::Impl {
 Recorder::Recorder(introspection::Session& session, RecordOptions options) {
   if (options.topics.empty() && !options.all && options.regex.empty())
     throw std::invalid_argument("nothing to record: name topics, or give --all or --regex");
+  if (options.snapshot_mode && options.max_cache_size == 0 && options.max_cache_duration == 0)
+    throw std::invalid_argument("snapshot mode: --max-cache-size or --max-cache-duration must be greater than 0");
   try {
     impl_ = std::make_unique<Impl>(session, std::move(options));
   } catch (const std::regex_error& e) {
@@ -234,9 +270,24 @@ void Recorder::stop() {
   impl_->wake.notify_all();
   if (impl_->writing.joinable()) impl_->writing.join();
   impl_->writer.close();
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->closed = true;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->closed = true;
+  }
+  impl_->snapshot_written.notify_all();
 }
+
+bool Recorder::take_snapshot() {
+  Impl& r = *impl_;
+  std::unique_lock<std::mutex> lock(r.mutex);
+  if (!r.cache || !r.running || r.stopping || r.write_failed) return false;
+  const std::uint64_t ticket = ++r.snapshots_requested;
+  r.wake.notify_all();
+  r.snapshot_written.wait(lock, [&] { return r.served >= ticket || r.closed; });
+  return r.served >= ticket && !r.write_failed;
+}
+
+bool Recorder::snapshot_mode() const { return impl_->options.snapshot_mode; }
 
 RecordStats Recorder::stats() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);

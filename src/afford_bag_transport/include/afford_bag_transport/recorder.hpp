@@ -34,10 +34,21 @@ struct RecordOptions {
   // The open chunk or transaction is made durable this often, so a recorder killed with SIGKILL
   // loses at most this much (plus the samples still queued).
   std::chrono::milliseconds flush_interval{500};
+  // rosbag2's --snapshot-mode: messages are kept in a SnapshotCache (afford_bag/snapshot_cache.hpp)
+  // of at most max_cache_size bytes (rosbag2's default: 100 MiB) and max_cache_duration seconds
+  // (0: no bound; not both 0) and written only by take_snapshot(); what is cached at stop() is
+  // not written (as rosbag2). Outside snapshot mode the two bounds do nothing here (rosbag2's
+  // write cache is the recorder's queue, which never drops).
+  bool snapshot_mode = false;
+  std::uint64_t max_cache_size = 100 * 1024 * 1024;
+  std::uint32_t max_cache_duration = 0;
 };
 
 struct RecordStats {
-  std::uint64_t messages = 0, bytes = 0;
+  std::uint64_t messages = 0, bytes = 0;    // written to the bag
+  std::uint64_t received = 0;                // taken from DDS
+  // Snapshot mode: snapshots written, messages pushed out of the cache (or refused by it), held now.
+  std::uint64_t snapshots = 0, evicted = 0, cached = 0;
   std::map<std::string, std::uint64_t> per_topic;
   std::size_t max_queue = 0;                 // most samples waiting for the writer at once
   std::vector<std::string> problems;         // topics that could not be recorded, and why
@@ -45,7 +56,8 @@ struct RecordStats {
 
 class Recorder {
  public:
-  // BagError when the bag cannot be created; std::invalid_argument for a bad regex or nothing to record.
+  // BagError when the bag cannot be created; std::invalid_argument for a bad regex, nothing to
+  // record, or snapshot mode with both cache bounds 0.
   Recorder(introspection::Session& session, RecordOptions options);
   ~Recorder();  // stop()
   Recorder(const Recorder&) = delete;
@@ -55,6 +67,11 @@ class Recorder {
   void start();
   // Unsubscribes, writes every queued sample, closes the bag (metadata.yaml). Idempotent.
   void stop();
+  // Snapshot mode: writes what the cache holds (everything received until now that is within its
+  // bounds) and flushes it, before returning; false outside snapshot mode, before start(), after
+  // stop() or once writing failed.
+  bool take_snapshot();
+  bool snapshot_mode() const;
   RecordStats stats() const;
   std::vector<std::string> recorded_topics() const;
 

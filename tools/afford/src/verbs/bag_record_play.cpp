@@ -1,6 +1,8 @@
 // `afford bag record` and `afford bag play`: the DDS side of `ros2 bag`, over
 // afford_bag_transport. Both stop cleanly on Ctrl-C / SIGTERM (the bag is closed, metadata.yaml
-// written); play takes keyboard controls on a terminal (space: pause / resume, s: step).
+// written); play takes keyboard controls on a terminal (space: pause / resume, s: step) and
+// serves rosbag2's /rosbag2_player/* services; record in snapshot mode serves
+// /rosbag2_recorder/snapshot.
 #include <poll.h>
 #include <signal.h>
 #include <termios.h>
@@ -11,6 +13,7 @@
 #include <iostream>
 #include <thread>
 
+#include "afford_bag_transport/control_services.hpp"
 #include "afford_bag_transport/player.hpp"
 #include "afford_bag_transport/recorder.hpp"
 #include "bag_verbs.hpp"
@@ -99,6 +102,10 @@ void add_record(CLI::App& bag) {
   cmd->add_option("-b,--max-bag-size", o->split.max_bagfile_size, "Split the bag at this many bytes (0: never; at least 1024)");
   cmd->add_option("-d,--max-bag-duration", *max_duration_s, "Split the bag after this many seconds (0: never)");
   cmd->add_option("--polling-interval", *polling_ms, "Milliseconds between looks for new topics")->capture_default_str();
+  cmd->add_flag("--snapshot-mode", o->snapshot_mode,
+                "Keep messages in memory and write them only when /rosbag2_recorder/snapshot is called (rosbag2_interfaces/srv/Snapshot)");
+  cmd->add_option("--max-cache-size", o->max_cache_size, "Snapshot mode: the most bytes of messages kept (0: no size bound)")->capture_default_str();
+  cmd->add_option("--max-cache-duration", o->max_cache_duration, "Snapshot mode: the most seconds of messages kept (0: no time bound)")->capture_default_str();
   cmd->callback([o, output, preset, max_duration_s, polling_ms] {
     guarded([&] {
       o->uri = output->empty() ? default_bag_name() : *output;
@@ -109,21 +116,27 @@ void add_record(CLI::App& bag) {
       bag_transport::Recorder recorder(session, *o);
       stop_on_signals();
       recorder.start();
-      std::cerr << "[record] recording into " << o->uri.string() << "; Ctrl-C to stop\n";
+      const bag_transport::RecorderServices services(session.ctx, recorder);
+      std::cerr << "[record] recording into " << o->uri.string()
+                << (o->snapshot_mode ? " in snapshot mode (call " + services.node_name() + "/snapshot to write)" : std::string())
+                << "; Ctrl-C to stop\n";
       auto last_report = std::chrono::steady_clock::now();
       while (!g_stop && session.ctx->ok()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         if (std::chrono::steady_clock::now() - last_report > std::chrono::seconds(5)) {
           const auto s = recorder.stats();
           std::cerr << "[record] " << s.messages << " messages, " << s.bytes / (1024 * 1024) << " MiB on "
-                    << recorder.recorded_topics().size() << " topics\n";
+                    << recorder.recorded_topics().size() << " topics"
+                    << (o->snapshot_mode ? ", " + std::to_string(s.cached) + " cached" : std::string()) << "\n";
           last_report = std::chrono::steady_clock::now();
         }
       }
       recorder.stop();
       const auto s = recorder.stats();
       for (const auto& p : s.problems) std::cerr << "[WARN] " << p << "\n";
-      std::cout << "recorded " << s.messages << " messages into " << o->uri.string() << "\n";
+      std::cout << "recorded " << s.messages << " messages into " << o->uri.string();
+      if (o->snapshot_mode) std::cout << " in " << s.snapshots << " snapshots (" << s.cached << " cached messages not written)";
+      std::cout << "\n";
     });
   });
 }
@@ -136,6 +149,7 @@ void add_play(CLI::App& bag) {
   auto remaps = std::make_shared<std::vector<std::string>>();
   auto overrides = std::make_shared<std::string>();
   auto wait_s = std::make_shared<double>(0);
+  auto duration_s = std::make_shared<double>(-1);
   cmd->add_option("bag", *path, "A bag folder or one .mcap / .db3 file")->required();
   cmd->add_option("-r,--rate", o->rate, "Rate multiplier (0: as fast as it goes)")->capture_default_str();
   cmd->add_flag("-l,--loop", o->loop, "Play again from the start when done");
@@ -143,11 +157,16 @@ void add_play(CLI::App& bag) {
   cmd->add_option("--topics", o->topics, "Only these topics");
   cmd->add_option("-m,--remap", *remaps, "Publish a topic under another name: /from:=/to");
   cmd->add_option("--clock", o->clock_hz, "Publish /clock (rosgraph_msgs/msg/Clock) at this rate in Hz");
+  cmd->add_option("--clock-topics", o->clock_topics, "Publish /clock just before each message of these topics");
+  cmd->add_flag("--clock-topics-all", o->clock_topics_all, "Publish /clock just before each message");
+  cmd->add_option("--playback-duration", *duration_s,
+                  "Stop at this many seconds of bag time after the start (negative: play to the end)")->capture_default_str();
   cmd->add_option("--qos-profile-overrides-path", *overrides, "YAML: topic -> {history, depth, reliability, durability}");
   cmd->add_flag("-p,--start-paused", o->start_paused, "Start paused (space resumes, s steps)");
   cmd->add_option("--wait-for-subscribers", *wait_s, "Seconds to wait for a subscriber of each topic before playing");
-  cmd->callback([path, o, offset_s, remaps, overrides, wait_s] {
+  cmd->callback([path, o, offset_s, remaps, overrides, wait_s, duration_s] {
     guarded([&] {
+      o->playback_duration_ns = *duration_s < 0 ? -1 : static_cast<std::int64_t>(*duration_s * 1e9);
       o->start_offset_ns = static_cast<std::int64_t>(*offset_s * 1e9);
       o->wait_for_subscribers = std::chrono::milliseconds(static_cast<int>(*wait_s * 1000));
       for (const auto& r : *remaps) {
@@ -160,6 +179,7 @@ void add_play(CLI::App& bag) {
       auto session = introspection::open_session(std::chrono::milliseconds(0));
       bag_transport::Player player(session, *path, *o);
       for (const auto& p : player.problems()) std::cerr << "[WARN] damaged: " << p << "\n";
+      const bag_transport::PlayerServices services(session.ctx, player);
       stop_on_signals();
       bag_transport::PlayStats stats;
       std::thread playing([&] { stats = player.play(); g_stop = true; });
