@@ -104,10 +104,12 @@ void McapWriter::write(const BagMessage& m) {
   chunk_start_ = std::min(chunk_start_, log_time);
   chunk_end_ = std::max(chunk_end_, log_time);
   chunk_index_[channel->second].emplace_back(log_time, chunk_.size());
-  ByteWriter body;
-  body.put<std::uint16_t>(channel->second).put<std::uint32_t>(0).put<std::uint64_t>(log_time)
+  // The Message record straight into the chunk: the payload is copied once (camera images are
+  // megabytes; a copy per layer was most of the writer's time).
+  const std::uint64_t body_size = 2 + 4 + 8 + 8 + m.data.size();
+  chunk_.put<std::uint8_t>(static_cast<std::uint8_t>(Op::Message)).put<std::uint64_t>(body_size)
+      .put<std::uint16_t>(channel->second).put<std::uint32_t>(0).put<std::uint64_t>(log_time)
       .put<std::uint64_t>(static_cast<std::uint64_t>(m.send_timestamp)).raw(m.data);
-  chunk_.raw(record(Op::Message, body).buffer());
   ++stats_.message_count;
   ++stats_.channel_message_counts[channel->second];
   if (stats_.message_count == 1 || log_time < stats_.message_start_time) stats_.message_start_time = log_time;
@@ -120,17 +122,23 @@ void McapWriter::write(const BagMessage& m) {
 void McapWriter::close_chunk() {
   if (chunk_.size() == 0) return;
   const auto& records = chunk_.buffer();
-  const auto compressed = compress(options_.compression, records, options_.compression_level);
-  ByteWriter body;
-  body.put<std::uint64_t>(chunk_start_).put<std::uint64_t>(chunk_end_).put<std::uint64_t>(records.size())
+  // Uncompressed chunks are written from the chunk buffer itself, not from a copy.
+  std::vector<std::uint8_t> compressed;
+  if (!options_.compression.empty()) compressed = compress(options_.compression, records, options_.compression_level);
+  const std::vector<std::uint8_t>& payload = options_.compression.empty() ? records : compressed;
+  ByteWriter head;  // the Chunk record up to its payload
+  head.put<std::uint64_t>(chunk_start_).put<std::uint64_t>(chunk_end_).put<std::uint64_t>(records.size())
       .put<std::uint32_t>(crc32(records.data(), records.size())).string(options_.compression)
-      .put<std::uint64_t>(compressed.size()).raw(compressed);
+      .put<std::uint64_t>(payload.size());
+  ByteWriter prefix;
+  prefix.put<std::uint8_t>(static_cast<std::uint8_t>(Op::Chunk)).put<std::uint64_t>(head.size() + payload.size());
   ChunkIndexEntry entry;
   entry.start = chunk_start_, entry.end = chunk_end_, entry.offset = offset_;
-  entry.compressed_size = compressed.size(), entry.uncompressed_size = records.size();
-  const ByteWriter chunk_record = record(Op::Chunk, body);
-  entry.length = chunk_record.size();
-  emit(chunk_record);
+  entry.compressed_size = payload.size(), entry.uncompressed_size = records.size();
+  entry.length = prefix.size() + head.size() + payload.size();
+  emit(prefix);
+  emit(head);
+  emit(payload.data(), payload.size());
   const std::uint64_t indexes_start = offset_;
   for (const auto& [channel, entries] : chunk_index_) {
     ByteWriter index, tuples;
@@ -142,7 +150,7 @@ void McapWriter::close_chunk() {
   entry.message_index_length = offset_ - indexes_start;
   chunk_indexes_.push_back(std::move(entry));
   ++stats_.chunk_count;
-  chunk_ = {};
+  chunk_.buffer().clear();  // keeps its memory for the next chunk (no fresh pages to fault in)
   chunk_index_.clear();
   out_.flush();
 }
