@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_bag_transport VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS afford_bag afford_introspection afford_runtime rosbag2_interfaces yaml-cpp std_msgs sensor_msgs afford_msgs)
+afford_package(DEPENDS afford_bag afford_introspection afford_runtime rosbag2_interfaces yaml-cpp std_msgs sensor_msgs afford_msgs rosgraph_msgs)
 
 # The DDS side of bags (rosbag2_transport): recording live topics, playing bags back.
 afford_library(afford_bag_transport
@@ -19,7 +19,8 @@ afford_library(afford_bag_transport_bench
 get_filename_component(_rosbag2 "${CMAKE_BINARY_DIR}/../../../shared/rosbag2" ABSOLUTE)
 afford_add_gtest(test_afford_bag_transport
   SOURCES test/test_record_play.cpp test/test_control_services.cpp test/test_play_real_bags.cpp
-  LIBRARIES afford_bag_transport afford_runtime::testing std_msgs::std_msgs sensor_msgs::sensor_msgs TIMEOUT 120
+  LIBRARIES afford_bag_transport afford_runtime::testing std_msgs::std_msgs sensor_msgs::sensor_msgs
+    rosgraph_msgs::rosgraph_msgs TIMEOUT 120
   DEFINITIONS "AFFORD_INTERFACES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../interfaces\""
     AFFORD_DEFAULT_ROSBAG2_DIR="${_rosbag2}")
 afford_install_package()

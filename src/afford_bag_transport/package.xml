@@ -14,5 +14,6 @@
   <depend>afford_msgs</depend>
   <test_depend>afford_test_support</test_depend>
   <test_depend>std_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -1,8 +1,10 @@
 // rosbag2's player and recorder services, called by real clients (afford_runtime Client<Srv>
 // on another participant) on the names rosbag2 serves them: pause, resume, toggle, play_next,
 // burst, seek and rate change what a subscriber receives; in snapshot mode each
-// /rosbag2_recorder/snapshot call writes what the cache held, and only that.
+// /rosbag2_recorder/snapshot call writes what the cache held, and only that. Also the player's
+// --playback-duration and --clock-topics.
 #include <rosbag2_interfaces/srv/Burst.h>
+#include <rosgraph_msgs/msg/Clock.h>
 #include <rosbag2_interfaces/srv/GetRate.h>
 #include <rosbag2_interfaces/srv/IsPaused.h>
 #include <rosbag2_interfaces/srv/Pause.h>
@@ -272,4 +274,72 @@ TEST(RecorderServices, NoSnapshotServiceOutsideSnapshotMode) {
   options.max_cache_duration = 0;
   EXPECT_THROW(bt::Recorder(session, options), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(tmp.path / "bag2")) << "refused before the bag is created";
+}
+
+// --playback-duration and --clock-topics, as Iron's player: the duration counts bag time from
+// the start (0 plays nothing); /clock carries each chosen topic's message time just before it.
+TEST(PlayOptions, PlaybackDurationAndClockTopics) {
+  setenv("ROS_DOMAIN_ID", std::to_string(kPlayerDomain).c_str(), 1);
+  TempDir tmp;
+  const std::string ticks = unique_topic("ticks"), other = unique_topic("other");
+  {
+    bag::BagWriter writer(tmp.path / "bag", bag::StorageOptions{});
+    writer.create_topic({ticks, "std_msgs/msg/String", "cdr", "", ""});
+    writer.create_topic({other, "std_msgs/msg/String", "cdr", "", ""});
+    for (int i = 0; i < 6; ++i) {  // ticks at 1, 2, ... 6 s; other half a second after each
+      for (const auto& [topic, t] : {std::pair{ticks, (i + 1) * kSecond}, std::pair{other, (i + 1) * kSecond + kSecond / 2}}) {
+        bag::BagMessage msg;
+        msg.topic = topic;
+        msg.recv_timestamp = msg.send_timestamp = t;
+        msg.data = string_cdr("m" + std::to_string(i));
+        writer.write(msg);
+      }
+    }
+  }
+  auto session = afford::introspection::open_session(std::chrono::milliseconds(0));
+  for (const auto& [duration, expected] : {std::pair<std::int64_t, std::uint64_t>{2 * kSecond + kSecond / 4, 5u},  // to 3.25 s
+                                           std::pair<std::int64_t, std::uint64_t>{0, 0u}, std::pair<std::int64_t, std::uint64_t>{-1, 12u}}) {
+    bt::PlayOptions options;
+    options.rate = 0;
+    options.playback_duration_ns = duration;
+    bt::Player player(session, tmp.path / "bag", options);
+    EXPECT_EQ(player.play().published, expected) << "duration " << duration;
+  }
+
+  auto ctx = make_context(kPlayerDomain);
+  auto node = std::make_shared<Node>(ctx, "clock_listener");
+  std::mutex m;
+  std::vector<std::int64_t> clock;
+  auto sub = node->create_subscription<rosgraph_msgs::msg::Clock>("/clock", QoS(100).reliable(), [&](const rosgraph_msgs::msg::Clock& c) {
+    std::lock_guard<std::mutex> lock(m);
+    clock.push_back(static_cast<std::int64_t>(c.clock().sec()) * kSecond + c.clock().nanosec());
+  });
+  Executor exec(ctx);
+  exec.add_node(node);
+  std::thread spin([&] { exec.spin(); });
+  bt::PlayOptions options;
+  options.start_paused = true;
+  options.clock_topics = {ticks};
+  bt::Player player(session, tmp.path / "bag", options);
+  std::thread play([&] { player.play(); });
+  const auto clocks = [&] {
+    std::lock_guard<std::mutex> lock(m);
+    return clock.size();
+  };
+  ASSERT_TRUE(wait_until([&] { return sub->publisher_count() > 0; }));
+  std::this_thread::sleep_for(300ms);  // and the clock writer has seen the subscriber
+  // Stepping through the first four messages (tick, other, tick, other): a /clock before each tick only.
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(player.play_next());
+    if (i % 2 == 0) {
+      ASSERT_TRUE(wait_until([&] { return clocks() == static_cast<std::size_t>(i / 2 + 1); }));
+    }
+  }
+  std::this_thread::sleep_for(200ms);
+  player.stop();
+  play.join();
+  exec.cancel();
+  spin.join();
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_EQ(clock, (std::vector<std::int64_t>{1 * kSecond, 2 * kSecond}));
 }

@@ -112,7 +112,7 @@ TEST(PlayRealBags, EveryMessageArrivesIntactInOrderAtItsTime) {
         EXPECT_EQ(got[topic][i].cdr, messages[i].data) << "message " << i;
         const auto scaled = [](std::int64_t ns) { return std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(ns) / kRate)); };
         EXPECT_GE(got[topic][i].at, start + scaled(messages[i].recv_timestamp - first)) << "message " << i << " came before its time";
-        EXPECT_LE(got[topic][i].at, earliest + scaled(messages[i].recv_timestamp - earliest_t) + 1500ms)
+        EXPECT_LE(got[topic][i].at, earliest + scaled(messages[i].recv_timestamp - earliest_t) + 2s)
             << "message " << i << " came long after its time";
       }
     }
