@@ -142,24 +142,24 @@ int child_main(const Options& o, const std::string& prefix, int from_parent, int
     afford_msgs::msg::ObjectDetectionArray objects;
     objects.video_id("bench");
     objects.detections().resize(3);
-    std::uint64_t published = 0;
+    std::uint64_t published = 0, refused = 0;  // refused: the writer did not take the sample
     const int frames = static_cast<int>(o.seconds * o.hz);
     const auto t0 = Clock::now();
     for (int f = 0; f < frames; ++f) {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(f / o.hz)));
+      const auto count = [&](bool written) { written ? ++published : ++refused; };
       for (auto& c : cams) {
-        c.color->publish(color);
-        c.depth->publish(depth);
-        c.info->publish(info);
-        published += 3;
+        count(c.color->publish(color));
+        count(c.depth->publish(depth));
+        count(c.info->publish(info));
       }
       person.frame(static_cast<std::uint32_t>(f + 1));
       objects.frame(static_cast<std::uint32_t>(f + 1));
-      skeleton->publish(person);
-      detections->publish(objects);
-      published += 2;
+      count(skeleton->publish(person));
+      count(detections->publish(objects));
     }
     write_line(to_parent, "published " + std::to_string(published));
+    write_line(to_parent, "refused " + std::to_string(refused));
     while (read_line(from_parent) == "report") write_line(to_parent, "received " + std::to_string(received.load()));
     return 0;
   } catch (const std::exception& e) {
@@ -241,6 +241,7 @@ Result run(const Options& o, std::ostream& out) {
     const double cpu0 = cpu_seconds();
     const auto t0 = Clock::now();
     r.published = value_of(read_line(up[0]), "published");
+    r.refused = value_of(read_line(up[0]), "refused");
     const auto until = Clock::now() + 10s;  // what is still in flight
     while (recorder.stats().received < r.published && Clock::now() < until) std::this_thread::sleep_for(10ms);
     recorder.stop();
@@ -360,7 +361,7 @@ Result run(const Options& o, std::ostream& out) {
   out << "afford bench bag: " << o.cameras << " RGB-D camera(s) (640x480 rgb8 color + 16UC1 depth + camera_info each) + skeleton + "
       << "detections, " << o.hz << " Hz, " << o.seconds << " s, " << o.storage << " storage, reliable\n";
   out << "recording      published " << r.published << ", in the bag " << r.recorded << ", lost " << r.lost
-      << " (goal 0); most queued at once " << r.max_queue << "\n";
+      << " (goal 0); refused by the publishers' writers " << r.refused << "; most queued at once " << r.max_queue << "\n";
   out << "               " << mb(static_cast<double>(stats.bytes)) << " MB of messages (" << offered_mb_s << " MB/s offered), bag "
       << r.bag_mb << " MB\n";
   out << "recorder CPU   " << r.recorder_cpu_s << " s (user+sys of the recording process over " << r.record_wall_s

@@ -1,5 +1,9 @@
 #include "afford_bag_transport/recorder.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <mutex>
@@ -16,6 +20,8 @@
 namespace afford::bag_transport {
 
 namespace {
+
+constexpr int kWriterNiceness = 5;
 
 bool hidden(const std::string& topic) { return topic.find("/_") != std::string::npos; }
 
@@ -183,6 +189,9 @@ struct Recorder::Impl {
   }
 
   void write_loop() {
+    // Below the DDS threads in the scheduler: when the CPU is short, reception (which must keep
+    // up with the publishers' histories) wins over writing (which has the queue to catch up from).
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), getpriority(PRIO_PROCESS, 0) + kWriterNiceness);
     auto last_flush = std::chrono::steady_clock::now();
     std::uint64_t snapshots_served = 0, refused_by_cache = 0;
     std::unique_lock<std::mutex> lock(mutex);

@@ -33,7 +33,7 @@ struct Options {
 };
 
 struct Result {
-  std::uint64_t published = 0, recorded = 0, lost = 0;
+  std::uint64_t published = 0, refused = 0, recorded = 0, lost = 0;
   double published_mb = 0, bag_mb = 0;
   double recorder_cpu_s = 0, cpu_s_per_mb = 0;
   double record_wall_s = 0;
