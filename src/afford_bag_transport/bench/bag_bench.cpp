@@ -361,7 +361,8 @@ Result run(const Options& o, std::ostream& out) {
   out << "afford bench bag: " << o.cameras << " RGB-D camera(s) (640x480 rgb8 color + 16UC1 depth + camera_info each) + skeleton + "
       << "detections, " << o.hz << " Hz, " << o.seconds << " s, " << o.storage << " storage, reliable\n";
   out << "recording      published " << r.published << ", in the bag " << r.recorded << ", lost " << r.lost
-      << " (goal 0); refused by the publishers' writers " << r.refused << "; most queued at once " << r.max_queue << "\n";
+      << " (goal 0); taken from DDS by the recorder " << stats.received << "; refused by the publishers' writers " << r.refused
+      << "; most queued at once " << r.max_queue << "\n";
   out << "               " << mb(static_cast<double>(stats.bytes)) << " MB of messages (" << offered_mb_s << " MB/s offered), bag "
       << r.bag_mb << " MB\n";
   out << "recorder CPU   " << r.recorder_cpu_s << " s (user+sys of the recording process over " << r.record_wall_s
