@@ -13,6 +13,8 @@ PACKAGES=(
   python3-colcon-recursive-crawl python3-colcon-ros  # colcon-ros: package.xml declares dependencies
   # DDS: Fast DDS, its IDL code generator (fastddsgen needs a JRE), its tools (`fastdds shm clean`)
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools
+  # DDS Security keystores (tools/security/create_keystore.sh: keys, certificates, S/MIME signing)
+  openssl
   # second DDS vendor, for the cross-vendor interoperability test
   cyclonedds-dev cyclonedds-tools
   # two robots on one machine: network namespaces and a veth pair (test/network)

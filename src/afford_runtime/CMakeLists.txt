@@ -9,7 +9,7 @@ afford_library(afford_runtime
   SOURCES
     src/names.cpp src/qos.cpp src/logger.cpp src/safe_type.cpp src/parameter.cpp
     src/parameter_yaml.cpp src/context.cpp src/graph.cpp src/publisher.cpp src/subscription.cpp src/timer.cpp
-    src/executor.cpp src/dispatch.cpp src/service.cpp src/node.cpp src/parameter_services.cpp src/discovery.cpp src/participant_qos.cpp
+    src/executor.cpp src/dispatch.cpp src/service.cpp src/node.cpp src/parameter_services.cpp src/discovery.cpp src/participant_qos.cpp src/security.cpp
   LIBRARIES fastrtps fastcdr rcl_interfaces::rcl_interfaces rmw_dds_common::rmw_dds_common
     std_msgs::std_msgs std_srvs::std_srvs
     Threads::Threads
@@ -51,5 +51,22 @@ afford_add_gtest(test_runtime_xml SOURCES test/test_xml_profiles.cpp LIBRARIES $
 afford_add_gtest(test_runtime_participant_qos SOURCES test/test_participant_qos.cpp
   LIBRARIES ${_test_libs} fastrtps TIMEOUT 120
   DEFINITIONS "AFFORD_CONFIG_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../config\"")
+
+# Domain 160. DDS Security with a keystore of tools/security/create_keystore.sh, made once per
+# ctest run by the fixture below (key generation is the slow part), and a talker process.
+if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)
+  get_filename_component(_create_keystore "${CMAKE_CURRENT_SOURCE_DIR}/../../tools/security/create_keystore.sh" ABSOLUTE)
+  set(_keystore "${CMAKE_CURRENT_BINARY_DIR}/test_keystore")
+  set(_policy "${CMAKE_CURRENT_SOURCE_DIR}/test/security_policy.xml")
+  add_test(NAME test_runtime_security_keystore COMMAND bash -c
+    "rm -rf '${_keystore}' && '${_create_keystore}' --domain 160 --policy '${_policy}' '${_keystore}' /afford")
+  set_tests_properties(test_runtime_security_keystore PROPERTIES FIXTURES_SETUP afford_runtime_keystore TIMEOUT 120)
+  afford_executable(afford_runtime_security_peer NO_INSTALL SOURCES test/security_peer.cpp
+    LIBRARIES afford_runtime std_msgs::std_msgs)
+  afford_add_gtest(test_runtime_security SOURCES test/test_security.cpp LIBRARIES ${_test_libs} fastrtps
+    TIMEOUT 120 PROPERTIES FIXTURES_REQUIRED afford_runtime_keystore
+    DEFINITIONS AFFORD_SECURITY_KEYSTORE="${_keystore}" AFFORD_CREATE_KEYSTORE="${_create_keystore}"
+      AFFORD_SECURITY_POLICY="${_policy}" AFFORD_SECURITY_PEER="$<TARGET_FILE:afford_runtime_security_peer>")
+endif()
 
 afford_install_package()

@@ -116,8 +116,9 @@ endfunction()
 # skip helper). Tests find the real data through afford_test_support/cad120.hpp
 # ($AFFORD_CAD120_DIR at run time, else ../shared/cad120 beside the workspace, compiled in here). DEFINITIONS are added as compile
 # definitions (e.g. the path of a binary under test: AFFORD_BIN="$<TARGET_FILE:afford>").
+# PROPERTIES are more ctest properties of every discovered test (e.g. FIXTURES_REQUIRED name).
 function(afford_add_gtest name)
-  cmake_parse_arguments(_AT "" "TIMEOUT" "SOURCES;LIBRARIES;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(_AT "" "TIMEOUT" "SOURCES;LIBRARIES;DEFINITIONS;PROPERTIES" ${ARGN})
   if(DEFINED BUILD_TESTING AND NOT BUILD_TESTING)
     return()
   endif()
@@ -135,7 +136,7 @@ function(afford_add_gtest name)
   get_filename_component(_data "${CMAKE_BINARY_DIR}/../../../shared/cad120" ABSOLUTE)
   target_compile_definitions(${name} PRIVATE AFFORD_DEFAULT_CAD120_DIR="${_data}" ${_AT_DEFINITIONS})
   afford_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_AT_TIMEOUT})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_AT_TIMEOUT} ${_AT_PROPERTIES})
   # The package's tests share one precompiled gtest/gmock header (decided once the directory is
   # read, see _afford_gtest_pch).
   get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)

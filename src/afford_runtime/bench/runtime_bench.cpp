@@ -111,7 +111,40 @@ struct PlainEcho : dds::DataReaderListener {
 
 // --- child: echo both layers until SIGTERM ------------------------------------------------
 
-[[noreturn]] void child_main(int domain, int parent) {
+SecurityOptions security_of(const Options& o) {
+  SecurityOptions s;
+  s.enable = true;
+  s.keystore = o.secure_keystore;
+  s.enclave_override = o.secure_enclave;
+  s.strategy = SecurityStrategy::Enforce;
+  return s;
+}
+
+// The secured layer's own context (a participant with DDS Security) and its executor thread.
+struct SecureSide {
+  std::shared_ptr<Context> ctx;
+  std::shared_ptr<Node> node;
+  std::unique_ptr<SingleThreadedExecutor> exec;
+  std::thread spinner;
+  SecureSide(int domain, const Options& o, const std::string& name) {
+    Context::Options co;
+    co.domain_id = domain;
+    ctx = Context::create(co, security_of(o));
+    node = std::make_shared<Node>(ctx, name);
+  }
+  void start() {
+    exec = std::make_unique<SingleThreadedExecutor>(ctx);
+    exec->add_node(node);
+    spinner = std::thread([this] { exec->spin(); });
+  }
+  ~SecureSide() {
+    if (!spinner.joinable()) return;
+    exec->cancel();
+    spinner.join();
+  }
+};
+
+[[noreturn]] void child_main(int domain, int parent, const Options& options) {
   try {
     Context::Options o;
     o.domain_id = domain;
@@ -147,9 +180,26 @@ struct PlainEcho : dds::DataReaderListener {
     plain.reader(topic("dds", "small", "ping", parent), "std_msgs::msg::dds_::String_", &se);
     plain.reader(topic("dds", "image", "ping", parent), "sensor_msgs::msg::dds_::Image_", &ie);
 
+    // The secured echo: its own participant, the default (executor) path.
+    std::unique_ptr<SecureSide> secure;
+    std::shared_ptr<Publisher<String>> ss_out;
+    std::shared_ptr<Subscription<String>> ss_in;
+    std::shared_ptr<Publisher<Image>> si_out;
+    std::shared_ptr<Subscription<Image>> si_in;
+    if (!options.secure_keystore.empty()) {
+      secure = std::make_unique<SecureSide>(domain, options, "bench_echo_secure");
+      ss_out = secure->node->create_publisher<String>(topic("fws", "small", "pong", parent), kQoS);
+      ss_in = secure->node->create_subscription<String>(topic("fws", "small", "ping", parent), kQoS,
+                                                        [&](const String& m) { ss_out->publish(m); });
+      si_out = secure->node->create_publisher<Image>(topic("fws", "image", "pong", parent), kQoS);
+      si_in = secure->node->create_subscription<Image>(topic("fws", "image", "ping", parent), kQoS,
+                                                       [&](const Image& m) { si_out->publish(m); });
+      secure->start();
+    }
+
     SingleThreadedExecutor exec(ctx);
     exec.add_node(node);
-    exec.spin();  // until SIGTERM
+    exec.spin();  // until SIGTERM (which shuts the secured context down too)
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench echo process: %s\n", e.what());
     _exit(1);
@@ -322,14 +372,18 @@ struct PlainPath {
 // Plain Fast DDS, the framework's default (executor) path and its listener-thread path for one
 // message kind, measured in turns.
 template <class T>
-std::vector<Row> run_kind(const std::shared_ptr<Node>& node, Plain& plain, const std::string& message,
-                          const std::string& kind, const std::string& type, int parent, const T& msg,
-                          double bytes, int n, const Options& o) {
+std::vector<Row> run_kind(const std::shared_ptr<Node>& node, const std::shared_ptr<Node>& secure_node,
+                          Plain& plain, const std::string& message, const std::string& kind,
+                          const std::string& type, int parent, const T& msg, double bytes, int n,
+                          const Options& o) {
   PlainPath<T> dds_path(plain, kind, type, parent);
   FrameworkPath<T> fw(*node, "fw", kind, parent, false);
   FrameworkPath<T> fwl(*node, "fwl", kind, parent, true);
-  wait_matched([&] { return dds_path.matched() && fw.matched() && fwl.matched(); });
-  std::vector<Channel> ch(3);
+  std::unique_ptr<FrameworkPath<T>> fws;
+  if (secure_node) fws = std::make_unique<FrameworkPath<T>>(*secure_node, "fws", kind, parent, false);
+  // Secured participants authenticate (PKI-DH handshake) before they match: allow for it.
+  wait_matched([&] { return dds_path.matched() && fw.matched() && fwl.matched() && (!fws || fws->matched()); });
+  std::vector<Channel> ch(fws ? 4 : 3);
   ch[0].layer = "plain Fast DDS";
   ch[0].send = [&] { dds_path.writer->write(const_cast<T*>(&msg)); };
   ch[0].echoes = &dds_path.listener.counter;
@@ -339,6 +393,11 @@ std::vector<Row> run_kind(const std::shared_ptr<Node>& node, Plain& plain, const
   ch[2].layer = "afford_runtime, listener thread";
   ch[2].send = [&] { fwl.pub->publish(msg); };
   ch[2].echoes = &fwl.echoes;
+  if (fws) {
+    ch[3].layer = "afford_runtime, DDS Security";
+    ch[3].send = [&] { fws->pub->publish(msg); };
+    ch[3].echoes = &fws->echoes;
+  }
   measure(ch, n, o.window, o.rounds);
   std::vector<Row> rows;
   for (auto& c : ch) rows.push_back(summarize(message, c, bytes));
@@ -357,7 +416,7 @@ std::vector<Row> run(const Options& o, std::ostream& out) {
   std::fflush(nullptr);
   const pid_t child = fork();  // before any DDS thread exists in this process
   if (child < 0) throw std::runtime_error("fork failed");
-  if (child == 0) child_main(domain, parent);
+  if (child == 0) child_main(domain, parent, o);
 
   auto stop_child = [&] {
     kill(child, SIGTERM);
@@ -393,12 +452,18 @@ std::vector<Row> run(const Options& o, std::ostream& out) {
         t.join();
       }
     } stop_spinner{exec, spinner};
+    std::unique_ptr<SecureSide> secure;
+    if (!o.secure_keystore.empty()) {
+      secure = std::make_unique<SecureSide>(domain, o, "bench_ping_secure");
+      secure->start();
+    }
+    const std::shared_ptr<Node> secure_node = secure ? secure->node : nullptr;
     if (o.progress) out << "  measuring 100 B (" << o.rounds << " rounds) ..." << std::endl;
-    for (auto& r : run_kind(node, plain, "100 B", "small", "std_msgs::msg::dds_::String_", parent,
+    for (auto& r : run_kind(node, secure_node, plain, "100 B", "small", "std_msgs::msg::dds_::String_", parent,
                             small, small_bytes, o.small_round_trips, o))
       rows.push_back(r);
     if (o.progress) out << "  measuring 640x480 RGB-D (" << o.rounds << " rounds) ..." << std::endl;
-    for (auto& r : run_kind(node, plain, "640x480 RGB-D", "image", "sensor_msgs::msg::dds_::Image_",
+    for (auto& r : run_kind(node, secure_node, plain, "640x480 RGB-D", "image", "sensor_msgs::msg::dds_::Image_",
                             parent, image, image_bytes, o.image_round_trips, o))
       rows.push_back(r);
   } catch (...) {
@@ -415,13 +480,22 @@ std::vector<Row> run(const Options& o, std::ostream& out) {
         << " | " << r.msgs_per_s << " | " << r.mb_per_s << " |\n";
   }
   out << std::setprecision(3);
-  for (size_t i = 0; i + 2 < rows.size(); i += 3) {
+  const size_t per_kind = o.secure_keystore.empty() ? 3 : 4;
+  for (size_t i = 0; i + per_kind <= rows.size(); i += per_kind) {
     const auto& d = rows[i];
     for (size_t k = 1; k <= 2; ++k) {
       const auto& f = rows[i + k];
       out << f.message << ", " << f.layer << " / plain: median latency x" << f.median_us / d.median_us
           << ", p99 x" << f.p99_us / d.p99_us << ", throughput x" << d.msgs_per_s / f.msgs_per_s
           << " (plain / framework; 1.000 = no overhead; goal < 1.10)\n";
+    }
+    if (per_kind == 4) {
+      const auto& u = rows[i + 1];
+      const auto& s = rows[i + 3];
+      out << s.message << ", cost of DDS Security (secured / unsecured afford_runtime, enclave "
+          << o.secure_enclave << "): median latency x" << s.median_us / u.median_us << ", p99 x"
+          << s.p99_us / u.p99_us << ", throughput x" << u.msgs_per_s / s.msgs_per_s
+          << " (unsecured / secured msg/s; 1.000 = free)\n";
     }
   }
   return rows;

@@ -20,13 +20,17 @@
 #include "afford_runtime/type_support.hpp"
 #include "dds_util.hpp"
 #include "participant_qos.hpp"
+#include "security_qos.hpp"
 
 namespace afford::runtime {
 namespace dds = eprosima::fastdds::dds;
 
 // --- arguments ----------------------------------------------------------------------------
 
-Arguments parse_arguments(const std::vector<std::string>& args) {
+namespace {
+// parse_arguments, also giving the --enclave value (kept out of Arguments, whose layout code
+// built against older headers relies on).
+Arguments parse_arguments(const std::vector<std::string>& args, std::string& enclave) {
   Arguments out;
   bool in_ros = false;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -54,7 +58,11 @@ Arguments parse_arguments(const std::vector<std::string>& args) {
     } else if (a == "--log-level") {
       out.log_level = log_level_from_string(value("a level"));
     } else if (a == "-e" || a == "--enclave") {
-      value("an enclave");  // security enclaves are not supported; accepted and ignored
+      enclave = value("an enclave");
+      if (!is_valid_enclave_name(enclave)) {
+        throw std::invalid_argument("--ros-args --enclave '" + enclave +
+                                    "' is not a valid enclave name (an absolute ROS namespace such as /afford)");
+      }
     } else if (a == "--disable-rosout-logs" || a == "--enable-rosout-logs" ||
                a == "--disable-stdout-logs" || a == "--enable-stdout-logs" ||
                a == "--disable-external-lib-logs" || a == "--enable-external-lib-logs") {
@@ -64,6 +72,12 @@ Arguments parse_arguments(const std::vector<std::string>& args) {
     }
   }
   return out;
+}
+}  // namespace
+
+Arguments parse_arguments(const std::vector<std::string>& args) {
+  std::string enclave;
+  return parse_arguments(args, enclave);
 }
 
 // --- wake signal --------------------------------------------------------------------------
@@ -196,8 +210,16 @@ void Context::install_signal_handlers() {
 // --- context ------------------------------------------------------------------------------
 
 std::shared_ptr<Context> Context::create(Options options) {
+  return create_with(std::move(options), nullptr);
+}
+
+std::shared_ptr<Context> Context::create(Options options, const SecurityOptions& security) {
+  return create_with(std::move(options), &security);
+}
+
+std::shared_ptr<Context> Context::create_with(Options options, const SecurityOptions* security) {
   const bool signals = options.install_signal_handlers;
-  std::shared_ptr<Context> ctx(new Context(std::move(options)));
+  std::shared_ptr<Context> ctx(new Context(std::move(options), security));
   {
     std::lock_guard<std::mutex> lock(g_contexts_mutex);
     g_contexts.erase(std::remove_if(g_contexts.begin(), g_contexts.end(),
@@ -217,7 +239,11 @@ std::shared_ptr<Context> Context::create(int argc, const char* const* argv,
   return create(std::move(o));
 }
 
-Context::Context(Options options) : args_(parse_arguments(options.arguments)) {
+Context::Context(Options options, const SecurityOptions* security_options)
+    : args_(parse_arguments(options.arguments)) {
+  std::string enclave_argument;
+  parse_arguments(options.arguments, enclave_argument);
+  if (!enclave_argument.empty()) enclave_ = enclave_argument;
   if (args_.log_level) Logger::set_level(*args_.log_level);
   domain_id_ = options.domain_id;
   if (domain_id_ < 0) {
@@ -240,16 +266,28 @@ Context::Context(Options options) : args_(parse_arguments(options.arguments)) {
   dds::DomainParticipantQos& pqos = choice.qos;
   pqos.name(options.participant_name.empty() ? "afford_" + std::to_string(getpid())
                                              : options.participant_name);
-  // rmw_fastrtps announces the security enclave in USER_DATA; ROS 2 tools read it.
-  const std::string enclave = "enclave=/;";
+  // The enclave is the context's (rcl: --enclave, else "/"); ROS_SECURITY_ENCLAVE_OVERRIDE only
+  // changes which keystore folder is used, and rmw_fastrtps announces the context's in USER_DATA
+  // (ROS 2 tools read it).
+  const SecuritySetup security = resolve_security(
+      security_options ? *security_options : security_options_from_environment(), enclave_);
+  apply_security(security, pqos);
+  secured_ = security.secured;
+  const std::string enclave = "enclave=" + enclave_ + ";";
   pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
 
   auto listener = std::make_unique<GraphListener>(*graph_, wake_);
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id_), pqos,
                                              listener.get(), dds::StatusMask::none());
   if (!participant_) {
-    throw std::runtime_error("cannot create a DDS participant on domain " +
-                             std::to_string(domain_id_));
+    throw std::runtime_error(
+        "cannot create a DDS participant on domain " + std::to_string(domain_id_) +
+        (security.secured ? " with the security files of enclave " + security.enclave + " in " +
+                                security.enclave_dir +
+                                " (Fast DDS refused them: see its error above; a certificate, "
+                                "governance or permissions file not signed by the keystore's CA, "
+                                "expired, or for another domain)"
+                          : std::string()));
   }
   {
     std::lock_guard<std::mutex> lock(g_listeners_mutex);
@@ -258,10 +296,11 @@ Context::Context(Options options) : args_(parse_arguments(options.arguments)) {
   // The line a user reads to find out why two robots do not see each other.
   Logger log("afford.context");
   for (const auto& w : choice.warnings) log.warn(w);
+  for (const auto& w : security.warnings) log.warn(w);
   std::string line = "participant '" + pqos.name().to_string() + "' on domain " +
                      std::to_string(domain_id_) + ": " + choice.source;
   for (const auto& a : choice.applied) line += "; " + a;
-  log.info(line + "; " + describe_network(pqos, domain_id_));
+  log.info(line + "; " + describe_network(pqos, domain_id_) + "; " + security.summary);
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");

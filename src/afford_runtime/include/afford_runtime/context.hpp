@@ -7,7 +7,8 @@
 // participant profile is named "afford_participant" (config/fastdds_network.xml). ROS_DOMAIN_ID,
 // ROS_LOCALHOST_ONLY, ROS_AUTOMATIC_DISCOVERY_RANGE and ROS_STATIC_PEERS are honoured as
 // rmw_fastrtps honours them (src/participant_qos.hpp has the rules); the participant logs its
-// profile, interfaces and discovery at start-up.
+// profile, interfaces and discovery at start-up. ROS_SECURITY_* turn on DDS Security (authenticated,
+// access-controlled, encrypted; security.hpp) with the enclave of `--ros-args --enclave`.
 #pragma once
 
 #include <atomic>
@@ -18,12 +19,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "afford_runtime/logger.hpp"
 #include "afford_runtime/names.hpp"
 #include "afford_runtime/parameter.hpp"
+#include "afford_runtime/security.hpp"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
@@ -74,11 +77,18 @@ class Context : public std::enable_shared_from_this<Context> {
   static std::shared_ptr<Context> create(Options options);
   static std::shared_ptr<Context> create(int argc, const char* const* argv,
                                          bool install_signal_handlers = true);
+  // As create(options), with these DDS Security settings instead of ROS_SECURITY_* (a benchmark
+  // or test comparing secured and plain participants in one process).
+  static std::shared_ptr<Context> create(Options options, const SecurityOptions& security);
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
   const Arguments& arguments() const { return args_; }
+  // The security enclave (--ros-args --enclave, else "/"), and whether the participant runs
+  // with DDS Security (security.hpp).
+  const std::string& enclave() const { return enclave_; }
+  bool secured() const { return secured_; }
   int domain_id() const { return domain_id_; }
   bool ok() const { return !shutdown_.load(); }
   // Idempotent: executors return, further spins return at once. `reason` is logged.
@@ -106,7 +116,8 @@ class Context : public std::enable_shared_from_this<Context> {
   static void install_signal_handlers();
 
  private:
-  explicit Context(Options options);
+  static std::shared_ptr<Context> create_with(Options options, const SecurityOptions* security);
+  Context(Options options, const SecurityOptions* security);
 
   Arguments args_;
   int domain_id_ = 0;
@@ -121,6 +132,9 @@ class Context : public std::enable_shared_from_this<Context> {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  // Last, so that the members above keep their offsets for code built against older headers.
+  std::string enclave_ = "/";
+  bool secured_ = false;
 };
 
 }  // namespace afford::runtime
