@@ -23,4 +23,10 @@ afford_add_gtest(test_assist_faults SOURCES test/test_assist_faults.cpp
 afford_add_gtest(test_activity_faults SOURCES test/test_activity_faults.cpp LIBRARIES ${_libs}
   afford_test_support::data TIMEOUT 180 DEFINITIONS ${_defs})
 
+# Domain 161: bringup/assist.yaml on one real video with DDS Security on (a keystore of
+# tools/security/create_keystore.sh), a plain participant without credentials.
+get_filename_component(_create_keystore "${CMAKE_CURRENT_SOURCE_DIR}/../../tools/security/create_keystore.sh" ABSOLUTE)
+afford_add_gtest(test_assist_secure SOURCES test/test_assist_secure.cpp LIBRARIES ${_libs} TIMEOUT 400
+  DEFINITIONS ${_defs} AFFORD_CREATE_KEYSTORE="${_create_keystore}")
+
 afford_install_package()
