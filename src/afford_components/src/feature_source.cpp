@@ -27,6 +27,7 @@ FeatureSource::FeatureSource(std::shared_ptr<afford::runtime::Context> ctx,
   declare_parameter<double>("rate", 1.0);
   declare_parameter<std::string>("segmentation", "");
   declare_parameter<int64_t>("wait_for_subscribers", 1);
+  declare_parameter<double>("subscriber_grace", 0.5);
   features_pub_ = create_lifecycle_publisher<afford_msgs::msg::SegmentFeatures>(
       "features", QoS().keep_all().reliable());
   end_pub_ = create_lifecycle_publisher<std_msgs::msg::Bool>("stream_end",
@@ -41,7 +42,10 @@ FeatureSource::CallbackReturn FeatureSource::on_configure(const State&) {
   const fs::path annotations = get_parameter_as<std::string>("annotations_folder");
   rate_ = get_parameter_as<double>("rate");
   wait_for_subscribers_ = get_parameter_as<int64_t>("wait_for_subscribers");
+  subscriber_grace_ = get_parameter_as<double>("subscriber_grace");
   segmentation_ = get_parameter_as<std::string>("segmentation");
+  if (subscriber_grace_ < 0)
+    return refuse("subscriber_grace " + std::to_string(subscriber_grace_) + " is negative (seconds)");
   if (rate_ < 0)
     return refuse("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as taken)");
   if (segmentation_.empty()) {
@@ -84,6 +88,7 @@ void FeatureSource::rewind() {
   played_seconds_ = 0;
   finished_ = waiting_logged_ = false;
   stamp_base_.reset();
+  subscribers_since_.reset();
 }
 
 FeatureSource::CallbackReturn FeatureSource::on_activate(const State&) {
@@ -110,7 +115,14 @@ double FeatureSource::due_seconds() const {
 
 void FeatureSource::tick() {
   if (finished_ || !plan_) return;
-  if (features_pub_->subscription_count() < static_cast<std::size_t>(std::max<int64_t>(0, wait_for_subscribers_))) {
+  const auto now = std::chrono::steady_clock::now();
+  const bool enough = features_pub_->subscription_count() >=
+                      static_cast<std::size_t>(std::max<int64_t>(0, wait_for_subscribers_));
+  if (!enough) subscribers_since_.reset();
+  else if (!subscribers_since_ && !published_ && wait_for_subscribers_ > 0) subscribers_since_ = now;
+  const bool settled = !subscribers_since_ || published_ ||
+                       now - *subscribers_since_ >= std::chrono::duration<double>(subscriber_grace_);
+  if (!enough || !settled) {
     if (!waiting_logged_) get_logger().info("waiting for " + std::to_string(wait_for_subscribers_) + " subscriber(s) of features");
     waiting_logged_ = true;
     // The pace starts when the consumers are there.

@@ -13,6 +13,10 @@
 //   segmentation         ""      name sent with each segment; "" = the features folder's name.
 //                                Frames come from the label files only for "groundtruth".
 //   wait_for_subscribers 1       segments start once `features` has this many subscribers
+//   subscriber_grace     0.5     ... and they have been there this many seconds: a subscriber in
+//                                another process matches on its side after this writer did (by
+//                                a round trip; with DDS Security, after the crypto token
+//                                exchange), and a volatile reader misses what came before
 // Topics (published while Active):
 //   features    afford_msgs/SegmentFeatures  reliable, keep all (nothing is dropped for a slow
 //               consumer: the writer keeps every segment until acknowledged)
@@ -72,6 +76,8 @@ class FeatureSource : public PipelineComponent {
   std::chrono::steady_clock::time_point anchor_;
   std::optional<std::chrono::system_clock::time_point> stamp_base_;
   bool finished_ = false, waiting_logged_ = false;
+  double subscriber_grace_ = 0.5;
+  std::optional<std::chrono::steady_clock::time_point> subscribers_since_;  // when the count was met
 };
 
 }  // namespace afford_components
