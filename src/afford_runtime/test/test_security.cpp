@@ -404,11 +404,14 @@ TEST(Keystore, BadInputIsNamed) {
 
 TEST(SecureGraph, NodesWithCredentialsTalk) {
   const std::string topic = unique_topic();
-  Peer talker({topic}, peer_security(keystore(), "Enforce"));
+  // The talker's enclave comes from its command line, as `ros2 run ... --enclave` gives it.
+  auto env = peer_security(keystore(), "Enforce");
+  env.erase("ROS_SECURITY_ENCLAVE_OVERRIDE");
+  Peer talker({topic, "--ros-args", "--enclave", "/afford"}, env);
   Listener listener(secured_context("/afford"), topic);
   EXPECT_TRUE(listener.ctx->secured());
   EXPECT_TRUE(wait_until([&] { return listener.received >= 3; }, 30s)) << talker.output();
-  EXPECT_NE(talker.output().find("secured=1"), std::string::npos) << talker.output();
+  EXPECT_NE(talker.output().find("secured=1 enclave=/afford"), std::string::npos) << talker.output();
 }
 
 TEST(SecureGraph, PlainParticipantNeitherDiscoversNorReadsSecuredTopics) {
