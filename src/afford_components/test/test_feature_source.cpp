@@ -169,6 +169,8 @@ TEST(FeatureSource, ConfigureRefusesWhatItCannotPlay) {
   EXPECT_EQ(source({{"features_folder", mat.parent_path().string()}, {"subject", int64_t{2}}})->configure().id,
             kUnconfigured);
   EXPECT_EQ(source({{"features_folder", mat.parent_path().string()}, {"rate", -1.0}})->configure().id, kUnconfigured);
+  EXPECT_EQ(source({{"features_folder", mat.parent_path().string()}, {"subscriber_grace", -0.5}})->configure().id,
+            kUnconfigured);
   auto ok = source({{"features_folder", mat.parent_path().string()}, {"subject", int64_t{3}}});
   ASSERT_EQ(ok->configure().id, lifecycle::state::kInactive);
   EXPECT_EQ(ok->plan()->videos.size(), 31u);
