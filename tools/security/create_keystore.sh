@@ -100,7 +100,8 @@ fi
 [[ -f $keystore/enclaves/governance.p7s ]] || sign "$gov" "$keystore/enclaves/governance.p7s" \
   || die "openssl could not sign $gov"
 gov_domain=$(sed -n 's|.*<id>\([0-9]*\)</id>.*|\1|p' "$gov" | head -n1)
-[[ $gov_domain == "$domain" ]] || echo "create_keystore.sh: warning: the keystore's governance is for domain $gov_domain, not $domain (delete enclaves/governance.* to remake it)" >&2
+# Permissions for another domain than the governance's would be refused by every participant.
+[[ $gov_domain == "$domain" ]] || die "the keystore's governance is for domain $gov_domain, not $domain: pass --domain $gov_domain, or delete $keystore/enclaves/governance.* to remake it"
 
 # --- enclaves ----------------------------------------------------------------------------------
 for e in "${enclaves[@]}"; do

@@ -398,6 +398,13 @@ TEST(Keystore, BadInputIsNamed) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("999"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(tmp / "ks/enclaves")) << "a refused run must not make a keystore";
+  // Permissions for another domain than the keystore's governance: refused, none re-issued.
+  const fs::path copy = keystore_without(tmp, "nothing");
+  const std::string before = slurp(copy / "enclaves/afford/permissions.xml");
+  r = run_command(script + " --domain 161 " + quote(copy.string()) + " /afford");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("governance is for domain 160, not 161"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(copy / "enclaves/afford/permissions.xml"), before);
 }
 
 // --- real participants --------------------------------------------------------------------
