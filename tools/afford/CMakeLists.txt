@@ -75,7 +75,7 @@ afford_executable(afford UNITY
 target_include_directories(afford PRIVATE src)
 target_compile_definitions(afford PRIVATE AFFORD_VERSION="${PROJECT_VERSION}")
 
-# test_bag_verbs.cpp: bag play / record processes driven by `afford service call` (domain 152).
+# test_bag_verbs.cpp: bag play / record processes driven by `afford service call` (domain 214).
 afford_add_gtest(test_afford_cli SOURCES test/test_cli.cpp test/test_bag_verbs.cpp
   LIBRARIES afford_bag::afford_bag TIMEOUT 120
   DEFINITIONS "AFFORD_BIN=\"$<TARGET_FILE:afford>\""

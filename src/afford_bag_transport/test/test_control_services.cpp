@@ -35,7 +35,7 @@ using afford::testing::TempDir;
 
 namespace {
 
-constexpr int kPlayerDomain = 150, kRecorderDomain = 151;
+constexpr int kPlayerDomain = 212, kRecorderDomain = 213;
 constexpr std::int64_t kSecond = 1'000'000'000;
 
 // std_msgs/String CDR.

@@ -24,7 +24,7 @@ using afford::runtime::testing::wait_until;
 
 namespace {
 
-constexpr int kDomain = 153;
+constexpr int kDomain = 215;
 constexpr double kRate = 2.0;
 
 std::filesystem::path rosbag2_dir() {

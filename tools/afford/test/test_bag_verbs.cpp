@@ -1,6 +1,6 @@
 // `afford bag play` and `afford bag record --snapshot-mode` driven through rosbag2's services
 // from the command line, as a ROS 2 user drives `ros2 bag` with `ros2 service call`: every
-// process is the `afford` binary (domain 152).
+// process is the `afford` binary (domain 214).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -25,7 +25,7 @@
 namespace {
 
 using namespace std::chrono_literals;
-constexpr const char* kDomain = "152";
+constexpr const char* kDomain = "214";
 
 std::string env() { return std::string("ROS_DOMAIN_ID=") + kDomain + " AFFORD_IDL_PATH=" + AFFORD_INTERFACES_DIR + " "; }
 
