@@ -162,7 +162,8 @@ struct FeaturesFed {
         featurizer->activate().id != lifecycle::state::kActive)
       return ::testing::AssertionFailure() << "Features did not become Active";
     if (!wait_for([&] { return segments->subscription_count() == 1 && tracks->subscription_count() == 1 &&
-                               skeletons->subscription_count() == 1 && ends->subscription_count() == 1; }, 10s))
+                               skeletons->subscription_count() == 1 && ends->subscription_count() == 1 &&
+                               got.sub->publisher_count() == 1; }, 10s))
       return ::testing::AssertionFailure() << "Features' readers did not match";
     return ::testing::AssertionSuccess();
   }

@@ -51,6 +51,9 @@ void streamed_equals_offline(const Case& c) {
   b.spin();
   ASSERT_EQ(segmenter->configure().id, lifecycle::state::kInactive);
   ASSERT_EQ(segmenter->activate().id, lifecycle::state::kActive);
+  // The source waits for the segmenter's reader only: the test's volatile reader of `segments`
+  // must have matched before the first segment goes out (a loaded machine discovers slowly).
+  ASSERT_TRUE(wait_for([&] { return segments.sub->publisher_count() == 1; }, 10s));
   ASSERT_EQ(source->configure().id, lifecycle::state::kInactive);
   ASSERT_EQ(source->activate().id, lifecycle::state::kActive);
   ASSERT_TRUE(wait_for([&] { return end.size() == 1 && segmenter->counts().videos_finished == 3; }, 120s));
@@ -127,7 +130,8 @@ TEST(Segmentation, DropsAndCountsBadFramesAndStaysActive) {
   b.spin();
   ASSERT_EQ(segmenter->configure().id, lifecycle::state::kInactive);
   ASSERT_EQ(segmenter->activate().id, lifecycle::state::kActive);
-  ASSERT_TRUE(wait_for([&] { return skeletons->subscription_count() == 1 && ends->subscription_count() == 1; }, 10s));
+  ASSERT_TRUE(wait_for([&] { return skeletons->subscription_count() == 1 && ends->subscription_count() == 1 &&
+                                    segments.sub->publisher_count() == 1; }, 10s));
   auto frame = [&](const std::string& id, uint32_t f) {
     raw::SkeletonFrame s;
     s.frame = static_cast<int>(f);

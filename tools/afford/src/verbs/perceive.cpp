@@ -26,6 +26,7 @@ struct Args {
 
 void run(const Args& a) {
   const auto options = a.perception.options();
+  const auto detector = a.perception.load_detector();
   cli::guarded([&] {
     const fs::path root = fs::path(a.recordings);
     if (fs::exists(a.out) && fs::equivalent(a.out, root)) throw cli::ExitError{2, "--out must not be RECORDINGS itself"};
@@ -41,7 +42,7 @@ void run(const Args& a) {
           if (fs::exists(e.folder / f)) fs::copy_file(e.folder / f, dir / f, fs::copy_options::overwrite_existing);
       for (const fs::path& f : {e.folder / (e.label.id + ".txt"), raw::global_transform_path(e.folder, e.label.id)})
         if (fs::exists(f)) fs::copy_file(f, dir / f.filename(), fs::copy_options::overwrite_existing);
-      const auto v = perception::perceive_video(e, options);
+      const auto v = perception::perceive_video(e, options, detector);
       // Object k of the annotation is the track overlapping its boxes most (the annotation gives
       // only the correspondence, so that labeling.txt's affordances name the right track).
       std::vector<raw::ObjectTrack> reference;

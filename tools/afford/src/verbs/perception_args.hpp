@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "afford_perception/detector.hpp"
 #include "afford_perception/perceiver.hpp"
 #include "verb_registry.hpp"
 
@@ -16,6 +17,7 @@ struct PerceptionArgs {
   std::string mode = "combined";
   int interval = 10, delay = 30;
   bool fast = false;
+  std::string detector;   // a file of `afford train-detector`; "" = tabletop clusters near the hands
 
   void add_to(CLI::App* cmd, bool with_mode = true) {
     if (with_mode)
@@ -25,6 +27,19 @@ struct PerceptionArgs {
     cmd->add_option("--delay", delay, "online: a frame is final this many frames later (>= --interval; a large value is the offline method)")
         ->capture_default_str();
     cmd->add_flag("--fast", fast, "the faster tracker (TrackerOptions::fast(): 20 particles, 30 mm voxels, every 4th pixel)");
+    cmd->add_option("--detector", detector,
+                    "detector file of afford train-detector, used on detection frames near the hands "
+                    "(default: the tabletop clusters there, scored by colour likeness)");
+  }
+
+  // The detector file loaded, or null when none was given; exits with a message naming the file.
+  std::shared_ptr<const perception::DetectorModel> load_detector() const {
+    if (detector.empty()) return nullptr;
+    try {
+      return std::make_shared<const perception::DetectorModel>(perception::DetectorModel::load(detector));
+    } catch (const std::exception& e) {
+      throw ExitError{1, "--detector " + detector + ": " + e.what()};
+    }
   }
 
   perception::PerceiverOptions options(const std::string& m) const {

@@ -43,6 +43,7 @@ void run(const Args& a) {
       if (fs::exists(raw::rgbd_text_path(e.folder, e.label.id)) || fs::is_directory(e.folder / e.label.id)) with_rgbd.push_back(e);
     if (a.max_videos >= 0 && static_cast<int>(with_rgbd.size()) > a.max_videos) with_rgbd.resize(static_cast<std::size_t>(a.max_videos));
     if (with_rgbd.empty()) throw cli::ExitError{1, a.recordings + ": no recording with RGB-D frames"};
+    const auto detector = a.perception.load_detector();
     bool truth = true;
     std::ostringstream report;
     for (const std::string& mode : a.modes) {
@@ -52,7 +53,7 @@ void run(const Args& a) {
       double seconds = 0;
       std::size_t frames = 0;
       for (const auto& e : with_rgbd) {
-        const auto v = perception::perceive_video(e, options);
+        const auto v = perception::perceive_video(e, options, detector);
         seconds += v.seconds;
         frames += v.frames.size();
         const auto tracked = perception::object_tracks(v.frames, v.tracks);
@@ -84,7 +85,8 @@ void run(const Args& a) {
     std::cout << "tracking evaluation on " << with_rgbd.size() << " videos, reference: "
               << (truth ? "the simulator's true boxes (objects/<id>_obj<k>_truth.txt)" : "the annotated boxes <id>_obj<k>.txt")
               << ", interval " << a.perception.interval << ", delay " << a.perception.delay
-              << (a.perception.fast ? ", fast tracker" : "") << "\n"
+              << (a.perception.fast ? ", fast tracker" : "")
+              << (detector ? ", detectors of " + a.perception.detector : ", no detectors") << "\n"
               << report.str()
               << "paper (CAD-120, other data): tracking w/o detection 49.2 / 65.7 / 75.0 %, tracking + detection "
                  "53.5 / 69.4 / 77.8 %; goal here >= 90 % at 40 %\n";
