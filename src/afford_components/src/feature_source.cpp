@@ -88,7 +88,7 @@ void FeatureSource::rewind() {
   played_seconds_ = 0;
   finished_ = waiting_logged_ = false;
   stamp_base_.reset();
-  subscribers_since_.reset();
+  gate_.reset(wait_for_subscribers_ > 0 ? subscriber_grace_ : 0);
 }
 
 FeatureSource::CallbackReturn FeatureSource::on_activate(const State&) {
@@ -115,14 +115,9 @@ double FeatureSource::due_seconds() const {
 
 void FeatureSource::tick() {
   if (finished_ || !plan_) return;
-  const auto now = std::chrono::steady_clock::now();
   const bool enough = features_pub_->subscription_count() >=
                       static_cast<std::size_t>(std::max<int64_t>(0, wait_for_subscribers_));
-  if (!enough) subscribers_since_.reset();
-  else if (!subscribers_since_ && !published_ && wait_for_subscribers_ > 0) subscribers_since_ = now;
-  const bool settled = !subscribers_since_ || published_ ||
-                       now - *subscribers_since_ >= std::chrono::duration<double>(subscriber_grace_);
-  if (!enough || !settled) {
+  if (!gate_.open(enough)) {
     if (!waiting_logged_) get_logger().info("waiting for " + std::to_string(wait_for_subscribers_) + " subscriber(s) of features");
     waiting_logged_ = true;
     // The pace starts when the consumers are there.

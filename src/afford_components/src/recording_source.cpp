@@ -25,6 +25,7 @@ RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
   declare_parameter<int64_t>("wait_for_subscribers", 1);
   declare_parameter<std::string>("wait_for_topic", "");
   declare_parameter<int64_t>("wait_for_topic_subscribers", 0);
+  declare_parameter<double>("subscriber_grace", 0.5);
   declare_parameter<std::string>("frame_id", "camera_color_optical_frame");
   declare_parameter<bool>("publish_object_tracks", true);
   declare_parameter<std::string>("pace_topic", "");
@@ -53,6 +54,9 @@ RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
   const std::string gate = get_parameter_as<std::string>("wait_for_topic");
   wait_for_topic_ = gate.empty() ? "" : "rt" + resolve_name(gate);
   wait_for_topic_subscribers_ = get_parameter_as<int64_t>("wait_for_topic_subscribers");
+  const double grace = get_parameter_as<double>("subscriber_grace");
+  if (grace < 0) return refuse("subscriber_grace " + std::to_string(grace) + " is negative (seconds)");
+  gate_.reset(wait_for_subscribers_ > 0 || wait_for_topic_subscribers_ > 0 ? grace : 0);
   frame_id_ = get_parameter_as<std::string>("frame_id");
   // With a perception stage the tracks come from the camera: the recording's own must not also
   // reach `object_tracks` (the topic has one writer), so the publisher goes.
@@ -120,8 +124,9 @@ void RecordingSource::log_notes() {
 void RecordingSource::tick() {
   if (finished_ || !player_) return;
   const auto at_least = [](std::size_t n, int64_t want) { return n >= static_cast<std::size_t>(std::max<int64_t>(0, want)); };
-  if (!at_least(skeleton_pub_->subscription_count(), wait_for_subscribers_) ||
-      (!wait_for_topic_.empty() && !at_least(context()->graph().count(wait_for_topic_, false), wait_for_topic_subscribers_))) {
+  const bool enough = at_least(skeleton_pub_->subscription_count(), wait_for_subscribers_) &&
+                      (wait_for_topic_.empty() || at_least(context()->graph().count(wait_for_topic_, false), wait_for_topic_subscribers_));
+  if (!gate_.open(enough)) {
     if (!waiting_logged_)
       get_logger().info("waiting for " + std::to_string(wait_for_subscribers_) + " subscriber(s) of skeleton" +
                         (wait_for_topic_.empty() ? std::string()

@@ -176,3 +176,23 @@ TEST(FeatureSource, ConfigureRefusesWhatItCannotPlay) {
   EXPECT_EQ(ok->plan()->videos.size(), 31u);
   ctx->shutdown("test over");
 }
+
+// The sources' gate, on a clock of the test's own.
+TEST(SubscriberGate, OpensOnceTheCountsHeldForTheGraceThenFollowsThemAlone) {
+  using afford_components::SubscriberGate;
+  const auto t0 = SubscriberGate::Clock::time_point{};
+  const auto at = [&](double s) { return t0 + std::chrono::duration_cast<SubscriberGate::Clock::duration>(std::chrono::duration<double>(s)); };
+  SubscriberGate gate(0.5);
+  EXPECT_FALSE(gate.open(false, at(0)));
+  EXPECT_FALSE(gate.open(true, at(1.0)));    // met now: the grace starts
+  EXPECT_FALSE(gate.open(false, at(1.3)));   // lost within the grace: it starts again
+  EXPECT_FALSE(gate.open(true, at(1.4)));
+  EXPECT_FALSE(gate.open(true, at(1.8)));
+  EXPECT_TRUE(gate.open(true, at(1.9)));     // held 0.5 s
+  EXPECT_FALSE(gate.open(false, at(5.0)));   // a consumer left: held back, without a new grace
+  EXPECT_TRUE(gate.open(true, at(5.0)));
+  gate.reset(0);
+  EXPECT_TRUE(gate.open(true, at(6.0)));     // no grace: open as soon as the counts are met
+  gate.reset(0.5);
+  EXPECT_FALSE(gate.open(true, at(7.0)));    // a new stream waits again
+}

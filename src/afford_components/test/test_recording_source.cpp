@@ -218,6 +218,7 @@ TEST(RecordingSource, ConfigureRefusesWhatItCannotPlay) {
   EXPECT_TRUE(refuses({{"recordings_folder", (folder / "absent").string()}}));
   EXPECT_TRUE(refuses({{"recordings_folder", folder.string()}, {"videos", std::vector<std::string>{"0000000000"}}}));
   EXPECT_TRUE(refuses({{"recordings_folder", folder.string()}, {"rate", -1.0}}));
+  EXPECT_TRUE(refuses({{"recordings_folder", folder.string()}, {"subscriber_grace", -0.5}}));
   // Every recording unreadable: nothing to play.
   for (const auto& e : raw::find_recordings(folder)) fs::remove(e.folder / (e.label.id + ".txt"));
   EXPECT_TRUE(refuses({{"recordings_folder", folder.string()}}));

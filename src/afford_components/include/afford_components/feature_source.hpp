@@ -13,10 +13,10 @@
 //   segmentation         ""      name sent with each segment; "" = the features folder's name.
 //                                Frames come from the label files only for "groundtruth".
 //   wait_for_subscribers 1       segments start once `features` has this many subscribers
-//   subscriber_grace     0.5     ... and they have been there this many seconds: a subscriber in
-//                                another process matches on its side after this writer did (by
-//                                a round trip; with DDS Security, after the crypto token
-//                                exchange), and a volatile reader misses what came before
+//   subscriber_grace     0.5     ... and they have been there this many seconds (SubscriberGate:
+//                                a reader in another process matches on its side a round trip
+//                                after this writer counted it; with DDS Security, after the
+//                                crypto token exchange)
 // Topics (published while Active):
 //   features    afford_msgs/SegmentFeatures  reliable, keep all (nothing is dropped for a slow
 //               consumer: the writer keeps every segment until acknowledged)
@@ -36,6 +36,7 @@
 #include "afford_dataset/label_files.hpp"
 #include "afford_dataset/video.hpp"
 #include "afford_components/pipeline_component.hpp"
+#include "afford_components/subscriber_gate.hpp"
 #include "afford_streaming/playback_plan.hpp"
 
 namespace afford_components {
@@ -77,7 +78,7 @@ class FeatureSource : public PipelineComponent {
   std::optional<std::chrono::system_clock::time_point> stamp_base_;
   bool finished_ = false, waiting_logged_ = false;
   double subscriber_grace_ = 0.5;
-  std::optional<std::chrono::steady_clock::time_point> subscribers_since_;  // when the count was met
+  SubscriberGate gate_;
 };
 
 }  // namespace afford_components

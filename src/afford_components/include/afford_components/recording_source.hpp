@@ -13,6 +13,9 @@
 //   wait_for_topic_subscribers 0       which a later stage writes) has this many: a whole-stream
 //                                      observer there (afford assist report) that came up after
 //                                      the stages would miss the first segments (volatile QoS)
+//   subscriber_grace     0.5           ... and both counts have held this many seconds
+//                                      (SubscriberGate: the readers of other processes match on
+//                                      their side a round trip after this writer counted them)
 //   frame_id             camera_color_optical_frame   header.frame_id of every message
 //   publish_object_tracks true          false: no `object_tracks` (a perception stage makes them)
 //   pace_topic           ""            at rate 0, an ObjectTrackArray topic (e.g. the perception
@@ -51,6 +54,7 @@
 #include <string>
 
 #include "afford_components/pipeline_component.hpp"
+#include "afford_components/subscriber_gate.hpp"
 #include "afford_streaming/recording_player.hpp"
 
 namespace afford_components {
@@ -103,6 +107,7 @@ class RecordingSource : public PipelineComponent {
   std::chrono::steady_clock::time_point anchor_;
   std::optional<std::chrono::system_clock::time_point> stamp_base_;
   bool finished_ = false, waiting_logged_ = false;
+  SubscriberGate gate_;
 };
 
 }  // namespace afford_components
