@@ -21,6 +21,7 @@ afford_library(afford_dataset
     src/label_files.cpp
     src/folds.cpp
     src/summary.cpp
+    src/hand_frame.cpp
   PRIVATE_LIBRARIES PkgConfig::MATIO ZLIB::ZLIB Threads::Threads)
 
 afford_add_gtest(test_afford_dataset
@@ -30,6 +31,7 @@ afford_add_gtest(test_afford_dataset
     test/test_text_format.cpp
     test/test_label_files.cpp
     test/test_bad_input.cpp
+    test/test_hand_frame.cpp
   # libmatio and zlib make the damaged copies of the real files.
   LIBRARIES afford_dataset PkgConfig::MATIO ZLIB::ZLIB)
 

@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "afford_dataset/hand_frame.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_features/pipeline.hpp"
 #include "afford_raw/parse_error.hpp"
@@ -35,6 +36,7 @@ TEST_F(Fixture, PerFoldFeatureFoldersReadBack) {
   for (int k = 1; k <= 4; ++k) {
     const fs::path folder = root / "feat" / ("fold" + std::to_string(k));
     EXPECT_TRUE(fs::exists(folder / "binStumpsSkelObj.txt"));
+    EXPECT_EQ(dataset::read_hand_frame(folder), std::optional<bool>(true));  // the default: canonical hand
     const dataset::Dataset ds = dataset::read_features(folder);
     ASSERT_EQ(ds.videos.size(), 8u);
     EXPECT_EQ(ds.layout, dataset::FeatureLayout{});
@@ -64,6 +66,10 @@ TEST_F(Fixture, AllVideosAndGivenStumps) {
   o.fit = features::StumpFit::AllVideos;
   const auto a = features::featurize(root / "rec", root / "seg_gt", root / "all", o);
   ASSERT_EQ(a.written.size(), 1u);
+  o.features.canonical_hand = false;
+  features::featurize(root / "rec", root / "seg_gt", root / "as_recorded", o);
+  EXPECT_EQ(dataset::read_hand_frame(root / "as_recorded"), std::optional<bool>(false));
+  o.features.canonical_hand = true;
   o.fit = features::StumpFit::Given;
   o.stumps = root / "all";
   features::featurize(root / "rec", root / "seg_gt", root / "given", o);

@@ -7,6 +7,9 @@
 #include <set>
 #include <sstream>
 
+#include "afford_dataset/error.hpp"
+#include "afford_dataset/hand_frame.hpp"
+
 namespace afford::learning {
 namespace {
 
@@ -52,7 +55,43 @@ std::vector<std::string> names_in(const std::string& list, const fs::path& manif
   return out;
 }
 
+// The features' recorded hand frame; a damaged hand_frame.txt is a ModelError naming it.
+std::optional<bool> recorded_hand_frame(const fs::path& features) {
+  try {
+    return dataset::read_hand_frame(features);
+  } catch (const dataset::Error& e) {
+    throw ModelError(e.file(), e.problem());
+  }
+}
+
+// The manifest's canonical_hand entry: "yes", "no", "unknown (why)"; absent in folders written
+// before it existed (unknown).
+std::optional<bool> parse_canonical_hand(const std::map<std::string, std::string>& manifest, const std::string& name) {
+  const auto it = manifest.find("canonical_hand");
+  if (it == manifest.end() || it->second.rfind("unknown", 0) == 0) return std::nullopt;
+  if (it->second == "yes") return true;
+  if (it->second == "no") return false;
+  throw ModelError(name, "canonical_hand must be yes, no or unknown, found '" + it->second.substr(0, 40) + "'");
+}
+
 }  // namespace
+
+std::optional<bool> canonical_hand(const ModelFolder& f) {
+  return parse_canonical_hand(f.manifest, (f.path / kManifestFile).string());
+}
+
+std::optional<bool> recorded_hand_frame_of(const fs::path& features) { return recorded_hand_frame(features); }
+
+void check_hand_frame(const ModelFolder& f, std::optional<bool> features_hand, const std::string& features) {
+  const auto model_hand = canonical_hand(f);
+  if (!model_hand || !features_hand || *model_hand == *features_hand) return;
+  throw ModelError(f.path.string(), "trained on features with canonical_hand: " + dataset::hand_frame_word(model_hand) +
+                                        " (" + dataset::hand_frame_meaning(model_hand) + "), but " + features +
+                                        " has canonical_hand: " + dataset::hand_frame_word(features_hand) + " (" +
+                                        dataset::hand_frame_meaning(features_hand) +
+                                        "): compute the features in the model's frame (afford featurize" +
+                                        (*model_hand ? " without" : " with") + " --recorded-hands) or train on these");
+}
 
 void ModelFolder::check_fits(const dataset::FeatureLayout& layout) const {
   check_layout(model, layout, model_file.string(), "the given features");
@@ -132,6 +171,10 @@ void save_model_folder(const fs::path& dir, const MrfModel& model, const Trainin
       for (const auto& n : names) out << " " << n;
       out << "\n";
     }
+    const auto hand = recorded_hand_frame(model.features_source);
+    out << "canonical_hand: " << dataset::hand_frame_word(hand);
+    if (!hand) out << " (no " << dataset::kHandFrameFile << " beside " << model.features_source << ")";
+    out << "\n";
     out << "segmentation: " << model.segmentation << "\n"
         << "features_source: " << model.features_source << "\n"
         << "variant: " << model.options.name() << "\n"
@@ -231,6 +274,7 @@ ModelFolder load_model_folder(const fs::path& path) {
       throw ModelError(name, "'" + key + ": " + f.manifest[key] + "' disagrees with " + f.model_file.string() +
                                  " (" + model_value + ")");
   };
+  parse_canonical_hand(f.manifest, name);  // a malformed entry is refused here, not at first use
   disagree("variant", f.model.options.name());
   disagree("segmentation", f.model.segmentation);
   disagree("features_source", f.model.features_source);

@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "afford_dataset/hand_frame.hpp"
 #include "afford_learning/model/model_folder.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"
@@ -287,4 +288,54 @@ TEST(ModelFolder, WritesOnlyIntoModelFoldersAndReplacesOldThresholds) {
   EXPECT_FALSE(fs::exists(s.folder / "binStumpsObj.txt"));
   EXPECT_TRUE(load_model_folder(s.folder).bin_stumps.empty());
   EXPECT_THROW(load_model_folder(s.tmp.path / "nothing"), ModelError);
+}
+
+TEST(ModelFolder, RecordsTheFeaturesHandFrameAndRefusesFeaturesOfTheOther) {
+  Saved s;  // features without hand_frame.txt
+  EXPECT_EQ(canonical_hand(load_model_folder(s.folder)), std::nullopt);
+  EXPECT_EQ(load_model_folder(s.folder).manifest.at("canonical_hand").rfind("unknown (no hand_frame.txt beside ", 0), 0u);
+  EXPECT_NO_THROW(check_hand_frame(load_model_folder(s.folder), false, "x"));  // unknown refuses nothing
+
+  dataset::write_hand_frame(s.features, true);
+  const fs::path canonical = s.tmp.path / "canonical";
+  save_model_folder(canonical, s.model, record());
+  const auto f = load_model_folder(canonical);
+  EXPECT_EQ(f.manifest.at("canonical_hand"), "yes");
+  EXPECT_EQ(canonical_hand(f), std::optional<bool>(true));
+  EXPECT_EQ(recorded_hand_frame_of(s.features / "CAD120.mat"), std::optional<bool>(true));
+  EXPECT_NO_THROW(check_hand_frame(f, true, "the same features"));
+  EXPECT_NO_THROW(check_hand_frame(f, std::nullopt, "features without a record"));
+  try {
+    check_hand_frame(f, false, "features folder F");
+    ADD_FAILURE() << "a model of the canonical hand accepted features as recorded";
+  } catch (const ModelError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(canonical.string()), std::string::npos) << m;
+    EXPECT_NE(m.find("canonical_hand: yes"), std::string::npos) << m;
+    EXPECT_NE(m.find("features folder F has canonical_hand: no"), std::string::npos) << m;
+  }
+  dataset::write_hand_frame(s.features, false);
+  const fs::path recorded = s.tmp.path / "recorded";
+  save_model_folder(recorded, s.model, record());
+  EXPECT_EQ(canonical_hand(load_model_folder(recorded)), std::optional<bool>(false));
+  EXPECT_THROW(check_hand_frame(load_model_folder(recorded), true, "canonical features"), ModelError);
+
+  // A damaged hand_frame.txt beside the features is refused at training, naming it.
+  write(s.features / dataset::kHandFrameFile, "afford-hand-frame 1\ncanonical_hand: both\n");
+  try {
+    save_model_folder(s.tmp.path / "damaged", s.model, record());
+    ADD_FAILURE() << "a damaged hand_frame.txt was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find((s.features / dataset::kHandFrameFile).string()), std::string::npos) << e.what();
+  }
+  // A manifest entry other than yes / no / unknown is refused; a folder written before the entry
+  // existed (none) loads with the frame unknown.
+  const fs::path manifest = canonical / kManifestFile;
+  auto text = read(manifest);
+  replace_line(text, "canonical_hand: ", "canonical_hand: left\n");
+  write(manifest, text);
+  expect_refused(canonical, manifest, "canonical_hand must be yes, no or unknown");
+  replace_line(text, "canonical_hand: ", "");
+  write(manifest, text);
+  EXPECT_EQ(canonical_hand(load_model_folder(canonical)), std::nullopt);
 }

@@ -3,6 +3,7 @@
 //   manifest.txt      "afford-model-folder 1", then key: value lines, `end` last
 //   model.txt         the model file (model_file.hpp): SSVM weights, feature layout, label maps,
 //                     the high-level activity classifier
+//   (manifest)        canonical_hand: yes / no / unknown, the features' hand frame
 //   binStumps*.txt    the bin thresholds the training features were coded with, copied from
 //                     beside the features (afford featurize writes them); the released CAD-120
 //                     features come without, and the manifest's bin_stumps line says so
@@ -15,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,22 @@ void save_model_folder(const std::filesystem::path& dir, const MrfModel& model,
 
 // A model folder, or a plain model file (no manifest, no bin thresholds). Throws ModelError.
 ModelFolder load_model_folder(const std::filesystem::path& path);
+
+// The hand frame the model's features were computed in (the manifest's canonical_hand line,
+// copied from the features' hand_frame.txt: afford_dataset/hand_frame.hpp): true = canonical hand
+// (right hand leading), false = as recorded; std::nullopt when unknown (a plain model file, the
+// released features, a folder written before the line existed).
+std::optional<bool> canonical_hand(const ModelFolder& folder);
+
+// The recorded hand frame of a features folder (or of the folder of a file in it):
+// afford_dataset's read_hand_frame, a damaged hand_frame.txt thrown as a ModelError.
+std::optional<bool> recorded_hand_frame_of(const std::filesystem::path& features);
+
+// Throws ModelError naming the model folder when the model's and the features' hand frames are
+// both known and differ (`features` names them in the message): the bits would have the same
+// layout, so nothing else would notice.
+void check_hand_frame(const ModelFolder& folder, std::optional<bool> features_canonical_hand,
+                      const std::string& features);
 
 // The binStumps*.txt files beside a features source (a folder, or a file in it), sorted.
 std::vector<std::filesystem::path> bin_stumps_beside(const std::filesystem::path& features_source);
