@@ -42,7 +42,7 @@ afford_pipeline_component(afford_segmentation_component CLASS afford_components:
 afford_pipeline_component(afford_features_component CLASS afford_components::Features
   SOURCES src/features.cpp
   LIBRARIES afford_components_recording_messages afford_components_segment_messages
-    afford_features::afford_features)
+    afford_features::afford_features afford_learning::afford_learning_mrf)
 
 # --- labeling --------------------------------------------------------------------------------
 afford_pipeline_component(afford_labeling_component CLASS afford_components::Labeling
@@ -100,7 +100,7 @@ afford_add_gtest(test_planner_component SOURCES test/test_planner_component.cpp
   DEFINITIONS AFFORD_PLANNER_LIBRARY="$<TARGET_FILE:afford_planner_component>")
 afford_add_gtest(test_planner_ids SOURCES test/test_planner_ids.cpp
   LIBRARIES afford_planning::afford_planning afford_msgs::afford_msgs)
-# rgbd (recording source, segmentation, features): DDS domains 150-159.
+# rgbd (recording source, segmentation, features): DDS domains 150-159, 170.
 find_package(afford_simulator REQUIRED)
 afford_add_gtest(test_recording_source SOURCES test/test_recording_source.cpp
   LIBRARIES afford_recording_source_component afford_components_recording_messages
@@ -111,7 +111,7 @@ afford_add_gtest(test_segmentation SOURCES test/test_segmentation.cpp
 afford_add_gtest(test_features SOURCES test/test_features.cpp
   LIBRARIES afford_recording_source_component afford_segmentation_component afford_features_component
     afford_components_recording_messages afford_components_segment_messages
-    afford_simulator::afford_simulator TIMEOUT 300)
+    afford_learning::afford_learning_mrf afford_simulator::afford_simulator TIMEOUT 300)
 
 # perception (domains 200-209).
 afford_add_gtest(test_perception_messages SOURCES test/test_perception_messages.cpp

@@ -10,6 +10,8 @@
 
 #include "afford_components/segment_messages.hpp"
 #include "afford_composition/component.hpp"
+#include "afford_dataset/hand_frame.hpp"
+#include "afford_learning/model/model_folder.hpp"
 #include "afford_raw/global_transform.hpp"
 
 namespace afford_components {
@@ -23,6 +25,7 @@ Features::Features(std::shared_ptr<afford::runtime::Context> ctx, const afford::
   declare_parameter<std::string>("stumps_folder", "");
   declare_parameter<std::string>("calibration_folder", "");
   declare_parameter<int64_t>("max_video_frames", 54000);
+  declare_parameter<bool>("canonical_hand", ft::FeatureOptions{}.canonical_hand);
   pub_ = create_lifecycle_publisher<afford_msgs::msg::SegmentFeatures>("features", QoS().keep_all().reliable());
 }
 
@@ -36,6 +39,7 @@ Features::CallbackReturn Features::on_configure(const State&) {
   const fs::path calibration = get_parameter_as<std::string>("calibration_folder");
   max_video_frames_ = get_parameter_as<int64_t>("max_video_frames");
   try {
+    options_.canonical_hand = get_parameter_as<bool>("canonical_hand");
     if (stumps.empty()) throw std::invalid_argument("stumps_folder is not set (the binStumps*.txt beside the model)");
     stumps_ = ft::read_bin_stumps(stumps);
     layout_ = {};
@@ -55,6 +59,7 @@ Features::CallbackReturn Features::on_configure(const State&) {
         stumps_.skeleton.size() != static_cast<std::size_t>(ft::kSkeletonRawWithPose))
       throw std::invalid_argument(stumps.string() + ": " + std::to_string(stumps_.skeleton.size()) + " sub-activity thresholds, expected " +
                                   std::to_string(ft::kSkeletonRaw) + " or " + std::to_string(ft::kSkeletonRawWithPose));
+    check_hand_frame(stumps);
     transforms_.clear();
     if (!calibration.empty()) transforms_ = afford::raw::read_global_transforms(calibration);
   } catch (const std::exception& e) {
@@ -63,6 +68,21 @@ Features::CallbackReturn Features::on_configure(const State&) {
   get_logger().info("features with the thresholds of " + stumps.string() + ", " + std::to_string(transforms_.size()) +
                     " calibrated videos");
   return CallbackReturn::SUCCESS;
+}
+
+void Features::check_hand_frame(const fs::path& stumps) const {
+  // The thresholds' hand frame: a model folder's manifest, or a features folder's hand_frame.txt.
+  const bool model_folder = fs::exists(stumps / afford::learning::kManifestFile);
+  const auto recorded = model_folder ? afford::learning::canonical_hand(afford::learning::load_model_folder(stumps))
+                                     : afford::dataset::read_hand_frame(stumps);
+  if (!recorded || *recorded == options_.canonical_hand) return;
+  throw std::invalid_argument(
+      stumps.string() + ": its " + (model_folder ? "model was trained on" : "thresholds are of") +
+      " features with canonical_hand: " + afford::dataset::hand_frame_word(recorded) + " (" +
+      afford::dataset::hand_frame_meaning(recorded) + "), this component would compute canonical_hand: " +
+      afford::dataset::hand_frame_word(options_.canonical_hand) + " (" +
+      afford::dataset::hand_frame_meaning(options_.canonical_hand) + "); set the parameter canonical_hand to " +
+      (*recorded ? "true" : "false") + " or use a model of this frame");
 }
 
 Features::CallbackReturn Features::on_activate(const State&) {
@@ -160,7 +180,7 @@ void Features::pair_frames(const std::string& id, Video& v) {
           get_logger().warn("video " + id + ": no global transform in the calibration folder: identity");
         Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
         if (tr != transforms_.end()) transform = tr->second;
-        v.features.emplace(id, static_cast<int>(boxes.size()), transform, stumps_);
+        v.features.emplace(id, static_cast<int>(boxes.size()), transform, stumps_, options_);
         for (const auto& o : t->second) v.object_types.push_back(o.type);
         v.done.id = id;
         v.done.num_objects = static_cast<int>(boxes.size());

@@ -1,9 +1,10 @@
-// Features through real DDS (domains 156-157): simulated recordings played by RecordingSource,
+// Features through real DDS (domains 156-157, 170): simulated recordings played by RecordingSource,
 // segmented online by Segmentation and featurized online by Features with the thresholds
 // `afford featurize --test-subject 1` wrote, give the very bits of that CAD120.mat (every block,
 // the temporal links, the occlusion with the last segment), in SegmentFeatures that
 // segment_messages.hpp's from_message (what Labeling reads) accepts; bad input is dropped and
-// counted and the component stays Active; configure refuses missing or mismatched thresholds.
+// counted and the component stays Active; configure refuses missing or mismatched thresholds and
+// thresholds of the other hand frame.
 #include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
 #include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 #include <afford_msgs/msg/SkeletonPubSubTypes.h>
@@ -21,6 +22,8 @@
 #include "afford_components/segmentation.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_features/pipeline.hpp"
+#include "afford_learning/model/model_folder.hpp"
+#include "afford_mrf/feature_map.hpp"
 #include "afford_segmentation/segment_recordings.hpp"
 #include "rgbd_harness.hpp"
 
@@ -190,4 +193,42 @@ TEST(Features, ConfigureRefusesMissingOrMismatchedThresholds) {
   EXPECT_EQ(b.add<afford_components::Features>({{"stumps_folder", dir.string()}})->configure().id,
             lifecycle::state::kUnconfigured);
   fs::remove_all(dir);
+}
+
+// Thresholds recorded with the other hand frame (a features folder's hand_frame.txt, a model
+// folder's manifest) are refused: the bits would fit the layout and mean something else.
+TEST(Features, ConfigureRefusesThresholdsOfTheOtherHandFrame) {
+  const auto folder = simulate("features_hand_frame", {0, 2});  // subject 4 is the left-handed style
+  segmentation::segment_recordings(folder, folder / "seg", {});
+  features::FeaturizeOptions fo;
+  fo.fit = features::StumpFit::AllVideos;
+  features::featurize(folder, folder / "seg", folder / "feat", fo);  // canonical hand (the default)
+  afford::learning::MrfModel m;
+  m.w.assign(afford::mrf::FeatureMap(m.layout, m.options).dimension(), 0.0);
+  m.features_source = (folder / "feat" / "CAD120.mat").string();
+  m.segmentation = "gt";
+  m.training_videos = {"1100000001"};
+  const afford::learning::TrainingRecord record;
+  afford::learning::save_model_folder(folder / "model", m, record);
+  Bench b(170);
+  const auto state = [&](const fs::path& stumps, bool canonical) {
+    return b.add<afford_components::Features>({{"stumps_folder", stumps.string()}, {"canonical_hand", canonical}})
+        ->configure()
+        .id;
+  };
+  for (const auto& stumps : {folder / "feat", folder / "model"}) {
+    EXPECT_EQ(state(stumps, true), lifecycle::state::kInactive) << stumps;
+    EXPECT_EQ(state(stumps, false), lifecycle::state::kUnconfigured) << stumps;
+  }
+  EXPECT_EQ(b.add<afford_components::Features>({{"stumps_folder", (folder / "model").string()}})->configure().id,
+            lifecycle::state::kInactive);  // the parameter's default is featurize's
+  features::featurize(folder, folder / "seg", folder / "recorded", [] {
+    features::FeaturizeOptions o;
+    o.fit = features::StumpFit::AllVideos;
+    o.features.canonical_hand = false;
+    return o;
+  }());
+  EXPECT_EQ(state(folder / "recorded", false), lifecycle::state::kInactive);
+  EXPECT_EQ(state(folder / "recorded", true), lifecycle::state::kUnconfigured);
+  fs::remove_all(folder);
 }

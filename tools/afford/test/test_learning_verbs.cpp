@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "afford_dataset/hand_frame.hpp"
 #include "afford_learning/model/model_file.hpp"
 #include "afford_learning/model/model_folder.hpp"
 #include "afford_mrf/feature_map.hpp"
@@ -135,6 +136,7 @@ TEST(LearningVerbs, TrainWritesAModelFolderOrAPlainFile) {
   fs::create_directories(features);
   fs::create_symlink(mat, features / "CAD120.mat");
   std::ofstream(features / "binStumpsObj.txt") << "1\t2\t3\t4\t5\t6\t7\t8\t9\t10\n";
+  afford::dataset::write_hand_frame(features, true);
   // A short run (3 planes, one subject): the files, not the weights, are under test.
   const std::string train = "train " + features.string() + " --folds " + folds.string() +
                             " --subjects 2 --activity-training cvfold --max-iterations 3 -q -j 2 -o ";
@@ -154,6 +156,16 @@ TEST(LearningVerbs, TrainWritesAModelFolderOrAPlainFile) {
   const auto labelled = run("label " + (tmp.path / "model").string() + " " + features.string() +
                             " --video 0510175829");
   EXPECT_EQ(labelled.code, 0) << labelled.out;
+  EXPECT_EQ(loaded.manifest.at("canonical_hand"), "yes");  // from the features' hand_frame.txt
+  // The same bits recorded as computed in the other hand frame: refused, naming both frames.
+  const auto recorded = tmp.path / "recorded_hands";
+  fs::create_directories(recorded);
+  fs::create_symlink(mat, recorded / "CAD120.mat");
+  afford::dataset::write_hand_frame(recorded, false);
+  const auto mismatch = run("label " + (tmp.path / "model").string() + " " + recorded.string() + " --video 0510175829");
+  EXPECT_NE(mismatch.code, 0) << mismatch.out;
+  EXPECT_NE(mismatch.out.find("canonical_hand: yes"), std::string::npos) << mismatch.out;
+  EXPECT_NE(mismatch.out.find(recorded.string() + " has canonical_hand: no"), std::string::npos) << mismatch.out;
   // A folder with files but no manifest is not written into.
   const auto refused = run(train + features.string());
   EXPECT_NE(refused.code, 0);

@@ -11,6 +11,11 @@
 //   calibration_folder  ""   recordings tree whose <id>_globalTransform.txt give each video's
 //                            camera -> world transform; "" or a video without one: identity
 //   max_video_frames    54000  frames kept per video (30 min at 30 Hz); later ones are dropped
+//   canonical_hand      true   each segment in the canonical hand frame (afford_features/handedness.hpp),
+//                            as `afford featurize` by default; false: the frames as recorded
+//                            (--recorded-hands). Configure refuses thresholds recorded with the
+//                            other frame (the model folder's manifest, or the features folder's
+//                            hand_frame.txt): their bits would have the same layout, other meaning.
 // Topics:
 //   skeleton       afford_msgs/Skeleton           in, reliable, keep all (while Active)
 //   object_tracks  afford_msgs/ObjectTrackArray   in, reliable, keep all: every object slot of the video
@@ -34,6 +39,7 @@
 #include <afford_msgs/msg/TemporalSegment.h>
 
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -81,9 +87,12 @@ class Features : public PipelineComponent {
   void on_video_end(const afford_msgs::msg::TemporalSegment& m);
   void pair_frames(const std::string& id, Video& v);
   void compute_ready(const std::string& id, Video& v);
+  // Throws std::invalid_argument when the thresholds' recorded hand frame is not options_'s.
+  void check_hand_frame(const std::filesystem::path& stumps) const;
 
   afford::features::BinStumps stumps_;
   afford::dataset::FeatureLayout layout_;
+  afford::features::FeatureOptions options_;
   std::map<std::string, Eigen::Matrix4d> transforms_;
   int64_t max_video_frames_ = 54000;
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::SegmentFeatures>> pub_;

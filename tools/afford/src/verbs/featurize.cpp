@@ -80,7 +80,10 @@ void add_featurize(CLI::App& root) {
       "Bin thresholds: --fit train (default) fits them on the training subjects of each\n"
       "leave-one-subject-out fold and writes OUT/fold<k>/ (CAD120.mat + binStumps*.txt) per fold,\n"
       "or only OUT/ for --test-subject; evaluate fold k on OUT/fold<k>. --fit all is the original's\n"
-      "choice (fitted on every video, test data included: leakage); --stumps DIR applies saved ones.");
+      "choice (fitted on every video, test data included: leakage); --stumps DIR applies saved ones.\n"
+      "Each folder also gets hand_frame.txt (canonical_hand: yes, or no with --recorded-hands): the\n"
+      "model `afford train` makes of it records the frame, and `afford label` and the Features\n"
+      "component refuse features of the other one.");
   cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
   cmd->add_option("SEGMENTATION", a->segmentation, "segmentation folder (Segmentation_sampled.txt, Segmentation_labeling.txt)")->required();
   cmd->add_option("--out,-o", a->out, "features folder")->required();
