@@ -1,0 +1,333 @@
+// The RGB-D path on a recorded stream (domain 159). The simulated recordings, thresholds and model
+// are test/interop's (`afford simulate` of two activities x 4 subjects x 2 with images in the
+// first 3 frames of each video, `afford segment / featurize / train` on subjects 3, 4 and 5; made
+// once per build folder, shared by both packages). Two videos of test subject 1, the shorter of
+// each activity:
+//   1. live: `afford launch bringup/assist_rgbd_tracks.yaml` (RecordingSource -> segmentation ->
+//      features -> labeling -> activity -> planner, the summary scored against the recordings'
+//      truth, which ends the launch) at 8 x the recording's pace under /rs_rgbd_live, while
+//      `afford bag record` records what the source publishes (skeleton, object tracks, video
+//      ends, colour and depth images, camera info, stream_end) and the features stage's output;
+//   2. the bag played into the stages alone (launch/rgbd_tracks_stages.yaml): with `afford bag
+//      play` remapped to /rs_rgbd_play1 at rate 1, and with the same Player in this process
+//      (afford_bag_transport; see replay() for why) remapped to /rs_rgbd_play0 as fast as it goes.
+// Each replay's label updates, activity estimates and plans equal the live run's, message for
+// message (all fields but the label updates' wall times); the bag holds every skeleton frame of
+// the two videos, its images have the recording's pixels and arrive so at a replay's subscriber;
+// the replays' segment features equal the recorded ones.
+#include <afford_msgs/msg/SegmentFeatures.h>
+#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
+#include <afford_msgs/msg/Skeleton.h>
+#include <afford_msgs/msg/SkeletonPubSubTypes.h>
+#include <sensor_msgs/msg/CameraInfo.h>
+#include <sensor_msgs/msg/Image.h>
+#include <sensor_msgs/msg/ImagePubSubTypes.h>
+#include <std_msgs/msg/Bool.h>
+
+#include "afford_bag_transport/player.hpp"
+#include "afford_raw/recording_folders.hpp"
+#include "afford_streaming/recording_player.hpp"
+#include "recorded_streams_support.hpp"
+
+using namespace afford;
+using namespace afford::recorded_streams_testing;
+
+namespace {
+
+constexpr int kDomain = 159;
+const fs::path kRepo = AFFORD_REPO_ROOT;
+const std::string kLive = "/rs_rgbd_live";
+constexpr double kLiveRate = 8.0;  // x the recording's pace: the rate-1 replay lasts as long
+// What RecordingSource publishes on the tracks path (without /clock, which is not namespaced),
+// and what the features stage makes of it.
+const std::vector<std::string> kInputs = {"skeleton", "object_tracks", "video_end", "stream_end",
+                                          "camera/color/image_raw", "camera/depth/image_raw",
+                                          "camera/color/camera_info"};
+const std::vector<std::string> kReliableInputs = {"skeleton", "object_tracks", "video_end"};
+
+struct Prepared {
+  fs::path sim, stumps, model;
+  std::vector<std::string> videos;  // subject 1's, the shorter of each activity
+  std::string why_not;
+};
+
+// test/interop's fixture (test_cyclone_rgbd.cpp's prepare(), the same commands and folder, so
+// that whichever test comes first makes it and the other reuses it; the lock keeps them apart).
+Prepared prepare() {
+  const fs::path dir = AFFORD_SIM_FIXTURE_DIR;
+  Prepared p{dir / "sim", dir / "sim_feat", dir / "sim_feat" / "fold1.model", {}, ""};
+  fs::create_directories(dir.parent_path());
+  const int fd = open((dir.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
+  flock(fd, LOCK_EX);
+  if (!fs::exists(p.model)) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string afford = AFFORD_BIN;
+    const std::vector<std::vector<std::string>> steps = {
+        {afford, "simulate", p.sim.string(), "--activities", "cereal,microwaving_food", "--videos-per-pair", "2",
+         "--rgbd", "png", "--rgbd-frames", "3", "-q"},
+        {afford, "segment", p.sim.string(), "-o", (dir / "sim_seg").string(), "--method", "m1", "--k", "500"},
+        {afford, "featurize", p.sim.string(), (dir / "sim_seg").string(), "-o", p.stumps.string(), "--test-subject", "1"},
+        {afford, "train", p.stumps.string(), "--fold", "1", "--folds", (p.sim / "folds").string(), "--max-iterations",
+         "30", "-q", "-o", p.model.string() + ".part"}};
+    for (const auto& s : steps) {
+      const fs::path log = dir / "prepare.log";
+      if (const int rc = run(s, log); rc != 0) {
+        p.why_not = s[1] + " failed (" + std::to_string(rc) + "):\n" + slurp(log);
+        break;
+      }
+    }
+    if (p.why_not.empty()) fs::rename(p.model.string() + ".part", p.model);
+  }
+  flock(fd, LOCK_UN);
+  close(fd);
+  if (!p.why_not.empty()) return p;
+  std::map<std::string, std::pair<int, std::string>> shortest;  // activity -> (frames, id)
+  for (const auto& e : raw::find_recordings(p.sim)) {
+    if (e.label.subject != 1 || e.intervals.empty()) continue;
+    const int frames = e.intervals.back().end_frame;
+    auto& s = shortest[e.label.activity];
+    if (s.second.empty() || frames < s.first) s = {frames, e.label.id};
+  }
+  for (const auto& [activity, s] : shortest) p.videos.push_back(s.second);
+  return p;
+}
+
+using Images = std::map<std::pair<int32_t, uint32_t>, sensor_msgs::msg::Image>;  // by stamp
+using Stamp = std::pair<int32_t, uint32_t>;
+template <class M>
+Stamp stamp_of(const M& m) { return {m.header().stamp().sec(), m.header().stamp().nanosec()}; }
+
+// The images and features a replay's subscribers got, besides the pipeline's outputs.
+struct Replay {
+  std::map<std::string, PipelineOutputs::Video> videos;
+  std::vector<afford_msgs::msg::SegmentFeatures> features;
+  Images colors, depths;
+  bool stream_end = false;
+  std::string play_output;
+};
+
+Replay replay(runtime::Node& node, const fs::path& bag, const Prepared& p, const fs::path& overrides,
+              const std::string& ns, const std::string& rate) {
+  Replay r;
+  PipelineOutputs outputs(node, ns);
+  introspection::Session session;                 // rate 0: the player's participant and
+  std::unique_ptr<bag_transport::Player> player;  // writers, kept until the outputs are in
+  // Every input topic has a reader (the player waits for one of each before playing): the images,
+  // the camera info and stream_end are read here.
+  std::mutex m;
+  std::atomic<bool> ended{false};
+  runtime::SubscriptionOptions so;
+  so.on_listener_thread = true;
+  auto image_sub = [&](const std::string& topic, Images& into) {
+    return node.create_subscription<sensor_msgs::msg::Image>(
+        ns + "/" + topic, runtime::QoS::sensor_data(), std::function<void(const sensor_msgs::msg::Image&)>([&](const auto& i) {
+          std::lock_guard<std::mutex> lock(m);
+          into[stamp_of(i)] = i;
+        }), so);
+  };
+  auto colors = image_sub("camera/color/image_raw", r.colors);
+  auto depths = image_sub("camera/depth/image_raw", r.depths);
+  auto info = node.create_subscription<sensor_msgs::msg::CameraInfo>(
+      ns + "/camera/color/camera_info", runtime::QoS::sensor_data(),
+      std::function<void(const sensor_msgs::msg::CameraInfo&)>([](const auto&) {}), so);
+  auto end = node.create_subscription<std_msgs::msg::Bool>(
+      ns + "/stream_end", runtime::QoS(1).reliable().transient_local(),
+      std::function<void(const std_msgs::msg::Bool&)>([&](const auto& e) { ended = ended || e.data(); }), so);
+  auto features = node.create_subscription<afford_msgs::msg::SegmentFeatures>(
+      ns + "/features", runtime::QoS().keep_all().reliable(),
+      std::function<void(const afford_msgs::msg::SegmentFeatures&)>([&](const auto& f) {
+        std::lock_guard<std::mutex> lock(m);
+        r.features.push_back(f);
+      }), so);
+  LaunchRun stages(std::string(AFFORD_RECORDED_LAUNCH_DIR) + "/rgbd_tracks_stages.yaml",
+                   {"stumps:=" + p.stumps.string(), "calibration:=" + p.sim.string(), "model:=" + p.model.string(),
+                    "namespace:=" + ns, "config:=" + (kRepo / "config" / "assist_rgbd_tracks.yaml").string()},
+                   kDomain);
+  if (!wait_until([&] { return outputs.matched() && features->publisher_count() > 0; }, 30s)) {
+    ADD_FAILURE() << ns << ": the stages' writers never matched\n" << stages.output();
+    return r;
+  }
+  // The stages are Active before the first frame (an inactive stage drops what it gets).
+  if (!stages.wait_for_output("Managed nodes are active", 30s)) {
+    ADD_FAILURE() << ns << ": the stages did not become Active\n" << stages.output();
+    return r;
+  }
+  std::vector<std::string> topics;
+  std::map<std::string, std::string> remap;
+  for (const auto& t : kInputs) {
+    topics.push_back(kLive + "/" + t);
+    remap[kLive + "/" + t] = ns + "/" + t;
+  }
+  if (rate != "0") {
+    // `afford bag play`, a process of its own.
+    std::vector<std::string> args = {"--rate", rate, "--qos-profile-overrides-path", overrides.string(),
+                                     "--wait-for-subscribers", "20", "--topics"};
+    args.insert(args.end(), topics.begin(), topics.end());
+    for (const auto& [from, to] : remap) {
+      args.push_back("--remap");
+      args.push_back(from + ":=" + to);
+    }
+    EXPECT_EQ(play(bag, args, kDomain, r.play_output), 0) << r.play_output;
+  } else {
+    // As fast as it goes, the same Player in this process, whose writers live on until the stages
+    // have everything: `afford bag play` ends as soon as it has written the last message, and a
+    // reliable writer that goes with samples its slower reader has not yet acknowledged takes
+    // them along (rosbag2 has --wait-for-all-acked for this; afford bag play has not yet). Played
+    // by the CLI, the second video lost its last 8 to 12 of 17 segments here.
+    bag_transport::PlayOptions o;
+    o.rate = 0;
+    o.topics = topics;
+    o.remap = remap;
+    o.qos_overrides = bag_transport::read_qos_overrides(overrides);
+    o.wait_for_subscribers = 20s;
+    // Its own participant: raw (CDR bytes) writers cannot share one with this test's typed readers.
+    runtime::Context::Options co;
+    co.domain_id = kDomain;
+    session.ctx = runtime::Context::create(co);
+    session.node = std::make_shared<runtime::Node>(session.ctx, "recorded_rgbd_player");
+    player = std::make_unique<bag_transport::Player>(session, bag, o);
+    const auto stats = player->play();
+    r.play_output = "played " + std::to_string(stats.published) + " messages, " + std::to_string(stats.refused) + " refused";
+    EXPECT_EQ(stats.refused, 0u) << r.play_output;
+  }
+  EXPECT_TRUE(wait_until([&] { return outputs.complete(p.videos); }, 60s))
+      << ns << ": " << outputs.progress(p.videos) << "\n" << r.play_output << "\n" << stages.output();
+  r.stream_end = wait_until([&] { return ended.load(); }, 5s);
+  r.videos = outputs.videos();
+  std::lock_guard<std::mutex> lock(m);
+  return r;
+}
+
+// Segment features, message for message: their stamps come from the skeleton frames, so every
+// field must be the recorded one.
+void expect_same_features(const std::vector<afford_msgs::msg::SegmentFeatures>& want,
+                          const std::vector<afford_msgs::msg::SegmentFeatures>& got, const std::string& what) {
+  ASSERT_EQ(got.size(), want.size()) << what << ": segment features";
+  for (std::size_t k = 0; k < want.size(); ++k)
+    EXPECT_TRUE(got[k] == want[k]) << what << ": features message " << k + 1 << " (" << got[k].segment().video_id()
+                                   << " segment " << got[k].segment().index() << ") differs from the recorded one";
+}
+
+}  // namespace
+
+TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiveOutputs) {
+  ASSERT_EQ(chdir(kRepo.c_str()), 0);  // the launch files name config/ relative to the repository root
+  const Prepared p = prepare();
+  ASSERT_TRUE(p.why_not.empty()) << p.why_not;
+  ASSERT_EQ(p.videos.size(), 2u);
+  const fs::path scratch = fs::temp_directory_path() / ("afford_recorded_rgbd_" + std::to_string(getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  const fs::path bag = scratch / "live";
+
+  runtime::Context::Options co;
+  co.domain_id = kDomain;
+  auto ctx = runtime::Context::create(co);
+  auto node = std::make_shared<runtime::Node>(ctx, "recorded_rgbd_observer");
+
+  // 1. Live, recorded by another process. The source starts once `features` has its readers:
+  // labeling, the summary and the recorder (which by then has subscribed the source's topics:
+  // they exist before the features stage's, the source being loaded first).
+  PipelineOutputs live(*node, kLive);
+  std::vector<std::string> topics;
+  for (const auto& t : kInputs) topics.push_back(kLive + "/" + t);
+  topics.push_back(kLive + "/features");
+  auto recorder = start_recorder(bag, topics, kDomain);
+  ASSERT_TRUE(recorder->wait_for_output("recording into", 20s)) << recorder->output();
+  {
+    LaunchRun launch((kRepo / "bringup" / "assist_rgbd_tracks.yaml").string(),
+                     {"recordings:=" + p.sim.string(), "stumps:=" + p.stumps.string(), "model:=" + p.model.string(),
+                      "videos:=" + video_list(p.videos), "rate:=" + std::to_string(kLiveRate), "namespace:=" + kLive, "timeout:=120",
+                      "features_readers:=3"},
+                     kDomain);
+    ASSERT_TRUE(launch.wait(150s)) << "the live launch did not end by itself\n" << launch.output();
+    EXPECT_EQ(launch.status(), 0) << launch.output();
+    EXPECT_NE(launch.output().find("videos: 2 (stream ended)"), std::string::npos) << launch.output();
+    ASSERT_TRUE(wait_until([&] { return live.complete(p.videos); }, 10s)) << live.progress(p.videos);
+  }
+  EXPECT_EQ(recorder->stop(20s), 0) << recorder->output();
+
+  // The bag: every skeleton frame of the two videos, one video end each, the end of the stream;
+  // its images (best effort: at least one of each kind) have the recording's pixels.
+  std::map<std::pair<std::string, uint32_t>, raw::RgbdFrame> expected;  // the recording's images
+  std::size_t frames = 0;
+  {
+    streaming::RecordingPlayer player(p.sim, p.videos);
+    streaming::RecordedFrame f;
+    while (player.next(f)) {
+      ++frames;
+      if (f.rgbd) expected[{f.video_id, static_cast<uint32_t>(f.frame)}] = *f.rgbd;
+    }
+  }
+  std::vector<std::string> problems;
+  const auto recorded = bag_messages(bag, &problems);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  for (const auto& t : kInputs) ASSERT_TRUE(recorded.count(kLive + "/" + t)) << t << " not recorded\n" << recorder->output();
+  EXPECT_EQ(recorded.at(kLive + "/skeleton").size(), frames);
+  EXPECT_EQ(recorded.at(kLive + "/object_tracks").size(), frames);
+  EXPECT_EQ(recorded.at(kLive + "/video_end").size(), p.videos.size());
+  EXPECT_EQ(recorded.at(kLive + "/stream_end").size(), 1u);
+  std::map<Stamp, std::pair<std::string, uint32_t>> frame_at;
+  for (const auto& cdr : recorded.at(kLive + "/skeleton")) {
+    afford_msgs::msg::Skeleton s;
+    ASSERT_TRUE(decode<afford_msgs::msg::SkeletonPubSubType>(cdr, s));
+    frame_at[stamp_of(s)] = {s.video_id(), s.frame()};
+  }
+  Images bag_colors, bag_depths;
+  for (auto* images : {&bag_colors, &bag_depths}) {
+    const bool color = images == &bag_colors;
+    for (const auto& cdr : recorded.at(kLive + (color ? "/camera/color/image_raw" : "/camera/depth/image_raw"))) {
+      sensor_msgs::msg::Image i;
+      ASSERT_TRUE(decode<sensor_msgs::msg::ImagePubSubType>(cdr, i));
+      const auto at = frame_at.find(stamp_of(i));
+      ASSERT_NE(at, frame_at.end()) << "a recorded image whose stamp no recorded skeleton has";
+      const auto e = expected.find(at->second);
+      ASSERT_NE(e, expected.end()) << at->second.first << " frame " << at->second.second << " has no images";
+      EXPECT_EQ(i.encoding(), color ? "rgb8" : "16UC1");
+      ASSERT_EQ(i.width(), static_cast<uint32_t>(e->second.width));
+      ASSERT_EQ(i.height(), static_cast<uint32_t>(e->second.height));
+      if (color) {
+        EXPECT_TRUE(i.data() == e->second.rgb) << at->second.first << " frame " << at->second.second;
+      } else {
+        ASSERT_EQ(i.data().size(), 2 * e->second.depth.size());
+        bool same = true;
+        for (std::size_t k = 0; k < e->second.depth.size(); ++k)
+          same = same && (i.data()[2 * k] | (i.data()[2 * k + 1] << 8)) == e->second.depth[k];
+        EXPECT_TRUE(same) << at->second.first << " frame " << at->second.second;
+      }
+      (*images)[stamp_of(i)] = i;
+    }
+    EXPECT_FALSE(images->empty()) << (color ? "colour" : "depth") << " images recorded";
+  }
+  std::vector<afford_msgs::msg::SegmentFeatures> live_features;
+  for (const auto& cdr : recorded.at(kLive + "/features")) {
+    live_features.emplace_back();
+    ASSERT_TRUE(decode<afford_msgs::msg::SegmentFeaturesPubSubType>(cdr, live_features.back()));
+  }
+
+  // 2. Replays into the stages alone.
+  std::vector<std::string> reliable;
+  for (const auto& t : kReliableInputs) reliable.push_back(kLive + "/" + t);
+  const fs::path overrides = keep_all_overrides(scratch / "qos.yaml", reliable);
+  for (const std::string rate : {"1", "0"}) {
+    const std::string what = "rate " + rate;
+    const auto t0 = Clock::now();
+    const auto r = replay(*node, bag, p, overrides, "/rs_rgbd_play" + rate, rate);
+    std::cout << "[ recorded ] " << frames << " frames, " << live_features.size() << " segments; replay at " << what
+              << " (stages started, played, outputs in) " << std::chrono::duration<double>(Clock::now() - t0).count()
+              << " s: " << r.play_output << "\n";
+    expect_same_outputs(live.videos(), r.videos, p.videos, what);
+    expect_same_features(live_features, r.features, what);
+    EXPECT_TRUE(r.stream_end) << what << ": stream_end did not come";
+    // Best effort: every image that came is the recorded one of its stamp.
+    for (const auto& [got, want] : {std::pair{&r.colors, &bag_colors}, std::pair{&r.depths, &bag_depths}})
+      for (const auto& [stamp, image] : *got) {
+        ASSERT_TRUE(want->count(stamp)) << what << ": an image the bag does not have";
+        EXPECT_TRUE(image == want->at(stamp)) << what << ": an image differs from the recorded one";
+      }
+    EXPECT_FALSE(r.colors.empty() && r.depths.empty()) << what << ": no image came";
+  }
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+}
