@@ -13,6 +13,7 @@
 #include <afford_msgs/msg/LabelUpdate.h>
 #include <afford_msgs/msg/LabelUpdatePubSubTypes.h>
 
+#include <atomic>
 #include <map>
 #include <mutex>
 #include <set>
@@ -106,7 +107,9 @@ inline int play(const fs::path& bag, const std::vector<std::string>& args, int d
   setenv("ROS_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   std::vector<std::string> argv{AFFORD_BIN, "bag", "play", bag.string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  const fs::path log = fs::temp_directory_path() / ("afford_recorded_play_" + std::to_string(getpid()) + ".log");
+  static std::atomic<int> plays{0};  // plays may run at once: each its own log
+  const fs::path log = fs::temp_directory_path() /
+                       ("afford_recorded_play_" + std::to_string(getpid()) + "_" + std::to_string(++plays) + ".log");
   const int rc = run(argv, log);
   output = slurp(log);
   fs::remove(log);
@@ -268,6 +271,15 @@ inline mrf::Labeling held_labels(const PipelineOutputs::Video& v) {
   }
   return h;
 }
+
+// The player's summary line ("played N messages[, M refused]") of its output, or "".
+inline std::string played_line(const std::string& output) {
+  const auto at = output.rfind("played ");
+  return at == std::string::npos ? "" : output.substr(at, output.find('\n', at) - at);
+}
+
+// Seconds since `t0`.
+inline double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 inline std::string video_list(const std::vector<std::string>& ids) {
   std::string s = "[";

@@ -1,6 +1,6 @@
 // The real-features path on a recorded stream (domain 158). `afford launch bringup/assist.yaml` plays
 // three real CAD-120 videos of subject 1 (the cheap fold-1 model of test/pipeline, subject 1 held
-// out) under /rs_live at 6 x the recording's pace while `afford bag record` (its own process)
+// out) under /rs_live at 10 x the recording's pace while `afford bag record` (its own process)
 // records the source's topics, `features` and `stream_end`. The bag is then played with `afford
 // bag play` into the stages alone (launch/assist_stages.yaml: labeling -> activity -> planner, the
 // parameters of config/assist.yaml), remapped to /rs_play1 at rate 1 and to /rs_play0 as fast as
@@ -29,7 +29,7 @@ const fs::path kRepo = AFFORD_REPO_ROOT;
 // Short videos (159, 165 and 411 frames; 4, 3 and 10 segments); the last, taking_medicine, is one
 // the planner acts on (bring water).
 const std::vector<std::string> kVideos = {"0510175829", "0510175855", "1204144120"};
-constexpr double kLiveRate = 6.0;  // the bag then lasts 735 frames / 30 Hz / 6 = about 4 s
+constexpr double kLiveRate = 10.0;  // the bag then lasts 735 frames / 30 Hz / 10 = about 2.5 s
 
 // A scratch folder for the bags, removed at the end.
 struct Scratch {
@@ -44,48 +44,61 @@ struct Scratch {
   }
 };
 
-// The stages under `ns`, a bag of /rs_live's inputs played into them with `args`; the outputs.
-struct Replay {
+// The stages under `ns` (launched at construction) and the test's readers of their outputs and of
+// `stream_end` (the player waits for one reader of each topic before playing).
+class ReplayStages {
+ public:
+  ReplayStages(runtime::Node& node, const fs::path& model, const std::string& ns)
+      : ns_(ns), outputs_(node, ns),
+        stages_(std::string(AFFORD_RECORDED_LAUNCH_DIR) + "/assist_stages.yaml",
+                {"model:=" + model.string(), "namespace:=" + ns, "config:=" + (kRepo / "config" / "assist.yaml").string()},
+                kDomain) {
+    runtime::SubscriptionOptions so;
+    so.on_listener_thread = true;
+    end_ = node.create_subscription<std_msgs::msg::Bool>(
+        ns + "/stream_end", runtime::QoS(1).reliable().transient_local(),
+        std::function<void(const std_msgs::msg::Bool&)>([this](const auto& m) { ended_ = ended_ || m.data(); }), so);
+  }
+  // Matched, and Active (an inactive stage drops what it gets) before the first segment.
+  bool ready() {
+    if (wait_until([&] { return outputs_.matched(); }, 30s) && stages_.wait_for_output("Managed nodes are active", 30s))
+      return true;
+    ADD_FAILURE() << ns_ << ": the stages' writers never matched or the stages did not become Active\n" << stages_.output();
+    return false;
+  }
+  // `afford bag play` of /rs_live's bag into these stages at `rate`, to its end.
+  void play(const fs::path& bag, const fs::path& overrides, const std::string& rate) {
+    const std::vector<std::string> args = {"--remap", "/rs_live/features:=" + ns_ + "/features", "--remap",
+                                           "/rs_live/stream_end:=" + ns_ + "/stream_end", "--qos-profile-overrides-path",
+                                           overrides.string(), "--wait-for-subscribers", "20", "--rate", rate};
+    const auto t0 = Clock::now();
+    const int rc = recorded_streams_testing::play(bag, args, kDomain, play_output);
+    play_seconds = seconds_since(t0);
+    EXPECT_EQ(rc, 0) << play_output;
+  }
+  // Waits for every video's final outputs; false when they did not all come.
+  bool finish() {
+    const bool complete = wait_until([&] { return outputs_.complete(kVideos); }, 60s);
+    EXPECT_TRUE(complete) << ns_ << ": " << outputs_.progress(kVideos) << "\n" << play_output << "\n" << stages_.output();
+    stream_end = wait_until([&] { return ended_.load(); }, 5s);
+    videos = outputs_.videos();
+    return complete;
+  }
+  PipelineOutputs& outputs() { return outputs_; }
+  LaunchRun& launch() { return stages_; }
+
   std::map<std::string, PipelineOutputs::Video> videos;
-  std::string play_output, stages_output;
+  std::string play_output;
   double play_seconds = 0;
   bool stream_end = false;
-};
 
-Replay replay(runtime::Node& node, const fs::path& bag, const fs::path& model, const fs::path& overrides,
-              const std::string& ns, const std::vector<std::string>& extra) {
-  Replay r;
-  PipelineOutputs outputs(node, ns);
-  // stream_end has a reader here (the player waits for one of each topic before playing).
-  std::atomic<bool> ended{false};
-  runtime::SubscriptionOptions so;
-  so.on_listener_thread = true;
-  auto end = node.create_subscription<std_msgs::msg::Bool>(
-      ns + "/stream_end", runtime::QoS(1).reliable().transient_local(),
-      std::function<void(const std_msgs::msg::Bool&)>([&](const auto& m) { ended = ended || m.data(); }), so);
-  LaunchRun stages(std::string(AFFORD_RECORDED_LAUNCH_DIR) + "/assist_stages.yaml",
-                   {"model:=" + model.string(), "namespace:=" + ns, "config:=" + (kRepo / "config" / "assist.yaml").string()},
-                   kDomain);
-  // Matched, and Active (an inactive stage drops what it gets) before the first segment.
-  if (!wait_until([&] { return outputs.matched(); }, 30s) || !stages.wait_for_output("Managed nodes are active", 30s)) {
-    ADD_FAILURE() << ns << ": the stages' writers never matched or the stages did not become Active\n" << stages.output();
-    return r;
-  }
-  std::vector<std::string> args = {"--remap", "/rs_live/features:=" + ns + "/features", "--remap",
-                                   "/rs_live/stream_end:=" + ns + "/stream_end", "--qos-profile-overrides-path",
-                                   overrides.string(), "--wait-for-subscribers", "20"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const auto t0 = Clock::now();
-  const int rc = play(bag, args, kDomain, r.play_output);
-  r.play_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  EXPECT_EQ(rc, 0) << r.play_output;
-  EXPECT_TRUE(wait_until([&] { return outputs.complete(kVideos); }, 60s))
-      << ns << ": " << outputs.progress(kVideos) << "\n" << stages.output();
-  r.stream_end = wait_until([&] { return ended.load(); }, 5s);
-  r.videos = outputs.videos();
-  r.stages_output = stages.output();
-  return r;
-}
+ private:
+  std::string ns_;
+  PipelineOutputs outputs_;
+  LaunchRun stages_;
+  std::atomic<bool> ended_{false};
+  std::shared_ptr<runtime::Subscription<std_msgs::msg::Bool>> end_;
+};
 
 }  // namespace
 
@@ -105,6 +118,7 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
 
   // 1. Live: the whole launch file, its inputs recorded by another process.
   PipelineOutputs live(*node, "/rs_live");
+  const auto live_start = Clock::now();
   auto recorder = start_recorder(bag, {"/rs_live/features", "/rs_live/stream_end"}, kDomain);
   ASSERT_TRUE(recorder->wait_for_output("recording into", 20s)) << recorder->output();
   {
@@ -121,6 +135,7 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   }
   EXPECT_EQ(recorder->stop(20s), 0) << recorder->output();
   EXPECT_NE(recorder->output().find("recorded "), std::string::npos) << recorder->output();
+  const double live_seconds = seconds_since(live_start);
 
   // The bag: every segment of the three videos, in video order, and the end of the stream.
   const auto data = dataset::read_features(mat);
@@ -153,21 +168,30 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
     return static_cast<double>(reader.metadata().duration) * 1e-9;
   }();
 
-  // 2. Replays into the stages alone: at the recorded pace, and as fast as it goes.
+  // 2. Replays into the stages alone, at the recorded pace and as fast as it goes, both at once
+  // (their own stages and namespaces; CI's time), and the stages of step 4 start meanwhile.
   const fs::path overrides = keep_all_overrides(scratch.dir / "qos.yaml", {"/rs_live/features"});
-  const auto at_1x = replay(*node, bag, model, overrides, "/rs_play1", {"--rate", "1"});
+  const auto replays_start = Clock::now();
+  ReplayStages at_1x(*node, model, "/rs_play1"), at_full(*node, model, "/rs_play0"), bad(*node, model, "/rs_bad");
+  ASSERT_TRUE(at_1x.ready() && at_full.ready());
+  std::thread slow([&] { at_1x.play(bag, overrides, "1"); });
+  at_full.play(bag, overrides, "0");
+  slow.join();
+  at_1x.finish();
+  at_full.finish();
+  at_1x.launch().interrupt();  // both end meanwhile
+  at_full.launch().interrupt();
   expect_same_outputs(live.videos(), at_1x.videos, kVideos, "rate 1");
-  EXPECT_TRUE(at_1x.stream_end) << "stream_end did not come at rate 1";
-  EXPECT_NE(at_1x.play_output.find("played " + std::to_string(segments + 1) + " messages"), std::string::npos)
-      << at_1x.play_output;
+  expect_same_outputs(live.videos(), at_full.videos, kVideos, "rate 0");
+  for (const auto* r : {&at_1x, &at_full}) {
+    EXPECT_TRUE(r->stream_end) << "stream_end did not come";
+    EXPECT_EQ(played_line(r->play_output), "played " + std::to_string(segments + 1) + " messages") << r->play_output;
+  }
   // At the recorded pace the last message is due the bag's duration after the first.
   EXPECT_GE(at_1x.play_seconds, 0.9 * bag_seconds) << "played a " << bag_seconds << " s bag in " << at_1x.play_seconds << " s";
-
-  const auto at_full = replay(*node, bag, model, overrides, "/rs_play0", {"--rate", "0"});
-  expect_same_outputs(live.videos(), at_full.videos, kVideos, "rate 0");
-  EXPECT_TRUE(at_full.stream_end) << "stream_end did not come at rate 0";
-  std::cout << "[ recorded ] " << segments << " segments, bag of " << bag_seconds << " s; played at rate 1 in "
-            << at_1x.play_seconds << " s, at rate 0 in " << at_full.play_seconds << " s\n";
+  std::cout << "[ recorded ] " << segments << " segments, bag of " << bag_seconds << " s; live run and recording "
+            << live_seconds << " s; both replays " << seconds_since(replays_start) << " s (played at rate 1 in "
+            << at_1x.play_seconds << " s, at rate 0 in " << at_full.play_seconds << " s)\n";
 
   // 3. Offline: the same model labels the same videos; the streamed final labels and activity are
   // theirs (so all three runs are).
@@ -188,6 +212,7 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   // stages get nothing; the summary, which waits for the pipeline's writers, gives up after its
   // timeout with a message naming them (exit status 1) instead of waiting forever; the player
   // plays what there is and ends; labeling stays Active.
+  const auto bad_start = Clock::now();
   const fs::path partial = scratch.dir / "no_features";
   {
     const fs::path log = scratch.dir / "convert.log";
@@ -197,17 +222,12 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
     ASSERT_EQ(left.size(), 1u);
     ASSERT_EQ(left.count("/rs_live/features"), 0u);
   }
-  LaunchRun stages(std::string(AFFORD_RECORDED_LAUNCH_DIR) + "/assist_stages.yaml",
-                   {"model:=" + model.string(), "namespace:=/rs_bad", "config:=" + (kRepo / "config" / "assist.yaml").string()},
-                   kDomain);
-  PipelineOutputs bad(*node, "/rs_bad");
-  ASSERT_TRUE(wait_until([&] { return bad.matched(); }, 30s) && stages.wait_for_output("Managed nodes are active", 30s))
-      << stages.output();
+  ASSERT_TRUE(bad.ready());
   const fs::path report_log = scratch.dir / "report.log";
   int report_rc = -1;
   const auto t0 = Clock::now();
   std::thread report([&] {
-    report_rc = run({AFFORD_BIN, "assist", "report", "--namespace", "/rs_bad", "--timeout", "5", "--domain",
+    report_rc = run({AFFORD_BIN, "assist", "report", "--namespace", "/rs_bad", "--timeout", "3", "--domain",
                      std::to_string(kDomain)}, report_log);
   });
   std::string play_output;
@@ -221,6 +241,7 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   EXPECT_EQ(report_rc, 1) << out;
   EXPECT_NE(out.find("(labels, activity, assist, stream_end, features) did not all appear"), std::string::npos) << out;
   EXPECT_LT(took, 60.0) << out;
-  EXPECT_TRUE(bad.videos().empty());
+  EXPECT_TRUE(bad.outputs().videos().empty());
   EXPECT_EQ(lifecycle_state("/rs_bad/labeling", kDomain), "active [3]");
+  std::cout << "[ recorded ] bag without features: " << seconds_since(bad_start) << " s\n";
 }

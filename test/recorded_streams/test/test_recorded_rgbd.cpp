@@ -5,7 +5,7 @@
 // each activity:
 //   1. live: `afford launch bringup/assist_rgbd_tracks.yaml` (RecordingSource -> segmentation ->
 //      features -> labeling -> activity -> planner, the summary scored against the recordings'
-//      truth, which ends the launch) at 8 x the recording's pace under /rs_rgbd_live, while
+//      truth, which ends the launch) at 12 x the recording's pace under /rs_rgbd_live, while
 //      `afford bag record` records what the source publishes (skeleton, object tracks, video
 //      ends, colour and depth images, camera info, stream_end) and the features stage's output;
 //   2. the bag played into the stages alone (launch/rgbd_tracks_stages.yaml): with `afford bag
@@ -37,7 +37,7 @@ namespace {
 constexpr int kDomain = 159;
 const fs::path kRepo = AFFORD_REPO_ROOT;
 const std::string kLive = "/rs_rgbd_live";
-constexpr double kLiveRate = 8.0;  // x the recording's pace: the rate-1 replay lasts as long
+constexpr double kLiveRate = 12.0;  // x the recording's pace: the rate-1 replay lasts as long
 // What RecordingSource publishes on the tracks path (without /clock, which is not namespaced),
 // and what the features stage makes of it.
 const std::vector<std::string> kInputs = {"skeleton", "object_tracks", "video_end", "stream_end",
@@ -98,83 +98,78 @@ using Stamp = std::pair<int32_t, uint32_t>;
 template <class M>
 Stamp stamp_of(const M& m) { return {m.header().stamp().sec(), m.header().stamp().nanosec()}; }
 
-// The images and features a replay's subscribers got, besides the pipeline's outputs.
-struct Replay {
-  std::map<std::string, PipelineOutputs::Video> videos;
-  std::vector<afford_msgs::msg::SegmentFeatures> features;
-  Images colors, depths;
-  bool stream_end = false;
-  std::string play_output;
-};
-
-Replay replay(runtime::Node& node, const fs::path& bag, const Prepared& p, const fs::path& overrides,
-              const std::string& ns, const std::string& rate) {
-  Replay r;
-  PipelineOutputs outputs(node, ns);
-  introspection::Session session;                 // rate 0: the player's participant and
-  std::unique_ptr<bag_transport::Player> player;  // writers, kept until the outputs are in
-  // Every input topic has a reader (the player waits for one of each before playing): the images,
-  // the camera info and stream_end are read here.
-  std::mutex m;
-  std::atomic<bool> ended{false};
-  runtime::SubscriptionOptions so;
-  so.on_listener_thread = true;
-  auto image_sub = [&](const std::string& topic, Images& into) {
-    return node.create_subscription<sensor_msgs::msg::Image>(
-        ns + "/" + topic, runtime::QoS::sensor_data(), std::function<void(const sensor_msgs::msg::Image&)>([&](const auto& i) {
-          std::lock_guard<std::mutex> lock(m);
-          into[stamp_of(i)] = i;
+// The stages under `ns` (launched at construction), and the test's readers of their outputs, their
+// segment features and of every input topic no stage reads (the images, the camera info and
+// stream_end: the player waits for one reader of each topic before playing).
+class RgbdReplay {
+ public:
+  RgbdReplay(runtime::Node& node, const Prepared& p, const std::string& ns)
+      : ns_(ns), videos_(p.videos), outputs_(node, ns),
+        stages_(std::string(AFFORD_RECORDED_LAUNCH_DIR) + "/rgbd_tracks_stages.yaml",
+                {"stumps:=" + p.stumps.string(), "calibration:=" + p.sim.string(), "model:=" + p.model.string(),
+                 "namespace:=" + ns, "config:=" + (kRepo / "config" / "assist_rgbd_tracks.yaml").string()},
+                kDomain) {
+    runtime::SubscriptionOptions so;
+    so.on_listener_thread = true;
+    const auto image_sub = [&](const std::string& topic, Images& into) {
+      return node.create_subscription<sensor_msgs::msg::Image>(
+          ns + "/" + topic, runtime::QoS::sensor_data(),
+          std::function<void(const sensor_msgs::msg::Image&)>([this, &into](const auto& i) {
+            std::lock_guard<std::mutex> lock(m_);
+            into[stamp_of(i)] = i;
+          }), so);
+    };
+    colors_sub_ = image_sub("camera/color/image_raw", colors_);
+    depths_sub_ = image_sub("camera/depth/image_raw", depths_);
+    info_sub_ = node.create_subscription<sensor_msgs::msg::CameraInfo>(
+        ns + "/camera/color/camera_info", runtime::QoS::sensor_data(),
+        std::function<void(const sensor_msgs::msg::CameraInfo&)>([](const auto&) {}), so);
+    end_sub_ = node.create_subscription<std_msgs::msg::Bool>(
+        ns + "/stream_end", runtime::QoS(1).reliable().transient_local(),
+        std::function<void(const std_msgs::msg::Bool&)>([this](const auto& e) { ended_ = ended_ || e.data(); }), so);
+    features_sub_ = node.create_subscription<afford_msgs::msg::SegmentFeatures>(
+        ns + "/features", runtime::QoS().keep_all().reliable(),
+        std::function<void(const afford_msgs::msg::SegmentFeatures&)>([this](const auto& f) {
+          std::lock_guard<std::mutex> lock(m_);
+          features_.push_back(f);
         }), so);
-  };
-  auto colors = image_sub("camera/color/image_raw", r.colors);
-  auto depths = image_sub("camera/depth/image_raw", r.depths);
-  auto info = node.create_subscription<sensor_msgs::msg::CameraInfo>(
-      ns + "/camera/color/camera_info", runtime::QoS::sensor_data(),
-      std::function<void(const sensor_msgs::msg::CameraInfo&)>([](const auto&) {}), so);
-  auto end = node.create_subscription<std_msgs::msg::Bool>(
-      ns + "/stream_end", runtime::QoS(1).reliable().transient_local(),
-      std::function<void(const std_msgs::msg::Bool&)>([&](const auto& e) { ended = ended || e.data(); }), so);
-  auto features = node.create_subscription<afford_msgs::msg::SegmentFeatures>(
-      ns + "/features", runtime::QoS().keep_all().reliable(),
-      std::function<void(const afford_msgs::msg::SegmentFeatures&)>([&](const auto& f) {
-        std::lock_guard<std::mutex> lock(m);
-        r.features.push_back(f);
-      }), so);
-  LaunchRun stages(std::string(AFFORD_RECORDED_LAUNCH_DIR) + "/rgbd_tracks_stages.yaml",
-                   {"stumps:=" + p.stumps.string(), "calibration:=" + p.sim.string(), "model:=" + p.model.string(),
-                    "namespace:=" + ns, "config:=" + (kRepo / "config" / "assist_rgbd_tracks.yaml").string()},
-                   kDomain);
-  if (!wait_until([&] { return outputs.matched() && features->publisher_count() > 0; }, 30s)) {
-    ADD_FAILURE() << ns << ": the stages' writers never matched\n" << stages.output();
-    return r;
   }
-  // The stages are Active before the first frame (an inactive stage drops what it gets).
-  if (!stages.wait_for_output("Managed nodes are active", 30s)) {
-    ADD_FAILURE() << ns << ": the stages did not become Active\n" << stages.output();
-    return r;
+  ~RgbdReplay() { stages_.interrupt(); }
+
+  // Matched, and Active (an inactive stage drops what it gets) before the first frame.
+  bool ready() {
+    if (wait_until([&] { return outputs_.matched() && features_sub_->publisher_count() > 0; }, 30s) &&
+        stages_.wait_for_output("Managed nodes are active", 30s))
+      return true;
+    ADD_FAILURE() << ns_ << ": the stages' writers never matched or the stages did not become Active\n" << stages_.output();
+    return false;
   }
-  std::vector<std::string> topics;
-  std::map<std::string, std::string> remap;
-  for (const auto& t : kInputs) {
-    topics.push_back(kLive + "/" + t);
-    remap[kLive + "/" + t] = ns + "/" + t;
-  }
-  if (rate != "0") {
-    // `afford bag play`, a process of its own.
-    std::vector<std::string> args = {"--rate", rate, "--qos-profile-overrides-path", overrides.string(),
-                                     "--wait-for-subscribers", "20", "--topics"};
-    args.insert(args.end(), topics.begin(), topics.end());
-    for (const auto& [from, to] : remap) {
-      args.push_back("--remap");
-      args.push_back(from + ":=" + to);
+
+  // The bag's source topics into these stages at `rate`, to the bag's end.
+  void play(const fs::path& bag, const fs::path& overrides, const std::string& rate) {
+    std::vector<std::string> topics;
+    std::map<std::string, std::string> remap;
+    for (const auto& t : kInputs) {
+      topics.push_back(kLive + "/" + t);
+      remap[kLive + "/" + t] = ns_ + "/" + t;
     }
-    EXPECT_EQ(play(bag, args, kDomain, r.play_output), 0) << r.play_output;
-  } else {
-    // As fast as it goes, the same Player in this process, whose writers live on until the stages
-    // have everything: `afford bag play` ends as soon as it has written the last message, and a
-    // reliable writer that goes with samples its slower reader has not yet acknowledged takes
-    // them along (rosbag2 has --wait-for-all-acked for this; afford bag play has not yet). Played
-    // by the CLI, the second video lost its last 8 to 12 of 17 segments here.
+    if (rate != "0") {
+      // `afford bag play`, a process of its own.
+      std::vector<std::string> args = {"--rate", rate, "--qos-profile-overrides-path", overrides.string(),
+                                       "--wait-for-subscribers", "20", "--topics"};
+      args.insert(args.end(), topics.begin(), topics.end());
+      for (const auto& [from, to] : remap) {
+        args.push_back("--remap");
+        args.push_back(from + ":=" + to);
+      }
+      EXPECT_EQ(recorded_streams_testing::play(bag, args, kDomain, play_output), 0) << play_output;
+      return;
+    }
+    // As fast as it goes: the same Player in this process, whose writers live on until the stages
+    // have everything. `afford bag play` ends as soon as it has written the last message, and a
+    // reliable writer that goes with samples its slower reader has not yet acknowledged takes them
+    // along (rosbag2 has --wait-for-all-acked for this; afford bag play has not yet): played by the
+    // CLI, the second video lost its last 8 to 12 of 17 segments here.
     bag_transport::PlayOptions o;
     o.rate = 0;
     o.topics = topics;
@@ -184,20 +179,49 @@ Replay replay(runtime::Node& node, const fs::path& bag, const Prepared& p, const
     // Its own participant: raw (CDR bytes) writers cannot share one with this test's typed readers.
     runtime::Context::Options co;
     co.domain_id = kDomain;
-    session.ctx = runtime::Context::create(co);
-    session.node = std::make_shared<runtime::Node>(session.ctx, "recorded_rgbd_player");
-    player = std::make_unique<bag_transport::Player>(session, bag, o);
-    const auto stats = player->play();
-    r.play_output = "played " + std::to_string(stats.published) + " messages, " + std::to_string(stats.refused) + " refused";
-    EXPECT_EQ(stats.refused, 0u) << r.play_output;
+    session_.ctx = runtime::Context::create(co);
+    session_.node = std::make_shared<runtime::Node>(session_.ctx, "recorded_rgbd_player");
+    player_ = std::make_unique<bag_transport::Player>(session_, bag, o);
+    const auto stats = player_->play();
+    play_output = "played " + std::to_string(stats.published) + " messages, " + std::to_string(stats.refused) + " refused";
+    EXPECT_EQ(stats.refused, 0u) << play_output;
   }
-  EXPECT_TRUE(wait_until([&] { return outputs.complete(p.videos); }, 60s))
-      << ns << ": " << outputs.progress(p.videos) << "\n" << r.play_output << "\n" << stages.output();
-  r.stream_end = wait_until([&] { return ended.load(); }, 5s);
-  r.videos = outputs.videos();
-  std::lock_guard<std::mutex> lock(m);
-  return r;
-}
+
+  // Waits for every video's final outputs and stream_end.
+  void finish() {
+    EXPECT_TRUE(wait_until([&] { return outputs_.complete(videos_); }, 60s))
+        << ns_ << ": " << outputs_.progress(videos_) << "\n" << play_output << "\n" << stages_.output();
+    stream_end = wait_until([&] { return ended_.load(); }, 5s);
+    videos = outputs_.videos();
+    stages_output = stages_.output();
+    std::lock_guard<std::mutex> lock(m_);
+    features = features_;
+    colors = colors_;
+    depths = depths_;
+  }
+
+  std::map<std::string, PipelineOutputs::Video> videos;
+  std::vector<afford_msgs::msg::SegmentFeatures> features;
+  Images colors, depths;
+  bool stream_end = false;
+  std::string play_output, stages_output;
+
+ private:
+  std::string ns_;
+  std::vector<std::string> videos_;
+  PipelineOutputs outputs_;
+  LaunchRun stages_;
+  introspection::Session session_;                 // rate 0: the player's participant and
+  std::unique_ptr<bag_transport::Player> player_;  // writers, kept until the outputs are in
+  std::mutex m_;
+  std::vector<afford_msgs::msg::SegmentFeatures> features_;
+  Images colors_, depths_;
+  std::atomic<bool> ended_{false};
+  std::shared_ptr<runtime::Subscription<sensor_msgs::msg::Image>> colors_sub_, depths_sub_;
+  std::shared_ptr<runtime::Subscription<sensor_msgs::msg::CameraInfo>> info_sub_;
+  std::shared_ptr<runtime::Subscription<std_msgs::msg::Bool>> end_sub_;
+  std::shared_ptr<runtime::Subscription<afford_msgs::msg::SegmentFeatures>> features_sub_;
+};
 
 // Segment features, message for message: their stamps come from the skeleton frames, so every
 // field must be the recorded one.
@@ -233,6 +257,7 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
   std::vector<std::string> topics;
   for (const auto& t : kInputs) topics.push_back(kLive + "/" + t);
   topics.push_back(kLive + "/features");
+  const auto live_start = Clock::now();
   auto recorder = start_recorder(bag, topics, kDomain);
   ASSERT_TRUE(recorder->wait_for_output("recording into", 20s)) << recorder->output();
   {
@@ -247,6 +272,7 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
     ASSERT_TRUE(wait_until([&] { return live.complete(p.videos); }, 10s)) << live.progress(p.videos);
   }
   EXPECT_EQ(recorder->stop(20s), 0) << recorder->output();
+  std::cout << "[ recorded ] live run and recording " << seconds_since(live_start) << " s\n";
 
   // The bag: every skeleton frame of the two videos, one video end each, the end of the stream;
   // its images (best effort: at least one of each kind) have the recording's pixels.
@@ -310,23 +336,31 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
   std::vector<std::string> reliable;
   for (const auto& t : kReliableInputs) reliable.push_back(kLive + "/" + t);
   const fs::path overrides = keep_all_overrides(scratch / "qos.yaml", reliable);
-  for (const std::string rate : {"1", "0"}) {
-    const std::string what = "rate " + rate;
-    const auto t0 = Clock::now();
-    const auto r = replay(*node, bag, p, overrides, "/rs_rgbd_play" + rate, rate);
-    std::cout << "[ recorded ] " << frames << " frames, " << live_features.size() << " segments; replay at " << what
-              << " (stages started, played, outputs in) " << std::chrono::duration<double>(Clock::now() - t0).count()
-              << " s: " << r.play_output << "\n";
-    expect_same_outputs(live.videos(), r.videos, p.videos, what);
-    expect_same_features(live_features, r.features, what);
-    EXPECT_TRUE(r.stream_end) << what << ": stream_end did not come";
+  // Both at once (their own stages and namespaces; CI's time).
+  const auto replays_start = Clock::now();
+  RgbdReplay at_1x(*node, p, "/rs_rgbd_play1"), at_full(*node, p, "/rs_rgbd_play0");
+  ASSERT_TRUE(at_1x.ready() && at_full.ready());
+  std::thread slow([&] { at_1x.play(bag, overrides, "1"); });
+  at_full.play(bag, overrides, "0");
+  slow.join();
+  at_1x.finish();
+  at_full.finish();
+  std::cout << "[ recorded ] " << frames << " frames, " << live_features.size() << " segments; both replays "
+            << seconds_since(replays_start) << " s (rate 1: " << played_line(at_1x.play_output) << "; rate 0: "
+            << at_full.play_output << ")\n";
+  for (const auto* r : {&at_1x, &at_full}) {
+    const std::string what = r == &at_1x ? "rate 1" : "rate 0";
+    expect_same_outputs(live.videos(), r->videos, p.videos, what);
+    expect_same_features(live_features, r->features, what);
+    EXPECT_TRUE(r->stream_end) << what << ": stream_end did not come";
     // Best effort: every image that came is the recorded one of its stamp.
-    for (const auto& [got, want] : {std::pair{&r.colors, &bag_colors}, std::pair{&r.depths, &bag_depths}})
+    for (const auto& [got, want] : {std::pair{&r->colors, &bag_colors}, std::pair{&r->depths, &bag_depths}})
       for (const auto& [stamp, image] : *got) {
         ASSERT_TRUE(want->count(stamp)) << what << ": an image the bag does not have";
         EXPECT_TRUE(image == want->at(stamp)) << what << ": an image differs from the recorded one";
       }
-    EXPECT_FALSE(r.colors.empty() && r.depths.empty()) << what << ": no image came";
+    EXPECT_FALSE(r->colors.empty() && r->depths.empty()) << what << ": no image came";
+    if (HasFailure()) std::cout << what << ": the stages' log\n" << r->stages_output << "\n";
   }
   std::error_code ec;
   fs::remove_all(scratch, ec);
