@@ -12,6 +12,8 @@
 #include <afford_msgs/msg/AssistiveTaskPubSubTypes.h>
 #include <afford_msgs/msg/LabelUpdate.h>
 #include <afford_msgs/msg/LabelUpdatePubSubTypes.h>
+#include <afford_msgs/msg/SegmentFeatures.h>
+#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 
 #include <atomic>
 #include <map>
@@ -216,6 +218,31 @@ class PipelineOutputs {
   std::shared_ptr<runtime::Subscription<afford_msgs::msg::LabelUpdate>> labels_;
   std::shared_ptr<runtime::Subscription<afford_msgs::msg::ActivityEstimate>> activity_;
   std::shared_ptr<runtime::Subscription<afford_msgs::msg::AssistiveTask>> plans_;
+};
+
+// Every segment-features message on `topic`, in arrival order (the live run's, to compare with the
+// bag's: the recorder must have written exactly what was published).
+class FeaturesCollector {
+ public:
+  FeaturesCollector(runtime::Node& node, const std::string& topic) {
+    runtime::SubscriptionOptions so;
+    so.on_listener_thread = true;
+    sub_ = node.create_subscription<afford_msgs::msg::SegmentFeatures>(
+        topic, runtime::QoS().keep_all().reliable(),
+        std::function<void(const afford_msgs::msg::SegmentFeatures&)>([this](const auto& f) {
+          std::lock_guard<std::mutex> lock(m_);
+          got_.push_back(f);
+        }), so);
+  }
+  std::vector<afford_msgs::msg::SegmentFeatures> got() {
+    std::lock_guard<std::mutex> lock(m_);
+    return got_;
+  }
+
+ private:
+  std::mutex m_;
+  std::vector<afford_msgs::msg::SegmentFeatures> got_;
+  std::shared_ptr<runtime::Subscription<afford_msgs::msg::SegmentFeatures>> sub_;
 };
 
 // A label update without what is measured rather than computed (its wall times): everything else

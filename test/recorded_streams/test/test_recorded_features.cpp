@@ -1,7 +1,7 @@
 // The real-features path on a recorded stream (domain 158). `afford launch bringup/assist.yaml` plays
 // three real CAD-120 videos of subject 1 (the cheap fold-1 model of test/pipeline, subject 1 held
 // out) under /rs_live at 10 x the recording's pace while `afford bag record` (its own process)
-// records the source's topics, `features` and `stream_end`. The bag is then played with `afford
+// records the source's topics, `features` and `stream_end` (exactly what was published). The bag is then played with `afford
 // bag play` into the stages alone (launch/assist_stages.yaml: labeling -> activity -> planner, the
 // parameters of config/assist.yaml), remapped to /rs_play1 at rate 1 and to /rs_play0 as fast as
 // it goes. Every label update, activity estimate and plan of each replay equals the live run's,
@@ -10,8 +10,6 @@
 // (learning::label_videos, classify_activity) of the same model on the same videos. A bag without
 // `features` makes the pipeline's summary (`afford assist report`) fail with a message naming the
 // writers it waited for, within its timeout, instead of waiting forever.
-#include <afford_msgs/msg/SegmentFeatures.h>
-#include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 #include <std_msgs/msg/Bool.h>
 
 #include "afford_dataset/mat_file.hpp"
@@ -118,14 +116,16 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
 
   // 1. Live: the whole launch file, its inputs recorded by another process.
   PipelineOutputs live(*node, "/rs_live");
+  FeaturesCollector live_features(*node, "/rs_live/features");
   const auto live_start = Clock::now();
   auto recorder = start_recorder(bag, {"/rs_live/features", "/rs_live/stream_end"}, kDomain);
   ASSERT_TRUE(recorder->wait_for_output("recording into", 20s)) << recorder->output();
   {
-    // features_readers: labeling, the summary and the recorder, before the first segment.
+    // features_readers: labeling, the summary, the recorder and this test, before the first
+    // segment (this test's readers of the outputs were made before its features reader).
     LaunchRun launch((kRepo / "bringup" / "assist.yaml").string(),
                      {"model:=" + model.string(), "subject:=1", "videos:=" + video_list(kVideos), "namespace:=/rs_live",
-                      "rate:=" + std::to_string(kLiveRate), "timeout:=120", "features_readers:=3",
+                      "rate:=" + std::to_string(kLiveRate), "timeout:=120", "features_readers:=4",
                       "data:=" + fs::absolute(afford::testing::cad120_dir()).string()},
                      kDomain);
     ASSERT_TRUE(launch.wait(150s)) << "the live launch did not end by itself\n" << launch.output();
@@ -152,6 +152,8 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   ASSERT_TRUE(recorded.count("/rs_live/features")) << recorder->output();
   const auto& features = recorded.at("/rs_live/features");
   ASSERT_EQ(features.size(), segments);
+  const auto published = live_features.got();
+  ASSERT_EQ(published.size(), segments);
   std::size_t k = 0;
   for (const auto* v : videos)
     for (std::size_t s = 0; s < v->segments.size(); ++s, ++k) {
@@ -160,6 +162,7 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
       EXPECT_EQ(f.segment().video_id(), v->id) << "message " << k + 1;
       EXPECT_EQ(f.segment().index(), s + 1) << "message " << k + 1;
       EXPECT_EQ(f.segment().last_in_video(), s + 1 == v->segments.size()) << "message " << k + 1;
+      EXPECT_TRUE(f == published[k]) << "recorded message " << k + 1 << " is not the one published";
     }
   ASSERT_TRUE(recorded.count("/rs_live/stream_end"));
   EXPECT_EQ(recorded.at("/rs_live/stream_end").size(), 1u);

@@ -251,9 +251,11 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
   auto node = std::make_shared<runtime::Node>(ctx, "recorded_rgbd_observer");
 
   // 1. Live, recorded by another process. The source starts once `features` has its readers:
-  // labeling, the summary and the recorder (which by then has subscribed the source's topics:
-  // they exist before the features stage's, the source being loaded first).
+  // labeling, the summary, the recorder (which by then has subscribed the source's topics too:
+  // it looks for new topics every 50 ms, and the frames wait for every stage to be activated)
+  // and this test (whose readers of the outputs were made before).
   PipelineOutputs live(*node, kLive);
+  FeaturesCollector published(*node, kLive + "/features");
   std::vector<std::string> topics;
   for (const auto& t : kInputs) topics.push_back(kLive + "/" + t);
   topics.push_back(kLive + "/features");
@@ -264,7 +266,7 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
     LaunchRun launch((kRepo / "bringup" / "assist_rgbd_tracks.yaml").string(),
                      {"recordings:=" + p.sim.string(), "stumps:=" + p.stumps.string(), "model:=" + p.model.string(),
                       "videos:=" + video_list(p.videos), "rate:=" + std::to_string(kLiveRate), "namespace:=" + kLive, "timeout:=120",
-                      "features_readers:=3"},
+                      "features_readers:=4"},
                      kDomain);
     ASSERT_TRUE(launch.wait(150s)) << "the live launch did not end by itself\n" << launch.output();
     EXPECT_EQ(launch.status(), 0) << launch.output();
@@ -331,6 +333,7 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
     live_features.emplace_back();
     ASSERT_TRUE(decode<afford_msgs::msg::SegmentFeaturesPubSubType>(cdr, live_features.back()));
   }
+  expect_same_features(published.got(), live_features, "the bag");
 
   // 2. Replays into the stages alone.
   std::vector<std::string> reliable;
