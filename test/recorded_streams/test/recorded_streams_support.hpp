@@ -30,6 +30,12 @@ namespace afford::recorded_streams_testing {
 
 using namespace afford::pipeline_testing;
 
+// `base` with this process's id: a run's names never meet the endpoints that a run just before
+// may have left in discovery (a participant that went without saying so stays there for its
+// lease). In back-to-back runs a stages' lifecycle manager once failed its first change_state,
+// likely sent to such a container of the same name.
+inline std::string unique_ns(const std::string& base) { return base + "_" + std::to_string(getpid()); }
+
 // A child process (argv[0] a full path) in its own process group, output to a file; SIGINT and a
 // wait on stop(), SIGKILL of the group if it does not end.
 class Child {

@@ -1,15 +1,16 @@
-// The real-features path on a recorded stream (domain 158). `afford launch bringup/assist.yaml` plays
-// three real CAD-120 videos of subject 1 (the cheap fold-1 model of test/pipeline, subject 1 held
-// out) under /rs_live at 10 x the recording's pace while `afford bag record` (its own process)
-// records the source's topics, `features` and `stream_end` (exactly what was published). The bag is then played with `afford
-// bag play` into the stages alone (launch/assist_stages.yaml: labeling -> activity -> planner, the
-// parameters of config/assist.yaml), remapped to /rs_play1 at rate 1 and to /rs_play0 as fast as
-// it goes. Every label update, activity estimate and plan of each replay equals the live run's,
-// message for message (all fields but the label updates' wall times); the bag holds every segment
-// of the three videos in order; the final labels and activity equal offline labeling
-// (learning::label_videos, classify_activity) of the same model on the same videos. A bag without
-// `features` makes the pipeline's summary (`afford assist report`) fail with a message naming the
-// writers it waited for, within its timeout, instead of waiting forever.
+// The real-features path on a recorded stream (domain 158). `afford launch bringup/assist.yaml`
+// plays three real CAD-120 videos of subject 1 (the cheap fold-1 model of test/pipeline, subject 1
+// held out) under /rs_live at 10 x the recording's pace while `afford bag record` (its own
+// process) records the source's topics, `features` and `stream_end`; the bag holds every segment
+// of the three videos in order, each the message published. The bag is then played with `afford
+// bag play` into the stages alone (launch/assist_stages.yaml: labeling -> activity -> planner,
+// the parameters of config/assist.yaml), remapped to /rs_play1 at rate 1 and to /rs_play0 as fast
+// as it goes, both at once. Every label update, activity estimate and plan of each replay equals
+// the live run's, message for message (all fields but the label updates' wall times); the final
+// labels and activity equal offline labeling (learning::label_videos, classify_activity) of the
+// same model on the same videos. A bag without `features` makes the pipeline's summary (`afford
+// assist report`) fail with a message naming the writers it waited for, within its timeout,
+// instead of waiting forever.
 #include <std_msgs/msg/Bool.h>
 
 #include "afford_dataset/mat_file.hpp"
@@ -27,6 +28,7 @@ const fs::path kRepo = AFFORD_REPO_ROOT;
 // Short videos (159, 165 and 411 frames; 4, 3 and 10 segments); the last, taking_medicine, is one
 // the planner acts on (bring water).
 const std::vector<std::string> kVideos = {"0510175829", "0510175855", "1204144120"};
+const std::string kLive = unique_ns("/rs_live");
 constexpr double kLiveRate = 10.0;  // the bag then lasts 735 frames / 30 Hz / 10 = about 2.5 s
 
 // A scratch folder for the bags, removed at the end.
@@ -66,8 +68,8 @@ class ReplayStages {
   }
   // `afford bag play` of /rs_live's bag into these stages at `rate`, to its end.
   void play(const fs::path& bag, const fs::path& overrides, const std::string& rate) {
-    const std::vector<std::string> args = {"--remap", "/rs_live/features:=" + ns_ + "/features", "--remap",
-                                           "/rs_live/stream_end:=" + ns_ + "/stream_end", "--qos-profile-overrides-path",
+    const std::vector<std::string> args = {"--remap", kLive + "/features:=" + ns_ + "/features", "--remap",
+                                           kLive + "/stream_end:=" + ns_ + "/stream_end", "--qos-profile-overrides-path",
                                            overrides.string(), "--wait-for-subscribers", "20", "--rate", rate};
     const auto t0 = Clock::now();
     const int rc = recorded_streams_testing::play(bag, args, kDomain, play_output);
@@ -83,6 +85,7 @@ class ReplayStages {
     return complete;
   }
   PipelineOutputs& outputs() { return outputs_; }
+  const std::string& ns() const { return ns_; }
   LaunchRun& launch() { return stages_; }
 
   std::map<std::string, PipelineOutputs::Video> videos;
@@ -115,16 +118,16 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   auto node = std::make_shared<runtime::Node>(ctx, "recorded_features_observer");
 
   // 1. Live: the whole launch file, its inputs recorded by another process.
-  PipelineOutputs live(*node, "/rs_live");
-  FeaturesCollector live_features(*node, "/rs_live/features");
+  PipelineOutputs live(*node, kLive);
+  FeaturesCollector live_features(*node, kLive + "/features");
   const auto live_start = Clock::now();
-  auto recorder = start_recorder(bag, {"/rs_live/features", "/rs_live/stream_end"}, kDomain);
+  auto recorder = start_recorder(bag, {kLive + "/features", kLive + "/stream_end"}, kDomain);
   ASSERT_TRUE(recorder->wait_for_output("recording into", 20s)) << recorder->output();
   {
     // features_readers: labeling, the summary, the recorder and this test, before the first
     // segment (this test's readers of the outputs were made before its features reader).
     LaunchRun launch((kRepo / "bringup" / "assist.yaml").string(),
-                     {"model:=" + model.string(), "subject:=1", "videos:=" + video_list(kVideos), "namespace:=/rs_live",
+                     {"model:=" + model.string(), "subject:=1", "videos:=" + video_list(kVideos), "namespace:=" + kLive,
                       "rate:=" + std::to_string(kLiveRate), "timeout:=120", "features_readers:=4",
                       "data:=" + fs::absolute(afford::testing::cad120_dir()).string()},
                      kDomain);
@@ -149,8 +152,8 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   std::vector<std::string> problems;
   const auto recorded = bag_messages(bag, &problems);
   EXPECT_TRUE(problems.empty()) << problems.front();
-  ASSERT_TRUE(recorded.count("/rs_live/features")) << recorder->output();
-  const auto& features = recorded.at("/rs_live/features");
+  ASSERT_TRUE(recorded.count(kLive + "/features")) << recorder->output();
+  const auto& features = recorded.at(kLive + "/features");
   ASSERT_EQ(features.size(), segments);
   const auto published = live_features.got();
   ASSERT_EQ(published.size(), segments);
@@ -164,8 +167,8 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
       EXPECT_EQ(f.segment().last_in_video(), s + 1 == v->segments.size()) << "message " << k + 1;
       EXPECT_TRUE(f == published[k]) << "recorded message " << k + 1 << " is not the one published";
     }
-  ASSERT_TRUE(recorded.count("/rs_live/stream_end"));
-  EXPECT_EQ(recorded.at("/rs_live/stream_end").size(), 1u);
+  ASSERT_TRUE(recorded.count(kLive + "/stream_end"));
+  EXPECT_EQ(recorded.at(kLive + "/stream_end").size(), 1u);
   const auto bag_seconds = [&] {
     afford::bag::BagReader reader(bag);
     return static_cast<double>(reader.metadata().duration) * 1e-9;
@@ -173,9 +176,10 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
 
   // 2. Replays into the stages alone, at the recorded pace and as fast as it goes, both at once
   // (their own stages and namespaces; CI's time), and the stages of step 4 start meanwhile.
-  const fs::path overrides = keep_all_overrides(scratch.dir / "qos.yaml", {"/rs_live/features"});
+  const fs::path overrides = keep_all_overrides(scratch.dir / "qos.yaml", {kLive + "/features"});
   const auto replays_start = Clock::now();
-  ReplayStages at_1x(*node, model, "/rs_play1"), at_full(*node, model, "/rs_play0"), bad(*node, model, "/rs_bad");
+  ReplayStages at_1x(*node, model, unique_ns("/rs_play1")), at_full(*node, model, unique_ns("/rs_play0")),
+      bad(*node, model, unique_ns("/rs_bad"));
   ASSERT_TRUE(at_1x.ready() && at_full.ready());
   std::thread slow([&] { at_1x.play(bag, overrides, "1"); });
   at_full.play(bag, overrides, "0");
@@ -220,21 +224,21 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   {
     const fs::path log = scratch.dir / "convert.log";
     ASSERT_EQ(run({AFFORD_BIN, "bag", "convert", bag.string(), "-o", partial.string(), "-s", "sqlite3", "--topics",
-                   "/rs_live/stream_end"}, log), 0) << slurp(log);
+                   kLive + "/stream_end"}, log), 0) << slurp(log);
     const auto left = bag_messages(partial);
     ASSERT_EQ(left.size(), 1u);
-    ASSERT_EQ(left.count("/rs_live/features"), 0u);
+    ASSERT_EQ(left.count(kLive + "/features"), 0u);
   }
   ASSERT_TRUE(bad.ready());
   const fs::path report_log = scratch.dir / "report.log";
   int report_rc = -1;
   const auto t0 = Clock::now();
   std::thread report([&] {
-    report_rc = run({AFFORD_BIN, "assist", "report", "--namespace", "/rs_bad", "--timeout", "3", "--domain",
+    report_rc = run({AFFORD_BIN, "assist", "report", "--namespace", bad.ns(), "--timeout", "3", "--domain",
                      std::to_string(kDomain)}, report_log);
   });
   std::string play_output;
-  const int play_rc = play(partial, {"--remap", "/rs_live/stream_end:=/rs_bad/stream_end", "--rate", "0"}, kDomain,
+  const int play_rc = play(partial, {"--remap", kLive + "/stream_end:=" + bad.ns() + "/stream_end", "--rate", "0"}, kDomain,
                            play_output);
   report.join();
   const double took = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -245,6 +249,6 @@ TEST(RecordedFeatures, ABagOfTheLiveInputsReplayedAt1xAndFullSpeedGivesTheLiveOu
   EXPECT_NE(out.find("(labels, activity, assist, stream_end, features) did not all appear"), std::string::npos) << out;
   EXPECT_LT(took, 60.0) << out;
   EXPECT_TRUE(bad.outputs().videos().empty());
-  EXPECT_EQ(lifecycle_state("/rs_bad/labeling", kDomain), "active [3]");
+  EXPECT_EQ(lifecycle_state(bad.ns() + "/labeling", kDomain), "active [3]");
   std::cout << "[ recorded ] bag without features: " << seconds_since(bad_start) << " s\n";
 }

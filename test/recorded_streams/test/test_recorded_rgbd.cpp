@@ -10,11 +10,12 @@
 //      ends, colour and depth images, camera info, stream_end) and the features stage's output;
 //   2. the bag played into the stages alone (launch/rgbd_tracks_stages.yaml): with `afford bag
 //      play` remapped to /rs_rgbd_play1 at rate 1, and with the same Player in this process
-//      (afford_bag_transport; see replay() for why) remapped to /rs_rgbd_play0 as fast as it goes.
+//      (afford_bag_transport; see RgbdReplay::play for why) remapped to /rs_rgbd_play0 as fast as
+//      it goes, both at once.
 // Each replay's label updates, activity estimates and plans equal the live run's, message for
 // message (all fields but the label updates' wall times); the bag holds every skeleton frame of
 // the two videos, its images have the recording's pixels and arrive so at a replay's subscriber;
-// the replays' segment features equal the recorded ones.
+// its segment features are the ones published live, and each replay's equal them.
 #include <afford_msgs/msg/SegmentFeatures.h>
 #include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 #include <afford_msgs/msg/Skeleton.h>
@@ -36,7 +37,7 @@ namespace {
 
 constexpr int kDomain = 159;
 const fs::path kRepo = AFFORD_REPO_ROOT;
-const std::string kLive = "/rs_rgbd_live";
+const std::string kLive = unique_ns("/rs_rgbd_live");
 constexpr double kLiveRate = 12.0;  // x the recording's pace: the rate-1 replay lasts as long
 // What RecordingSource publishes on the tracks path (without /clock, which is not namespaced),
 // and what the features stage makes of it.
@@ -181,8 +182,28 @@ class RgbdReplay {
     co.domain_id = kDomain;
     session_.ctx = runtime::Context::create(co);
     session_.node = std::make_shared<runtime::Node>(session_.ctx, "recorded_rgbd_player");
+    // --wait-for-subscribers waits for one reader of each topic, but skeleton and video_end have
+    // two (segmentation and features, one participant), and a frame written before the second
+    // has matched is lost to it (the first segments of the first video, once, at load average
+    // 15). So: every reader known to this participant before the writers are made (they then
+    // match them at once), and the stages' side given a second to match the new writers while
+    // the player is paused.
+    const std::map<std::string, std::size_t> readers = {{"skeleton", 2}, {"object_tracks", 1}, {"video_end", 2},
+                                                       {"stream_end", 1}, {"camera/color/image_raw", 1},
+                                                       {"camera/depth/image_raw", 1}, {"camera/color/camera_info", 1}};
+    EXPECT_TRUE(wait_until([&] {
+      for (const auto& [topic, n] : readers)
+        if (session_.ctx->graph().count("rt" + ns_ + "/" + topic, false) < n) return false;
+      return true;
+    }, 20s)) << ns_ << ": the stages' readers were not all discovered";
+    o.start_paused = true;
     player_ = std::make_unique<bag_transport::Player>(session_, bag, o);
+    std::thread resume([this] {
+      std::this_thread::sleep_for(1s);
+      player_->resume();
+    });
     const auto stats = player_->play();
+    resume.join();
     play_output = "played " + std::to_string(stats.published) + " messages, " + std::to_string(stats.refused) + " refused";
     EXPECT_EQ(stats.refused, 0u) << play_output;
   }
@@ -341,7 +362,7 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
   const fs::path overrides = keep_all_overrides(scratch / "qos.yaml", reliable);
   // Both at once (their own stages and namespaces; CI's time).
   const auto replays_start = Clock::now();
-  RgbdReplay at_1x(*node, p, "/rs_rgbd_play1"), at_full(*node, p, "/rs_rgbd_play0");
+  RgbdReplay at_1x(*node, p, unique_ns("/rs_rgbd_play1")), at_full(*node, p, unique_ns("/rs_rgbd_play0"));
   ASSERT_TRUE(at_1x.ready() && at_full.ready());
   std::thread slow([&] { at_1x.play(bag, overrides, "1"); });
   at_full.play(bag, overrides, "0");
