@@ -21,6 +21,7 @@
 #include <set>
 
 #include "afford_bag/bag_reader.hpp"
+#include "afford_bag_transport/player.hpp"
 #include "afford_components/segment_messages.hpp"
 #include "afford_mrf/labeling.hpp"
 #include "afford_runtime/node.hpp"
@@ -122,6 +123,54 @@ inline int play(const fs::path& bag, const std::vector<std::string>& args, int d
   output = slurp(log);
   fs::remove(log);
   return rc;
+}
+
+// afford_bag_transport's Player in this process, on its own participant (raw CDR writers cannot
+// share one with this process's typed readers), kept until destroyed: the way to play "as fast as
+// it goes" without losing the tail. `afford bag play` ends as soon as it has written the last
+// message, and a reliable writer that goes with samples its slower reader has not yet
+// acknowledged takes them along (rosbag2 has --wait-for-all-acked for this; afford bag play has
+// not yet): played by the CLI at rate 0, the real-features stages once got 6 of 17 segments and
+// the RGB-D stages lost 8 to 12 of the second video's 17 segments.
+class InProcessPlayer {
+ public:
+  explicit InProcessPlayer(int domain) {
+    runtime::Context::Options co;
+    co.domain_id = domain;
+    session_.ctx = runtime::Context::create(co);
+    session_.node = std::make_shared<runtime::Node>(session_.ctx, "recorded_streams_player");
+  }
+  // Plays `bag` to its end. First waits until this participant knows `readers` (DDS topic ->
+  // how many): --wait-for-subscribers waits for one reader of each topic, and a sample written
+  // before a second reader has matched is lost to it; writers made then match them at once. Then
+  // starts paused and resumes a second later, so that the readers' side matches the new writers.
+  bag_transport::PlayStats play(const fs::path& bag, bag_transport::PlayOptions o,
+                                const std::map<std::string, std::size_t>& readers) {
+    EXPECT_TRUE(wait_until([&] {
+      for (const auto& [topic, n] : readers)
+        if (session_.ctx->graph().count(topic, false) < n) return false;
+      return true;
+    }, 20s)) << "the readers of the played topics were not all discovered";
+    o.start_paused = true;
+    player_ = std::make_unique<bag_transport::Player>(session_, bag, o);
+    std::thread resume([this] {
+      std::this_thread::sleep_for(1s);
+      player_->resume();
+    });
+    const auto stats = player_->play();
+    resume.join();
+    return stats;
+  }
+
+ private:
+  introspection::Session session_;
+  std::unique_ptr<bag_transport::Player> player_;
+};
+
+// The CLI's summary line for these statistics ("played N messages[, M refused]").
+inline std::string describe(const bag_transport::PlayStats& s) {
+  return "played " + std::to_string(s.published) + " messages" +
+         (s.refused ? ", " + std::to_string(s.refused) + " refused" : "");
 }
 
 // A QoS override file for `afford bag play` (--qos-profile-overrides-path): every named topic

@@ -4,8 +4,8 @@
 // process) records the source's topics, `features` and `stream_end`; the bag holds every segment
 // of the three videos in order, each the message published. The bag is then played with `afford
 // bag play` into the stages alone (launch/assist_stages.yaml: labeling -> activity -> planner,
-// the parameters of config/assist.yaml), remapped to /rs_play1 at rate 1 and to /rs_play0 as fast
-// as it goes, both at once. Every label update, activity estimate and plan of each replay equals
+// the parameters of config/assist.yaml) remapped to /rs_play1 at rate 1, and with the same Player
+// in this process (InProcessPlayer says why) to /rs_play0 as fast as it goes, both at once. Every label update, activity estimate and plan of each replay equals
 // the live run's, message for message (all fields but the label updates' wall times); the final
 // labels and activity equal offline labeling (learning::label_videos, classify_activity) of the
 // same model on the same videos. A bag without `features` makes the pipeline's summary (`afford
@@ -66,15 +66,28 @@ class ReplayStages {
     ADD_FAILURE() << ns_ << ": the stages' writers never matched or the stages did not become Active\n" << stages_.output();
     return false;
   }
-  // `afford bag play` of /rs_live's bag into these stages at `rate`, to its end.
+  // The live bag into these stages at `rate`, to its end: `afford bag play` at rate 1, the same
+  // Player in this process as fast as it goes (InProcessPlayer says why).
   void play(const fs::path& bag, const fs::path& overrides, const std::string& rate) {
-    const std::vector<std::string> args = {"--remap", kLive + "/features:=" + ns_ + "/features", "--remap",
-                                           kLive + "/stream_end:=" + ns_ + "/stream_end", "--qos-profile-overrides-path",
-                                           overrides.string(), "--wait-for-subscribers", "20", "--rate", rate};
     const auto t0 = Clock::now();
-    const int rc = recorded_streams_testing::play(bag, args, kDomain, play_output);
+    if (rate != "0") {
+      const std::vector<std::string> args = {"--remap", kLive + "/features:=" + ns_ + "/features", "--remap",
+                                             kLive + "/stream_end:=" + ns_ + "/stream_end", "--qos-profile-overrides-path",
+                                             overrides.string(), "--wait-for-subscribers", "20", "--rate", rate};
+      const int rc = recorded_streams_testing::play(bag, args, kDomain, play_output);
+      EXPECT_EQ(rc, 0) << play_output;
+    } else {
+      bag_transport::PlayOptions o;
+      o.rate = 0;
+      o.remap = {{kLive + "/features", ns_ + "/features"}, {kLive + "/stream_end", ns_ + "/stream_end"}};
+      o.qos_overrides = bag_transport::read_qos_overrides(overrides);
+      o.wait_for_subscribers = 20s;
+      player_ = std::make_unique<InProcessPlayer>(kDomain);
+      const auto stats = player_->play(bag, o, {{"rt" + ns_ + "/features", 1}, {"rt" + ns_ + "/stream_end", 1}});
+      play_output = describe(stats);
+      EXPECT_EQ(stats.refused, 0u) << play_output;
+    }
     play_seconds = seconds_since(t0);
-    EXPECT_EQ(rc, 0) << play_output;
   }
   // Waits for every video's final outputs; false when they did not all come.
   bool finish() {
@@ -97,6 +110,7 @@ class ReplayStages {
   std::string ns_;
   PipelineOutputs outputs_;
   LaunchRun stages_;
+  std::unique_ptr<InProcessPlayer> player_;  // rate 0: kept until the outputs are in
   std::atomic<bool> ended_{false};
   std::shared_ptr<runtime::Subscription<std_msgs::msg::Bool>> end_;
 };

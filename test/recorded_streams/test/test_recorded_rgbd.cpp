@@ -10,7 +10,7 @@
 //      ends, colour and depth images, camera info, stream_end) and the features stage's output;
 //   2. the bag played into the stages alone (launch/rgbd_tracks_stages.yaml): with `afford bag
 //      play` remapped to /rs_rgbd_play1 at rate 1, and with the same Player in this process
-//      (afford_bag_transport; see RgbdReplay::play for why) remapped to /rs_rgbd_play0 as fast as
+//      (afford_bag_transport; InProcessPlayer in recorded_streams_support.hpp says why) remapped to /rs_rgbd_play0 as fast as
 //      it goes, both at once.
 // Each replay's label updates, activity estimates and plans equal the live run's, message for
 // message (all fields but the label updates' wall times); the bag holds every skeleton frame of
@@ -25,7 +25,6 @@
 #include <sensor_msgs/msg/ImagePubSubTypes.h>
 #include <std_msgs/msg/Bool.h>
 
-#include "afford_bag_transport/player.hpp"
 #include "afford_raw/recording_folders.hpp"
 #include "afford_streaming/recording_player.hpp"
 #include "recorded_streams_support.hpp"
@@ -166,45 +165,19 @@ class RgbdReplay {
       EXPECT_EQ(recorded_streams_testing::play(bag, args, kDomain, play_output), 0) << play_output;
       return;
     }
-    // As fast as it goes: the same Player in this process, whose writers live on until the stages
-    // have everything. `afford bag play` ends as soon as it has written the last message, and a
-    // reliable writer that goes with samples its slower reader has not yet acknowledged takes them
-    // along (rosbag2 has --wait-for-all-acked for this; afford bag play has not yet): played by the
-    // CLI, the second video lost its last 8 to 12 of 17 segments here.
+    // As fast as it goes: the same Player in this process (InProcessPlayer says why).
     bag_transport::PlayOptions o;
     o.rate = 0;
     o.topics = topics;
     o.remap = remap;
     o.qos_overrides = bag_transport::read_qos_overrides(overrides);
     o.wait_for_subscribers = 20s;
-    // Its own participant: raw (CDR bytes) writers cannot share one with this test's typed readers.
-    runtime::Context::Options co;
-    co.domain_id = kDomain;
-    session_.ctx = runtime::Context::create(co);
-    session_.node = std::make_shared<runtime::Node>(session_.ctx, "recorded_rgbd_player");
-    // --wait-for-subscribers waits for one reader of each topic, but skeleton and video_end have
-    // two (segmentation and features, one participant), and a frame written before the second
-    // has matched is lost to it (the first segments of the first video, once, at load average
-    // 15). So: every reader known to this participant before the writers are made (they then
-    // match them at once), and the stages' side given a second to match the new writers while
-    // the player is paused.
-    const std::map<std::string, std::size_t> readers = {{"skeleton", 2}, {"object_tracks", 1}, {"video_end", 2},
-                                                       {"stream_end", 1}, {"camera/color/image_raw", 1},
-                                                       {"camera/depth/image_raw", 1}, {"camera/color/camera_info", 1}};
-    EXPECT_TRUE(wait_until([&] {
-      for (const auto& [topic, n] : readers)
-        if (session_.ctx->graph().count("rt" + ns_ + "/" + topic, false) < n) return false;
-      return true;
-    }, 20s)) << ns_ << ": the stages' readers were not all discovered";
-    o.start_paused = true;
-    player_ = std::make_unique<bag_transport::Player>(session_, bag, o);
-    std::thread resume([this] {
-      std::this_thread::sleep_for(1s);
-      player_->resume();
-    });
-    const auto stats = player_->play();
-    resume.join();
-    play_output = "played " + std::to_string(stats.published) + " messages, " + std::to_string(stats.refused) + " refused";
+    // Segmentation and features both read skeleton and video_end.
+    std::map<std::string, std::size_t> readers;
+    for (const auto& t : kInputs) readers["rt" + ns_ + "/" + t] = (t == "skeleton" || t == "video_end") ? 2 : 1;
+    player_ = std::make_unique<InProcessPlayer>(kDomain);
+    const auto stats = player_->play(bag, o, readers);
+    play_output = describe(stats);
     EXPECT_EQ(stats.refused, 0u) << play_output;
   }
 
@@ -232,8 +205,7 @@ class RgbdReplay {
   std::vector<std::string> videos_;
   PipelineOutputs outputs_;
   LaunchRun stages_;
-  introspection::Session session_;                 // rate 0: the player's participant and
-  std::unique_ptr<bag_transport::Player> player_;  // writers, kept until the outputs are in
+  std::unique_ptr<InProcessPlayer> player_;  // rate 0: kept until the outputs are in
   std::mutex m_;
   std::vector<afford_msgs::msg::SegmentFeatures> features_;
   Images colors_, depths_;
