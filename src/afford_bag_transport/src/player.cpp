@@ -267,6 +267,21 @@ struct Player::Impl {
       publish_clock(t);
     }
   }
+
+  // One budget for all writers: a reader that stays behind on one topic does not multiply it.
+  void wait_for_all_acked() {
+    if (options.wait_for_all_acked.count() < 0) return;
+    const auto forever = options.wait_for_all_acked.count() == 0;
+    const auto until = Clock::now() + options.wait_for_all_acked;
+    for (const auto& [name, w] : writers) {
+      const auto left = forever ? std::chrono::nanoseconds(std::chrono::hours(24 * 365))
+                                : std::max(std::chrono::nanoseconds(0), std::chrono::duration_cast<std::chrono::nanoseconds>(until - Clock::now()));
+      if (!w->wait_for_all_acked(left)) {
+        std::lock_guard<std::mutex> lock(mutex);
+        stats.unacknowledged.push_back(name);
+      }
+    }
+  }
 };
 
 Player::Player(introspection::Session& session, const std::filesystem::path& bag, PlayOptions options)
@@ -285,13 +300,16 @@ PlayStats Player::play() {
     ++loops;
     if (!more) break;
   } while (p.options.loop);
+  bool interrupted = false;   // stop() ends the play without waiting for the readers
   {
     std::lock_guard<std::mutex> lock(p.mutex);
+    interrupted = p.stopped;
     p.stopped = true;
     p.stats.loops = loops;
   }
   p.wake.notify_all();
   if (clock_thread.joinable()) clock_thread.join();
+  if (!interrupted) p.wait_for_all_acked();
   std::lock_guard<std::mutex> lock(p.mutex);
   return p.stats;
 }

@@ -116,6 +116,8 @@ TEST(RecordPlay, EveryMessageIsRecordedAndPlayedBackIntact) {
     bt::Player player(session, tmp.path / "bag", options);
     const bt::PlayStats stats = player.play();
     EXPECT_EQ(stats.published, 2u * kMessages);
+    // play() returns once the readers have acknowledged every message (wait_for_all_acked).
+    EXPECT_TRUE(stats.unacknowledged.empty());
     EXPECT_TRUE(wait_until([&] {
       std::lock_guard<std::mutex> lock(m);
       return texts.size() == kMessages && frames.size() == kMessages;

@@ -79,6 +79,9 @@ RawWriter::RawWriter(Session& s, const std::string& topic, const std::string& ro
 RawWriter::~RawWriter() = default;
 bool RawWriter::write(std::vector<std::uint8_t>& cdr) { return impl_->pub->publish(cdr); }
 std::size_t RawWriter::subscription_count() const { return impl_->pub->subscription_count(); }
+bool RawWriter::wait_for_all_acked(std::chrono::nanoseconds timeout) const {
+  return impl_->pub->wait_for_all_acked(timeout);
+}
 
 namespace {
 

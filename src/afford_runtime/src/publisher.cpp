@@ -4,6 +4,8 @@
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 
+#include <algorithm>
+
 #include "afford_runtime/publisher.hpp"
 #include "endpoint.hpp"
 
@@ -54,6 +56,13 @@ size_t PublisherBase::subscription_count() const {
   dds::PublicationMatchedStatus s;
   impl_->writer->get_publication_matched_status(s);
   return static_cast<size_t>(s.current_count);
+}
+
+bool PublisherBase::wait_for_all_acked(std::chrono::nanoseconds timeout) const {
+  const auto ns = std::max<std::int64_t>(0, timeout.count());
+  const eprosima::fastrtps::Duration_t limit(static_cast<std::int32_t>(ns / 1000000000),
+                                             static_cast<std::uint32_t>(ns % 1000000000));
+  return impl_->writer->wait_for_acknowledgments(limit) == ReturnCode_t::RETCODE_OK;
 }
 
 void PublisherBase::assert_liveliness() { impl_->writer->assert_liveliness(); }

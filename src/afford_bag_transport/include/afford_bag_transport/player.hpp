@@ -42,12 +42,18 @@ struct PlayOptions {
   bool start_paused = false;
   // Wait this long for each topic's first subscriber before playing (none: do not wait).
   std::chrono::milliseconds wait_for_subscribers{0};
+  // After the last message, wait at most this long until every reliable reader has acknowledged
+  // what was played (rosbag2's --wait-for-all-acked; 0: as long as it takes; negative: do not
+  // wait). rosbag2 does not wait by default; we wait up to 5 s, because a player that exits with
+  // samples unacknowledged loses the end of the bag for a reader slower than the player.
+  std::chrono::milliseconds wait_for_all_acked{5000};
 };
 
 struct PlayStats {
   std::uint64_t published = 0, refused = 0;  // refused: the writer did not take the sample
   std::map<std::string, std::uint64_t> per_topic;
   int loops = 0;
+  std::vector<std::string> unacknowledged;   // topics whose readers had not acknowledged all in time
 };
 
 // A `--qos-profile-overrides-path` file, as rosbag2 reads it: a map of topic name to

@@ -4,6 +4,7 @@
 // the type is compiled in.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -43,6 +44,8 @@ class RawWriter {
   // False when the writer refused the sample (e.g. a reliable history that is full).
   bool write(std::vector<std::uint8_t>& cdr);
   std::size_t subscription_count() const;
+  // runtime::PublisherBase::wait_for_all_acked.
+  bool wait_for_all_acked(std::chrono::nanoseconds timeout) const;
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 // Publisher<T>: a DataWriter on `rt/<fully qualified topic>` for any registered generated type.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -30,6 +31,11 @@ class PublisherBase {
   const std::string& topic_name() const { return topic_; }  // "/a/b"
   const std::string& dds_topic_name() const;                // "rt/a/b"
   size_t subscription_count() const;                        // matched readers
+  // Blocks until every matched reader has acknowledged what was written (reliable writers; a
+  // best-effort one returns at once), at most `timeout`; false on timeout. As rclcpp's
+  // Publisher::wait_for_all_acked: a process that ends right after writing loses what its
+  // readers have not acknowledged yet.
+  bool wait_for_all_acked(std::chrono::nanoseconds timeout) const;
   // Asserts liveliness for MANUAL_BY_TOPIC writers.
   void assert_liveliness();
   std::string gid() const;  // 32 hex digits

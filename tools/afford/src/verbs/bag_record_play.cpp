@@ -164,11 +164,17 @@ void add_play(CLI::App& bag) {
   cmd->add_option("--qos-profile-overrides-path", *overrides, "YAML: topic -> {history, depth, reliability, durability}");
   cmd->add_flag("-p,--start-paused", o->start_paused, "Start paused (space resumes, s steps)");
   cmd->add_option("--wait-for-subscribers", *wait_s, "Seconds to wait for a subscriber of each topic before playing");
-  cmd->callback([path, o, offset_s, remaps, overrides, wait_s, duration_s] {
+  auto acked_ms = std::make_shared<int>(static_cast<int>(o->wait_for_all_acked.count()));
+  cmd->add_option("--wait-for-all-acked", *acked_ms,
+                  "Milliseconds to wait after the last message until every reliable reader has acknowledged all "
+                  "(0: as long as it takes; negative: do not wait, as rosbag2's default)")
+      ->capture_default_str();
+  cmd->callback([path, o, offset_s, remaps, overrides, wait_s, duration_s, acked_ms] {
     guarded([&] {
       o->playback_duration_ns = *duration_s < 0 ? -1 : static_cast<std::int64_t>(*duration_s * 1e9);
       o->start_offset_ns = static_cast<std::int64_t>(*offset_s * 1e9);
       o->wait_for_subscribers = std::chrono::milliseconds(static_cast<int>(*wait_s * 1000));
+      o->wait_for_all_acked = std::chrono::milliseconds(*acked_ms);
       for (const auto& r : *remaps) {
         const auto at = r.find(":=");
         if (at == std::string::npos || at == 0 || at + 2 == r.size())
@@ -194,6 +200,9 @@ void add_play(CLI::App& bag) {
       playing.join();
       std::cout << "played " << stats.published << " messages" << (stats.refused ? ", " + std::to_string(stats.refused) + " refused" : "")
                 << "\n";
+      for (const auto& t : stats.unacknowledged)
+        std::cerr << "[WARN] " << t << ": not every reader acknowledged what was played within --wait-for-all-acked "
+                  << *acked_ms << " ms (a reader slower than the player may lose the end)\n";
     });
   });
 }
