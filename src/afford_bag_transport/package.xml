@@ -12,8 +12,8 @@
   <depend>rosbag2_interfaces</depend>
   <depend>sensor_msgs</depend>
   <depend>afford_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <test_depend>afford_test_support</test_depend>
-  <test_depend>std_msgs</test_depend>
-  <test_depend>rosgraph_msgs</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

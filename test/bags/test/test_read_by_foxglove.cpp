@@ -417,7 +417,9 @@ TEST(ReadByFoxglove, EveryMessageOfOurBagsDecodesToWhatWasPublished) {
     const auto file = tmp / s.name / (s.name + "_0" + s.extension);
     SCOPED_TRACE(file.string());
     ASSERT_TRUE(std::filesystem::exists(file));
-    if (s.id == "mcap") EXPECT_GT(afford::bag::inspect_mcap(file).chunk_count, 3) << "the reader should merge several chunks";
+    if (s.id == "mcap") {
+      EXPECT_GT(afford::bag::inspect_mcap(file).chunk_count, 3) << "the reader should merge several chunks";
+    }
     const auto out = tmp / (s.name + ".txt");
     const auto run = afford::testing::run_command("node " + std::string(READ_BAG_DIR) + "/read_bag.mjs --flat " +
                                                   file.string() + " > " + out.string());
