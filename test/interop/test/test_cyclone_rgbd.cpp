@@ -41,35 +41,10 @@ struct Prepared {
   std::string why_not;
 };
 
-// The recordings, thresholds and model, made once per build folder (a lock keeps two test
-// processes from making them at once).
+// The recordings, thresholds and model (pipeline_support.hpp's sim_rgbd_fixture).
 Prepared prepare() {
-  const fs::path dir = fs::path(AFFORD_TEST_MODEL_DIR) / "cyclone_rgbd";
-  Prepared p{dir / "sim", dir / "sim_feat", dir / "sim_feat" / "fold1.model", {}, ""};
-  const int fd = open((dir.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
-  flock(fd, LOCK_EX);
-  if (!fs::exists(p.model)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const std::string afford = AFFORD_BIN;
-    const std::vector<std::vector<std::string>> steps = {
-        {afford, "simulate", p.sim.string(), "--activities", "cereal,microwaving_food", "--videos-per-pair", "2",
-         "--rgbd", "png", "--rgbd-frames", "3", "-q"},
-        {afford, "segment", p.sim.string(), "-o", (dir / "sim_seg").string(), "--method", "m1", "--k", "500"},
-        {afford, "featurize", p.sim.string(), (dir / "sim_seg").string(), "-o", p.stumps.string(), "--test-subject", "1"},
-        {afford, "train", p.stumps.string(), "--fold", "1", "--folds", (p.sim / "folds").string(), "--max-iterations",
-         "30", "-q", "-o", p.model.string() + ".part"}};
-    for (const auto& s : steps) {
-      const fs::path log = dir / "prepare.log";
-      if (const int rc = run(s, log); rc != 0) {
-        p.why_not = s[1] + " failed (" + std::to_string(rc) + "):\n" + slurp(log);
-        break;
-      }
-    }
-    if (p.why_not.empty()) fs::rename(p.model.string() + ".part", p.model);
-  }
-  flock(fd, LOCK_UN);
-  close(fd);
+  const auto f = sim_rgbd_fixture(fs::path(AFFORD_TEST_MODEL_DIR) / "cyclone_rgbd");
+  Prepared p{f.sim, f.stumps, f.model, {}, f.why_not};
   if (p.why_not.empty())
     for (const auto& e : raw::find_recordings(p.sim))
       if (e.label.subject == 1) p.test_videos.push_back(e.label.id);

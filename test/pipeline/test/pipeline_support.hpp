@@ -93,6 +93,45 @@ inline fs::path cheap_model() {
   return model;
 }
 
+// The simulated RGB-D fixture test/interop and test/recorded_streams share (one folder, made by
+// whichever test comes first; a lock keeps parallel test processes apart): `afford simulate` of
+// two activities x 4 subjects x 2 videos with images in the first 3 frames of each, m1
+// segmentation, features with subject 1 held out, and a 30-iteration model of fold 1.
+struct SimRgbdFixture {
+  fs::path sim, stumps, model;
+  std::string why_not;   // why it could not be made; "" when it is there
+};
+
+inline SimRgbdFixture sim_rgbd_fixture(const fs::path& dir) {
+  SimRgbdFixture p{dir / "sim", dir / "sim_feat", dir / "sim_feat" / "fold1.model", ""};
+  fs::create_directories(dir.parent_path());
+  const int fd = open((dir.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
+  flock(fd, LOCK_EX);
+  if (!fs::exists(p.model)) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string afford = AFFORD_BIN;
+    const std::vector<std::vector<std::string>> steps = {
+        {afford, "simulate", p.sim.string(), "--activities", "cereal,microwaving_food", "--videos-per-pair", "2",
+         "--rgbd", "png", "--rgbd-frames", "3", "-q"},
+        {afford, "segment", p.sim.string(), "-o", (dir / "sim_seg").string(), "--method", "m1", "--k", "500"},
+        {afford, "featurize", p.sim.string(), (dir / "sim_seg").string(), "-o", p.stumps.string(), "--test-subject", "1"},
+        {afford, "train", p.stumps.string(), "--fold", "1", "--folds", (p.sim / "folds").string(), "--max-iterations",
+         "30", "-q", "-o", p.model.string() + ".part"}};
+    for (const auto& s : steps) {
+      const fs::path log = dir / "prepare.log";
+      if (const int rc = run(s, log); rc != 0) {
+        p.why_not = s[1] + " failed (" + std::to_string(rc) + "):\n" + slurp(log);
+        break;
+      }
+    }
+    if (p.why_not.empty()) fs::rename(p.model.string() + ".part", p.model);
+  }
+  flock(fd, LOCK_UN);
+  close(fd);
+  return p;
+}
+
 // `afford launch FILE args... --domain D` in its own process group; its output goes to a file.
 class LaunchRun {
  public:

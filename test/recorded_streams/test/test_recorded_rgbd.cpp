@@ -51,36 +51,11 @@ struct Prepared {
   std::string why_not;
 };
 
-// test/interop's fixture (test_cyclone_rgbd.cpp's prepare(), the same commands and folder, so
-// that whichever test comes first makes it and the other reuses it; the lock keeps them apart).
+// test/interop's fixture (pipeline_support.hpp's sim_rgbd_fixture, in the same folder: whichever
+// test comes first makes it, the other reuses it).
 Prepared prepare() {
-  const fs::path dir = AFFORD_SIM_FIXTURE_DIR;
-  Prepared p{dir / "sim", dir / "sim_feat", dir / "sim_feat" / "fold1.model", {}, ""};
-  fs::create_directories(dir.parent_path());
-  const int fd = open((dir.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
-  flock(fd, LOCK_EX);
-  if (!fs::exists(p.model)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const std::string afford = AFFORD_BIN;
-    const std::vector<std::vector<std::string>> steps = {
-        {afford, "simulate", p.sim.string(), "--activities", "cereal,microwaving_food", "--videos-per-pair", "2",
-         "--rgbd", "png", "--rgbd-frames", "3", "-q"},
-        {afford, "segment", p.sim.string(), "-o", (dir / "sim_seg").string(), "--method", "m1", "--k", "500"},
-        {afford, "featurize", p.sim.string(), (dir / "sim_seg").string(), "-o", p.stumps.string(), "--test-subject", "1"},
-        {afford, "train", p.stumps.string(), "--fold", "1", "--folds", (p.sim / "folds").string(), "--max-iterations",
-         "30", "-q", "-o", p.model.string() + ".part"}};
-    for (const auto& s : steps) {
-      const fs::path log = dir / "prepare.log";
-      if (const int rc = run(s, log); rc != 0) {
-        p.why_not = s[1] + " failed (" + std::to_string(rc) + "):\n" + slurp(log);
-        break;
-      }
-    }
-    if (p.why_not.empty()) fs::rename(p.model.string() + ".part", p.model);
-  }
-  flock(fd, LOCK_UN);
-  close(fd);
+  const auto f = sim_rgbd_fixture(AFFORD_SIM_FIXTURE_DIR);
+  Prepared p{f.sim, f.stumps, f.model, {}, f.why_not};
   if (!p.why_not.empty()) return p;
   std::map<std::string, std::pair<int, std::string>> shortest;  // activity -> (frames, id)
   for (const auto& e : raw::find_recordings(p.sim)) {
