@@ -27,10 +27,7 @@ namespace dds = eprosima::fastdds::dds;
 
 // --- arguments ----------------------------------------------------------------------------
 
-namespace {
-// parse_arguments, also giving the --enclave value (kept out of Arguments, whose layout code
-// built against older headers relies on).
-Arguments parse_arguments(const std::vector<std::string>& args, std::string& enclave) {
+Arguments parse_arguments(const std::vector<std::string>& args) {
   Arguments out;
   bool in_ros = false;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -58,9 +55,9 @@ Arguments parse_arguments(const std::vector<std::string>& args, std::string& enc
     } else if (a == "--log-level") {
       out.log_level = log_level_from_string(value("a level"));
     } else if (a == "-e" || a == "--enclave") {
-      enclave = value("an enclave");
-      if (!is_valid_enclave_name(enclave)) {
-        throw std::invalid_argument("--ros-args --enclave '" + enclave +
+      out.enclave = value("an enclave");
+      if (!is_valid_enclave_name(out.enclave)) {
+        throw std::invalid_argument("--ros-args --enclave '" + out.enclave +
                                     "' is not a valid enclave name (an absolute ROS namespace such as /afford)");
       }
     } else if (a == "--disable-rosout-logs" || a == "--enable-rosout-logs" ||
@@ -72,12 +69,6 @@ Arguments parse_arguments(const std::vector<std::string>& args, std::string& enc
     }
   }
   return out;
-}
-}  // namespace
-
-Arguments parse_arguments(const std::vector<std::string>& args) {
-  std::string enclave;
-  return parse_arguments(args, enclave);
 }
 
 // --- wake signal --------------------------------------------------------------------------
@@ -241,9 +232,7 @@ std::shared_ptr<Context> Context::create(int argc, const char* const* argv,
 
 Context::Context(Options options, const SecurityOptions* security_options)
     : args_(parse_arguments(options.arguments)) {
-  std::string enclave_argument;
-  parse_arguments(options.arguments, enclave_argument);
-  if (!enclave_argument.empty()) enclave_ = enclave_argument;
+  if (!args_.enclave.empty()) enclave_ = args_.enclave;
   if (args_.log_level) Logger::set_level(*args_.log_level);
   domain_id_ = options.domain_id;
   if (domain_id_ < 0) {

@@ -47,6 +47,7 @@ struct Arguments {
   std::vector<std::string> param_files;
   ParameterOverrides params;  // from -p name:=value (after the files, so they win)
   std::optional<LogLevel> log_level;
+  std::string enclave;        // -e / --enclave (rcl's security enclave); "" = the default "/"
   std::vector<std::string> unparsed;
 };
 // Throws std::invalid_argument naming the argument when --ros-args is malformed.
@@ -132,8 +133,7 @@ class Context : public std::enable_shared_from_this<Context> {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  // Last, so that the members above keep their offsets for code built against older headers.
-  std::string enclave_ = "/";
+  std::string enclave_ = "/";   // --enclave, else "/" (rcl)
   bool secured_ = false;
 };
 
