@@ -24,8 +24,8 @@
 
 #include "afford_raw/recording_folders.hpp"
 #include "afford_runtime/node.hpp"
-#include "afford_streaming/recording_player.hpp"
 #include "pipeline_support.hpp"
+#include "recorded_images.hpp"
 
 using namespace afford;
 using namespace afford::pipeline_testing;
@@ -222,11 +222,7 @@ TEST(CycloneRgbd, ACycloneCameraAndTrackerGiveTheLabelsOfTheRecordingSource) {
 
   // The images came under their ROS 2 names with the recording's pixels (best effort: at least
   // one of each; every one that came must be right).
-  streaming::RecordingPlayer player(p.sim, p.test_videos);
-  std::map<std::pair<std::string, uint32_t>, raw::RgbdFrame> expected;
-  streaming::RecordedFrame f;
-  while (player.next(f))
-    if (f.rgbd) expected[{f.video_id, static_cast<uint32_t>(f.frame)}] = *f.rgbd;
+  const auto expected = recorded_images(p.sim, p.test_videos).by_frame;
   std::lock_guard<std::mutex> lock(m);
   EXPECT_FALSE(colors.empty());
   EXPECT_FALSE(depths.empty());
@@ -236,19 +232,7 @@ TEST(CycloneRgbd, ACycloneCameraAndTrackerGiveTheLabelsOfTheRecordingSource) {
       ASSERT_NE(at, frame_at.end()) << "an image whose stamp no skeleton has";
       const auto e = expected.find(at->second);
       ASSERT_NE(e, expected.end()) << at->second.first << " frame " << at->second.second << " has no images";
-      const bool color = list == &colors;
-      EXPECT_EQ(i.encoding(), color ? "rgb8" : "16UC1");
-      EXPECT_EQ(i.width(), static_cast<uint32_t>(e->second.width));
-      EXPECT_EQ(i.height(), static_cast<uint32_t>(e->second.height));
-      if (color) {
-        EXPECT_TRUE(i.data() == e->second.rgb) << at->second.first << " frame " << at->second.second;
-      } else {
-        ASSERT_EQ(i.data().size(), 2 * e->second.depth.size());
-        bool same = true;
-        for (std::size_t k = 0; k < e->second.depth.size(); ++k)
-          same = same && (i.data()[2 * k] | (i.data()[2 * k + 1] << 8)) == e->second.depth[k];
-        EXPECT_TRUE(same) << at->second.first << " frame " << at->second.second;
-      }
+      EXPECT_EQ(image_differs(i, e->second, list == &colors), "") << at->second.first << " frame " << at->second.second;
     }
   }
 }

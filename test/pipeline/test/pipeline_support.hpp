@@ -132,16 +132,13 @@ inline SimRgbdFixture sim_rgbd_fixture(const fs::path& dir) {
   return p;
 }
 
-// `afford launch FILE args... --domain D` in its own process group; its output goes to a file.
-class LaunchRun {
+// A child process (argv[0] a full path) in its own process group, its stdout and stderr to a log
+// file named for this test process and `tag`; on stop() or destruction SIGINT and a wait, then
+// SIGKILL of the whole group if it has not ended.
+class ChildProcess {
  public:
-  LaunchRun(const std::string& file, std::vector<std::string> args, int domain)
-      : log_(fs::temp_directory_path() / ("afford_pipeline_" + std::to_string(getpid()) + "_" +
-                                         std::to_string(domain) + ".log")) {
-    std::vector<std::string> argv{AFFORD_BIN, "launch", file};
-    argv.insert(argv.end(), args.begin(), args.end());
-    argv.push_back("--domain");
-    argv.push_back(std::to_string(domain));
+  ChildProcess(std::vector<std::string> argv, const std::string& tag)
+      : log_(fs::temp_directory_path() / ("afford_test_" + std::to_string(getpid()) + "_" + tag + ".log")) {
     pid_ = fork();
     if (pid_ == 0) {
       setpgid(0, 0);
@@ -149,25 +146,22 @@ class LaunchRun {
       dup2(fd, 1);
       dup2(fd, 2);
       std::vector<char*> a;
-      for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+      for (auto& s : argv) a.push_back(s.data());
       a.push_back(nullptr);
       execv(a[0], a.data());
       _exit(127);
     }
     setpgid(pid_, pid_);
   }
-  ~LaunchRun() {
-    if (pid_ > 0 && !exited_) {
-      kill(pid_, SIGINT);
-      if (!wait(20s)) {
-        kill(-pid_, SIGKILL);
-        waitpid(pid_, nullptr, 0);
-      }
-    }
+  ~ChildProcess() {
+    stop(20s);
     std::error_code ec;
     fs::remove(log_, ec);
   }
-  // Waits for the launch to end by itself; false on timeout.
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  // Waits for the process to end by itself; false on timeout.
   bool wait(std::chrono::milliseconds t) {
     if (exited_) return true;
     return wait_until([&] {
@@ -178,6 +172,18 @@ class LaunchRun {
       return true;
     }, t);
   }
+  // SIGINT, then waits up to `t` (SIGKILL of the group after that); the exit status.
+  int stop(std::chrono::milliseconds t) {
+    if (pid_ <= 0 || exited_) return status_;
+    kill(pid_, SIGINT);
+    if (!wait(t)) {
+      kill(-pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+      exited_ = true;
+      status_ = 128 + SIGKILL;
+    }
+    return status_;
+  }
   void interrupt() { kill(pid_, SIGINT); }
   int status() const { return status_; }
   std::string output() const { return slurp(log_); }
@@ -185,6 +191,19 @@ class LaunchRun {
   bool wait_for_output(const std::string& text, std::chrono::milliseconds t) const {
     return wait_until([&] { return output().find(text) != std::string::npos; }, t);
   }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = -1;
+};
+
+// `afford launch FILE args... --domain D` as a ChildProcess.
+class LaunchRun : public ChildProcess {
+ public:
+  LaunchRun(const std::string& file, std::vector<std::string> args, int domain)
+      : ChildProcess(argv(file, std::move(args), domain), "launch_" + std::to_string(domain)) {}
   // The pid the launcher reported for `child` ("started <child> [pid N]"), or -1.
   pid_t child_pid(const std::string& child) const {
     const std::string out = output();
@@ -195,10 +214,12 @@ class LaunchRun {
   }
 
  private:
-  fs::path log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = -1;
+  static std::vector<std::string> argv(const std::string& file, std::vector<std::string> args, int domain) {
+    std::vector<std::string> a{AFFORD_BIN, "launch", file};
+    a.insert(a.end(), args.begin(), args.end());
+    a.insert(a.end(), {"--domain", std::to_string(domain)});
+    return a;
+  }
 };
 
 // `afford lifecycle get NODE` in `domain`: e.g. "active [3]".

@@ -2,7 +2,7 @@
 // SIGINT, `afford bag play` run to its end, a subscriber of the pipeline's outputs (labels,
 // activity, assist) that keeps every message of every video in arrival order, the message-for-
 // message comparison of two such runs, and a look into a bag's messages with afford_bag's reader.
-// The launch helpers, the cheap real-features model and the plain process runner are
+// The launch helpers, the cheap real-features model and the process runners are
 // test/pipeline's (pipeline_support.hpp).
 #pragma once
 
@@ -37,77 +37,13 @@ using namespace afford::pipeline_testing;
 // likely sent to such a container of the same name.
 inline std::string unique_ns(const std::string& base) { return base + "_" + std::to_string(getpid()); }
 
-// A child process (argv[0] a full path) in its own process group, output to a file; SIGINT and a
-// wait on stop(), SIGKILL of the group if it does not end.
-class Child {
- public:
-  Child(std::vector<std::string> argv, const std::string& tag)
-      : log_(fs::temp_directory_path() / ("afford_recorded_" + std::to_string(getpid()) + "_" + tag + ".log")) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      setpgid(0, 0);
-      const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      std::vector<char*> a;
-      for (auto& s : argv) a.push_back(s.data());
-      a.push_back(nullptr);
-      execv(a[0], a.data());
-      _exit(127);
-    }
-    setpgid(pid_, pid_);
-  }
-  ~Child() {
-    stop(10s);
-    std::error_code ec;
-    fs::remove(log_, ec);
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  // SIGINT, then waits up to `t` (SIGKILL of the group after that); the exit status.
-  int stop(std::chrono::milliseconds t) {
-    if (pid_ <= 0 || exited_) return status_;
-    kill(pid_, SIGINT);
-    if (!wait(t)) {
-      kill(-pid_, SIGKILL);
-      int st = 0;
-      waitpid(pid_, &st, 0);
-      exited_ = true;
-      status_ = 128 + SIGKILL;
-    }
-    return status_;
-  }
-  bool wait(std::chrono::milliseconds t) {
-    if (exited_) return true;
-    return wait_until([&] {
-      int st = 0;
-      if (waitpid(pid_, &st, WNOHANG) != pid_) return false;
-      exited_ = true;
-      status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      return true;
-    }, t);
-  }
-  int status() const { return status_; }
-  std::string output() const { return slurp(log_); }
-  bool wait_for_output(const std::string& text, std::chrono::milliseconds t) const {
-    return wait_until([&] { return output().find(text) != std::string::npos; }, t);
-  }
-
- private:
-  fs::path log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = -1;
-};
-
 // `afford bag record TOPICS -o BAG` in ROS domain `domain` (the bag verbs take ROS_DOMAIN_ID).
-inline std::unique_ptr<Child> start_recorder(const fs::path& bag, const std::vector<std::string>& topics, int domain) {
+inline std::unique_ptr<ChildProcess> start_recorder(const fs::path& bag, const std::vector<std::string>& topics, int domain) {
   setenv("ROS_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   std::vector<std::string> argv{AFFORD_BIN, "bag", "record"};
   argv.insert(argv.end(), topics.begin(), topics.end());
   argv.insert(argv.end(), {"-o", bag.string(), "--polling-interval", "50"});
-  return std::make_unique<Child>(argv, "record_" + bag.filename().string());
+  return std::make_unique<ChildProcess>(argv, "record_" + bag.filename().string());
 }
 
 // `afford bag play BAG ARGS...` in ROS domain `domain`, to its end; the exit status, its output
@@ -127,11 +63,11 @@ inline int play(const fs::path& bag, const std::vector<std::string>& args, int d
 
 // afford_bag_transport's Player in this process, on its own participant (raw CDR writers cannot
 // share one with this process's typed readers), kept until destroyed: the way to play "as fast as
-// it goes" without losing the tail. `afford bag play` ends as soon as it has written the last
-// message, and a reliable writer that goes with samples its slower reader has not yet
-// acknowledged takes them along (rosbag2 has --wait-for-all-acked for this; afford bag play has
-// not yet): played by the CLI at rate 0, the real-features stages once got 6 of 17 segments and
-// the RGB-D stages lost 8 to 12 of the second video's 17 segments.
+// it goes" without losing the tail and without a bound on how long the readers may take. A
+// reliable writer that goes with samples its slower reader has not yet acknowledged takes them
+// along: before `afford bag play` waited for acknowledgements (--wait-for-all-acked), played by
+// the CLI at rate 0 the real-features stages once got 6 of 17 segments and the RGB-D stages lost
+// 8 to 12 of the second video's 17 segments.
 class InProcessPlayer {
  public:
   explicit InProcessPlayer(int domain) {

@@ -26,7 +26,7 @@
 #include <std_msgs/msg/Bool.h>
 
 #include "afford_raw/recording_folders.hpp"
-#include "afford_streaming/recording_player.hpp"
+#include "recorded_images.hpp"
 #include "recorded_streams_support.hpp"
 
 using namespace afford;
@@ -246,16 +246,9 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
 
   // The bag: every skeleton frame of the two videos, one video end each, the end of the stream;
   // its images (best effort: at least one of each kind) have the recording's pixels.
-  std::map<std::pair<std::string, uint32_t>, raw::RgbdFrame> expected;  // the recording's images
-  std::size_t frames = 0;
-  {
-    streaming::RecordingPlayer player(p.sim, p.videos);
-    streaming::RecordedFrame f;
-    while (player.next(f)) {
-      ++frames;
-      if (f.rgbd) expected[{f.video_id, static_cast<uint32_t>(f.frame)}] = *f.rgbd;
-    }
-  }
+  const RecordedImages recording = recorded_images(p.sim, p.videos);
+  const auto& expected = recording.by_frame;
+  const std::size_t frames = recording.frames;
   std::vector<std::string> problems;
   const auto recorded = bag_messages(bag, &problems);
   EXPECT_TRUE(problems.empty()) << problems.front();
@@ -280,18 +273,7 @@ TEST(RecordedRgbd, ABagOfTheCameraAndSkeletonReplayedAt1xAndFullSpeedGivesTheLiv
       ASSERT_NE(at, frame_at.end()) << "a recorded image whose stamp no recorded skeleton has";
       const auto e = expected.find(at->second);
       ASSERT_NE(e, expected.end()) << at->second.first << " frame " << at->second.second << " has no images";
-      EXPECT_EQ(i.encoding(), color ? "rgb8" : "16UC1");
-      ASSERT_EQ(i.width(), static_cast<uint32_t>(e->second.width));
-      ASSERT_EQ(i.height(), static_cast<uint32_t>(e->second.height));
-      if (color) {
-        EXPECT_TRUE(i.data() == e->second.rgb) << at->second.first << " frame " << at->second.second;
-      } else {
-        ASSERT_EQ(i.data().size(), 2 * e->second.depth.size());
-        bool same = true;
-        for (std::size_t k = 0; k < e->second.depth.size(); ++k)
-          same = same && (i.data()[2 * k] | (i.data()[2 * k + 1] << 8)) == e->second.depth[k];
-        EXPECT_TRUE(same) << at->second.first << " frame " << at->second.second;
-      }
+      EXPECT_EQ(image_differs(i, e->second, color), "") << at->second.first << " frame " << at->second.second;
       (*images)[stamp_of(i)] = i;
     }
     EXPECT_FALSE(images->empty()) << (color ? "colour" : "depth") << " images recorded";
