@@ -309,18 +309,36 @@ class Writer {
   std::vector<uint8_t> b_;
 };
 
+// As `ros2 topic echo` prints a number (PyYAML's float: Python's repr, the shortest text that
+// reads back the same, fixed point for decimal exponents -4..15, else d.ddde+XX; ".0" added where
+// there is no point): 20.0, 0.1, 1.0e-05, 1.0e+16. A float field gets the shortest text that reads
+// back the same float (ROS 2 widens it to a double first and prints 0.10000000149011612).
 std::string number_text(double v, int max_digits) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
   char buf[64];
-  for (int p = 1; p <= max_digits; ++p) {  // the shortest text that reads back the same
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+  for (int p = 1; p <= max_digits; ++p) {  // d.ddde[+-]XX with p significant digits
+    std::snprintf(buf, sizeof buf, "%.*e", p - 1, v);
     if (max_digits > 9 ? std::strtod(buf, nullptr) == v
                        : static_cast<float>(std::strtod(buf, nullptr)) == static_cast<float>(v)) break;
   }
-  std::string s = buf;
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
+  const std::string sci = buf;
+  const size_t e = sci.find('e');
+  const int exponent = std::atoi(sci.c_str() + e + 1);
+  std::string digits;
+  for (size_t i = 0; i < e; ++i)
+    if (std::isdigit(static_cast<unsigned char>(sci[i]))) digits += sci[i];
+  const std::string sign = std::signbit(v) ? "-" : "";
+  if (exponent < -4 || exponent >= 16) {
+    std::string mantissa = digits.substr(0, 1) + "." + (digits.size() > 1 ? digits.substr(1) : "0");
+    char exp_text[16];
+    std::snprintf(exp_text, sizeof exp_text, "e%c%02d", exponent < 0 ? '-' : '+', std::abs(exponent));
+    return sign + mantissa + exp_text;
+  }
+  if (exponent < 0) return sign + "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
+  const size_t point = static_cast<size_t>(exponent) + 1;
+  if (digits.size() <= point) return sign + digits + std::string(point - digits.size(), '0') + ".0";
+  return sign + digits.substr(0, point) + "." + digits.substr(point);
 }
 
 std::string quote(const std::string& s) {

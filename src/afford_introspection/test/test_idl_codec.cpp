@@ -87,6 +87,21 @@ TEST(IdlCodec, CameraInfoArraysAndDoublesMatch) {
             expected);
 }
 
+// As ros2 topic echo (PyYAML's float: Python's repr, ".0" where there is no point); the expected
+// texts are what `python3 -c "import yaml; print(yaml.dump([20.0, 0.1, ...]))"` prints.
+TEST(IdlCodec, DoublesPrintAsRos2PrintsThem) {
+  idl::Registry reg({kInterfaces});
+  sensor_msgs::msg::CameraInfo c;
+  c.d({20.0, 0.1, 1e-5, 1e16, -0.0, 319.5, 123456789.25, 1.5e-4, 2.5e-300, 1e15});
+  const auto bytes = generated_bytes<sensor_msgs::msg::CameraInfoPubSubType>(c);
+  const auto yaml = idl::to_yaml(reg, reg.get("sensor_msgs/msg/CameraInfo"), bytes);
+  EXPECT_NE(yaml.find("d:\n- 20.0\n- 0.1\n- 1.0e-05\n- 1.0e+16\n- -0.0\n- 319.5\n- 123456789.25\n- 0.00015\n"
+                      "- 2.5e-300\n- 1000000000000000.0\n"),
+            std::string::npos)
+      << yaml;
+  EXPECT_EQ(from(reg, "sensor_msgs/msg/CameraInfo", yaml), bytes) << yaml;
+}
+
 TEST(IdlCodec, SequencesOfStructsMatch) {
   idl::Registry reg({kInterfaces});
   sensor_msgs::msg::PointCloud2 pc;

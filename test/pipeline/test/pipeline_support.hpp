@@ -222,12 +222,19 @@ class LaunchRun : public ChildProcess {
   }
 };
 
-// `afford lifecycle get NODE` in `domain`: e.g. "active [3]".
+// `afford lifecycle get NODE` in `domain`: e.g. "active [3]". A call whose reply did not come
+// ("no reply from ... within 10 s": on CI's loaded 2-core machine a new participant's reply reader
+// was once not matched by the server in time) is asked again, twice at most: a lost reply says
+// nothing about the node's state (a node that is gone gives "Node not found", not this).
 inline std::string lifecycle_state(const std::string& node, int domain) {
   const fs::path log = fs::temp_directory_path() / ("afford_pipeline_state_" + std::to_string(getpid()));
   setenv("ROS_DOMAIN_ID", std::to_string(domain).c_str(), 1);
-  run({AFFORD_BIN, "lifecycle", "get", node}, log);
-  const std::string out = slurp(log);
+  std::string out;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    run({AFFORD_BIN, "lifecycle", "get", node}, log);
+    out = slurp(log);
+    if (out.find("no reply from") == std::string::npos) break;
+  }
   fs::remove(log);
   // The answer is the last line that is not a log line ("[INFO] ... participant ..." goes to
   // stderr, which this log shares).

@@ -106,8 +106,7 @@ TEST(BagVerbs, PlayIsControlledByRosbag2PlayerServices) {
   EXPECT_NE(call(p + "set_rate", "rosbag2_interfaces/srv/SetRate", "{rate: 0}").find("success: false"), std::string::npos);
   EXPECT_NE(call(p + "set_rate", "rosbag2_interfaces/srv/SetRate", "{rate: 20}").find("success: true"), std::string::npos);
   const std::string rate = call(p + "get_rate", "rosbag2_interfaces/srv/GetRate");
-  ASSERT_NE(rate.find("rate: "), std::string::npos) << rate;
-  EXPECT_EQ(std::stod(rate.substr(rate.find("rate: ") + 6)), 20.0) << rate;  // yaml-cpp may print 2e+01
+  EXPECT_NE(rate.find("rate: 20.0\n"), std::string::npos) << rate;  // as ros2 service call prints it
   call(p + "resume", "rosbag2_interfaces/srv/Resume");
   EXPECT_EQ(wait_exit(player, 20s), 0) << read(log);
   EXPECT_NE(read(log).find("played 3 messages"), std::string::npos) << read(log);
