@@ -5,7 +5,7 @@ afford_package(DEPENDS Threads afford_dataset afford_mrf afford_inference)
 
 # The generic learner: knows only the StructuredProblem interface.
 afford_library(afford_learning
-  SOURCES src/parallel.cpp src/working_set_qp.cpp src/cutting_plane.cpp
+  SOURCES src/parallel.cpp src/working_set_qp.cpp src/cutting_plane.cpp src/block_coordinate_fw.cpp
           src/multiclass.cpp
   LIBRARIES Threads::Threads afford_mrf::afford_sparse_vector)
 
@@ -18,7 +18,7 @@ afford_library(afford_learning_mrf
             afford_dataset::afford_dataset)
 
 afford_add_gtest(test_afford_learning
-  SOURCES test/test_working_set_qp.cpp test/test_cutting_plane.cpp
+  SOURCES test/test_working_set_qp.cpp test/test_cutting_plane.cpp test/test_block_coordinate_fw.cpp
   LIBRARIES afford_learning)
 afford_add_gtest(test_afford_learning_mrf
   SOURCES test/test_model_file.cpp test/test_activity_classifier.cpp test/test_mrf_problem.cpp

@@ -35,10 +35,19 @@ std::string number(double v) {
   return buf;
 }
 
+// The learner, only when it is not the default: folders written before there was a choice keep
+// reading as the same settings.
+std::string learner_text(const SsvmOptions& o) {
+  const SsvmOptions defaults;
+  if (o.learner == defaults.learner) return "";
+  return " learner=" + o.learner + " bcfw_batch=" + std::to_string(o.bcfw_batch) +
+         " bcfw_max_passes=" + std::to_string(o.bcfw_max_passes);
+}
+
 std::string options_text(const TrainOptions& o) {
   return "C=" + number(o.ssvm.C) + " epsilon=" + number(o.ssvm.epsilon) + " oracle=" + o.ssvm.oracle +
          " max_iterations=" + std::to_string(o.ssvm.max_iterations) +
-         " cache_size=" + std::to_string(o.ssvm.cache_size) +
+         " cache_size=" + std::to_string(o.ssvm.cache_size) + learner_text(o.ssvm) +
          " activity_training=" + to_string(o.activity) +
          " include_cvfold=" + (o.include_cvfold ? "1" : "0") + " engine=" + o.engine;
 }

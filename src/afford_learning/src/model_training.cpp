@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "afford_inference/engine.hpp"
+#include "afford_learning/ssvm/block_coordinate_fw.hpp"
 #include "afford_learning/ssvm/cutting_plane.hpp"
 #include "afford_learning/model/mrf_problem.hpp"
 #include "afford_learning/ssvm/parallel.hpp"
@@ -59,8 +60,25 @@ MrfModel train_ssvm(const dataset::Dataset& data, const std::vector<const datase
   m.epsilon = ssvm.epsilon;
   m.oracle = ssvm.oracle;
 
+  check_learner(ssvm.learner);
   const mrf::FeatureMap fm(data.layout, variant);
   MrfProblem problem(videos, fm, std::shared_ptr<const inference::Engine>(inference::make_engine(ssvm.oracle)));
+  if (ssvm.learner == "bcfw") {
+    BcfwOptions bf;
+    bf.C = ssvm.C;
+    bf.epsilon = ssvm.epsilon;
+    bf.jobs = jobs;
+    bf.batch = ssvm.bcfw_batch;
+    bf.max_passes = ssvm.bcfw_max_passes;
+    bf.progress = progress;
+    auto res = train_bcfw(problem, bf);
+    m.w = std::move(res.w);
+    m.iterations = res.passes;
+    m.converged = res.converged;
+    m.primal = res.primal;
+    m.dual = res.dual;
+    return m;
+  }
   CuttingPlaneOptions cp;
   cp.C = ssvm.C;
   cp.epsilon = ssvm.epsilon;

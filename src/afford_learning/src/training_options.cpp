@@ -12,6 +12,15 @@ ActivityTraining parse_activity_training(const std::string& name) {
                               "' (known: cvfold, cross-subject, cross-subject+cvfold, truth+cvfold)");
 }
 
+void check_learner(const std::string& name) {
+  std::string known;
+  for (const char* l : kLearners) {
+    if (name == l) return;
+    known += std::string(known.empty() ? "" : ", ") + l;
+  }
+  throw std::invalid_argument("unknown learner '" + name + "' (known: " + known + ")");
+}
+
 std::string to_string(ActivityTraining t) {
   switch (t) {
     case ActivityTraining::CvFold: return "cvfold";

@@ -8,6 +8,7 @@
 #include "afford_evaluation/data_location.hpp"
 #include "afford_evaluation/speed_benchmark.hpp"
 #include "afford_learning/model/training_options.hpp"
+#include "learner_options.hpp"
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
 
@@ -71,6 +72,7 @@ void add_bench_evaluate(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--max-iterations", train.ssvm.max_iterations, "SSVM cap on cutting planes (cached ones included)")
       ->capture_default_str();
+  afford::cli::add_learner_options(cmd, train.ssvm);
   cmd->add_option("--activity-training", a->activity_training,
                   "rows of the high-level activity SVM: cvfold or truth+cvfold (4 SSVMs in all),\n"
                   "cross-subject or cross-subject+cvfold (6 more SSVMs, on the training subjects' pairs)")

@@ -13,6 +13,7 @@
 #include "afford_evaluation/protocol.hpp"
 #include "afford_evaluation/results.hpp"
 #include "afford_learning/model/training_options.hpp"
+#include "learner_options.hpp"
 #include "verb_registry.hpp"
 
 namespace evaluate_verb {
@@ -37,6 +38,8 @@ std::string command_line(const Args& a) {
   if (a.train_set != "folds") c += " --train-set " + a.train_set;
   if (a.train.ssvm.oracle != defaults.ssvm.oracle) c += " --oracle " + a.train.ssvm.oracle;
   if (a.train.ssvm.cache_size != defaults.ssvm.cache_size) c += " --cache " + std::to_string(a.train.ssvm.cache_size);
+  if (a.train.ssvm.learner != defaults.ssvm.learner)
+    c += " --learner " + a.train.ssvm.learner + " --bcfw-batch " + std::to_string(a.train.ssvm.bcfw_batch);
   if (a.activity_training != learning::to_string(defaults.activity))
     c += " --activity-training " + a.activity_training;
   if (a.fold) c += " --fold " + std::to_string(a.fold);
@@ -181,6 +184,7 @@ void add_evaluate(CLI::App& root) {
                   "SSVM constraint cache per video (SVMstruct -w 4 style; 0 = plain -w 3 as the "
                   "authors; same eps guarantee, fewer oracle calls)")
       ->capture_default_str();
+  afford::cli::add_learner_options(cmd, a->train.ssvm);
   cmd->add_flag("--compare-activity-training", a->compare_activity,
                "also report (in the log) the high-level accuracy of an activity SVM trained on "
                "the predictions for all training-subject videos, not only the held-out ones");

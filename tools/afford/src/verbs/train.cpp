@@ -12,6 +12,7 @@
 #include "afford_learning/model/model_training.hpp"
 #include "afford_learning/model/training_options.hpp"
 #include "afford_mrf/model_options.hpp"
+#include "learner_options.hpp"
 #include "verb_registry.hpp"
 
 namespace train_verb {
@@ -179,6 +180,7 @@ void add_train(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--cache", a->train.ssvm.cache_size, "SSVM constraint cache per video (0 = plain 1-slack)")
       ->capture_default_str();
+  afford::cli::add_learner_options(cmd, a->train.ssvm);
   cmd->add_flag("--quiet,-q", a->quiet, "no per-iteration progress");
   cmd->add_flag("--if-missing", a->if_missing,
                 "reuse --out when it already holds a model of the same variant and training folds "

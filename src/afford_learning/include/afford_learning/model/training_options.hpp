@@ -17,9 +17,16 @@ struct SsvmOptions {
   std::string oracle = "qpbo";  // loss-augmented inference (the paper's relaxation)
   int max_iterations = 20000;   // cap on cutting planes, cached ones included
   int cache_size = 5;           // constraint cache per video (0 = plain SVMstruct -w 3)
+  // "cutting-plane": the 1-slack learner (cutting_plane.hpp), as the authors; "bcfw":
+  // block-coordinate Frank-Wolfe on the n-slack dual (block_coordinate_fw.hpp), same objective,
+  // stopped at the gap the cutting plane guarantees (C * epsilon).
+  std::string learner = "cutting-plane";
+  int bcfw_batch = 2;           // BCFW oracles per step at the same w (the machine's 2 cores)
+  int bcfw_max_passes = 500;    // BCFW cap on passes over the videos
   bool operator==(const SsvmOptions& o) const {
     return C == o.C && epsilon == o.epsilon && oracle == o.oracle &&
-           max_iterations == o.max_iterations && cache_size == o.cache_size;
+           max_iterations == o.max_iterations && cache_size == o.cache_size && learner == o.learner &&
+           bcfw_batch == o.bcfw_batch && bcfw_max_passes == o.bcfw_max_passes;
   }
   bool operator!=(const SsvmOptions& o) const { return !(*this == o); }
 };
@@ -34,6 +41,10 @@ enum class ActivityTraining {
   // every activity of the training subjects in the rows (cross_subject.hpp train_activity).
   TruthAndCvFold,
 };
+// The learners SsvmOptions::learner names; check_learner throws std::invalid_argument naming them.
+inline constexpr const char* kLearners[] = {"cutting-plane", "bcfw"};
+void check_learner(const std::string& name);
+
 // "cvfold", "cross-subject", "cross-subject+cvfold", "truth+cvfold"; std::invalid_argument naming
 // the known ones.
 ActivityTraining parse_activity_training(const std::string& name);
