@@ -39,26 +39,27 @@ class Dual {
                                         li_(n, 0.0), gap_(n, 0.0) {}
 
   const std::vector<double>& w() const { return w_; }
-  // The weighted average of the iterates (Lacoste-Julien et al.'s BCFW-wavg: step k weighs k), a
-  // point of the same feasible set whose primal is usually far closer to the optimum than w's.
+  // The weighted average of the iterates at the end of each pass (as Lacoste-Julien et al.'s
+  // BCFW-wavg, pass k weighing k): its primal is usually far closer to the optimum than w's.
   const std::vector<double>& average() const { return average_; }
   double value() const { return -0.5 * lambda_ * dense_dot(w_, w_) + l_; }
   double estimated_gap() const { return std::accumulate(gap_.begin(), gap_.end(), 0.0); }
 
   // One block step towards the corner of example i (delta_psi = psi_truth - psi_hat, loss its
   // Delta): the closed-form line search of the paper's Algorithm 3 at the current w.
-  void step(int i, const SparseVector& delta_psi, double loss) {
+  // Returns the block's gap towards that corner (the Frank-Wolfe gap when the corner is the
+  // oracle's at the current w; a lower bound on it for any other corner).
+  double step(int i, const SparseVector& delta_psi, double loss) {
     const double scale = 1.0 / (lambda_ * n_);   // w_s = scale * delta_psi
     const double ls = loss / n_;
     std::vector<double>& wi = wi_[i];
-    const double wi_w = dense_dot(wi, w_), ws_w = scale * dot(w_, delta_psi);
+    const double gap = block_gap(i, delta_psi, loss);
     const double wi_ws = scale * dot(wi, delta_psi);
-    const double gap = lambda_ * (wi_w - ws_w) - li_[i] + ls;
     const double dist2 = dense_dot(wi, wi) - 2 * wi_ws + scale * scale * squared_norm(delta_psi);
     gap_[i] = std::max(gap, 0.0);
     double gamma = dist2 > 0 ? gap / (lambda_ * dist2) : (gap > 0 ? 1.0 : 0.0);
     gamma = std::clamp(gamma, 0.0, 1.0);
-    if (gamma == 0.0) return;
+    if (gamma == 0.0) return gap;
     for (std::size_t k = 0; k < wi.size(); ++k) {
       const double before = wi[k];
       wi[k] = (1 - gamma) * before;
@@ -72,8 +73,24 @@ class Dual {
     const double li = (1 - gamma) * li_[i] + gamma * ls;
     l_ += li - li_[i];
     li_[i] = li;
-    ++steps_;
-    const double rho = 2.0 / (steps_ + 1);
+    return gap;
+  }
+
+  // lambda (w_i - w_s) . w - l_i + l_s for the corner (delta_psi, loss) of block i; `wi_w` is
+  // w_i . w when the caller has it (several corners of one block), else it is computed.
+  double block_gap(int i, const SparseVector& delta_psi, double loss, double wi_w = std::nan("")) const {
+    const double scale = 1.0 / (lambda_ * n_);
+    if (std::isnan(wi_w)) wi_w = dense_dot(wi_[i], w_);
+    return lambda_ * (wi_w - scale * dot(w_, delta_psi)) - li_[i] + loss / n_;
+  }
+  double block_dot_w(int i) const { return dense_dot(wi_[i], w_); }
+
+  // Folds the current iterate into the average, weighted by the number of passes so far
+  // (BCFW-wavg weighs steps; any convex combination of feasible iterates is a primal point, and
+  // once per pass costs one O(dim) update instead of one per step).
+  void average_in() {
+    ++averaged_;
+    const double rho = 2.0 / (averaged_ + 1);
     for (std::size_t k = 0; k < w_.size(); ++k) average_[k] = (1 - rho) * average_[k] + rho * w_[k];
   }
 
@@ -93,7 +110,51 @@ class Dual {
   std::vector<double> li_, gap_;
   double l_ = 0;
   std::vector<double> average_ = std::vector<double>(w_.size(), 0.0);
-  long steps_ = 0;
+  long averaged_ = 0;
+};
+
+// Each block's last corners (Shah et al. 2015; Osokin et al., "Minding the gaps for block
+// Frank-Wolfe optimization of structured SVMs", ICML 2016): a visit steps towards the best cached
+// corner instead of calling the oracle while that corner's gap is at least `fraction` of the gap
+// the block's last oracle call found, since an oracle call (loss-augmented MAP over a video)
+// costs far more than scoring a few sparse vectors.
+class CornerCache {
+ public:
+  CornerCache(int n, int size, double fraction) : size_(size), fraction_(fraction), corners_(n), oracle_gap_(n, 0.0) {}
+
+  void add(int i, SparseVector delta_psi, double loss) {
+    if (size_ == 0) return;
+    auto& c = corners_[i];
+    for (const auto& e : c)
+      if (e.loss == loss && e.delta_psi.index == delta_psi.index && e.delta_psi.value == delta_psi.value) return;
+    if (static_cast<int>(c.size()) == size_) c.erase(c.begin());
+    c.push_back({std::move(delta_psi), loss});
+  }
+  void oracle_gap(int i, double gap) { oracle_gap_[i] = gap; }
+  // Steps block i towards its best cached corner when that is good enough; false otherwise.
+  bool try_step(int i, Dual& dual) const {
+    const Corner* best = nullptr;
+    double best_gap = 0;
+    if (corners_[i].empty()) return false;
+    const double wi_w = dual.block_dot_w(i);
+    for (const auto& e : corners_[i]) {
+      const double g = dual.block_gap(i, e.delta_psi, e.loss, wi_w);
+      if (g > best_gap) best_gap = g, best = &e;
+    }
+    if (!best || best_gap < fraction_ * oracle_gap_[i]) return false;
+    dual.step(i, best->delta_psi, best->loss);
+    return true;
+  }
+
+ private:
+  struct Corner {
+    SparseVector delta_psi;
+    double loss;
+  };
+  int size_;
+  double fraction_;
+  std::vector<std::vector<Corner>> corners_;
+  std::vector<double> oracle_gap_;
 };
 
 }  // namespace
@@ -106,6 +167,7 @@ BcfwResult train_bcfw(const StructuredProblem& problem, const BcfwOptions& optio
   if (!(options.epsilon > 0)) throw std::invalid_argument("train_bcfw: epsilon must be positive");
   if (options.batch < 1) throw std::invalid_argument("train_bcfw: batch must be at least 1");
   if (options.max_passes < 1) throw std::invalid_argument("train_bcfw: max_passes must be at least 1");
+  if (options.cache_size < 0) throw std::invalid_argument("train_bcfw: cache_size must not be negative");
 
   const auto start = Clock::now();
   const double C = options.C, lambda = 1.0 / C, target = options.epsilon;  // target in BCFW scale
@@ -117,6 +179,7 @@ BcfwResult train_bcfw(const StructuredProblem& problem, const BcfwOptions& optio
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::vector<Separation> found(n);
+  CornerCache cache(n, options.cache_size, options.cache_fraction);
   BcfwResult result;
   // A step's starting estimate: every block's gap is unknown until its first oracle call, so the
   // first passes never look converged.
@@ -173,18 +236,38 @@ BcfwResult train_bcfw(const StructuredProblem& problem, const BcfwOptions& optio
                             << " oracle calls, " << record.seconds << " s\n";
         break;
       }
-      for (int i : order) dual.step(i, difference(truth[i], found[i].psi), found[i].loss);
+      for (int i : order) {
+        SparseVector d = difference(truth[i], found[i].psi);
+        cache.oracle_gap(i, dual.step(i, d, found[i].loss));
+        cache.add(i, std::move(d), found[i].loss);
+      }
     } else {
       ++since_exact;
-      for (int at = 0; at < n; at += options.batch) {
-        const int b = std::min(options.batch, n - at);
+      std::vector<int> pending;  // blocks waiting for their oracle call, at most `batch`
+      const auto call_oracles = [&] {
         const std::vector<double>& w = dual.w();
-        pool.run(b, [&](int k) { found[k] = problem.separate(order[at + k], w); });
-        result.oracle_calls += b;
-        for (int k = 0; k < b; ++k) dual.step(order[at + k], difference(truth[order[at + k]], found[k].psi), found[k].loss);
+        pool.run(static_cast<int>(pending.size()), [&](int k) { found[k] = problem.separate(pending[k], w); });
+        result.oracle_calls += static_cast<long>(pending.size());
+        for (std::size_t k = 0; k < pending.size(); ++k) {
+          const int i = pending[k];
+          SparseVector d = difference(truth[i], found[k].psi);
+          cache.oracle_gap(i, dual.step(i, d, found[k].loss));
+          cache.add(i, std::move(d), found[k].loss);
+        }
+        pending.clear();
+      };
+      for (int i : order) {
+        if (cache.try_step(i, dual)) {
+          ++result.cached_steps;
+          continue;
+        }
+        pending.push_back(i);
+        if (static_cast<int>(pending.size()) == options.batch) call_oracles();
       }
+      if (!pending.empty()) call_oracles();
     }
     estimate_known = true;
+    dual.average_in();
     record.estimated_gap = C * dual.estimated_gap();
     record.oracle_calls = result.oracle_calls;
     record.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -193,7 +276,8 @@ BcfwResult train_bcfw(const StructuredProblem& problem, const BcfwOptions& optio
     if (options.progress) {
       *options.progress << "bcfw pass " << pass << ": estimated gap " << record.estimated_gap;
       if (record.exact) *options.progress << ", exact gap " << record.gap << ", primal " << record.primal;
-      *options.progress << ", " << result.oracle_calls << " oracle calls, " << record.seconds << " s\n";
+      *options.progress << ", " << result.oracle_calls << " oracle calls, " << result.cached_steps << " cached steps, "
+                        << record.seconds << " s\n";
     }
   }
   if (!result.converged) {

@@ -133,6 +133,25 @@ TEST(Bcfw, DeterministicAcrossThreadCounts) {
   EXPECT_TRUE(a.converged);
 }
 
+// The corner cache changes the path, not the optimum, and saves oracle calls.
+TEST(Bcfw, CornerCacheReachesTheSameOptimumWithFewerOracleCalls) {
+  auto data = make_noisy(200, 4, 5, 21);
+  MulticlassProblem problem(data.x, data.y, 5);
+  BcfwOptions opt;
+  opt.C = 1.0;
+  opt.epsilon = 1e-3;
+  opt.max_passes = 5000;
+  const auto plain = train_bcfw(problem, opt);
+  opt.cache_size = 5;
+  const auto cached = train_bcfw(problem, opt);
+  ASSERT_TRUE(plain.converged && cached.converged);
+  EXPECT_EQ(plain.cached_steps, 0);
+  EXPECT_GT(cached.cached_steps, 0);
+  EXPECT_LT(cached.oracle_calls, plain.oracle_calls);
+  EXPECT_LE(cached.dual, plain.primal + 1e-9);
+  EXPECT_LE(plain.dual, cached.primal + 1e-9);
+}
+
 TEST(Bcfw, RejectsBadInput) {
   MulticlassProblem empty({}, {}, 2);
   EXPECT_THROW(train_bcfw(empty), std::invalid_argument);

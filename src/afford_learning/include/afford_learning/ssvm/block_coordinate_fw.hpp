@@ -38,6 +38,11 @@ struct BcfwOptions {
   int batch = 1;                   // oracles called at the same w (in parallel); 1 = the paper's
   int jobs = 0;                    // oracle threads; 0 = all cores
   int exact_gap_every = 10;        // passes between exact gaps even while the estimate is high
+  // Each block's last `cache_size` corners (0 = none): a visit steps towards the best of them
+  // without an oracle call while its gap is at least `cache_fraction` of the gap the block's last
+  // oracle call found (Osokin et al., ICML 2016).
+  int cache_size = 0;
+  double cache_fraction = 0.5;
   unsigned seed = 1;               // the order of blocks
   std::ostream* progress = nullptr;  // one line per pass when set
   // Called after each exact gap with (pass, primal, dual) in the cutting plane's scale.
@@ -59,6 +64,7 @@ struct BcfwResult {
   int passes = 0;
   double primal = 0, dual = 0;  // the best primal (of w) and the dual at the last exact gap, cutting plane scale
   long oracle_calls = 0;
+  long cached_steps = 0;        // steps towards a cached corner, no oracle call
   double seconds = 0;
   std::vector<BcfwPass> history;
 };
