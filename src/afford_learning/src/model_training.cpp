@@ -63,6 +63,13 @@ MrfModel train_ssvm(const dataset::Dataset& data, const std::vector<const datase
   check_learner(ssvm.learner);
   const mrf::FeatureMap fm(data.layout, variant);
   MrfProblem problem(videos, fm, std::shared_ptr<const inference::Engine>(inference::make_engine(ssvm.oracle)));
+  const auto keep = [&m](auto&& result, int iterations) {
+    m.w = std::move(result.w);
+    m.iterations = iterations;  // cutting planes, or BCFW's passes over the videos
+    m.converged = result.converged;
+    m.primal = result.primal;
+    m.dual = result.dual;
+  };
   if (ssvm.learner == "bcfw") {
     BcfwOptions bf;
     bf.C = ssvm.C;
@@ -72,26 +79,18 @@ MrfModel train_ssvm(const dataset::Dataset& data, const std::vector<const datase
     bf.max_passes = ssvm.bcfw_max_passes;
     bf.progress = progress;
     auto res = train_bcfw(problem, bf);
-    m.w = std::move(res.w);
-    m.iterations = res.passes;
-    m.converged = res.converged;
-    m.primal = res.primal;
-    m.dual = res.dual;
-    return m;
+    keep(res, res.passes);
+  } else {
+    CuttingPlaneOptions cp;
+    cp.C = ssvm.C;
+    cp.epsilon = ssvm.epsilon;
+    cp.jobs = jobs;
+    cp.max_iterations = ssvm.max_iterations;
+    cp.cache_size = ssvm.cache_size;
+    cp.progress = progress;
+    auto res = train_cutting_plane(problem, cp);
+    keep(res, res.iterations);
   }
-  CuttingPlaneOptions cp;
-  cp.C = ssvm.C;
-  cp.epsilon = ssvm.epsilon;
-  cp.jobs = jobs;
-  cp.max_iterations = ssvm.max_iterations;
-  cp.cache_size = ssvm.cache_size;
-  cp.progress = progress;
-  auto res = train_cutting_plane(problem, cp);
-  m.w = std::move(res.w);
-  m.iterations = res.iterations;
-  m.converged = res.converged;
-  m.primal = res.primal;
-  m.dual = res.dual;
   return m;
 }
 

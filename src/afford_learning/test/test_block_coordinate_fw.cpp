@@ -3,47 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <sstream>
 
 #include "afford_learning/ssvm/block_coordinate_fw.hpp"
 #include "afford_learning/ssvm/cutting_plane.hpp"
 #include "afford_learning/ssvm/multiclass.hpp"
+#include "synthetic_multiclass.hpp"
 
 using namespace afford::learning;
-
-namespace {
-
-// Gaussian points labelled by random weights, a fraction of the labels then redrawn at random:
-// not separable, so the slack and C matter.
-struct Noisy {
-  std::vector<std::vector<double>> x;
-  std::vector<int> y;
-};
-
-Noisy make_noisy(int n, int d, int k, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> gauss;
-  std::vector<std::vector<double>> W(k, std::vector<double>(d));
-  for (auto& row : W) for (auto& v : row) v = gauss(rng);
-  Noisy s;
-  for (int i = 0; i < n; ++i) {
-    std::vector<double> x(d);
-    for (auto& v : x) v = gauss(rng);
-    int best = 0;
-    double best_score = -1e300;
-    for (int c = 0; c < k; ++c) {
-      double score = 0;
-      for (int f = 0; f < d; ++f) score += W[c][f] * x[f];
-      if (score > best_score) best_score = score, best = c;
-    }
-    s.x.push_back(x);
-    s.y.push_back(rng() % 4 == 0 ? static_cast<int>(rng() % k) : best);
-  }
-  return s;
-}
-
-}  // namespace
+using afford::learning::testing::make_noisy;
 
 // The one-dimensional problem of CuttingPlane.MatchesHandSolvedOptimum: w = (C, -C), objective
 // C^2 + C (1 - 2C) = 0.09 at C = 0.1.

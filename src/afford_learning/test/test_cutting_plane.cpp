@@ -7,41 +7,11 @@
 
 #include "afford_learning/ssvm/cutting_plane.hpp"
 #include "afford_learning/ssvm/multiclass.hpp"
+#include "synthetic_multiclass.hpp"
 
 using namespace afford::learning;
+using afford::learning::testing::make_separable;
 
-namespace {
-
-// Points labelled by known weights W* (argmax_y W*_y . x) with a margin of at least 0.2, so a
-// separating w exists: with a large C the learner must reach zero training loss.
-struct Separable {
-  std::vector<std::vector<double>> x;
-  std::vector<int> y;
-};
-
-Separable make_separable(int n, int d, int k, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> gauss;
-  std::vector<std::vector<double>> W(k, std::vector<double>(d));
-  for (auto& row : W) for (auto& v : row) v = gauss(rng);
-  Separable s;
-  while (static_cast<int>(s.x.size()) < n) {
-    std::vector<double> x(d);
-    for (auto& v : x) v = gauss(rng);
-    std::vector<double> score(k, 0.0);
-    for (int c = 0; c < k; ++c) for (int f = 0; f < d; ++f) score[c] += W[c][f] * x[f];
-    int best = 0;
-    for (int c = 1; c < k; ++c) if (score[c] > score[best]) best = c;
-    double second = -1e300;
-    for (int c = 0; c < k; ++c) if (c != best) second = std::max(second, score[c]);
-    if (score[best] - second < 0.2) continue;
-    s.x.push_back(x);
-    s.y.push_back(best);
-  }
-  return s;
-}
-
-}  // namespace
 
 TEST(CuttingPlane, SeparableMulticlassReachesZeroTrainingLoss) {
   auto data = make_separable(120, 4, 4, 7);
