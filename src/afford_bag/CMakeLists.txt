@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_bag VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS yaml-cpp)
+afford_package(DEPENDS yaml-cpp afford_files)
 # Debian 12 ships no CMake configs for these: pkg-config finds them.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BAG_CODECS REQUIRED IMPORTED_TARGET libzstd liblz4 sqlite3 zlib)
@@ -19,7 +19,7 @@ afford_library(afford_bag
     src/bag_writer.cpp
     src/info.cpp
     src/qos_profiles.cpp
-  PRIVATE_LIBRARIES PkgConfig::BAG_CODECS yaml-cpp)
+  PRIVATE_LIBRARIES PkgConfig::BAG_CODECS yaml-cpp afford_files::afford_files)
 
 # The real bags rosbag2 wrote (../shared/rosbag2 beside the workspace, or $AFFORD_ROSBAG2_DIR).
 get_filename_component(_rosbag2 "${CMAKE_BINARY_DIR}/../../../shared/rosbag2" ABSOLUTE)

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_composition VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS afford_runtime afford_lifecycle composition_interfaces rcl_interfaces std_msgs)
+afford_package(DEPENDS afford_runtime afford_lifecycle composition_interfaces rcl_interfaces std_msgs sensor_msgs)
 include(cmake/afford_composition_register.cmake)
 
 afford_library(afford_composition
@@ -27,6 +27,10 @@ foreach(_ex talker listener)
 endforeach()
 afford_register_components(afford_example_talker afford_composition::Talker)
 afford_register_components(afford_example_listener afford_composition::Listener afford_composition::Throwing)
+# The image relay `afford bench soak` streams RGB-D through.
+afford_library(afford_example_relay SOURCES examples/relay_component.cpp
+  LIBRARIES afford_composition afford_lifecycle::afford_lifecycle sensor_msgs::sensor_msgs)
+afford_register_components(afford_example_relay afford_composition::ImageRelay)
 
 # Other packages: find_package(afford_composition) gives afford_register_components().
 install(FILES cmake/afford_composition_register.cmake DESTINATION share/${PROJECT_NAME}/cmake)

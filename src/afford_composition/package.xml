@@ -11,6 +11,7 @@
   <depend>composition_interfaces</depend>
   <depend>rcl_interfaces</depend>
   <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
   <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

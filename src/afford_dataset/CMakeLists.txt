@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_dataset VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package()
+afford_package(DEPENDS afford_files)
 
 # libmatio reads and writes the MATLAB v5 files; zlib inflates the two bulk variables (X, Xt)
 # directly because matio's per-cell decoding is ~15x slower than zlib (mat_bulk_reader.cpp).
@@ -22,7 +22,7 @@ afford_library(afford_dataset
     src/folds.cpp
     src/summary.cpp
     src/hand_frame.cpp
-  PRIVATE_LIBRARIES PkgConfig::MATIO ZLIB::ZLIB Threads::Threads)
+  PRIVATE_LIBRARIES PkgConfig::MATIO ZLIB::ZLIB Threads::Threads afford_files::afford_files)
 
 afford_add_gtest(test_afford_dataset
   SOURCES

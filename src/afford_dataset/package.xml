@@ -6,6 +6,7 @@
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
+  <depend>afford_files</depend>
   <build_depend>libmatio-dev</build_depend>
   <build_depend>zlib</build_depend>
   <test_depend>gtest</test_depend>

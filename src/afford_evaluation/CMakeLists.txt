@@ -1,13 +1,13 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_evaluation VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS afford_dataset afford_mrf afford_inference afford_learning)
+afford_package(DEPENDS afford_files afford_dataset afford_mrf afford_inference afford_learning)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # Metrics and reports need nothing of the model: a library of their own.
 afford_library(afford_evaluation_metrics
   SOURCES src/metrics.cpp src/results.cpp src/confusion_png.cpp
-  PRIVATE_LIBRARIES ${OpenCV_LIBS})
+  PRIVATE_LIBRARIES ${OpenCV_LIBS} afford_files::afford_files)
 target_include_directories(afford_evaluation_metrics SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 afford_library(afford_evaluation

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_learning VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS Threads afford_dataset afford_mrf afford_inference)
+afford_package(DEPENDS Threads afford_files afford_dataset afford_mrf afford_inference)
 
 # The generic learner: knows only the StructuredProblem interface.
 afford_library(afford_learning
@@ -15,7 +15,8 @@ afford_library(afford_learning_mrf
           src/node_classifier.cpp src/training_options.cpp src/cross_subject.cpp
           src/model_folder.cpp
   LIBRARIES afford_learning afford_mrf::afford_mrf afford_inference::afford_inference
-            afford_dataset::afford_dataset)
+            afford_dataset::afford_dataset
+  PRIVATE_LIBRARIES afford_files::afford_files)
 
 afford_add_gtest(test_afford_learning
   SOURCES test/test_working_set_qp.cpp test/test_cutting_plane.cpp

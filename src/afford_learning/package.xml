@@ -6,6 +6,7 @@
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
+  <depend>afford_files</depend>
   <depend>afford_dataset</depend>
   <depend>afford_mrf</depend>
   <depend>afford_inference</depend>

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_raw VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS Eigen3)
+afford_package(DEPENDS Eigen3 afford_files)
 # Only the PNG codec of OpenCV is needed (RGB-D image pairs).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 
@@ -19,7 +19,7 @@ afford_library(afford_raw
     src/object_centroids.cpp
     src/recording_folders.cpp
   LIBRARIES Eigen3::Eigen
-  PRIVATE_LIBRARIES opencv_core opencv_imgcodecs)
+  PRIVATE_LIBRARIES opencv_core opencv_imgcodecs afford_files::afford_files)
 
 afford_add_gtest(test_afford_raw
   SOURCES test/test_skeleton.cpp test/test_object_track.cpp test/test_label_files.cpp

@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_tools VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
-afford_package(DEPENDS CLI11 afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
-  afford_introspection afford_lifecycle afford_composition afford_launch afford_msgs std_msgs afford_assist afford_planning afford_bag afford_bag_transport)
+afford_package(DEPENDS CLI11 afford_files afford_dataset afford_learning afford_evaluation afford_simulator afford_segmentation afford_features afford_perception afford_inference afford_runtime
+  afford_introspection afford_lifecycle afford_composition afford_launch afford_msgs std_msgs sensor_msgs afford_assist afford_planning afford_bag afford_bag_transport)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
@@ -28,6 +28,7 @@ set(AFFORD_VERB_SOURCES
   src/verbs/bench_mat.cpp
   src/verbs/bench_evaluate.cpp
   src/verbs/bench_bringup.cpp
+  src/verbs/bench_soak.cpp
   src/verbs/topic.cpp
   src/verbs/service.cpp
   src/verbs/param.cpp
@@ -62,6 +63,7 @@ set(AFFORD_VERB_LIBRARIES
   afford_assist::afford_assist
   afford_msgs::afford_msgs
   std_msgs::std_msgs
+  sensor_msgs::sensor_msgs
   afford_planning::afford_planning_evaluation
   PkgConfig::MATIO   # bench mat: libmatio alone is its baseline
   afford_bag::afford_bag
@@ -71,7 +73,7 @@ set(AFFORD_VERB_LIBRARIES
 
 afford_executable(afford UNITY
   SOURCES src/main.cpp src/verb_registry.cpp ${AFFORD_VERB_SOURCES}
-  LIBRARIES CLI11::CLI11 ${AFFORD_VERB_LIBRARIES})
+  LIBRARIES CLI11::CLI11 afford_files::afford_files ${AFFORD_VERB_LIBRARIES})
 target_include_directories(afford PRIVATE src)
 target_compile_definitions(afford PRIVATE AFFORD_VERSION="${PROJECT_VERSION}")
 

@@ -6,6 +6,7 @@
   <maintainer email="dev@afford.invalid">afford developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>afford_cmake</buildtool_depend>
+  <depend>afford_files</depend>
   <build_depend>libmatio-dev</build_depend>
   <depend>afford_runtime</depend>
   <depend>afford_introspection</depend>
@@ -22,6 +23,7 @@
   <depend>afford_simulator</depend>
   <depend>afford_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
   <depend>afford_assist</depend>
   <depend>afford_planning</depend>
   <test_depend>afford_test_support</test_depend>

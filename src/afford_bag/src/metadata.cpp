@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "afford_bag/bag_error.hpp"
+#include "afford_files/atomic_write.hpp"
 
 namespace afford::bag {
 
@@ -173,15 +174,11 @@ std::string format_metadata(const BagMetadata& b, int version, bool top_level_ke
 
 void write_metadata(const BagMetadata& metadata, const std::filesystem::path& bag_folder, int version) {
   const auto file = bag_folder / kMetadataFile;
-  const auto temporary = bag_folder / (std::string(kMetadataFile) + ".tmp");
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << format_metadata(metadata, version);
-    if (!out.flush()) throw BagError(temporary, "cannot write");
+  try {
+    files::write_file_atomically(file, format_metadata(metadata, version));
+  } catch (const files::FileWriteError& e) {
+    throw BagError(file, "cannot write: " + e.reason());
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) throw BagError(file, "cannot replace: " + ec.message());
 }
 
 std::string ros_distro_from_serialized_metadata(const std::string& text) {

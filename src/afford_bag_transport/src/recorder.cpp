@@ -184,6 +184,7 @@ struct Recorder::Impl {
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> guard(mutex);
       write_failed = true;  // e.g. disk full: say so once, keep draining so DDS is never blocked
+      stats.write_failed = true;
       stats.problems.push_back(std::string("writing stopped: ") + e.what());
     }
   }
@@ -278,12 +279,18 @@ void Recorder::stop() {
   }
   impl_->wake.notify_all();
   if (impl_->writing.joinable()) impl_->writing.join();
+  // Closed even when closing fails, so that the destructor does not try (and throw) again.
+  struct MarkClosed {
+    Impl& r;
+    ~MarkClosed() {
+      {
+        std::lock_guard<std::mutex> lock(r.mutex);
+        r.closed = true;
+      }
+      r.snapshot_written.notify_all();
+    }
+  } mark{*impl_};
   impl_->writer.close();
-  {
-    std::lock_guard<std::mutex> lock(impl_->mutex);
-    impl_->closed = true;
-  }
-  impl_->snapshot_written.notify_all();
 }
 
 bool Recorder::take_snapshot() {

@@ -59,7 +59,7 @@ class ContainerTest : public ::testing::TestWithParam<composition::ExecutorKind>
 TEST(ComponentIndex, ListsTheExampleComponentsWithTheirLibraries) {
   setenv("AFFORD_COMPONENT_PATH", AFFORD_COMPONENT_PREFIX, 1);
   const auto all = composition::list_components("afford_composition");
-  ASSERT_EQ(all.size(), 4u);
+  ASSERT_EQ(all.size(), 5u);  // Talker, Listener, Throwing, ImageRelay, LifecycleManager
   auto talker = composition::find_component("afford_composition", "afford_composition::Talker");
   ASSERT_TRUE(talker.has_value());
   EXPECT_NE(talker->library_path.find("libafford_example_talker.so"), std::string::npos);

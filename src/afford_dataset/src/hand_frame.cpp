@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "afford_dataset/error.hpp"
+#include "afford_files/atomic_write.hpp"
 
 namespace afford::dataset {
 
@@ -21,9 +22,12 @@ fs::path file_of(const fs::path& features) {
 
 void write_hand_frame(const fs::path& folder, bool canonical_hand) {
   const fs::path file = folder / kHandFrameFile;
-  std::ofstream out(file);
-  out << kMagic << "\n" << kKey << hand_frame_word(canonical_hand) << "\n";
-  if (!out) throw Error(file.string(), "", "cannot write the hand frame");
+  try {
+    files::write_file_atomically(file, std::string(kMagic) + "\n" + kKey +
+                                           hand_frame_word(canonical_hand) + "\n");
+  } catch (const files::FileWriteError& e) {
+    throw Error(file.string(), "", "cannot write the hand frame: " + e.reason());
+  }
 }
 
 std::optional<bool> read_hand_frame(const fs::path& features) {

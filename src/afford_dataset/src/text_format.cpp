@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "afford_dataset/error.hpp"
+#include "afford_files/atomic_write.hpp"
 #include "afford_dataset/labels.hpp"
 
 namespace afford::dataset {
@@ -34,10 +35,11 @@ void append_dense(std::string& out, const SparseBits& bits, int size) {
 std::string label_text(int label) { return std::to_string(label == kUnlabeled ? -1 : label + 1); }
 
 void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  if (!out) throw Error(p.string(), "", "cannot create the file");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out) throw Error(p.string(), "", "cannot write the file (disk full?)");
+  try {
+    files::write_file_atomically(p, text);
+  } catch (const files::FileWriteError& e) {
+    throw Error(p.string(), "", "cannot write the file: " + e.reason());
+  }
 }
 
 fs::path segment_path(const fs::path& data, const std::string& id, std::size_t s) {

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "afford_evaluation/results.hpp"
+#include "afford_files/atomic_write.hpp"
 
 namespace afford::evaluation {
 
@@ -48,7 +49,9 @@ void write_confusion_png(const std::filesystem::path& file, const ConfusionMatri
     cv::rotate(strip, upright, cv::ROTATE_90_COUNTERCLOCKWISE);
     upright.copyTo(img(cv::Rect(left + i * cell, 36, upright.cols, upright.rows)));
   }
-  if (!cv::imwrite(file.string(), img)) throw std::runtime_error(file.string() + ": cannot write PNG");
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", img, png)) throw std::runtime_error(file.string() + ": cannot encode PNG");
+  files::write_file_atomically(file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace afford::evaluation

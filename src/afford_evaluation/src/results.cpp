@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "afford_files/atomic_write.hpp"
+
 namespace afford::evaluation {
 namespace {
 
@@ -124,8 +126,8 @@ std::string markdown_table(const std::vector<RowResult>& rows) {
 }
 
 void write_results_csv(const std::filesystem::path& file, const std::vector<RowResult>& rows) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  files::AtomicFile atomic(file);
+  std::ostream& out = atomic.stream();
   out << "row,task,metric,mean,se\n";
   char buf[64];
   for (const auto& row : rows)
@@ -133,15 +135,15 @@ void write_results_csv(const std::filesystem::path& file, const std::vector<RowR
       std::snprintf(buf, sizeof buf, "%.4f,%.4f", f.value.mean, f.value.se);
       out << f.row << "," << f.task << "," << f.metric << "," << buf << "\n";
     }
-  if (!out) throw std::runtime_error(file.string() + ": write failed");
+  atomic.commit();
 }
 
 void write_confusion_csv(const std::filesystem::path& file, const ConfusionMatrix& m,
                          const std::vector<std::string>& names) {
   if (static_cast<int>(names.size()) != m.classes())
     throw std::invalid_argument("write_confusion_csv: class names do not match the matrix");
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  files::AtomicFile atomic(file);
+  std::ostream& out = atomic.stream();
   out << "# counts summed over the 4 folds; rows = predicted, columns = true (as the authors' "
          "get_confusion_matrix.pl); last row = true nodes without a prediction\n";
   out << "predicted\\true";
@@ -155,7 +157,7 @@ void write_confusion_csv(const std::filesystem::path& file, const ConfusionMatri
   out << "(none)";
   for (int t = 0; t < m.classes(); ++t) out << "," << m.unpredicted(t);
   out << "\n";
-  if (!out) throw std::runtime_error(file.string() + ": write failed");
+  atomic.commit();
 }
 
 }  // namespace afford::evaluation

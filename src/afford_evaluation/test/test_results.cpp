@@ -3,10 +3,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 
 #include "afford_evaluation/results.hpp"
+#include "afford_test_support/mounts.hpp"
 #include "afford_test_support/temp_dir.hpp"
 
 using namespace afford::evaluation;
@@ -98,4 +100,45 @@ TEST(Results, ConfusionCsvAndPng) {
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   EXPECT_THROW(write_confusion_csv(tmp.path / "x.csv", m, {"a"}), std::invalid_argument);
+}
+
+// Results on a full disk (a tiny tmpfs, filled) or in a read-only folder: each writer throws an
+// error naming its file and the reason, and no file is left under the final name.
+TEST(Results, AFullDiskOrReadOnlyFolderLeavesNoResultFile) {
+  const auto why = afford::testing::why_no_private_mounts();
+  if (!why.empty()) GTEST_SKIP() << why;
+  TempDir tmp;
+  ConfusionMatrix m(3);
+  m.add(0, 0);
+  const std::vector<std::string> names{"a", "b", "c"};
+  const std::vector<RowResult> rows{two_fold_row()};
+  for (const bool read_only : {false, true}) {
+    const int status = afford::testing::in_private_mount(tmp.path, "size=4k", read_only, [&] {
+      if (!read_only) {  // fill the 4 KiB
+        std::ofstream fill(tmp.path / "fill", std::ios::binary);
+        fill << std::string(8192, 'x');
+      }
+      const std::string reason = read_only ? "Read-only file system" : "No space left on device";
+      int code = 20;
+      for (const auto& [name, write] : std::vector<std::pair<std::string, std::function<void()>>>{
+               {"results.csv", [&] { write_results_csv(tmp.path / "results.csv", rows); }},
+               {"c.csv", [&] { write_confusion_csv(tmp.path / "c.csv", m, names); }},
+               {"c.png", [&] { write_confusion_png(tmp.path / "c.png", m, names, "t"); }}}) {
+        ++code;
+        try {
+          write();
+          return code;  // 21..23: written
+        } catch (const std::runtime_error& e) {
+          const std::string what = e.what();
+          if (what.find((tmp.path / name).string()) == std::string::npos) return code + 10;
+          if (what.find(reason) == std::string::npos) return code + 20;
+        }
+        if (fs::exists(tmp.path / name)) return code + 30;
+      }
+      return 0;
+    });
+    EXPECT_EQ(status, 0) << (read_only ? "read-only" : "full")
+                         << ": 2k written, 3k path not named, 4k wrong reason, 5k file left "
+                            "(k = 1 results.csv, 2 c.csv, 3 c.png), 9x mount failed";
+  }
 }

@@ -214,6 +214,7 @@ LaunchDescription load_launch_file(const std::string& path,
         c.executor = str(n, "executor", path, where, false, "single");
         if (c.executor != "single" && c.executor != "multi" && c.executor != "isolated")
           fail(path, where, "executor '" + c.executor + "': expected single, multi or isolated");
+        c.respawn = n["respawn"] && n["respawn"].as<bool>();
         int j = 0;
         for (const auto& comp : n["components"])
           c.components.push_back(component(comp, path, where + ".components[" + std::to_string(j++) + "]"));

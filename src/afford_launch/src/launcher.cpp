@@ -92,17 +92,21 @@ composition_interfaces::srv::LoadNode_Request load_request(const ContainerSpec& 
 }
 }  // namespace
 
-void Launcher::load_components() {
+void Launcher::load_components(int only) {
   using LoadNode = composition_interfaces::srv::LoadNode;
   constexpr auto kDiscovery = 20s, kReplies = 30s;
+  auto wanted = [&](size_t i) { return only < 0 || static_cast<int>(i) == only; };
   bool any = false;
-  for (const auto& c : d_.containers) any = any || !c.components.empty();
+  for (size_t i = 0; i < d_.containers.size(); ++i)
+    any = any || (wanted(i) && !d_.containers[i].components.empty());
   if (!any) return;
   // Parameter files are read (and their errors reported) before anything is sent.
   std::vector<std::vector<LoadNode::Request>> requests;
-  for (const auto& c : d_.containers) {
+  for (size_t i = 0; i < d_.containers.size(); ++i) {
     requests.emplace_back();
-    for (const auto& comp : c.components) requests.back().push_back(load_request(c, comp));
+    if (!wanted(i)) continue;
+    for (const auto& comp : d_.containers[i].components)
+      requests.back().push_back(load_request(d_.containers[i], comp));
   }
   runtime::Context::Options o;
   auto ctx = runtime::Context::create(o);
@@ -121,7 +125,7 @@ void Launcher::load_components() {
   // trips overlap instead of adding up.
   const auto found_by = std::chrono::steady_clock::now() + kDiscovery;
   for (size_t i = 0; i < clients.size(); ++i) {
-    if (d_.containers[i].components.empty()) continue;
+    if (requests[i].empty()) continue;
     const auto left = std::max<std::chrono::nanoseconds>(found_by - std::chrono::steady_clock::now(), 0ns);
     if (!clients[i]->wait_for_service(left))
       throw std::runtime_error("container " + names[i] + " did not offer load_node within " +
@@ -157,9 +161,11 @@ void Launcher::start(int domain_id) {
     // Every process at once, as ros2 launch does: a lifecycle manager waits (discovery_timeout)
     // until its nodes' services appear, so it need not wait for the components to be loaded,
     // and the processes' start-up and discovery overlap.
-    for (const auto& c : d_.containers) {
+    for (size_t i = 0; i < d_.containers.size(); ++i) {
+      const auto& c = d_.containers[i];
       Child ch{c.name, {find_executable("afford_component_container"), "--executor", c.executor,
-                        "--ros-args", "-r", "__node:=" + c.name, "-r", "__ns:=" + c.name_space}};
+                        "--ros-args", "-r", "__node:=" + c.name, "-r", "__ns:=" + c.name_space},
+               -1, c.respawn, false, static_cast<int>(i)};
       children_.push_back(ch);
       spawn(children_.back());
     }
@@ -206,6 +212,13 @@ void Launcher::supervise() {
         } else if (c.respawn && !stop_) {
           std::this_thread::sleep_for(500ms);
           spawn(c);
+          if (c.container >= 0) {
+            try {
+              load_components(c.container);
+            } catch (const std::exception& e) {
+              say("respawned " + c.name + " but could not load its components: " + e.what());
+            }
+          }
         }
       }
       continue;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "afford_dataset/labels.hpp"
+#include "afford_files/atomic_write.hpp"
 #include "afford_mrf/feature_map.hpp"
 
 namespace afford::learning {
@@ -110,10 +111,9 @@ void save_model(const MrfModel& m, const std::filesystem::path& file) {
     throw ModelError(file.string(), "refusing to save: " + std::to_string(m.w.size()) +
                                         " weights, the layout and variant need " +
                                         std::to_string(dim));
-  const auto tmp = file.string() + ".part";
   {
-    std::ofstream out(tmp);
-    if (!out) throw ModelError(file.string(), "cannot write the model file");
+    files::AtomicFile atomic(file);
+    std::ostream& out = atomic.stream();
     out << "afford-mrf-model " << kModelFormatVersion << "\n"
         << "# SSVM weights of the CAD-120 MRF (layout: afford_mrf/feature_map.hpp) and how they were trained\n"
         << "layout " << layout_text(m.layout) << "\n"
@@ -150,9 +150,12 @@ void save_model(const MrfModel& m, const std::filesystem::path& file) {
       out << "activity_classifier none\n";
     }
     out << "end\n";
-    if (!out) throw ModelError(file.string(), "write failed (disk full?)");
+    try {
+      atomic.commit();
+    } catch (const files::FileWriteError& e) {
+      throw ModelError(file.string(), "cannot write the model file: " + e.reason());
+    }
   }
-  std::filesystem::rename(tmp, file);
 }
 
 MrfModel load_model(const std::filesystem::path& file) {

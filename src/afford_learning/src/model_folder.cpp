@@ -9,6 +9,7 @@
 
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/hand_frame.hpp"
+#include "afford_files/atomic_write.hpp"
 
 namespace afford::learning {
 namespace {
@@ -138,7 +139,8 @@ void save_model_folder(const fs::path& dir, const MrfModel& model, const Trainin
   if (fs::is_directory(dir) && !fs::is_empty(dir) && !fs::exists(manifest))
     throw ModelError(dir.string(), "is a folder with files but no " + std::string(kManifestFile) +
                                        ": not a model folder, refusing to write into it");
-  fs::create_directories(dir);
+  fs::create_directories(dir, ec);
+  if (ec) throw ModelError(dir.string(), "cannot create the model folder: " + ec.message());
   const auto source = fs::path(model.features_source);
   const auto source_dir = fs::is_directory(source, ec) ? source : source.parent_path();
   if (!source_dir.empty() && fs::equivalent(source_dir, dir, ec))
@@ -152,14 +154,14 @@ void save_model_folder(const fs::path& dir, const MrfModel& model, const Trainin
   const auto stumps = bin_stumps_beside(model.features_source);
   std::vector<std::string> names;
   for (const auto& s : stumps) {
-    fs::copy_file(s, dir / s.filename(), fs::copy_options::overwrite_existing);
+    fs::copy_file(s, dir / s.filename(), fs::copy_options::overwrite_existing, ec);
+    if (ec) throw ModelError((dir / s.filename()).string(), "cannot copy " + s.string() + ": " + ec.message());
     names.push_back(s.filename().string());
   }
 
-  const auto tmp = manifest.string() + ".part";
   {
-    std::ofstream out(tmp);
-    if (!out) throw ModelError(manifest.string(), "cannot write the manifest");
+    files::AtomicFile atomic(manifest);
+    std::ostream& out = atomic.stream();
     out << kMagic << " " << kModelFolderVersion << "\n"
         << "# A trained CAD-120 labeling model; see afford_learning/README.md \"Model folders\"\n"
         << "model: " << kModelFile << "\n";
@@ -185,9 +187,12 @@ void save_model_folder(const fs::path& dir, const MrfModel& model, const Trainin
         << "file: " << kModelFile << " " << file_fingerprint(dir / kModelFile) << "\n";
     for (const auto& n : names) out << "file: " << n << " " << file_fingerprint(dir / n) << "\n";
     out << "end\n";
-    if (!out) throw ModelError(manifest.string(), "write failed (disk full?)");
+    try {
+      atomic.commit();  // last: a folder without its manifest is not a model folder
+    } catch (const files::FileWriteError& e) {
+      throw ModelError(manifest.string(), "cannot write the manifest: " + e.reason());
+    }
   }
-  fs::rename(tmp, manifest);
 }
 
 ModelFolder load_model_folder(const fs::path& path) {

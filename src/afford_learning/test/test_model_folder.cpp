@@ -13,6 +13,7 @@
 #include "afford_learning/model/model_folder.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_mrf/feature_map.hpp"
+#include "afford_test_support/mounts.hpp"
 #include "afford_test_support/temp_dir.hpp"
 
 using namespace afford;
@@ -338,4 +339,43 @@ TEST(ModelFolder, RecordsTheFeaturesHandFrameAndRefusesFeaturesOfTheOther) {
   replace_line(text, "canonical_hand: ", "");
   write(manifest, text);
   EXPECT_EQ(canonical_hand(load_model_folder(canonical)), std::nullopt);
+}
+
+// A full disk while saving (a filled 8 KiB tmpfs): an error naming the file and the
+// reason, and no manifest: the half-written folder is refused as a model folder. A read-only
+// folder likewise. Mounts of a private namespace in a child process (afford_test_support/mounts.hpp).
+TEST(ModelFolder, AFullDiskOrReadOnlyFolderLeavesNoManifest) {
+  const auto why = afford::testing::why_no_private_mounts();
+  if (!why.empty()) GTEST_SKIP() << why;
+  Saved s;  // features and a model to save
+  const auto disk = s.tmp.path / "disk";
+  fs::create_directories(disk);
+  for (const bool read_only : {false, true}) {
+    const int status = afford::testing::in_private_mount(disk, "size=8k", read_only, [&] {
+      const auto folder = disk / "model";
+      if (!read_only) {  // fill the 8 KiB
+        std::ofstream fill(disk / "fill", std::ios::binary);
+        fill << std::string(16384, 'x');
+      }
+      try {
+        save_model_folder(folder, s.model, record());
+        return 10;
+      } catch (const ModelError& e) {
+        const std::string m = e.what();
+        if (m.find(disk.string()) == std::string::npos) return 11;
+        if (m.find(read_only ? "Read-only file system" : "No space left on device") == std::string::npos) return 12;
+      }
+      if (fs::exists(folder / kManifestFile)) return 13;
+      if (fs::exists(folder / kModelFile)) return 14;  // the model file is written whole or not at all
+      try {
+        load_model_folder(folder);
+        return 15;
+      } catch (const ModelError&) {
+      }
+      return 0;
+    });
+    EXPECT_EQ(status, 0) << (read_only ? "read-only: " : "full: ")
+                         << "10 saved, 11 path not named, 12 wrong reason, 13 manifest left, "
+                            "14 model file left, 15 folder loads, 9x mount failed";
+  }
 }

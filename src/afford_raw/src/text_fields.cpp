@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "afford_files/atomic_write.hpp"
 #include "afford_raw/parse_error.hpp"
 
 namespace afford::raw {
@@ -66,10 +67,11 @@ std::string read_text_file(const std::filesystem::path& file) {
 }
 
 void write_text_file(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw ParseError(file, 0, "", "cannot open file for writing");
-  out << text;
-  if (!out) throw ParseError(file, 0, "", "write failed");
+  try {
+    files::write_file_atomically(file, text);
+  } catch (const files::FileWriteError& e) {
+    throw ParseError(file, 0, "", "cannot write: " + e.reason());
+  }
 }
 
 bool LineCursor::next(std::string_view& line) {

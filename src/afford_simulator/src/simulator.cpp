@@ -482,10 +482,11 @@ void write_video(const SimulatedVideo& v, const VideoOptions& opt, const fs::pat
     raw::write_centroids(v.centroids[k], raw::centroids_path(dir, v.id, static_cast<int>(k) + 1));
   }
   raw::write_global_transform(v.global_transform, raw::global_transform_path(dir, v.id));
+  // Each video adds its lines; the whole file is rewritten atomically (raw::write_text_file) so
+  // that a run stopped or out of disk never leaves half a line for the readers.
   auto append = [](const fs::path& f, const std::string& text) {
-    std::ofstream out(f, std::ios::app | std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(f.string() + ": cannot append");
+    std::error_code ec;
+    raw::write_text_file(f, (fs::exists(f, ec) ? raw::read_text_file(f) : std::string()) + text);
   };
   append(dir / "activityLabel.txt", raw::format_activity_labels({v.activity_label}));
   append(dir / "labeling.txt", raw::format_labeling(v.labels));

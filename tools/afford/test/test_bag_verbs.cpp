@@ -9,6 +9,7 @@
 
 #include <afford_bag/bag_reader.hpp>
 #include <afford_bag/bag_writer.hpp>
+#include <afford_test_support/mounts.hpp>
 #include <afford_test_support/run_command.hpp>
 #include <afford_test_support/temp_dir.hpp>
 #include <afford_test_support/wait_until.hpp>
@@ -140,4 +141,39 @@ TEST(BagVerbs, SnapshotServiceWritesTheRecorderCache) {
   EXPECT_GE(n, 1) << read(log);
   EXPECT_LE(n, 40);
   EXPECT_NE(read(log).find("recorded " + std::to_string(n) + " messages"), std::string::npos) << read(log);
+}
+
+// `afford bag record` onto a full disk (a 256 KiB tmpfs in a private mount namespace; domain
+// 83): 50 kB messages fill it within a second; the recorder stops by itself with status 1 and
+// an error naming the bag file and "No space left on device"; what a reader then sees:
+// `afford bag info` either reads the bag or refuses it with a clear message (never a crash),
+// and no temporary metadata file is left as if it were the bag's.
+TEST(BagVerbs, RecordingOntoAFullDiskFailsClearlyAndLeavesABagInfoReadsOrRefuses) {
+  const auto why = afford::testing::why_no_private_mounts();
+  if (!why.empty()) GTEST_SKIP() << why;
+  afford::testing::TempDir tmp;
+  const std::string topic = "/bag_full_disk_" + std::to_string(getpid());
+  const std::string bag = (tmp.path / "bag").string();
+  const std::string dom = "ROS_DOMAIN_ID=83 AFFORD_IDL_PATH=" + std::string(AFFORD_INTERFACES_DIR) + " ";
+  const std::string a = std::string(AFFORD_BIN);
+  // `timeout`: a recorder that does not stop by itself fails the test (status 124) instead of hanging it.
+  const std::string inside = dom + "timeout -s INT 30 " + a + " bag record " + topic + " -o " + bag +
+                             " --polling-interval 50; echo record status \\$?; " + dom + a + " bag info " + bag +
+                             "; echo info status \\$?; ls -a " + bag;
+  afford::testing::CommandResult recorded;
+  std::thread recorder([&] { recorded = afford::testing::run_command(afford::testing::on_full_disk(tmp.path.string(), 256, inside)); });
+  // Until the recorder ends (it stops by itself when the disk is full): `topic pub` waits for it.
+  const auto pub = afford::testing::run_command(dom + a + " topic pub " + topic + " std_msgs/msg/String '{data: " +
+                                                std::string(50000, 'x') + "}' -t 100 -r 20 2>&1 | tail -3");
+  recorder.join();
+  const std::string& out = recorded.out;
+  EXPECT_NE(out.find("record status 1"), std::string::npos) << out << "\npublisher: " << pub.out;
+  EXPECT_NE(out.find("No space left on device"), std::string::npos) << out;
+  EXPECT_NE(out.find(bag), std::string::npos) << out;
+  // bag info: read (status 0, the topic listed) or refused with a message naming the bag.
+  const bool read = out.find("info status 0") != std::string::npos && out.find(topic) != std::string::npos;
+  const bool refused = out.find("info status 1") != std::string::npos;
+  EXPECT_TRUE(read || refused) << out;
+  EXPECT_EQ(out.find(".tmp."), std::string::npos) << "a temporary file was left in the bag:\n" << out;
+  std::printf("[ what a reader sees ]\n%s\n", out.c_str());
 }

@@ -1,6 +1,9 @@
 // `afford evaluate`, `afford train`, `afford label` as a user runs them: missing data, bad
 // arguments, damaged models, and labeling real videos with a saved model.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <afford_test_support/run_command.hpp>
 
@@ -13,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "afford_dataset/hand_frame.hpp"
 #include "afford_learning/model/model_file.hpp"
@@ -223,4 +227,43 @@ TEST(LearningVerbs, TrainIfMissingReusesOnlyAMatchingIntactModel) {
   const auto damaged = run(train + " --fold 1 --if-missing");
   EXPECT_EQ(damaged.code, 2) << damaged.out;
   EXPECT_NE(damaged.out.find("is not a usable model"), std::string::npos) << damaged.out;
+}
+
+// SIGINT / SIGTERM during `afford train` (the batch verbs' shared case: train, evaluate,
+// featurize, segment, simulate, label, train-detector, perceive keep the default action, so the
+// process ends at once with the signal and the shell reports 128 + n, 130 / 143): nothing is
+// left under the final names that is not whole, because every file is written to a temporary
+// name and renamed (afford_files) and a model folder counts only with its manifest, written last.
+TEST(LearningVerbs, TrainStoppedBySigintOrSigtermLeavesNoPartialModel) {
+  AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
+  AFFORD_REQUIRE_CAD120(folds, "folds");
+  for (const int sig : {SIGINT, SIGTERM}) {
+    TempDir tmp;
+    const auto out = tmp.path / "model";
+    const auto log = tmp.path / "train.log";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (!freopen(log.c_str(), "w", stderr)) _exit(126);
+      execl(AFFORD_BIN, AFFORD_BIN, "train", mat.parent_path().c_str(), "--folds", folds.c_str(), "--subjects", "2",
+            "--max-iterations", "500", "-q", "-j", "1", "-o", out.c_str(), nullptr);
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // loading done, training
+    ASSERT_EQ(kill(pid, sig), 0);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    std::ifstream in(log);
+    std::stringstream err;
+    err << in.rdbuf();
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      // Finished before the signal (a very fast machine): then the folder must be whole.
+      EXPECT_NO_THROW(afford::learning::load_model_folder(out)) << err.str();
+      continue;
+    }
+    ASSERT_TRUE(WIFSIGNALED(status)) << "status " << status << "\n" << err.str();
+    EXPECT_EQ(WTERMSIG(status), sig);  // the shell reports 128 + sig
+    EXPECT_FALSE(fs::exists(out / afford::learning::kManifestFile)) << err.str();
+    EXPECT_FALSE(fs::exists(out / afford::learning::kModelFile)) << err.str();
+  }
 }

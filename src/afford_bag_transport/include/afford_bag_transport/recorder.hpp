@@ -52,6 +52,9 @@ struct RecordStats {
   std::map<std::string, std::uint64_t> per_topic;
   std::size_t max_queue = 0;                 // most samples waiting for the writer at once
   std::vector<std::string> problems;         // topics that could not be recorded, and why
+  // Writing failed (a full disk, an unwritable folder): nothing more is written; the reason is
+  // the last of `problems`. The recording should end (afford bag record then exits with 1).
+  bool write_failed = false;
 };
 
 class Recorder {
@@ -65,7 +68,9 @@ class Recorder {
 
   // Subscribes to what matches now and keeps discovering until stop().
   void start();
-  // Unsubscribes, writes every queued sample, closes the bag (metadata.yaml). Idempotent.
+  // Unsubscribes, writes every queued sample, closes the bag (metadata.yaml). Idempotent. Throws
+  // BagError when closing fails (e.g. the disk is full: no metadata.yaml; `afford bag reindex`
+  // rebuilds it from what reached the disk); the bag counts as closed all the same.
   void stop();
   // Snapshot mode: writes what the cache holds (everything received until now that is within its
   // bounds) and flushes it, before returning; false outside snapshot mode, before start(), after

@@ -61,6 +61,8 @@ std::vector<Figure> figures(const RowResult& row);
 
 void print_table(std::ostream& out, const std::vector<RowResult>& rows);
 std::string markdown_table(const std::vector<RowResult>& rows);
+// The writers write atomically (afford_files): a reader sees the old file or the whole new one;
+// a full disk or unwritable folder throws an error naming the file and the reason.
 void write_results_csv(const std::filesystem::path& file, const std::vector<RowResult>& rows);
 // CSV with a header naming the orientation, then one line per predicted class.
 void write_confusion_csv(const std::filesystem::path& file, const ConfusionMatrix& m,

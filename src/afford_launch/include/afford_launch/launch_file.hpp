@@ -5,6 +5,9 @@
 //         name: pipeline                 # its node name (services /<ns>/<name>/_container/...)
 //         namespace: /                   # optional
 //         executor: single               # single | multi | isolated
+//         respawn: false                 # true: a container that dies is started again and
+//                                        # its components loaded again (a lifecycle manager
+//                                        # with bonds then brings them back up)
 //         components:
 //           - package: afford_composition
 //             plugin: afford_composition::Talker
@@ -54,6 +57,7 @@ struct ComponentSpec {
 struct ContainerSpec {
   std::string name, name_space = "/", executor = "single";
   std::vector<ComponentSpec> components;
+  bool respawn = false;
 };
 struct ManagerSpec {
   std::string name = "lifecycle_manager", name_space = "/";

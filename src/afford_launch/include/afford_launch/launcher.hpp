@@ -7,7 +7,8 @@
 // container serves them in file order). Every child runs in its own process group. Tear-down (stop(), or SIGINT/SIGTERM to
 // the launcher) goes in reverse start order: SIGINT to each group, up to `grace` for it to exit,
 // then SIGKILL; no child is left behind. A child that exits on its own is reported; with
-// `respawn: true` a plain process is restarted; with `on_exit: shutdown` its exit ends
+// `respawn: true` a plain process is restarted, and a container too, its components then loaded
+// again (its lifecycle manager, through the bonds, resets and brings them back up); with `on_exit: shutdown` its exit ends
 // supervise() and exit_code() is its status (the launch then stops the rest as on Ctrl-C).
 #pragma once
 
@@ -35,6 +36,7 @@ class Launcher {
     pid_t pid = -1;
     bool respawn = false;
     bool shutdown_on_exit = false;
+    int container = -1;  // index into the description's containers; -1 for other processes
   };
   explicit Launcher(LaunchDescription d, std::function<void(const std::string&)> log = {});
   ~Launcher();  // stop()
@@ -54,7 +56,8 @@ class Launcher {
 
  private:
   pid_t spawn(Child& c);
-  void load_components();  // all containers' components
+  // The components of every container, or only of container `only` (after its respawn).
+  void load_components(int only = -1);
   void say(const std::string& m) const;
 
   LaunchDescription d_;

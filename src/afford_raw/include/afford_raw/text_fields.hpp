@@ -32,7 +32,8 @@ std::string format_double(double v);
 
 // Reads a whole text file; ParseError (line 0) when it cannot be opened.
 std::string read_text_file(const std::filesystem::path& file);
-// Writes atomically enough for our use (truncate + write); throws ParseError on failure.
+// Writes atomically (afford_files: a temporary name, fsync, rename): a reader sees the old file
+// or the whole new one. Throws ParseError naming the file and the reason (e.g. a full disk).
 void write_text_file(const std::filesystem::path& file, const std::string& text);
 
 // Iterates lines of a text buffer (1-based line numbers), without copying.

@@ -121,7 +121,8 @@ void add_record(CLI::App& bag) {
                 << (o->snapshot_mode ? " in snapshot mode (call " + services.node_name() + "/snapshot to write)" : std::string())
                 << "; Ctrl-C to stop\n";
       auto last_report = std::chrono::steady_clock::now();
-      while (!g_stop && session.ctx->ok()) {
+      bool write_failed = false;
+      while (!g_stop && session.ctx->ok() && !(write_failed = recorder.stats().write_failed)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         if (std::chrono::steady_clock::now() - last_report > std::chrono::seconds(5)) {
           const auto s = recorder.stats();
@@ -131,8 +132,22 @@ void add_record(CLI::App& bag) {
           last_report = std::chrono::steady_clock::now();
         }
       }
-      recorder.stop();
+      // A failed write (a full disk, an unwritable folder) ends the recording with status 1 and
+      // the reason; what reached the disk stays (`afford bag info` reads it, or says to reindex).
+      std::string close_error;
+      try {
+        recorder.stop();
+      } catch (const std::exception& e) {
+        close_error = e.what();
+      }
       const auto s = recorder.stats();
+      if (write_failed || !close_error.empty()) {
+        const std::string why = write_failed ? s.problems.back() : "closing the bag failed: " + close_error;
+        throw ExitError{1, "bag record: " + o->uri.string() + ": " + why + " (" + std::to_string(s.messages) +
+                               " messages written before" +
+                               (close_error.empty() || !write_failed ? "" : "; closing failed too: " + close_error) +
+                               "; afford bag reindex rebuilds a missing metadata.yaml from them)"};
+      }
       for (const auto& p : s.problems) std::cerr << "[WARN] " << p << "\n";
       std::cout << "recorded " << s.messages << " messages into " << o->uri.string();
       if (o->snapshot_mode) std::cout << " in " << s.snapshots << " snapshots (" << s.cached << " cached messages not written)";

@@ -12,6 +12,7 @@
 #include "afford_evaluation/paper_reference.hpp"
 #include "afford_evaluation/protocol.hpp"
 #include "afford_evaluation/results.hpp"
+#include "afford_files/atomic_write.hpp"
 #include "afford_learning/model/training_options.hpp"
 #include "verb_registry.hpp"
 
@@ -133,14 +134,15 @@ void run(const Args& a, const std::string& command_line) {
   std::cout << "\n" << seconds << " s in all\n";
 
   evaluation::write_results_csv(out / "results.csv", results);
-  std::ofstream md(out / "results.md");
+  files::AtomicFile results_md(out / "results.md");
+  std::ostream& md = results_md.stream();
   md << "# CAD-120 `" << name << "`: 4-fold leave-one-subject-out\n\n"
      << "Made by `" << command_line << "` in " << static_cast<int>(seconds) << " s. "
      << "Mean ± standard error (population SD / √4) over the 4 test subjects, in %.\n\n"
      << evaluation::markdown_table(results) << "\n"
      << "For comparison, the paper's table (ground-truth segmentation):\n\n"
      << paper_markdown(results);
-  if (!md) throw std::runtime_error((out / "results.md").string() + ": write failed");
+  results_md.commit();
   std::cerr << "wrote " << (out / "results.csv").string() << ", results.md, confusion/, models/\n";
 }
 

@@ -7,6 +7,7 @@
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/data_location.hpp"
+#include "afford_files/atomic_write.hpp"
 #include "afford_learning/model/model_file.hpp"
 #include "afford_learning/model/model_folder.hpp"
 #include "afford_planning/plan_evaluation.hpp"
@@ -28,9 +29,13 @@ struct Args {
 
 template <typename Write>
 void write_file(const fs::path& path, Write write) {
-  std::ofstream f(path);
-  write(f);
-  if (!f) throw cli::ExitError{1, path.string() + ": write failed"};
+  files::AtomicFile f(path);
+  write(f.stream());
+  try {
+    f.commit();
+  } catch (const files::FileWriteError& e) {
+    throw cli::ExitError{1, e.what()};
+  }
 }
 
 void run(const Args& a) {
