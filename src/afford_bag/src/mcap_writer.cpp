@@ -6,6 +6,8 @@
 // records go outside chunks, straight to the file, and every closed chunk is flushed, so a
 // killed recorder leaves a file whose scan (`afford bag reindex`) loses only the open chunk, at
 // most `max_chunk_duration_ns` of data.
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <map>
 
@@ -62,8 +64,12 @@ McapWriter::~McapWriter() {
 }
 
 void McapWriter::emit(const std::uint8_t* data, std::size_t n) {
+  errno = 0;
   out_.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(n));
-  if (!out_) throw BagError(path_, "write failed (disk full?) at byte " + std::to_string(offset_));
+  // The stream keeps no reason; the failed write(2) left it in errno (ENOSPC for a full disk).
+  if (!out_)
+    throw BagError(path_, "write failed at byte " + std::to_string(offset_) + ": " +
+                              (errno ? std::strerror(errno) : "unknown reason (disk full?)"));
   offset_ += n;
 }
 

@@ -147,7 +147,8 @@ TEST(BagVerbs, SnapshotServiceWritesTheRecorderCache) {
 // 83): 50 kB messages fill it within a second; the recorder stops by itself with status 1 and
 // an error naming the bag file and "No space left on device"; what a reader then sees:
 // `afford bag info` either reads the bag or refuses it with a clear message (never a crash),
-// and no temporary metadata file is left as if it were the bag's.
+// and no temporary metadata file is left as if it were the bag's; once there is room again,
+// `afford bag reindex` rebuilds metadata.yaml from the messages that reached the disk.
 TEST(BagVerbs, RecordingOntoAFullDiskFailsClearlyAndLeavesABagInfoReadsOrRefuses) {
   const auto why = afford::testing::why_no_private_mounts();
   if (!why.empty()) GTEST_SKIP() << why;
@@ -157,9 +158,14 @@ TEST(BagVerbs, RecordingOntoAFullDiskFailsClearlyAndLeavesABagInfoReadsOrRefuses
   const std::string dom = "ROS_DOMAIN_ID=83 AFFORD_IDL_PATH=" + std::string(AFFORD_INTERFACES_DIR) + " ";
   const std::string a = std::string(AFFORD_BIN);
   // `timeout`: a recorder that does not stop by itself fails the test (status 124) instead of hanging it.
-  const std::string inside = dom + "timeout -s INT 30 " + a + " bag record " + topic + " -o " + bag +
-                             " --polling-interval 50; echo record status \\$?; " + dom + a + " bag info " + bag +
-                             "; echo info status \\$?; ls -a " + bag;
+  // A 64 KiB filler shares the disk with the bag; freed after the recording, it leaves room for
+  // `afford bag reindex` to rebuild metadata.yaml from what reached the disk.
+  const std::string filler = (tmp.path / "filler").string();
+  const std::string inside = "head -c 65536 /dev/zero > " + filler + "; " + dom + "timeout -s INT 30 " + a +
+                             " bag record " + topic + " -o " + bag + " --polling-interval 50; echo record status \\$?; " +
+                             dom + a + " bag info " + bag + "; echo info status \\$?; ls -a " + bag + "; rm " + filler +
+                             "; " + a + " bag reindex " + bag + "; echo reindex status \\$?; " + a + " bag info " + bag +
+                             "; echo reindexed info status \\$?";
   afford::testing::CommandResult recorded;
   std::thread recorder([&] { recorded = afford::testing::run_command(afford::testing::on_full_disk(tmp.path.string(), 256, inside)); });
   // Until the recorder ends (it stops by itself when the disk is full): `topic pub` waits for it.
@@ -175,5 +181,8 @@ TEST(BagVerbs, RecordingOntoAFullDiskFailsClearlyAndLeavesABagInfoReadsOrRefuses
   const bool refused = out.find("info status 1") != std::string::npos;
   EXPECT_TRUE(read || refused) << out;
   EXPECT_EQ(out.find(".tmp."), std::string::npos) << "a temporary file was left in the bag:\n" << out;
+  // With room again, reindex recovers what reached the disk: a bag info reads.
+  EXPECT_NE(out.find("reindex status 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("reindexed info status 0"), std::string::npos) << out;
   std::printf("[ what a reader sees ]\n%s\n", out.c_str());
 }

@@ -144,9 +144,9 @@ void add_record(CLI::App& bag) {
       if (write_failed || !close_error.empty()) {
         const std::string why = write_failed ? s.problems.back() : "closing the bag failed: " + close_error;
         throw ExitError{1, "bag record: " + o->uri.string() + ": " + why + " (" + std::to_string(s.messages) +
-                               " messages written before" +
+                               " messages recorded before; those in whole chunks are on disk" +
                                (close_error.empty() || !write_failed ? "" : "; closing failed too: " + close_error) +
-                               "; afford bag reindex rebuilds a missing metadata.yaml from them)"};
+                               "; with room again, afford bag reindex rebuilds metadata.yaml from them)"};
       }
       for (const auto& p : s.problems) std::cerr << "[WARN] " << p << "\n";
       std::cout << "recorded " << s.messages << " messages into " << o->uri.string();

@@ -109,7 +109,16 @@ struct Minute {
   std::vector<double> latency_ms;
   double rss_mb = -1;
   long fds = -1;
+  double seconds = 0, load = -1;  // its length (the last may be short); the 1-min load average
 };
+
+// The machine's 1-minute load average: losses and latency tails follow it on a shared machine.
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double l = -1;
+  in >> l;
+  return l;
+}
 
 double percentile(std::vector<double>& v, double p) {
   if (v.empty()) return 0;
@@ -238,8 +247,8 @@ void soak(Options o) {
   std::printf("afford bench soak: %d publishers of %dx%d RGB-D (rgb8 + 16UC1) at %g Hz, RELIABLE "
               "KEEP_LAST %d, through afford_composition::ImageRelay in a container, %g min, domain %d\n",
               o.publishers, o.width, o.height, o.rate, o.depth, o.minutes, o.domain);
-  std::printf("%6s %10s %8s %9s %11s %11s %10s %6s\n", "minute", "received", "lost", "reordered",
-              "p50 (ms)", "p99 (ms)", "RSS (MB)", "fds");
+  std::printf("%6s %7s %10s %8s %9s %11s %11s %10s %6s %6s\n", "minute", "seconds", "received", "lost", "reordered",
+              "p50 (ms)", "p99 (ms)", "RSS (MB)", "fds", "load");
   std::fflush(stdout);
   // Wait until the first relayed frame: start-up is not part of minute 1.
   while (!g_stop) {
@@ -253,6 +262,7 @@ void soak(Options o) {
   const auto t0 = Clock::now();
   const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.minutes * 60));
   auto minute_end = t0 + std::chrono::minutes(1);
+  auto minute_start = t0;
   while (!g_stop) {
     const auto now = Clock::now();
     if (now >= std::min(minute_end, end)) {
@@ -263,16 +273,25 @@ void soak(Options o) {
       }
       done.rss_mb = rss_mb(container);
       done.fds = open_fds(container);
+      done.seconds = std::chrono::duration<double>(now - minute_start).count();
+      done.load = load_average();
+      minute_start = now;
       const double p50 = percentile(done.latency_ms, 0.50), p99 = percentile(done.latency_ms, 0.99);
-      std::printf("%6zu %10llu %8llu %9llu %11.2f %11.2f %10.1f %6ld\n", minutes.size() + 1,
+      std::printf("%6zu %7.1f %10llu %8llu %9llu %11.2f %11.2f %10.1f %6ld %6.2f\n", minutes.size() + 1, done.seconds,
                   static_cast<unsigned long long>(done.received), static_cast<unsigned long long>(done.lost),
-                  static_cast<unsigned long long>(done.reordered), p50, p99, done.rss_mb, done.fds);
+                  static_cast<unsigned long long>(done.reordered), p50, p99, done.rss_mb, done.fds, done.load);
       std::fflush(stdout);
       minutes.push_back(std::move(done));
       if (now >= end) break;
       minute_end += std::chrono::minutes(1);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (g_stop) {  // Ctrl-C: the minute under way counts too
+    std::lock_guard<std::mutex> lock(m);
+    std::printf("(stopped by a signal after %zu full minutes; %llu received and %llu lost in the last part)\n",
+                minutes.size(), static_cast<unsigned long long>(current.received),
+                static_cast<unsigned long long>(current.lost));
   }
   launcher.stop();
 
@@ -281,7 +300,15 @@ void soak(Options o) {
     received += mi.received;
     lost += mi.lost;
   }
-  std::printf("total: %llu received, %llu lost (goal 0: %s)\n", static_cast<unsigned long long>(received),
+  const uint64_t expected = static_cast<uint64_t>(2 * o.publishers);
+  std::printf("total: %llu received (%.1f per second, %llu per second sent), %llu lost (goal 0: %s)\n",
+              static_cast<unsigned long long>(received),
+              [&] {
+                double sec = 0;
+                for (const auto& mi : minutes) sec += mi.seconds;
+                return sec > 0 ? static_cast<double>(received) / sec : 0.0;
+              }(),
+              static_cast<unsigned long long>(expected * static_cast<uint64_t>(o.rate)),
               static_cast<unsigned long long>(lost), lost == 0 ? "met" : "NOT met");
   if (minutes.size() >= 2 && minutes.front().rss_mb > 0) {
     const double growth = 100.0 * (minutes.back().rss_mb - minutes.front().rss_mb) / minutes.front().rss_mb;
