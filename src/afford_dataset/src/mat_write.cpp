@@ -6,12 +6,14 @@
 #include <cctype>
 #include <climits>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "afford_dataset/error.hpp"
 #include "afford_dataset/labels.hpp"
 #include "afford_dataset/mat_file.hpp"
+#include "afford_files/atomic_write.hpp"
 #include "matio_util.hpp"
 
 namespace afford::dataset {
@@ -20,8 +22,15 @@ namespace {
 using detail::VarPtr;
 
 struct Writer {
-  std::string file;
+  std::string file;       // the final name, in every message
+  std::filesystem::path temporary;  // what libmatio writes; renamed over `file` when complete
   detail::MatPtr mat;
+  bool committed = false;
+  ~Writer() {
+    mat.reset();
+    std::error_code ec;
+    if (!committed && !temporary.empty()) std::filesystem::remove(temporary, ec);
+  }
 
   [[noreturn]] void fail(const std::string& video, const std::string& problem) const {
     throw Error(file, video, problem);
@@ -129,8 +138,11 @@ void write_mat(const Dataset& ds, const std::filesystem::path& path) {
       w.fail(v.id, std::to_string(v.temporal.size()) + " temporal links for " + std::to_string(v.segments.size()) + " segments");
   }
   std::error_code ec;
-  std::filesystem::remove(path, ec);  // matio refuses nothing, but a stale file would confuse
-  w.mat.reset(Mat_CreateVer(w.file.c_str(), "MATLAB 5.0 MAT-file, written by afford_dataset", MAT_FT_MAT5));
+  std::filesystem::remove(path, ec);  // a failed run leaves no file, rather than a stale one
+  // Written under a temporary name and renamed when whole (afford_files): a run stopped or out
+  // of disk never leaves a truncated CAD120.mat that readers would take for features.
+  w.temporary = files::temporary_name(path);
+  w.mat.reset(Mat_CreateVer(w.temporary.c_str(), "MATLAB 5.0 MAT-file, written by afford_dataset", MAT_FT_MAT5));
   if (!w.mat) w.fail("", "cannot create the file: " + detail::last_matio_message());
 
   const std::size_t seg_len = L.segment_length(), tmp_len = seg_len + L.temporal_length();
@@ -245,7 +257,20 @@ void write_mat(const Dataset& ds, const std::filesystem::path& path) {
     Mat_VarSetStructFieldByName(s, "features", 0, doubles(nullptr, f, vid.size(), chunks));
     w.write(s, "occlusion_features");
   }
-  w.mat.reset();  // close: flushes the file
+  if (Mat_Close(w.mat.release()) != 0) w.fail("", "cannot finish the file (disk full?)");  // flushes it
+  // libmatio does not report every failed write (a full disk can leave a truncated file with
+  // every call "successful"): read the file back before it takes the final name.
+  try {
+    if (read_mat(w.temporary).videos.size() != ds.videos.size()) w.fail("", "the file read back differs (disk full?)");
+  } catch (const Error& e) {
+    w.fail("", std::string("the file does not read back (disk full?): ") + e.what());
+  }
+  try {
+    files::commit_temporary(w.temporary, path);
+  } catch (const files::FileWriteError& e) {
+    w.fail("", "cannot write the file: " + e.reason());
+  }
+  w.committed = true;
 }
 
 }  // namespace afford::dataset

@@ -12,6 +12,7 @@
 #include "afford_dataset/labels.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_dataset/summary.hpp"
+#include "afford_test_support/mounts.hpp"
 #include "afford_test_support/temp_dir.hpp"
 
 namespace ad = afford::dataset;
@@ -304,5 +305,36 @@ TEST(MatFile, FeaturesRootNamesItsSegmentations) {
     FAIL() << "no error";
   } catch (const ad::Error& e) {
     EXPECT_NE(std::string(e.what()).find("groundtruth, m1_100"), std::string::npos) << e.what();
+  }
+}
+
+// featurize's output on a full disk (the ground-truth features onto a 16 KiB tmpfs with 4 KiB
+// free, in a private mount namespace) or in a read-only folder: an Error naming the file, no CAD120.mat
+// left (it is written under a temporary name and renamed only when whole), and no temporary.
+TEST(MatFile, AFullDiskOrReadOnlyFolderLeavesNoFeaturesFile) {
+  AFFORD_REQUIRE_CAD120(mat, "features/groundtruth/CAD120.mat");
+  const auto why = afford::testing::why_no_private_mounts();
+  if (!why.empty()) GTEST_SKIP() << why;
+  const auto& ds = groundtruth();
+  afford::testing::TempDir dir;
+  for (const bool read_only : {false, true}) {
+    const int status = afford::testing::in_private_mount(dir.path, "size=16k", read_only, [&] {
+      const auto file = dir / "CAD120.mat";
+      if (!read_only) {  // a full disk: the 16 KiB taken, all but what a small file needs
+        std::ofstream(dir / "filler", std::ios::binary) << std::string(12 * 1024, 'x');
+      }
+      try {
+        ad::write_mat(ds, file);
+        return 10;
+      } catch (const ad::Error& e) {
+        if (std::string(e.what()).find(file.string()) == std::string::npos) return 11;
+      }
+      if (fs::exists(file)) return 12;
+      for (const auto& e : fs::directory_iterator(dir.path))
+        if (e.path().filename() != "filler") return 13;
+      return 0;
+    });
+    EXPECT_EQ(status, 0) << (read_only ? "read-only" : "full")
+                         << ": 10 written, 11 file not named, 12 file left, 13 temporary left, 9x mount failed";
   }
 }

@@ -35,6 +35,16 @@ struct Temporary {
 
 std::string reason(int error) { return std::strerror(error); }
 
+// The rename is in the folder's data: fsync it too (best effort; some file systems refuse).
+void sync_folder(const fs::path& file) {
+  const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  const int dfd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
 }  // namespace
 
 void write_file_atomically(const fs::path& file, std::string_view contents) {
@@ -62,13 +72,17 @@ void write_file_atomically(const fs::path& file, std::string_view contents) {
   if (::close(fd) != 0) throw FileWriteError(file, reason(errno));
   if (::rename(t.path.c_str(), file.c_str()) != 0) throw FileWriteError(file, reason(errno));
   t.keep = true;
-  // The rename is in the folder's data: fsync it too (best effort; some file systems refuse).
-  const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  const int dfd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  sync_folder(file);
+}
+
+void commit_temporary(const fs::path& temporary, const fs::path& file) {
+  Temporary t{temporary};
+  t.fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  if (t.fd < 0) throw FileWriteError(file, "the temporary " + temporary.string() + " is gone: " + reason(errno));
+  if (::fsync(t.fd) != 0) throw FileWriteError(file, reason(errno));
+  if (::rename(temporary.c_str(), file.c_str()) != 0) throw FileWriteError(file, reason(errno));
+  t.keep = true;
+  sync_folder(file);
 }
 
 }  // namespace afford::files

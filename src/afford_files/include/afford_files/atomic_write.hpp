@@ -31,6 +31,11 @@ std::filesystem::path temporary_name(const std::filesystem::path& file);
 
 void write_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
+// For writers that need a file name of their own (libmatio, sqlite): they write `temporary`
+// (temporary_name(file)), close it, and this fsyncs it, renames it over `file` and fsyncs the
+// folder. FileWriteError (naming `file`) on failure, the temporary then removed.
+void commit_temporary(const std::filesystem::path& temporary, const std::filesystem::path& file);
+
 // For writers that stream their text: write to stream(), then commit(). Destroyed without a
 // commit (an exception on the way), it writes nothing.
 class AtomicFile {
