@@ -170,7 +170,7 @@ TEST(BagVerbs, RecordingOntoAFullDiskFailsClearlyAndLeavesABagInfoReadsOrRefuses
   std::thread recorder([&] { recorded = afford::testing::run_command(afford::testing::on_full_disk(tmp.path.string(), 256, inside)); });
   // Until the recorder ends (it stops by itself when the disk is full): `topic pub` waits for it.
   const auto pub = afford::testing::run_command(dom + a + " topic pub " + topic + " std_msgs/msg/String '{data: " +
-                                                std::string(50000, 'x') + "}' -t 100 -r 20 2>&1 | tail -3");
+                                                std::string(50000, 'x') + "}' -t 30 -r 20 2>&1 | tail -3");
   recorder.join();
   const std::string& out = recorded.out;
   EXPECT_NE(out.find("record status 1"), std::string::npos) << out << "\npublisher: " << pub.out;
