@@ -21,7 +21,9 @@ afford_library(afford_dataset
     src/label_files.cpp
     src/folds.cpp
     src/summary.cpp
+    src/flag_file.cpp
     src/hand_frame.cpp
+    src/body_units.cpp
   PRIVATE_LIBRARIES PkgConfig::MATIO ZLIB::ZLIB Threads::Threads)
 
 afford_add_gtest(test_afford_dataset
@@ -32,6 +34,7 @@ afford_add_gtest(test_afford_dataset
     test/test_label_files.cpp
     test/test_bad_input.cpp
     test/test_hand_frame.cpp
+    test/test_body_units_record.cpp
   # libmatio and zlib make the damaged copies of the real files.
   LIBRARIES afford_dataset PkgConfig::MATIO ZLIB::ZLIB)
 
