@@ -12,6 +12,7 @@ afford_library(afford_features
     src/pipeline.cpp
     src/online_features.cpp
     src/handedness.cpp
+    src/body_units.cpp
   LIBRARIES afford_raw::afford_raw afford_segmentation::afford_segmentation
             afford_dataset::afford_dataset Eigen3::Eigen)
 
@@ -19,5 +20,6 @@ afford_library(afford_features
 find_package(afford_simulator REQUIRED)
 afford_add_gtest(test_afford_features
   SOURCES test/test_raw_features.cpp test/test_binning.cpp test/test_pipeline.cpp test/test_online_features.cpp test/test_handedness.cpp
+    test/test_body_units.cpp
   LIBRARIES afford_features afford_simulator::afford_simulator)
 afford_install_package()

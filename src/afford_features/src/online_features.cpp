@@ -61,6 +61,10 @@ void OnlineVideoFeatures::add_frame(const raw::SkeletonFrame& s, const std::vect
     rec_.centroids[k].push_back(centroids[k]);
     rec_.centroids[k].back().frame = s.frame;
   }
+  if (options_.canonical_body) {
+    units_.add(s);
+    scales_.push_back(units_.scale());
+  }
   if (!options_.canonical_hand) return;
   if (!mirror_) mirror_.emplace(s, rec_.transform);
   mirror_rec_.skeleton.frames.push_back(mirror_->skeleton(s));
@@ -96,11 +100,12 @@ OnlineVideoFeatures::Output OnlineVideoFeatures::next_segment(const std::vector<
     for (int f : frames) d.push_back(frame_data(r, f));
     return d;
   };
+  const BodyScale body = body_scale_at(rec_, scales_, sampled);
   const auto cur = data(sampled);
   Output out;
   const int n = num_objects();
-  out.segment = encode_segment(segment_features(cur, options_), n, *stumps_);
-  if (!previous_.empty()) out.link = encode_link(temporal_features(data(previous_), cur, options_), n, *stumps_);
+  out.segment = encode_segment(segment_features(cur, options_, body), n, *stumps_);
+  if (!previous_.empty()) out.link = encode_link(temporal_features(data(previous_), cur, options_, body), n, *stumps_);
   previous_ = sampled;
   ++segments_;
   return out;

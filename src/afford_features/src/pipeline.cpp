@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "afford_dataset/body_units.hpp"
 #include "afford_dataset/hand_frame.hpp"
 #include "afford_dataset/mat_file.hpp"
 #include "afford_dataset/text_format.hpp"
@@ -60,7 +61,8 @@ void write_folder(const std::vector<Item>& items, const std::vector<const Item*>
   }
   fs::create_directories(folder);
   write_bin_stumps(stumps, folder);
-  dataset::write_hand_frame(folder, o.features.canonical_hand);  // the model folder records it
+  dataset::write_hand_frame(folder, o.features.canonical_hand);  // the model folder records both
+  dataset::write_body_units(folder, o.features.canonical_body);
   dataset::write_mat(ds, folder / "CAD120.mat");
   if (o.text_format) dataset::write_text_format(ds, folder / "text");
   res.written.push_back(folder / "CAD120.mat");

@@ -106,7 +106,7 @@ FrameData frame_data(const Recording& rec, int frame) {
   return d;
 }
 
-SegmentRaw segment_features(const std::vector<FrameData>& f, const FeatureOptions& opt) {
+SegmentRaw segment_features(const std::vector<FrameData>& f, const FeatureOptions& opt, const BodyScale& body) {
   if (f.empty()) throw std::invalid_argument("a segment needs at least one sampled frame");
   const int n = static_cast<int>(f.size()), ma = n / 2;
   const std::size_t objects = f[0].centroids.size();
@@ -120,11 +120,12 @@ SegmentRaw segment_features(const std::vector<FrameData>& f, const FeatureOption
     o.insert(o.end(), box->transform.begin(), box->transform.end());
     put(o, f[ma].centroids[k]);
     const V first = f[0].centroids[k], last = f[n - 1].centroids[k];
-    put(o, (first - last) / n);
-    o.push_back(sq(first, last) / n);
+    const double p = body.pace;  // objects move at the person's pace; their lengths stay mm
+    put(o, p * (first - last) / n);
+    o.push_back(p * p * sq(first, last) / n);
     double path = 0;
     for (int t = 1; t < n; ++t) path += sq(f[t - 1].centroids[k], f[t].centroids[k]);
-    o.push_back(path / n);
+    o.push_back(p * p * path / n);
     round_all(o, opt.round_to_6_digits);
     s.object.push_back(std::move(o));
   }
@@ -133,21 +134,22 @@ SegmentRaw segment_features(const std::vector<FrameData>& f, const FeatureOption
   auto& sk = s.skeleton;
   sk.reserve(kSkeletonRawWithPose);
   if (opt.body_pose_quaternions) pose_quaternions(m, sk);
-  put(sk, relative(m, raw::kLeftHand, raw::kHead));
-  put(sk, relative(m, raw::kLeftHand, raw::kTorso));
-  put(sk, relative(m, raw::kRightHand, raw::kHead));
-  put(sk, relative(m, raw::kRightHand, raw::kTorso));
-  put(sk, relative(m, raw::kLeftFoot, raw::kTorso));
-  put(sk, relative(m, raw::kRightFoot, raw::kTorso));
+  const double len = body.length, move = body.pace;  // the pace is a speed in mm: already the person's scale
+  put(sk, len * relative(m, raw::kLeftHand, raw::kHead));
+  put(sk, len * relative(m, raw::kLeftHand, raw::kTorso));
+  put(sk, len * relative(m, raw::kRightHand, raw::kHead));
+  put(sk, len * relative(m, raw::kRightHand, raw::kTorso));
+  put(sk, len * relative(m, raw::kLeftFoot, raw::kTorso));
+  put(sk, len * relative(m, raw::kRightFoot, raw::kTorso));
   sk.insert(sk.end(), 4, 0.0);  // hand-height percentiles: always 0 in the code (empty history)
   sk.push_back(head_lean(m));
   for (int k = 0; k < 8; ++k) {
     const V a = f[0].world_joints[k], b = f[n - 1].world_joints[k];
-    put(sk, (a - b) / n);
-    sk.push_back(sq(a, b) / n);
+    put(sk, move * (a - b) / n);
+    sk.push_back(move * move * sq(a, b) / n);
     double path = 0;
     for (int t = 1; t < n; ++t) path += sq(f[t - 1].world_joints[k], f[t].world_joints[k]);
-    sk.push_back(path / n);
+    sk.push_back(move * move * path / n);
   }
   round_all(sk, opt.round_to_6_digits);
   // Object-object, both directions.
@@ -175,7 +177,7 @@ SegmentRaw segment_features(const std::vector<FrameData>& f, const FeatureOption
 }
 
 TemporalRaw temporal_features(const std::vector<FrameData>& prev, const std::vector<FrameData>& cur,
-                              const FeatureOptions& opt) {
+                              const FeatureOptions& opt, const BodyScale& body) {
   const FrameData& a = prev[(prev.size() - 1) / 2];
   const FrameData& b = cur[(cur.size() - 1) / 2];
   const double gap = b.frame - a.frame;
@@ -183,14 +185,15 @@ TemporalRaw temporal_features(const std::vector<FrameData>& prev, const std::vec
                                             " -> " + std::to_string(b.frame) + ")");
   TemporalRaw t;
   for (std::size_t k = 0; k < a.centroids.size(); ++k) {
-    const double d = sq(b.centroids[k], a.centroids[k]);
-    const double dz = b.centroids[k].z() - a.centroids[k].z();
+    const double d = body.pace * body.pace * sq(b.centroids[k], a.centroids[k]);
+    const double dz = body.pace * (b.centroids[k].z() - a.centroids[k].z());
     std::vector<double> o = {d, dz, d / gap, dz / gap};
     round_all(o, opt.round_to_6_digits);
     t.object.push_back(std::move(o));
   }
+  const double move = body.pace;
   for (int j = 0; j < 8; ++j) {
-    const double d = sq(b.local_joints[j], a.local_joints[j]);
+    const double d = move * move * sq(b.local_joints[j], a.local_joints[j]);
     t.skeleton.push_back(d);
     t.skeleton.push_back(d / gap);
   }
@@ -206,6 +209,8 @@ VideoRaw video_features(const Recording& rec, const std::vector<std::vector<int>
     mirror = mirrored(rec);
     left_leads = left_hand_leads(rec);
   }
+  std::vector<BodyScale> scales;
+  if (opt.canonical_body) scales = body_scales(rec);
   auto data = [](const Recording& r, const std::vector<int>& frames) {
     std::vector<FrameData> d;
     d.reserve(frames.size());
@@ -217,9 +222,10 @@ VideoRaw video_features(const Recording& rec, const std::vector<std::vector<int>
     const bool mirror_it = opt.canonical_hand && left_hand_leads_at(rec, left_leads, seg);
     const Recording& r = mirror_it ? *mirror : rec;
     v.mirrored.push_back(mirror_it);
+    const BodyScale body = body_scale_at(rec, scales, seg);
     const auto cur = data(r, seg);
-    v.segments.push_back(segment_features(cur, opt));
-    if (prev) v.temporal.push_back(temporal_features(data(r, *prev), cur, opt));
+    v.segments.push_back(segment_features(cur, opt, body));
+    if (prev) v.temporal.push_back(temporal_features(data(r, *prev), cur, opt, body));
     prev = &seg;
   }
   return v;
@@ -229,6 +235,12 @@ bool left_hand_leads_at(const Recording& rec, const std::vector<bool>& leads, co
   if (sampled.empty()) return false;
   const int i = rec.skeleton.index_of(sampled.back());
   return i >= 0 && static_cast<std::size_t>(i) < leads.size() && leads[i];
+}
+
+BodyScale body_scale_at(const Recording& rec, const std::vector<BodyScale>& scales, const std::vector<int>& sampled) {
+  if (sampled.empty()) return {};
+  const int i = rec.skeleton.index_of(sampled.back());
+  return i >= 0 && static_cast<std::size_t>(i) < scales.size() ? scales[i] : BodyScale{};
 }
 
 }  // namespace afford::features

@@ -16,7 +16,8 @@
 using namespace afford;
 namespace fs = std::filesystem;
 
-TEST(OnlineFeatures, FrameByFrameEqualsTheOfflineBits) {
+namespace {
+void expect_online_equals_offline(const features::FeatureOptions& fo) {
   const fs::path root = fs::temp_directory_path() / ("online_features_" + std::to_string(std::random_device{}()));
   simulator::DatasetOptions o;
   o.activities = {simulator::activity_by_name("stacking_objects")};
@@ -35,7 +36,7 @@ TEST(OnlineFeatures, FrameByFrameEqualsTheOfflineBits) {
     segs.push_back(segmentation::merge_and_sample(segmentation::graph_segmentation(recs.back().skeleton, g), e.intervals));
     std::vector<std::vector<int>> sampled;
     for (const auto& s : segs.back()) sampled.push_back(s.sampled);
-    raws.push_back(features::video_features(recs.back(), sampled, {}));
+    raws.push_back(features::video_features(recs.back(), sampled, fo));
   }
   // Subject 4 is the left-handed style: its segments go through the mirror (handedness.hpp).
   EXPECT_GT(std::count(raws[1].mirrored.begin(), raws[1].mirrored.end(), true), 0);
@@ -46,7 +47,7 @@ TEST(OnlineFeatures, FrameByFrameEqualsTheOfflineBits) {
                                                stumps, dataset::FeatureLayout{}, notes);
     const auto& rec = recs[v];
     const int n = static_cast<int>(rec.objects.size());
-    features::OnlineVideoFeatures online(rec.id, n, rec.transform, stumps);
+    features::OnlineVideoFeatures online(rec.id, n, rec.transform, stumps, fo);
     std::size_t next = 0;
     auto try_segments = [&](bool at_end) {
       while (next < segs[v].size() && (online.has_frames(segs[v][next].sampled) || at_end)) {
@@ -78,6 +79,16 @@ TEST(OnlineFeatures, FrameByFrameEqualsTheOfflineBits) {
     EXPECT_EQ(online.occlusion(), features::occlusion_chunks(rec));
   }
   fs::remove_all(root);
+}
+}  // namespace
+
+TEST(OnlineFeatures, FrameByFrameEqualsTheOfflineBits) { expect_online_equals_offline({}); }
+
+// In body units (body_units.hpp) the person's size and pace are measured from the frames so far.
+TEST(OnlineFeatures, FrameByFrameEqualsTheOfflineBitsInBodyUnits) {
+  features::FeatureOptions fo;
+  fo.canonical_body = true;
+  expect_online_equals_offline(fo);
 }
 
 TEST(OnlineFeatures, RefusesWhatItCannotCompute) {

@@ -55,6 +55,9 @@ class OnlineVideoFeatures {
   std::optional<Mirror> mirror_;
   LeadingHand lead_;
   std::vector<bool> left_leads_;
+  // With options.canonical_body: the person's units after each frame (body_units.hpp).
+  BodyUnits units_;
+  std::vector<BodyScale> scales_;
   const BinStumps* stumps_;
   FeatureOptions options_;
   std::vector<int> previous_;   // the previous segment's sampled frames

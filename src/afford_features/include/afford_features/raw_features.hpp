@@ -22,6 +22,7 @@
 
 #include <vector>
 
+#include "afford_features/body_units.hpp"
 #include "afford_features/recording.hpp"
 
 namespace afford::features {
@@ -38,6 +39,10 @@ struct FeatureOptions {
   // Each segment in the canonical frame of handedness.hpp (the right hand leads; a left-handed
   // person's segments are mirrored). Off: the frames as recorded, as the authors' code.
   bool canonical_hand = true;
+  // Positions on the body and all motion in units of the person's size and pace
+  // (body_units.hpp). Off (the default: measured, no gain on the simulated test bed,
+  // afford_evaluation/README.md): millimetres and frames as recorded, as the authors' code.
+  bool canonical_body = false;
 };
 
 struct SegmentRaw {
@@ -64,13 +69,15 @@ struct FrameData {
 
 FrameData frame_data(const Recording& rec, int frame);
 
-SegmentRaw segment_features(const std::vector<FrameData>& frames, const FeatureOptions& options);
+// `body`: the factors of the person's units (body_units.hpp; {1, 1} = as recorded).
+SegmentRaw segment_features(const std::vector<FrameData>& frames, const FeatureOptions& options,
+                            const BodyScale& body = {});
 TemporalRaw temporal_features(const std::vector<FrameData>& previous, const std::vector<FrameData>& current,
-                              const FeatureOptions& options);
+                              const FeatureOptions& options, const BodyScale& body = {});
 
 // Features of every segment (sampled frames) of a recording and the temporal links between
 // consecutive segments (with canonical_hand, a link is seen in the frame of the segment it leads
-// into). Throws std::invalid_argument naming the video and frame when a sampled
+// into; with canonical_body, measured in the units of the segment it leads into). Throws std::invalid_argument naming the video and frame when a sampled
 // frame has no skeleton line.
 struct VideoRaw {
   std::vector<SegmentRaw> segments;
@@ -83,6 +90,10 @@ VideoRaw video_features(const Recording& rec, const std::vector<std::vector<int>
 // Whether a segment with these sampled frames is seen in the mirror: the left hand leads at its
 // last sampled frame (`leads`: left_hand_leads(rec), handedness.hpp).
 bool left_hand_leads_at(const Recording& rec, const std::vector<bool>& leads, const std::vector<int>& sampled);
+
+// The person's units for a segment with these sampled frames: those after its last sampled frame
+// (`scales`: body_scales(rec), body_units.hpp); {1, 1} when there is none.
+BodyScale body_scale_at(const Recording& rec, const std::vector<BodyScale>& scales, const std::vector<int>& sampled);
 
 double round_to_6_digits(double v);
 
