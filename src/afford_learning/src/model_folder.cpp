@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "afford_dataset/error.hpp"
+#include "afford_dataset/body_units.hpp"
 #include "afford_dataset/hand_frame.hpp"
 
 namespace afford::learning {
@@ -55,42 +56,71 @@ std::vector<std::string> names_in(const std::string& list, const fs::path& manif
   return out;
 }
 
-// The features' recorded hand frame; a damaged hand_frame.txt is a ModelError naming it.
-std::optional<bool> recorded_hand_frame(const fs::path& features) {
+// A convention the features were computed in that leaves their layout alone, recorded beside
+// them by `afford featurize` and copied into the manifest: the hand frame, the body units.
+struct Convention {
+  const char* key;      // the record's and the manifest's key
+  const char* file;     // the record beside the features
+  std::optional<bool> (*read)(const fs::path&);
+  std::string (*meaning)(std::optional<bool>);
+  const char* flag;     // the featurize flag that switches from the default
+  bool flag_gives;      // the value it gives
+};
+const Convention kHandFrame{"canonical_hand", dataset::kHandFrameFile, dataset::read_hand_frame,
+                            dataset::hand_frame_meaning, "--recorded-hands", false};
+const Convention kBodyUnits{"canonical_body", dataset::kBodyUnitsFile, dataset::read_body_units,
+                            dataset::body_units_meaning, "--body-units", true};
+const Convention* const kConventions[] = {&kHandFrame, &kBodyUnits};
+
+// The features' record; a damaged one is a ModelError naming it.
+std::optional<bool> recorded(const fs::path& features, const Convention& c) {
   try {
-    return dataset::read_hand_frame(features);
+    return c.read(features);
   } catch (const dataset::Error& e) {
     throw ModelError(e.file(), e.problem());
   }
 }
 
-// The manifest's canonical_hand entry: "yes", "no", "unknown (why)"; absent in folders written
-// before it existed (unknown).
-std::optional<bool> parse_canonical_hand(const std::map<std::string, std::string>& manifest, const std::string& name) {
-  const auto it = manifest.find("canonical_hand");
+// The manifest's entry: "yes", "no", "unknown (why)"; absent in folders written before it
+// existed (unknown).
+std::optional<bool> parse_convention(const std::map<std::string, std::string>& manifest, const std::string& name,
+                                     const Convention& c) {
+  const auto it = manifest.find(c.key);
   if (it == manifest.end() || it->second.rfind("unknown", 0) == 0) return std::nullopt;
   if (it->second == "yes") return true;
   if (it->second == "no") return false;
-  throw ModelError(name, "canonical_hand must be yes, no or unknown, found '" + it->second.substr(0, 40) + "'");
+  throw ModelError(name, std::string(c.key) + " must be yes, no or unknown, found '" + it->second.substr(0, 40) + "'");
+}
+
+void check_convention(const ModelFolder& f, std::optional<bool> features_value, const std::string& features,
+                      const Convention& c) {
+  const auto model_value = parse_convention(f.manifest, (f.path / kManifestFile).string(), c);
+  if (!model_value || !features_value || *model_value == *features_value) return;
+  const std::string key = c.key;
+  throw ModelError(f.path.string(), "trained on features with " + key + ": " + dataset::hand_frame_word(model_value) +
+                                        " (" + c.meaning(model_value) + "), but " + features + " has " + key + ": " +
+                                        dataset::hand_frame_word(features_value) + " (" + c.meaning(features_value) +
+                                        "): compute the features in the model's convention (afford featurize" +
+                                        (*model_value == c.flag_gives ? " with " : " without ") + c.flag + ") or train on these");
 }
 
 }  // namespace
 
 std::optional<bool> canonical_hand(const ModelFolder& f) {
-  return parse_canonical_hand(f.manifest, (f.path / kManifestFile).string());
+  return parse_convention(f.manifest, (f.path / kManifestFile).string(), kHandFrame);
+}
+std::optional<bool> canonical_body(const ModelFolder& f) {
+  return parse_convention(f.manifest, (f.path / kManifestFile).string(), kBodyUnits);
 }
 
-std::optional<bool> recorded_hand_frame_of(const fs::path& features) { return recorded_hand_frame(features); }
+std::optional<bool> recorded_hand_frame_of(const fs::path& features) { return recorded(features, kHandFrame); }
+std::optional<bool> recorded_body_units_of(const fs::path& features) { return recorded(features, kBodyUnits); }
 
 void check_hand_frame(const ModelFolder& f, std::optional<bool> features_hand, const std::string& features) {
-  const auto model_hand = canonical_hand(f);
-  if (!model_hand || !features_hand || *model_hand == *features_hand) return;
-  throw ModelError(f.path.string(), "trained on features with canonical_hand: " + dataset::hand_frame_word(model_hand) +
-                                        " (" + dataset::hand_frame_meaning(model_hand) + "), but " + features +
-                                        " has canonical_hand: " + dataset::hand_frame_word(features_hand) + " (" +
-                                        dataset::hand_frame_meaning(features_hand) +
-                                        "): compute the features in the model's frame (afford featurize" +
-                                        (*model_hand ? " without" : " with") + " --recorded-hands) or train on these");
+  check_convention(f, features_hand, features, kHandFrame);
+}
+void check_body_units(const ModelFolder& f, std::optional<bool> features_body, const std::string& features) {
+  check_convention(f, features_body, features, kBodyUnits);
 }
 
 void ModelFolder::check_fits(const dataset::FeatureLayout& layout) const {
@@ -171,10 +201,12 @@ void save_model_folder(const fs::path& dir, const MrfModel& model, const Trainin
       for (const auto& n : names) out << " " << n;
       out << "\n";
     }
-    const auto hand = recorded_hand_frame(model.features_source);
-    out << "canonical_hand: " << dataset::hand_frame_word(hand);
-    if (!hand) out << " (no " << dataset::kHandFrameFile << " beside " << model.features_source << ")";
-    out << "\n";
+    for (const Convention* c : kConventions) {
+      const auto value = recorded(model.features_source, *c);
+      out << c->key << ": " << dataset::hand_frame_word(value);
+      if (!value) out << " (no " << c->file << " beside " << model.features_source << ")";
+      out << "\n";
+    }
     out << "segmentation: " << model.segmentation << "\n"
         << "features_source: " << model.features_source << "\n"
         << "variant: " << model.options.name() << "\n"
@@ -274,7 +306,7 @@ ModelFolder load_model_folder(const fs::path& path) {
       throw ModelError(name, "'" + key + ": " + f.manifest[key] + "' disagrees with " + f.model_file.string() +
                                  " (" + model_value + ")");
   };
-  parse_canonical_hand(f.manifest, name);  // a malformed entry is refused here, not at first use
+  for (const Convention* c : kConventions) parse_convention(f.manifest, name, *c);  // refused here, not at first use
   disagree("variant", f.model.options.name());
   disagree("segmentation", f.model.segmentation);
   disagree("features_source", f.model.features_source);

@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "afford_dataset/body_units.hpp"
 #include "afford_dataset/hand_frame.hpp"
 #include "afford_learning/model/model_folder.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
@@ -338,4 +339,53 @@ TEST(ModelFolder, RecordsTheFeaturesHandFrameAndRefusesFeaturesOfTheOther) {
   replace_line(text, "canonical_hand: ", "");
   write(manifest, text);
   EXPECT_EQ(canonical_hand(load_model_folder(canonical)), std::nullopt);
+}
+
+// The body units are recorded and checked as the hand frame, each on its own: a model of one
+// record refuses features whose other record differs only where that record differs.
+TEST(ModelFolder, RecordsTheFeaturesBodyUnitsAndRefusesFeaturesOfTheOther) {
+  Saved s;  // features without body_units.txt
+  EXPECT_EQ(canonical_body(load_model_folder(s.folder)), std::nullopt);
+  EXPECT_EQ(load_model_folder(s.folder).manifest.at("canonical_body").rfind("unknown (no body_units.txt beside ", 0), 0u);
+  EXPECT_NO_THROW(check_body_units(load_model_folder(s.folder), false, "x"));  // unknown refuses nothing
+
+  dataset::write_hand_frame(s.features, true);
+  dataset::write_body_units(s.features, true);
+  const fs::path body = s.tmp.path / "body";
+  save_model_folder(body, s.model, record());
+  const auto f = load_model_folder(body);
+  EXPECT_EQ(f.manifest.at("canonical_body"), "yes");
+  EXPECT_EQ(canonical_body(f), std::optional<bool>(true));
+  EXPECT_EQ(recorded_body_units_of(s.features / "CAD120.mat"), std::optional<bool>(true));
+  EXPECT_NO_THROW(check_body_units(f, true, "the same features"));
+  EXPECT_NO_THROW(check_hand_frame(f, true, "the same features"));
+  try {
+    check_body_units(f, false, "features folder F");
+    ADD_FAILURE() << "a model in body units accepted features in millimetres";
+  } catch (const ModelError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(body.string()), std::string::npos) << m;
+    EXPECT_NE(m.find("canonical_body: yes"), std::string::npos) << m;
+    EXPECT_NE(m.find("features folder F has canonical_body: no"), std::string::npos) << m;
+    EXPECT_NE(m.find("afford featurize with --body-units"), std::string::npos) << m;
+  }
+  dataset::write_body_units(s.features, false);
+  const fs::path mm = s.tmp.path / "mm";
+  save_model_folder(mm, s.model, record());
+  EXPECT_EQ(canonical_body(load_model_folder(mm)), std::optional<bool>(false));
+  EXPECT_EQ(canonical_hand(load_model_folder(mm)), std::optional<bool>(true));  // its own record
+  EXPECT_THROW(check_body_units(load_model_folder(mm), true, "features in body units"), ModelError);
+
+  write(s.features / dataset::kBodyUnitsFile, "afford-body-units 1\ncanonical_body: tall\n");
+  try {
+    save_model_folder(s.tmp.path / "damaged", s.model, record());
+    ADD_FAILURE() << "a damaged body_units.txt was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find((s.features / dataset::kBodyUnitsFile).string()), std::string::npos) << e.what();
+  }
+  const fs::path manifest = body / kManifestFile;
+  auto text = read(manifest);
+  replace_line(text, "canonical_body: ", "canonical_body: metres\n");
+  write(manifest, text);
+  expect_refused(body, manifest, "canonical_body must be yes, no or unknown");
 }

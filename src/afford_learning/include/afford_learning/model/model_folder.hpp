@@ -3,7 +3,8 @@
 //   manifest.txt      "afford-model-folder 1", then key: value lines, `end` last
 //   model.txt         the model file (model_file.hpp): SSVM weights, feature layout, label maps,
 //                     the high-level activity classifier
-//   (manifest)        canonical_hand: yes / no / unknown, the features' hand frame
+//   (manifest)        canonical_hand: yes / no / unknown, the features' hand frame;
+//                     canonical_body: yes / no / unknown, their body units
 //   binStumps*.txt    the bin thresholds the training features were coded with, copied from
 //                     beside the features (afford featurize writes them); the released CAD-120
 //                     features come without, and the manifest's bin_stumps line says so
@@ -75,6 +76,14 @@ std::optional<bool> recorded_hand_frame_of(const std::filesystem::path& features
 // both known and differ (`features` names them in the message): the bits would have the same
 // layout, so nothing else would notice.
 void check_hand_frame(const ModelFolder& folder, std::optional<bool> features_canonical_hand,
+                      const std::string& features);
+
+// The same for the body units (afford_dataset/body_units.hpp: the manifest's canonical_body line,
+// copied from the features' body_units.txt): true = positions on the body in units of the
+// person's size and motion in units of their pace, false = millimetres and frames as recorded.
+std::optional<bool> canonical_body(const ModelFolder& folder);
+std::optional<bool> recorded_body_units_of(const std::filesystem::path& features);
+void check_body_units(const ModelFolder& folder, std::optional<bool> features_canonical_body,
                       const std::string& features);
 
 // The binStumps*.txt files beside a features source (a folder, or a file in it), sorted.
