@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "afford_dataset/body_units.hpp"
 #include "afford_dataset/hand_frame.hpp"
 #include "afford_learning/model/model_file.hpp"
 #include "afford_learning/model/model_folder.hpp"
@@ -137,6 +138,7 @@ TEST(LearningVerbs, TrainWritesAModelFolderOrAPlainFile) {
   fs::create_symlink(mat, features / "CAD120.mat");
   std::ofstream(features / "binStumpsObj.txt") << "1\t2\t3\t4\t5\t6\t7\t8\t9\t10\n";
   afford::dataset::write_hand_frame(features, true);
+  afford::dataset::write_body_units(features, true);
   // A short run (3 planes, one subject): the files, not the weights, are under test.
   const std::string train = "train " + features.string() + " --folds " + folds.string() +
                             " --subjects 2 --activity-training cvfold --max-iterations 3 -q -j 2 -o ";
@@ -166,6 +168,16 @@ TEST(LearningVerbs, TrainWritesAModelFolderOrAPlainFile) {
   EXPECT_NE(mismatch.code, 0) << mismatch.out;
   EXPECT_NE(mismatch.out.find("canonical_hand: yes"), std::string::npos) << mismatch.out;
   EXPECT_NE(mismatch.out.find(recorded.string() + " has canonical_hand: no"), std::string::npos) << mismatch.out;
+  // The same for the body units: the model's record is canonical_body: yes.
+  EXPECT_EQ(loaded.manifest.at("canonical_body"), "yes");
+  const auto millimetres = tmp.path / "millimetres";
+  fs::create_directories(millimetres);
+  fs::create_symlink(mat, millimetres / "CAD120.mat");
+  afford::dataset::write_hand_frame(millimetres, true);
+  afford::dataset::write_body_units(millimetres, false);  // the model's features were in body units
+  const auto units = run("label " + (tmp.path / "model").string() + " " + millimetres.string() + " --video 0510175829");
+  EXPECT_NE(units.code, 0) << units.out;
+  EXPECT_NE(units.out.find(millimetres.string() + " has canonical_body: no"), std::string::npos) << units.out;
   // A folder with files but no manifest is not written into.
   const auto refused = run(train + features.string());
   EXPECT_NE(refused.code, 0);

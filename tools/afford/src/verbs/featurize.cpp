@@ -16,7 +16,8 @@ using namespace afford;
 struct Args {
   std::string recordings, segmentation, out, fit = "train", stumps;
   int test_subject = 0, node = 630;
-  bool text = false, flt_min_bug = false, no_rounding = false, quiet = false, perceive = false, recorded_hands = false;
+  bool text = false, flt_min_bug = false, no_rounding = false, quiet = false, perceive = false, recorded_hands = false,
+       body_units = false;
 };
 
 void run(const Args& a) {
@@ -34,6 +35,7 @@ void run(const Args& a) {
   o.features.flt_min_max_bug = a.flt_min_bug;
   o.features.round_to_6_digits = !a.no_rounding;
   o.features.canonical_hand = !a.recorded_hands;
+  o.features.canonical_body = a.body_units;
   o.text_format = a.text;
   try {
     if (a.perceive) {
@@ -81,9 +83,10 @@ void add_featurize(CLI::App& root) {
       "leave-one-subject-out fold and writes OUT/fold<k>/ (CAD120.mat + binStumps*.txt) per fold,\n"
       "or only OUT/ for --test-subject; evaluate fold k on OUT/fold<k>. --fit all is the original's\n"
       "choice (fitted on every video, test data included: leakage); --stumps DIR applies saved ones.\n"
-      "Each folder also gets hand_frame.txt (canonical_hand: yes, or no with --recorded-hands): the\n"
-      "model `afford train` makes of it records the frame, and `afford label` and the Features\n"
-      "component refuse features of the other one.");
+      "Each folder also gets hand_frame.txt (canonical_hand: yes, or no with --recorded-hands) and\n"
+      "body_units.txt (canonical_body: no, or yes with --body-units): the model `afford train` makes\n"
+      "of it records both, and `afford label` and the Features component refuse features of the other\n"
+      "hand frame or units.");
   cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
   cmd->add_option("SEGMENTATION", a->segmentation, "segmentation folder (Segmentation_sampled.txt, Segmentation_labeling.txt)")->required();
   cmd->add_option("--out,-o", a->out, "features folder")->required();
@@ -97,6 +100,10 @@ void add_featurize(CLI::App& root) {
   cmd->add_flag("--recorded-hands", a->recorded_hands,
                 "features of the frames as recorded, as the authors' code (default: each segment in a "
                 "canonical frame where the right hand leads, so a left-handed person is mirrored)");
+  cmd->add_flag("--body-units", a->body_units,
+                "positions on the body in units of the person's upper-body size and motion in units of their "
+                "hand pace, so a taller or slower person is rescaled (default: mm and frames as recorded, as "
+                "the authors' code)");
   cmd->add_flag("--perceive", a->perceive,
                 "first run perception (PCL) on the RGB-D frames of recordings without object centroid files");
   cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");

@@ -37,8 +37,9 @@ void run(const Args& a) {
   const auto& model = folder.model;
   const auto data = dataset::read_features(a.features);
   learning::check_fits(model, data, folder.model_file.string());
-  // Features of the other hand frame have the same layout: only the recorded frames tell.
+  // Features of the other hand frame or body units have the same layout: only the records tell.
   learning::check_hand_frame(folder, learning::recorded_hand_frame_of(a.features), a.features);
+  learning::check_body_units(folder, learning::recorded_body_units_of(a.features), a.features);
   std::vector<const dataset::Video*> videos;
   std::vector<std::string> ids = a.videos;
   // A single argument naming a file is a list of ids, one a line.
