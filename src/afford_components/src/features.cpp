@@ -10,6 +10,7 @@
 
 #include "afford_components/segment_messages.hpp"
 #include "afford_composition/component.hpp"
+#include "afford_dataset/body_units.hpp"
 #include "afford_dataset/hand_frame.hpp"
 #include "afford_learning/model/model_folder.hpp"
 #include "afford_raw/global_transform.hpp"
@@ -26,6 +27,7 @@ Features::Features(std::shared_ptr<afford::runtime::Context> ctx, const afford::
   declare_parameter<std::string>("calibration_folder", "");
   declare_parameter<int64_t>("max_video_frames", 54000);
   declare_parameter<bool>("canonical_hand", ft::FeatureOptions{}.canonical_hand);
+  declare_parameter<bool>("canonical_body", ft::FeatureOptions{}.canonical_body);
   pub_ = create_lifecycle_publisher<afford_msgs::msg::SegmentFeatures>("features", QoS().keep_all().reliable());
 }
 
@@ -40,6 +42,7 @@ Features::CallbackReturn Features::on_configure(const State&) {
   max_video_frames_ = get_parameter_as<int64_t>("max_video_frames");
   try {
     options_.canonical_hand = get_parameter_as<bool>("canonical_hand");
+    options_.canonical_body = get_parameter_as<bool>("canonical_body");
     if (stumps.empty()) throw std::invalid_argument("stumps_folder is not set (the binStumps*.txt beside the model)");
     stumps_ = ft::read_bin_stumps(stumps);
     layout_ = {};
@@ -60,6 +63,7 @@ Features::CallbackReturn Features::on_configure(const State&) {
       throw std::invalid_argument(stumps.string() + ": " + std::to_string(stumps_.skeleton.size()) + " sub-activity thresholds, expected " +
                                   std::to_string(ft::kSkeletonRaw) + " or " + std::to_string(ft::kSkeletonRawWithPose));
     check_hand_frame(stumps);
+    check_body_units(stumps);
     transforms_.clear();
     if (!calibration.empty()) transforms_ = afford::raw::read_global_transforms(calibration);
   } catch (const std::exception& e) {
@@ -83,6 +87,21 @@ void Features::check_hand_frame(const fs::path& stumps) const {
       afford::dataset::hand_frame_word(options_.canonical_hand) + " (" +
       afford::dataset::hand_frame_meaning(options_.canonical_hand) + "); set the parameter canonical_hand to " +
       (*recorded ? "true" : "false") + " or use a model of this frame");
+}
+
+void Features::check_body_units(const fs::path& stumps) const {
+  // The thresholds' body units: a model folder's manifest, or a features folder's body_units.txt.
+  const bool model_folder = fs::exists(stumps / afford::learning::kManifestFile);
+  const auto recorded = model_folder ? afford::learning::canonical_body(afford::learning::load_model_folder(stumps))
+                                     : afford::dataset::read_body_units(stumps);
+  if (!recorded || *recorded == options_.canonical_body) return;
+  throw std::invalid_argument(
+      stumps.string() + ": its " + (model_folder ? "model was trained on" : "thresholds are of") +
+      " features with canonical_body: " + afford::dataset::hand_frame_word(recorded) + " (" +
+      afford::dataset::body_units_meaning(recorded) + "), this component would compute canonical_body: " +
+      afford::dataset::hand_frame_word(options_.canonical_body) + " (" +
+      afford::dataset::body_units_meaning(options_.canonical_body) + "); set the parameter canonical_body to " +
+      (*recorded ? "true" : "false") + " or use a model of these units");
 }
 
 Features::CallbackReturn Features::on_activate(const State&) {

@@ -4,7 +4,7 @@
 // the temporal links, the occlusion with the last segment), in SegmentFeatures that
 // segment_messages.hpp's from_message (what Labeling reads) accepts; bad input is dropped and
 // counted and the component stays Active; configure refuses missing or mismatched thresholds and
-// thresholds of the other hand frame.
+// thresholds of the other hand frame or body units.
 #include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
 #include <afford_msgs/msg/SegmentFeaturesPubSubTypes.h>
 #include <afford_msgs/msg/SkeletonPubSubTypes.h>
@@ -316,5 +316,23 @@ TEST(Features, ConfigureRefusesThresholdsOfTheOtherHandFrame) {
   }());
   EXPECT_EQ(state(folder / "recorded", false), lifecycle::state::kInactive);
   EXPECT_EQ(state(folder / "recorded", true), lifecycle::state::kUnconfigured);
+  // The body units likewise (afford_features/body_units.hpp): thresholds in body units are refused
+  // by a component computing in millimetres (the default, as featurize's), and taken with
+  // canonical_body true.
+  features::featurize(folder, folder / "seg", folder / "body_units", [] {
+    features::FeaturizeOptions o;
+    o.fit = features::StumpFit::AllVideos;
+    o.features.canonical_body = true;
+    return o;
+  }());
+  const auto body_state = [&](const fs::path& stumps, bool canonical) {
+    return b.add<afford_components::Features>({{"stumps_folder", stumps.string()}, {"canonical_body", canonical}})
+        ->configure()
+        .id;
+  };
+  EXPECT_EQ(body_state(folder / "body_units", true), lifecycle::state::kInactive);
+  EXPECT_EQ(body_state(folder / "body_units", false), lifecycle::state::kUnconfigured);
+  EXPECT_EQ(body_state(folder / "model", false), lifecycle::state::kInactive);  // the model's manifest: no
+  EXPECT_EQ(body_state(folder / "model", true), lifecycle::state::kUnconfigured);
   fs::remove_all(folder);
 }

@@ -16,6 +16,11 @@
 //                            (--recorded-hands). Configure refuses thresholds recorded with the
 //                            other frame (the model folder's manifest, or the features folder's
 //                            hand_frame.txt): their bits would have the same layout, other meaning.
+//   canonical_body      false  true: positions on the body and motion in the person's units
+//                            (afford_features/body_units.hpp, `afford featurize --body-units`);
+//                            false: millimetres and frames as recorded, featurize's default. Configure
+//                            refuses thresholds recorded with the other units (manifest or
+//                            body_units.txt), as for canonical_hand.
 // Topics:
 //   skeleton       afford_msgs/Skeleton           in, reliable, keep all (while Active)
 //   object_tracks  afford_msgs/ObjectTrackArray   in, reliable, keep all: every object slot of the video
@@ -94,6 +99,8 @@ class Features : public PipelineComponent {
   void compute_ready(const std::string& id, Video& v);
   // Throws std::invalid_argument when the thresholds' recorded hand frame is not options_'s.
   void check_hand_frame(const std::filesystem::path& stumps) const;
+  // The same for the body units.
+  void check_body_units(const std::filesystem::path& stumps) const;
 
   afford::features::BinStumps stumps_;
   afford::dataset::FeatureLayout layout_;
