@@ -26,6 +26,8 @@ PACKAGES=(
   libzstd-dev liblz4-dev libsqlite3-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing (tools/fuzz.sh): clang and its sanitizer and libFuzzer runtimes (-fsanitize=fuzzer)
+  clang-14 libclang-rt-14-dev
   # the independent bag reader of test/bags (MCAP's TypeScript reader, Foxglove's CDR deserializer)
   nodejs npm
 )

@@ -236,8 +236,9 @@ std::vector<std::string> ParameterStore::list(const std::vector<std::string>& pr
                                               uint64_t depth) const {
   std::lock_guard<std::recursive_mutex> lock(mutex_);
   std::vector<std::string> out;
-  for (const auto& [name, e] : params_) {
-    (void)e;
+  for (const auto& entry : params_) {
+    // Not a structured binding: C++17 lambdas may not capture one (clang refuses, gcc allows).
+    const std::string& name = entry.first;
     auto dots_after = [&](size_t from) {
       uint64_t n = 0;
       for (size_t i = from; i < name.size(); ++i) n += name[i] == '.';
