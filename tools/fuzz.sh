@@ -153,11 +153,12 @@ printf '%s\n' "${harnesses[@]}" |
 
 # Summary: libFuzzer's final stats and last status line ("#N ... cov: C ft: F ... exec/s: E").
 failed=0
-printf '\n%-22s %12s %8s %8s %8s %8s  %s\n' harness execs exec/s cov ft corpus findings
+printf '\n%-22s %6s %12s %8s %8s %8s %8s  %s\n' harness secs execs exec/s cov ft corpus findings
 for h in "${harnesses[@]}"; do
   log="$build/logs/$h.log"
-  execs=$(sed -nE 's/^stat::number_of_executed_units: ([0-9]+)/\1/p' "$log" | tail -1)
-  rate=$(sed -nE 's/^stat::average_exec_per_sec: ([0-9]+)/\1/p' "$log" | tail -1)
+  execs=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -1)
+  rate=$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+)/\1/p' "$log" | tail -1)
+  secs=$(sed -nE 's/^Done [0-9]+ runs in ([0-9]+) second.*/\1/p' "$log" | tail -1)
   last=$(grep -E '^#[0-9]+' "$log" | grep ' cov: ' | tail -1 || true)
   cov=$(sed -nE 's/.* cov: ([0-9]+).*/\1/p' <<<"$last")
   ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$last")
@@ -169,7 +170,7 @@ for h in "${harnesses[@]}"; do
   elif [[ "$findings" -ne 0 ]]; then
     failed=1
   fi
-  printf '%-22s %12s %8s %8s %8s %8s  %s\n' "$h" "${execs:--}" "${rate:--}" "${cov:--}" "${ft:--}" "$size" "$findings"
+  printf '%-22s %6s %12s %8s %8s %8s %8s  %s\n' "$h" "${secs:--}" "${execs:--}" "${rate:--}" "${cov:--}" "${ft:--}" "$size" "$findings"
 done
 echo "fuzz: build $(( built - start )) s, total $(( $(date +%s) - start )) s, ${seconds} s per harness, $jobs at a time"
 exit $failed

@@ -197,8 +197,14 @@ int main(int argc, char** argv) {
   const fs::path tmp = out / ".tmp";
   fs::remove_all(tmp);
   fs::create_directories(tmp);
+  for (const char* h : {"fuzz_cad120_mat", "fuzz_text_format", "fuzz_model_file", "fuzz_model_folder",
+                        "fuzz_raw_text", "fuzz_bag_mcap", "fuzz_bag_sqlite", "fuzz_bag_metadata",
+                        "fuzz_cdr_types"}) {
+    fs::create_directories(out / h);
+  }
   try {
     auto synthetic = afford::learning::synthetic::make_dataset(2, 5);
+    for (auto& v : synthetic.videos) v.subject = 1;  // make_dataset's 2 is not a CAD-120 subject
     mat_seeds(synthetic, "synthetic", out);
     text_seeds(synthetic, "synthetic", out, tmp);
     if (argc > 2 && fs::exists(fs::path(argv[2]) / "features/groundtruth/CAD120.mat")) {

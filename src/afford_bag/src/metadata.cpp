@@ -114,8 +114,18 @@ void emit_topic(YAML::Emitter& e, const TopicMetadata& t, int version) {
   e << YAML::Key << "type" << YAML::Value << t.type;
   e << YAML::Key << "serialization_format" << YAML::Value << t.serialization_format;
   e << YAML::Key << "offered_qos_profiles" << YAML::Value;
-  if (version >= 9) {
-    YAML::Node q = t.offered_qos_profiles.empty() ? YAML::Node(YAML::NodeType::Sequence) : YAML::Load(t.offered_qos_profiles);
+  // Version 9 nests the profiles as YAML; text that is not YAML (a damaged older bag's string)
+  // is written as the string it was, which parse_metadata reads back unchanged.
+  YAML::Node q(YAML::NodeType::Sequence);
+  bool nested = version >= 9;
+  if (nested && !t.offered_qos_profiles.empty()) {
+    try {
+      q = YAML::Load(t.offered_qos_profiles);
+    } catch (const YAML::Exception&) {
+      nested = false;
+    }
+  }
+  if (nested) {
     e << q;
   } else {
     e << YAML::DoubleQuoted << t.offered_qos_profiles;

@@ -23,11 +23,19 @@ std::string column_text(sqlite3_stmt* s, int i) {
 }  // namespace
 
 SqliteReader::SqliteReader(std::filesystem::path file) : path_(std::move(file)) {
-  open();
-  read_topics();
-  read_definitions();
-  read_counts();
-  rewind();
+  try {
+    open();
+    read_topics();
+    read_definitions();
+    read_counts();
+    rewind();
+  } catch (...) {
+    // A constructor that throws runs no destructor: close what sqlite3 opened (it allocates a
+    // connection even for a file it refuses).
+    if (next_) sqlite3_finalize(next_), next_ = nullptr;
+    if (db_) sqlite3_close(db_), db_ = nullptr;
+    throw;
+  }
 }
 
 SqliteReader::~SqliteReader() {

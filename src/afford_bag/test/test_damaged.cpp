@@ -6,6 +6,7 @@
 #include "afford_bag/bag_error.hpp"
 #include "afford_bag/bag_reader.hpp"
 #include "afford_bag/bag_writer.hpp"
+#include "afford_bag/metadata.hpp"
 #include "bag_test_support.hpp"
 
 namespace afford::bag {
@@ -142,6 +143,56 @@ TEST(Damaged, MalformedMetadataAndNonBagFilesNameTheFile) {
         << e.what();
   }
   EXPECT_THROW(open_storage(tmp.path / "missing.db3"), BagError);
+}
+
+// Found by fuzz_bag_sqlite (tools/fuzz.sh): a file with a valid SQLite header whose pages are
+// missing. sqlite3 refuses it, the reader throws BagError naming it, and (what the fuzzer's leak
+// check saw) the connection sqlite3 opened for it is closed although the constructor threw.
+TEST(Damaged, Sqlite3HeaderWithoutItsPagesNamesTheFile) {
+  TempDir tmp;
+  StorageOptions storage;
+  storage.storage_id = "sqlite3";
+  {
+    BagWriter writer(tmp.path / "bag", storage);
+    writer.create_topic({"/a", "std_msgs/msg/String", "cdr", "", ""}, {});
+    writer.write(cdr_message("/a", 5, 8, 1));
+  }
+  const auto file = tmp.path / "bag" / "bag_0.db3";
+  std::filesystem::resize_file(file, 100);  // the database header alone
+  try {
+    open_storage(file);
+    FAIL() << "a 100-byte SQLite file opened";
+  } catch (const BagError& e) {
+    EXPECT_NE(std::string(e.what()).find("bag_0.db3: cannot open as SQLite: database disk image is malformed"),
+              std::string::npos) << e.what();
+  }
+}
+
+// Found by fuzz_bag_metadata: a version 5 metadata.yaml whose offered_qos_profiles string is not
+// YAML made format_metadata (version 9 nests the profiles as YAML) throw yaml-cpp's anonymous
+// parser error. The string is now written back as the string it was, and reads back unchanged.
+TEST(Damaged, QosProfilesThatAreNotYamlAreKeptAsTheirText) {
+  const std::string text =
+      "rosbag2_bagfile_information:\n"
+      "  version: 5\n"
+      "  storage_identifier: sqlite3\n"
+      "  duration: {nanoseconds: 10}\n"
+      "  starting_time: {nanoseconds_since_epoch: 0}\n"
+      "  message_count: 1\n"
+      "  topics_with_message_count:\n"
+      "    - topic_metadata:\n"
+      "        name: /a\n"
+      "        type: std_msgs/msg/String\n"
+      "        serialization_format: cdr\n"
+      "        offered_qos_profiles: \"- history: {\"\n"
+      "      message_count: 1\n"
+      "  relative_file_paths: [a_0.db3]\n";
+  const BagMetadata metadata = parse_metadata(text, "metadata.yaml");
+  ASSERT_EQ(metadata.topics_with_message_count.size(), 1u);
+  const std::string printed = format_metadata(metadata);
+  const BagMetadata back = parse_metadata(printed, "printed");
+  ASSERT_EQ(back.topics_with_message_count.size(), 1u);
+  EXPECT_EQ(back.topics_with_message_count[0].topic_metadata.offered_qos_profiles, "- history: {") << printed;
 }
 
 }  // namespace

@@ -61,15 +61,13 @@ matvar_t* chars(const std::string& s) {
   return Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(s.data()), 0);
 }
 
-// A cell array (n x 1) owning the given cells.
-matvar_t* cells(const char* name, std::vector<matvar_t*> items) {
+// A cell array (n x 1) owning the given cells. The cells are held as VarPtr until here, so a
+// video refused half-way (Writer::fail) frees what the videos before it had built.
+matvar_t* cells(const char* name, std::vector<VarPtr> items) {
   std::size_t dims[2] = {items.size(), 1};
   matvar_t* c = Mat_VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0);
-  if (!c) {
-    for (auto* i : items) Mat_VarFree(i);
-    return nullptr;
-  }
-  for (std::size_t i = 0; i < items.size(); ++i) Mat_VarSetCell(c, static_cast<int>(i), items[i]);
+  if (!c) return nullptr;
+  for (std::size_t i = 0; i < items.size(); ++i) Mat_VarSetCell(c, static_cast<int>(i), items[i].release());
   return c;
 }
 
@@ -134,7 +132,7 @@ void write_mat(const Dataset& ds, const std::filesystem::path& path) {
   if (!w.mat) w.fail("", "cannot create the file: " + detail::last_matio_message());
 
   const std::size_t seg_len = L.segment_length(), tmp_len = seg_len + L.temporal_length();
-  std::vector<matvar_t*> X, Y, A, Xt, Yt, At, ids, ids_t;
+  std::vector<VarPtr> X, Y, A, Xt, Yt, At, ids, ids_t;
   for (const auto& v : ds.videos) {
     const std::size_t S = v.segments.size();
     std::vector<std::uint8_t> x(S * seg_len, 0), xt((S - 1) * tmp_len, 0);
@@ -166,14 +164,14 @@ void write_mat(const Dataset& ds, const std::filesystem::path& path) {
       yt[t] = y[t + 1];
       std::copy(a.begin() + (t + 1) * slots * K, a.begin() + (t + 2) * slots * K, at.begin() + t * slots * K);
     }
-    X.push_back(binary_column(x, x.size(), 1));
-    Xt.push_back(binary_column(xt, xt.size(), xt.empty() ? 0 : 1));
-    Y.push_back(doubles(nullptr, y, S, 1));
-    Yt.push_back(doubles(nullptr, yt, S - 1, 1));
-    A.push_back(binary_column(a, slots * K, S));
-    At.push_back(binary_column(at, slots * K, S - 1));
-    ids.push_back(chars(v.id));
-    ids_t.push_back(chars(v.id));
+    X.emplace_back(binary_column(x, x.size(), 1));
+    Xt.emplace_back(binary_column(xt, xt.size(), xt.empty() ? 0 : 1));
+    Y.emplace_back(doubles(nullptr, y, S, 1));
+    Yt.emplace_back(doubles(nullptr, yt, S - 1, 1));
+    A.emplace_back(binary_column(a, slots * K, S));
+    At.emplace_back(binary_column(at, slots * K, S - 1));
+    ids.emplace_back(chars(v.id));
+    ids_t.emplace_back(chars(v.id));
   }
   const std::vector<double> fl{static_cast<double>(seg_len)}, tfl{static_cast<double>(tmp_len)};
   // The released files' variable order.
@@ -190,12 +188,12 @@ void write_mat(const Dataset& ds, const std::filesystem::path& path) {
 
   // subjects: one cell per subject 1, 3, 4, 5; videos with another subject cannot be stored.
   const std::array<int, 4> subject_of_cell = {1, 3, 4, 5};
-  std::vector<matvar_t*> subj;
+  std::vector<VarPtr> subj;
   for (int s : subject_of_cell) {
     std::vector<std::int32_t> members;
     for (const auto& v : ds.videos)
       if (v.subject == s) members.push_back(id_number(w, v.id));
-    subj.push_back(int32s(nullptr, members));
+    subj.emplace_back(int32s(nullptr, members));
   }
   for (const auto& v : ds.videos)
     if (v.subject && std::find(subject_of_cell.begin(), subject_of_cell.end(), v.subject) == subject_of_cell.end())
@@ -211,8 +209,8 @@ void write_mat(const Dataset& ds, const std::filesystem::path& path) {
       vid.push_back(id_number(w, v.id));
       lab.push_back(v.activity + 1);
     }
-    std::vector<matvar_t*> keys;
-    for (auto name : kActivityShortNames) keys.push_back(chars(std::string(name)));
+    std::vector<VarPtr> keys;
+    for (auto name : kActivityShortNames) keys.emplace_back(chars(std::string(name)));
     const char* fields[3] = {"vidID", "labels", "keySet"};
     std::size_t dims[2] = {1, 1};
     matvar_t* s = Mat_VarCreateStruct("Yhigh", 2, dims, fields, 3);

@@ -189,6 +189,7 @@ LaunchDescription load_launch_file(const std::string& path,
   }
   LaunchDescription d;
   d.path = path;
+  if (!root.IsMap()) fail(path, "top level", "expected a map with a list under 'launch:'");
   const YAML::Node list = root["launch"];
   if (!list || !list.IsSequence()) fail(path, "top level", "expected a list under 'launch:'");
   try {
@@ -201,12 +202,14 @@ LaunchDescription load_launch_file(const std::string& path,
     const std::string where = "launch[" + std::to_string(i++) + "]";
     if (!entity.IsMap() || entity.size() != 1)
       fail(path, where, "each entry is one of container:, lifecycle_manager:, process:, arg:");
-    const std::string kind = entity.begin()->first.as<std::string>();
-    const YAML::Node n = YAML::Clone(entity.begin()->second);
-    if (!n.IsMap()) fail(path, where, kind + " must be a map");
-    if (kind == "arg") continue;  // read above
-    substitute(n, d.argument_values, path, where);
+    // Every yaml-cpp conversion below (a key that is a list, a map where a string belongs) is
+    // turned into an error naming the file and the entry.
     try {
+      const std::string kind = entity.begin()->first.as<std::string>();
+      const YAML::Node n = YAML::Clone(entity.begin()->second);
+      if (!n.IsMap()) fail(path, where, kind + " must be a map");
+      if (kind == "arg") continue;  // read above
+      substitute(n, d.argument_values, path, where);
       if (kind == "container") {
         ContainerSpec c;
         c.name = str(n, "name", path, where, true);

@@ -102,6 +102,18 @@ TEST(LaunchFile, MalformedFilesNameTheFileAndTheEntity) {
   EXPECT_NE(error_of(no_cmd).find("'cmd'"), std::string::npos);
 }
 
+// Found by fuzz_launch_yaml (tools/fuzz.sh): yaml-cpp's own errors escaped without the file's
+// name (a document that is a scalar, an entry whose key is a list, a map where a name belongs).
+TEST(LaunchFile, YamlShapeErrorsNameTheFileAndTheEntity) {
+  TempDir t;
+  const auto scalar = t.write("scalar.yaml", "just a line of text\n");
+  EXPECT_NE(error_of(scalar).find("scalar.yaml: top level"), std::string::npos) << error_of(scalar);
+  const auto list_key = t.write("listkey.yaml", "launch:\n  - [a, b]: {name: x}\n");
+  EXPECT_NE(error_of(list_key).find("listkey.yaml: arguments: "), std::string::npos) << error_of(list_key);
+  const auto map_name = t.write("mapname.yaml", "launch:\n  - process: {name: {a: 1}, cmd: [x]}\n");
+  EXPECT_NE(error_of(map_name).find("mapname.yaml: launch[0]"), std::string::npos) << error_of(map_name);
+}
+
 TEST(LaunchFile, OnExitShutdownIsReadAndOnlyShutdownIsAccepted) {
   TempDir t;
   const auto f = t.write("bringup/end.yaml",
