@@ -14,10 +14,28 @@ bool known_compression(const std::string& algorithm) {
 
 namespace {
 
+// The most output a compressed chunk can hold, so a damaged uncompressed_size is refused before
+// anything is allocated (found by fuzz_bag_mcap: a size of petabytes aborted the reader). LZ4
+// cannot do better than 255:1 (a match length grows 255 bytes per byte); zstd's best is a
+// 3-byte RLE block header plus its byte for a 128 KiB block, about 32768:1. Slack for headers.
+void check_plausible(const char* algorithm, std::size_t size, std::uint64_t expected, std::uint64_t ratio) {
+  const std::uint64_t most = static_cast<std::uint64_t>(size) * ratio + 4096;
+  if (expected > most)
+    throw std::runtime_error(std::string(algorithm) + ": the chunk says " + std::to_string(expected) +
+                             " bytes uncompressed, more than its " + std::to_string(size) +
+                             " compressed bytes can hold");
+}
+
 std::vector<std::uint8_t> lz4_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t expected) {
   LZ4F_dctx* ctx = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION)))
     throw std::runtime_error("lz4: cannot create a decompression context");
+  try {
+    check_plausible("lz4", size, expected, 256);
+  } catch (...) {
+    LZ4F_freeDecompressionContext(ctx);
+    throw;
+  }
   std::vector<std::uint8_t> out(expected);
   std::size_t in_pos = 0, out_pos = 0;
   std::size_t result = 1;
@@ -41,6 +59,7 @@ std::vector<std::uint8_t> lz4_decompress(const std::uint8_t* data, std::size_t s
 }
 
 std::vector<std::uint8_t> zstd_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t expected) {
+  check_plausible("zstd", size, expected, 32768);
   std::vector<std::uint8_t> out(expected);
   const std::size_t n = ZSTD_decompress(out.data(), out.size(), data, size);
   if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));

@@ -145,6 +145,39 @@ TEST(Damaged, MalformedMetadataAndNonBagFilesNameTheFile) {
   EXPECT_THROW(open_storage(tmp.path / "missing.db3"), BagError);
 }
 
+// Found by fuzz_bag_mcap (tools/fuzz.sh): a chunk whose uncompressed_size says petabytes made the
+// reader allocate that much before decompressing (an abort, or the machine's memory). The size is
+// now checked against what the compressed bytes can hold: the chunk is a problem, the others read.
+TEST(Damaged, AChunkClaimingMoreThanItCanHoldIsRefusedBeforeAllocating) {
+  for (const std::string compression : {"lz4", "zstd"}) {
+    TempDir tmp;
+    const auto bag = write_mcap(tmp.path, compression);
+    const auto file = bag / "bag_0.mcap";
+    auto bytes = read_all(file);
+    // Walk the records after the magic (opcode, u64 length, body) to the first Chunk (0x06);
+    // its body starts with start and end time (u64 each), then uncompressed_size (u64).
+    std::size_t pos = 8;
+    while (pos + 9 <= bytes.size() && bytes[pos] != 0x06) {
+      std::uint64_t length = 0;
+      for (int b = 7; b >= 0; --b) length = length << 8 | static_cast<unsigned char>(bytes[pos + 1 + b]);
+      pos += 9 + length;
+    }
+    ASSERT_LT(pos + 9 + 24, bytes.size()) << "no chunk in the " << compression << " bag";
+    const std::uint64_t huge = 0x2d00000000004fULL;
+    for (int b = 0; b < 8; ++b) bytes[pos + 9 + 16 + b] = static_cast<char>(huge >> (8 * b));
+    write_all(file, bytes);
+    BagReader reader(bag);
+    BagMessage m;
+    std::uint64_t n = 0;
+    while (reader.read_next(m)) ++n;
+    ASSERT_FALSE(reader.problems().empty()) << compression;
+    EXPECT_NE(reader.problems().front().find("bytes uncompressed, more than its"), std::string::npos)
+        << reader.problems().front();
+    EXPECT_LT(n, 300u) << compression;
+    EXPECT_GT(n, 0u) << compression;  // the other chunks are still read
+  }
+}
+
 // Found by fuzz_bag_sqlite (tools/fuzz.sh): a file with a valid SQLite header whose pages are
 // missing. sqlite3 refuses it, the reader throws BagError naming it, and (what the fuzzer's leak
 // check saw) the connection sqlite3 opened for it is closed although the constructor threw.
