@@ -58,6 +58,9 @@ BagMetadata parse_metadata(const std::string& text, const std::filesystem::path&
   } catch (const YAML::Exception& e) {
     throw BagError(name, std::string("metadata is not YAML: ") + e.what());
   }
+  // A document that is not a map (a scalar, a list) has no top key: yaml-cpp would throw its own
+  // anonymous error for the lookup (found by fuzz_bag_metadata).
+  if (!root.IsMap()) throw BagError(name, "metadata is not a map of rosbag2 fields");
   const YAML::Node m = root[kTopKey] ? root[kTopKey] : root;
   if (!m.IsMap()) throw BagError(name, "metadata is not a map of rosbag2 fields");
   try {

@@ -201,6 +201,20 @@ TEST(Damaged, Sqlite3HeaderWithoutItsPagesNamesTheFile) {
   }
 }
 
+// Found by fuzz_bag_metadata: a metadata.yaml that is a scalar or a list (not a map) threw
+// yaml-cpp's "operator[] call on a scalar" without the file's name.
+TEST(Damaged, MetadataThatIsNotAMapNamesTheFile) {
+  for (const std::string text : {" 3172812520316964650\n  messadeadline:\\rosnb ag ", "- a\n- b\n", "just text"}) {
+    try {
+      parse_metadata(text, "x/metadata.yaml");
+      FAIL() << text;
+    } catch (const BagError& e) {
+      EXPECT_NE(std::string(e.what()).find("x/metadata.yaml: metadata is not a map of rosbag2 fields"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // Found by fuzz_bag_metadata: a version 5 metadata.yaml whose offered_qos_profiles string is not
 // YAML made format_metadata (version 9 nests the profiles as YAML) throw yaml-cpp's anonymous
 // parser error. The string is now written back as the string it was, and reads back unchanged.
