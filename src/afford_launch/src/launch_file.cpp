@@ -40,7 +40,19 @@ std::string yaml_text(const YAML::Node& v) {
   return e.c_str();
 }
 
-runtime::ParameterValue value_of(const YAML::Node& v) { return runtime::parse_parameter_value(yaml_text(v)); }
+// A parameter value the runtime refuses (a map inside a list, ...): caught where the file and the
+// entity are known and reported with them (found by fuzz_launch_yaml: it escaped without either).
+struct ValueError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+runtime::ParameterValue value_of(const YAML::Node& v) {
+  try {
+    return runtime::parse_parameter_value(yaml_text(v));
+  } catch (const std::runtime_error& e) {
+    throw ValueError(e.what());
+  }
+}
 
 void flatten(const YAML::Node& map, const std::string& prefix, runtime::ParameterOverrides& out) {
   for (const auto& kv : map) {
@@ -196,6 +208,8 @@ LaunchDescription load_launch_file(const std::string& path,
     read_arguments(list, arguments, path, d);
   } catch (const YAML::Exception& e) {
     fail(path, "arguments", e.what());
+  } catch (const ValueError& e) {
+    fail(path, "arguments", e.what());
   }
   int i = 0;
   for (const auto& entity : list) {
@@ -250,6 +264,8 @@ LaunchDescription load_launch_file(const std::string& path,
         fail(path, where, "unknown entity '" + kind + "' (container, lifecycle_manager, process, arg)");
       }
     } catch (const YAML::Exception& e) {
+      fail(path, where, e.what());
+    } catch (const ValueError& e) {
       fail(path, where, e.what());
     }
   }

@@ -112,6 +112,12 @@ TEST(LaunchFile, YamlShapeErrorsNameTheFileAndTheEntity) {
   EXPECT_NE(error_of(list_key).find("listkey.yaml: arguments: "), std::string::npos) << error_of(list_key);
   const auto map_name = t.write("mapname.yaml", "launch:\n  - process: {name: {a: 1}, cmd: [x]}\n");
   EXPECT_NE(error_of(map_name).find("mapname.yaml: launch[0]"), std::string::npos) << error_of(map_name);
+  // A manager's parameter that is a list holding a map: the runtime's refusal, with file and entity.
+  const auto map_in_list = t.write("mapinlist.yaml",
+      "launch:\n  - lifecycle_manager:\n      name: m\n      : d%_names: [a, b]\n      node_names: [a]\n");
+  const auto e = error_of(map_in_list);
+  EXPECT_NE(e.find("mapinlist.yaml: launch[0]: "), std::string::npos) << e;
+  EXPECT_NE(e.find("a parameter value must be a scalar or a list"), std::string::npos) << e;
 }
 
 TEST(LaunchFile, OnExitShutdownIsReadAndOnlyShutdownIsAccepted) {
