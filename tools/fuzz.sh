@@ -21,7 +21,7 @@ Builds the fuzz harnesses (clang-14, ASan + UBSan + libFuzzer) in build-fuzz/ an
 (all, or the HARNESS names given) over its corpus in build-fuzz/corpus/<harness>/.
   --smoke            each harness for 5 s (what CI runs)
   --time SECONDS     each harness for SECONDS (default 600)
-  --jobs N           N harnesses at a time, and N compile jobs (default 1)
+  --jobs N           N harnesses at a time (default 1; the build uses every core)
   --build-only       build and seed, run nothing
   --colcon-build DIR colcon's build folder with the generated interface code (default build/)
   --list             the harness names
@@ -74,7 +74,7 @@ for h in "${harnesses[@]}"; do
 done
 
 echo "fuzz: building ${#harnesses[@]} harnesses in ${build#$root/}/"
-cmake --build "$build" -j "$jobs" --target afford_fuzz_seeds "${harnesses[@]}" >"$build/build.log" 2>&1 ||
+cmake --build "$build" -j "$(nproc)" --target afford_fuzz_seeds "${harnesses[@]}" >"$build/build.log" 2>&1 ||
   { tail -50 "$build/build.log" >&2; echo "fuzz: build failed (build-fuzz/build.log)" >&2; exit 1; }
 built=$(date +%s)
 
