@@ -119,10 +119,14 @@ void collect(const YAML::Node& map, const std::string& path, const std::string& 
     }
     std::string key = kv.first.Scalar();
     std::string full = path.empty() ? key : path + (key[0] == '/' ? "" : "/") + key;
-    if (kv.second["ros__parameters"]) {
+    if (const YAML::Node params = kv.second["ros__parameters"]) {
+      // A list or a scalar here would be iterated as a map: yaml-cpp's anonymous "invalid node"
+      // (found by fuzz_parameter_yaml).
+      if (!params.IsMap() && !params.IsNull()) {
+        throw std::runtime_error(where + ": '" + full + "': ros__parameters must map parameter names to values");
+      }
       if (matches(full, node_fqn)) {
-        flatten(kv.second["ros__parameters"], "", full.find('*') != std::string::npos ? wild : exact,
-                where);
+        flatten(params, "", full.find('*') != std::string::npos ? wild : exact, where);
       }
     } else {
       collect(kv.second, full, node_fqn, wild, exact, where);
@@ -154,7 +158,11 @@ ParameterOverrides load_parameter_file(const std::string& path, const std::strin
     throw std::runtime_error("parameter file '" + path + "': top level must map node names");
   }
   ParameterOverrides wild, exact;
-  collect(root, "", node_fqn, wild, exact, "parameter file '" + path + "'");
+  try {
+    collect(root, "", node_fqn, wild, exact, "parameter file '" + path + "'");
+  } catch (const YAML::Exception& e) {  // any other shape yaml-cpp refuses, with the file's name
+    throw std::runtime_error("parameter file '" + path + "': " + e.what());
+  }
   for (auto& [k, v] : exact) wild[k] = v;  // a node's own section wins over "/**"
   return wild;
 }

@@ -75,6 +75,20 @@ TEST(ParameterFiles, BadFilesGiveClearErrors) {
   EXPECT_THROW(load_parameter_file(shape.path.string(), "/camera"), std::runtime_error);
 }
 
+// Found by fuzz_parameter_yaml (tools/fuzz.sh): ros__parameters holding a list was iterated as a
+// map and yaml-cpp's anonymous "invalid node" escaped without the file's name.
+TEST(ParameterFiles, RosParametersThatAreNotAMapNameTheFile) {
+  TempFile list("/**:\n  ros__parameters:\n   - eker\n");
+  try {
+    load_parameter_file(list.path.string(), "/camera");
+    FAIL() << "a list under ros__parameters accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(list.path.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'/**': ros__parameters must map parameter names to values"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(Parameters, YamlThenCommandLineThenDeclare) {
   TempFile f(kYaml);
   auto ctx = make_context(kDomain, {"--ros-args", "--params-file", f.path.string(), "-p",
