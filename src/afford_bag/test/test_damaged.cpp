@@ -6,6 +6,7 @@
 #include "afford_bag/bag_error.hpp"
 #include "afford_bag/bag_reader.hpp"
 #include "afford_bag/bag_writer.hpp"
+#include "afford_bag/metadata.hpp"
 #include "bag_test_support.hpp"
 
 namespace afford::bag {
@@ -142,6 +143,103 @@ TEST(Damaged, MalformedMetadataAndNonBagFilesNameTheFile) {
         << e.what();
   }
   EXPECT_THROW(open_storage(tmp.path / "missing.db3"), BagError);
+}
+
+// Found by fuzz_bag_mcap (tools/fuzz.sh): a chunk whose uncompressed_size says petabytes made the
+// reader allocate that much before decompressing (an abort, or the machine's memory). The size is
+// now checked against what the compressed bytes can hold: the chunk is a problem, the others read.
+TEST(Damaged, AChunkClaimingMoreThanItCanHoldIsRefusedBeforeAllocating) {
+  for (const std::string compression : {"lz4", "zstd"}) {
+    TempDir tmp;
+    const auto bag = write_mcap(tmp.path, compression);
+    const auto file = bag / "bag_0.mcap";
+    auto bytes = read_all(file);
+    // Walk the records after the magic (opcode, u64 length, body) to the first Chunk (0x06);
+    // its body starts with start and end time (u64 each), then uncompressed_size (u64).
+    std::size_t pos = 8;
+    while (pos + 9 <= bytes.size() && bytes[pos] != 0x06) {
+      std::uint64_t length = 0;
+      for (int b = 7; b >= 0; --b) length = length << 8 | static_cast<unsigned char>(bytes[pos + 1 + b]);
+      pos += 9 + length;
+    }
+    ASSERT_LT(pos + 9 + 24, bytes.size()) << "no chunk in the " << compression << " bag";
+    const std::uint64_t huge = 0x2d00000000004fULL;
+    for (int b = 0; b < 8; ++b) bytes[pos + 9 + 16 + b] = static_cast<char>(huge >> (8 * b));
+    write_all(file, bytes);
+    BagReader reader(bag);
+    BagMessage m;
+    std::uint64_t n = 0;
+    while (reader.read_next(m)) ++n;
+    ASSERT_FALSE(reader.problems().empty()) << compression;
+    EXPECT_NE(reader.problems().front().find("bytes uncompressed, more than its"), std::string::npos)
+        << reader.problems().front();
+    EXPECT_LT(n, 300u) << compression;
+    EXPECT_GT(n, 0u) << compression;  // the other chunks are still read
+  }
+}
+
+// Found by fuzz_bag_sqlite (tools/fuzz.sh): a file with a valid SQLite header whose pages are
+// missing. sqlite3 refuses it, the reader throws BagError naming it, and (what the fuzzer's leak
+// check saw) the connection sqlite3 opened for it is closed although the constructor threw.
+TEST(Damaged, Sqlite3HeaderWithoutItsPagesNamesTheFile) {
+  TempDir tmp;
+  StorageOptions storage;
+  storage.storage_id = "sqlite3";
+  {
+    BagWriter writer(tmp.path / "bag", storage);
+    writer.create_topic({"/a", "std_msgs/msg/String", "cdr", "", ""}, {});
+    writer.write(cdr_message("/a", 5, 8, 1));
+  }
+  const auto file = tmp.path / "bag" / "bag_0.db3";
+  std::filesystem::resize_file(file, 100);  // the database header alone
+  try {
+    open_storage(file);
+    FAIL() << "a 100-byte SQLite file opened";
+  } catch (const BagError& e) {
+    EXPECT_NE(std::string(e.what()).find("bag_0.db3: cannot open as SQLite: database disk image is malformed"),
+              std::string::npos) << e.what();
+  }
+}
+
+// Found by fuzz_bag_metadata: a metadata.yaml that is a scalar or a list (not a map) threw
+// yaml-cpp's "operator[] call on a scalar" without the file's name.
+TEST(Damaged, MetadataThatIsNotAMapNamesTheFile) {
+  for (const std::string text : {" 3172812520316964650\n  messadeadline:\\rosnb ag ", "- a\n- b\n", "just text"}) {
+    try {
+      parse_metadata(text, "x/metadata.yaml");
+      FAIL() << text;
+    } catch (const BagError& e) {
+      EXPECT_NE(std::string(e.what()).find("x/metadata.yaml: metadata is not a map of rosbag2 fields"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// Found by fuzz_bag_metadata: a version 5 metadata.yaml whose offered_qos_profiles string is not
+// YAML made format_metadata (version 9 nests the profiles as YAML) throw yaml-cpp's anonymous
+// parser error. The string is now written back as the string it was, and reads back unchanged.
+TEST(Damaged, QosProfilesThatAreNotYamlAreKeptAsTheirText) {
+  const std::string text =
+      "rosbag2_bagfile_information:\n"
+      "  version: 5\n"
+      "  storage_identifier: sqlite3\n"
+      "  duration: {nanoseconds: 10}\n"
+      "  starting_time: {nanoseconds_since_epoch: 0}\n"
+      "  message_count: 1\n"
+      "  topics_with_message_count:\n"
+      "    - topic_metadata:\n"
+      "        name: /a\n"
+      "        type: std_msgs/msg/String\n"
+      "        serialization_format: cdr\n"
+      "        offered_qos_profiles: \"- history: {\"\n"
+      "      message_count: 1\n"
+      "  relative_file_paths: [a_0.db3]\n";
+  const BagMetadata metadata = parse_metadata(text, "metadata.yaml");
+  ASSERT_EQ(metadata.topics_with_message_count.size(), 1u);
+  const std::string printed = format_metadata(metadata);
+  const BagMetadata back = parse_metadata(printed, "printed");
+  ASSERT_EQ(back.topics_with_message_count.size(), 1u);
+  EXPECT_EQ(back.topics_with_message_count[0].topic_metadata.offered_qos_profiles, "- history: {") << printed;
 }
 
 }  // namespace

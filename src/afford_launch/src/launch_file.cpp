@@ -40,7 +40,19 @@ std::string yaml_text(const YAML::Node& v) {
   return e.c_str();
 }
 
-runtime::ParameterValue value_of(const YAML::Node& v) { return runtime::parse_parameter_value(yaml_text(v)); }
+// A parameter value the runtime refuses (a map inside a list, ...): caught where the file and the
+// entity are known and reported with them (found by fuzz_launch_yaml: it escaped without either).
+struct ValueError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+runtime::ParameterValue value_of(const YAML::Node& v) {
+  try {
+    return runtime::parse_parameter_value(yaml_text(v));
+  } catch (const std::runtime_error& e) {
+    throw ValueError(e.what());
+  }
+}
 
 void flatten(const YAML::Node& map, const std::string& prefix, runtime::ParameterOverrides& out) {
   for (const auto& kv : map) {
@@ -189,11 +201,14 @@ LaunchDescription load_launch_file(const std::string& path,
   }
   LaunchDescription d;
   d.path = path;
+  if (!root.IsMap()) fail(path, "top level", "expected a map with a list under 'launch:'");
   const YAML::Node list = root["launch"];
   if (!list || !list.IsSequence()) fail(path, "top level", "expected a list under 'launch:'");
   try {
     read_arguments(list, arguments, path, d);
   } catch (const YAML::Exception& e) {
+    fail(path, "arguments", e.what());
+  } catch (const ValueError& e) {
     fail(path, "arguments", e.what());
   }
   int i = 0;
@@ -201,12 +216,14 @@ LaunchDescription load_launch_file(const std::string& path,
     const std::string where = "launch[" + std::to_string(i++) + "]";
     if (!entity.IsMap() || entity.size() != 1)
       fail(path, where, "each entry is one of container:, lifecycle_manager:, process:, arg:");
-    const std::string kind = entity.begin()->first.as<std::string>();
-    const YAML::Node n = YAML::Clone(entity.begin()->second);
-    if (!n.IsMap()) fail(path, where, kind + " must be a map");
-    if (kind == "arg") continue;  // read above
-    substitute(n, d.argument_values, path, where);
+    // Every yaml-cpp conversion below (a key that is a list, a map where a string belongs) is
+    // turned into an error naming the file and the entry.
     try {
+      const std::string kind = entity.begin()->first.as<std::string>();
+      const YAML::Node n = YAML::Clone(entity.begin()->second);
+      if (!n.IsMap()) fail(path, where, kind + " must be a map");
+      if (kind == "arg") continue;  // read above
+      substitute(n, d.argument_values, path, where);
       if (kind == "container") {
         ContainerSpec c;
         c.name = str(n, "name", path, where, true);
@@ -248,6 +265,8 @@ LaunchDescription load_launch_file(const std::string& path,
         fail(path, where, "unknown entity '" + kind + "' (container, lifecycle_manager, process, arg)");
       }
     } catch (const YAML::Exception& e) {
+      fail(path, where, e.what());
+    } catch (const ValueError& e) {
       fail(path, where, e.what());
     }
   }
