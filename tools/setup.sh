@@ -26,6 +26,8 @@ PACKAGES=(
   libzstd-dev liblz4-dev libsqlite3-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # tools/sanitize.sh: GCC 12's AddressSanitizer, UBSan, ThreadSanitizer, LeakSanitizer runtimes
+  libasan8 libubsan1 libtsan2 liblsan0
   # the independent bag reader of test/bags (MCAP's TypeScript reader, Foxglove's CDR deserializer)
   nodejs npm
 )

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <fstream>
+#include <string>
 #include <thread>
 
 #include "afford_test_support/cad120.hpp"
@@ -52,6 +54,26 @@ TEST(WaitUntil, ReturnsOnceTrueAndFalseAtTheDeadline) {
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(afford::testing::wait_until([] { return false; }, std::chrono::milliseconds(100)));
   EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
+}
+
+TEST(WaitUntil, TheTimeScaleLengthensEveryWaitAndIgnoresNonsense) {
+  const char* before = std::getenv("AFFORD_TEST_TIME_SCALE");
+  const std::string saved = before ? before : "";
+  using std::chrono::milliseconds;
+  ::setenv("AFFORD_TEST_TIME_SCALE", "3", 1);
+  EXPECT_EQ(afford::testing::scaled(milliseconds(100)), milliseconds(300));
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(afford::testing::wait_until([] { return false; }, milliseconds(40)));
+  EXPECT_GE(std::chrono::steady_clock::now() - start, milliseconds(120));
+  for (const char* nonsense : {"", "fast", "0.5", "-2", "2x"}) {
+    ::setenv("AFFORD_TEST_TIME_SCALE", nonsense, 1);
+    EXPECT_EQ(afford::testing::scaled(milliseconds(100)), milliseconds(100)) << nonsense;
+  }
+  if (before) {
+    ::setenv("AFFORD_TEST_TIME_SCALE", saved.c_str(), 1);
+  } else {
+    ::unsetenv("AFFORD_TEST_TIME_SCALE");
+  }
 }
 
 TEST(Cad120, TheEnvironmentWins) {

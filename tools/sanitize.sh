@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# Builds the workspace (or the named packages and what they depend on) with a sanitizer, in
+# folders of its own (build-<tag>/ install-<tag>/ log-<tag>/, so the normal build is untouched),
+# runs their tests with the sanitizer's options set, and prints a summary of the reports.
+# See tools/README.md ("Sanitizers").
+set -uo pipefail
+
+usage() {
+  cat <<'EOF'
+usage: tools/sanitize.sh [--help] [--no-build] [--no-test] SANITIZER [PACKAGE...]
+
+SANITIZER  address | undefined | address,undefined | thread
+PACKAGE    test these packages (built with --packages-up-to: they and what they depend on).
+           Default: every package for address/undefined; for thread the runtime, lifecycle,
+           composition and launch packages (uninstrumented Fast DDS, PCL and OpenCV threads
+           elsewhere make ThreadSanitizer reports of the rest mostly about them).
+
+Folders: build-<tag>/ install-<tag>/ log-<tag>/ and sanitize-reports-<tag>/ at the workspace
+root, <tag> = asan, ubsan, asan-ubsan or tsan. Every sanitizer report of every process a test
+starts is written there (one file a process), then summarised.
+
+--no-build  only run the tests of an earlier build   --no-test  only build
+Environment: SANITIZE_JOBS (make -j of each package, default 1), SANITIZE_NICE (default 10),
+AFFORD_TEST_TIME_SCALE (multiplies the tests' waits; default 3, 5 for thread).
+EOF
+}
+
+build=1
+test=1
+sanitizer=""
+packages=()
+for arg in "$@"; do
+  case "$arg" in
+    -h | --help) usage; exit 0 ;;
+    --no-build) build=0 ;;
+    --no-test) test=0 ;;
+    -*) echo "sanitize.sh: unknown option '$arg'" >&2; usage >&2; exit 2 ;;
+    *) if [[ -z "$sanitizer" ]]; then sanitizer="$arg"; else packages+=("$arg"); fi ;;
+  esac
+done
+
+case "$sanitizer" in
+  address) tag=asan ;;
+  undefined) tag=ubsan ;;
+  address,undefined | undefined,address) sanitizer=address,undefined; tag=asan-ubsan ;;
+  thread) tag=tsan ;;
+  "") usage >&2; exit 2 ;;
+  *) echo "sanitize.sh: unknown sanitizer '$sanitizer' (address, undefined, address,undefined, thread)" >&2
+     exit 2 ;;
+esac
+if [[ "$tag" == tsan && ${#packages[@]} -eq 0 ]]; then
+  packages=(afford_runtime afford_lifecycle afford_composition afford_launch)
+fi
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+supp="$root/tools/sanitize"
+reports="$root/sanitize-reports-$tag"
+cd "$root" || exit 1
+
+# The sanitized workspace stands alone: a sourced underlay or overlay (uninstrumented builds of
+# our own packages) must not be found instead of the packages built here.
+unset AMENT_PREFIX_PATH CMAKE_PREFIX_PATH COLCON_PREFIX_PATH
+export AFFORD_CAD120_DIR="${AFFORD_CAD120_DIR:-}"
+[[ -n "$AFFORD_CAD120_DIR" ]] || unset AFFORD_CAD120_DIR
+
+# -O1 -g: usable stacks (every frame, its line) at a cost the tests can bear; -O3 would inline
+# frames away. NDEBUG as in Release, so the code tested is the code shipped.
+flags="-fsanitize=$sanitizer -fno-omit-frame-pointer -g"
+# A UBSan report is an error, not a message the test run scrolls past.
+[[ "$sanitizer" == *undefined* ]] && flags+=" -fno-sanitize-recover=undefined"
+cmake_args=(
+  "-DCMAKE_CXX_FLAGS=$flags"
+  "-DCMAKE_C_FLAGS=$flags"
+  "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
+  "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG"
+  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$sanitizer"
+  "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$sanitizer"
+)
+
+mkdir -p "$reports"
+# The options hold while building too: gtest_discover_tests runs every test binary then.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1:log_path=$reports/asan"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
+export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1:print_suppressions=0:log_path=$reports/tsan"
+if [[ "$tag" == tsan ]]; then
+  export AFFORD_TEST_TIME_SCALE="${AFFORD_TEST_TIME_SCALE:-5}"
+else
+  export AFFORD_TEST_TIME_SCALE="${AFFORD_TEST_TIME_SCALE:-3}"
+fi
+export MAKEFLAGS="-j${SANITIZE_JOBS:-1}"
+
+select_build=()
+select_test=()
+if [[ ${#packages[@]} -gt 0 ]]; then
+  select_build=(--packages-up-to "${packages[@]}")
+  select_test=(--packages-select "${packages[@]}")
+fi
+bases=(--build-base "build-$tag" --install-base "install-$tag")
+nice_cmd=(nice -n "${SANITIZE_NICE:-10}")
+
+elapsed() { local s=$(( $(date +%s) - $1 )); printf '%dm%02ds' $((s / 60)) $((s % 60)); }
+
+build_rc=0
+if [[ $build -eq 1 ]]; then
+  start=$(date +%s)
+  echo "sanitize: building with -fsanitize=$sanitizer into build-$tag/ install-$tag/"
+  "${nice_cmd[@]}" colcon --log-base "log-$tag" build "${bases[@]}" "${select_build[@]}" \
+    --parallel-workers 1 --cmake-args "${cmake_args[@]}"
+  build_rc=$?
+  build_time=$(elapsed "$start")
+  echo "sanitize: build exited $build_rc after $build_time"
+fi
+
+test_rc=0
+if [[ $test -eq 1 && $build_rc -eq 0 ]]; then
+  # Reports of this run only (the build's test discovery wrote its own, kept if any).
+  mkdir -p "$reports/build"
+  find "$reports" -maxdepth 1 -type f -exec mv {} "$reports/build/" \;
+  # Tests start installed binaries, scripts and the CLI: the sanitized ones.
+  # shellcheck disable=SC1091
+  . "install-$tag/setup.bash"
+  start=$(date +%s)
+  "${nice_cmd[@]}" colcon --log-base "log-$tag" test "${bases[@]}" "${select_test[@]}" \
+    --parallel-workers 1
+  test_rc=$?
+  test_time=$(elapsed "$start")
+  echo "sanitize: tests exited $test_rc after $test_time"
+  colcon --log-base "log-$tag" test-result --test-result-base "build-$tag" --verbose
+  [[ $? -eq 0 ]] || test_rc=1
+fi
+
+# Summary: every report file a sanitized process wrote (one a process: <kind>.<pid>).
+echo
+echo "=== sanitize $sanitizer summary ==="
+[[ -n "${build_time:-}" ]] && echo "build: exit $build_rc, $build_time"
+[[ -n "${test_time:-}" ]] && echo "tests: exit $test_rc, $test_time"
+colcon --log-base "log-$tag" test-result --test-result-base "build-$tag" 2>/dev/null | grep '^Summary:'
+mapfile -t files < <(find "$reports" -type f -size +0 | sort)
+echo "sanitizer reports: ${#files[@]} (in $reports)"
+for f in "${files[@]}"; do
+  echo "--- ${f#"$root"/}"
+  grep -m1 -E 'ERROR: |WARNING: ThreadSanitizer|runtime error:' "$f"
+  grep -m3 -E '^ +#[0-9]+ .* /' "$f" | grep -v -E 'libsanitizer|/usr/include/c\+\+' | head -3
+done
+[[ $build_rc -eq 0 && $test_rc -eq 0 && ${#files[@]} -eq 0 ]]
