@@ -5,6 +5,7 @@
 #include <composition_interfaces/srv/UnloadNode.h>
 #include <dlfcn.h>
 
+#include <chrono>
 #include <stdexcept>
 
 #include "afford_composition/component.hpp"
@@ -65,7 +66,12 @@ ComponentManager::~ComponentManager() {
 
 void ComponentManager::stop(Loaded& l) {
   if (l.own_executor) {
-    l.own_executor->cancel();
+    // spin() starts by clearing an earlier cancel(): a component unloaded before its thread
+    // began to spin would keep spinning, and the join below wait forever. So cancel until
+    // the thread says its spin() has returned.
+    while (l.own_spin_returned.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready) {
+      l.own_executor->cancel();
+    }
     if (l.own_thread.joinable()) l.own_thread.join();
   } else {
     executor_->remove_node(l.node);
@@ -134,7 +140,12 @@ LoadResult ComponentManager::load(const LoadRequest& req) {
     l.own_executor = std::make_unique<runtime::SingleThreadedExecutor>(context());
     l.own_executor->add_node(node);
     auto* ex = l.own_executor.get();
-    l.own_thread = std::thread([ex] { ex->spin(); });
+    std::promise<void> spin_returned;
+    l.own_spin_returned = spin_returned.get_future();
+    l.own_thread = std::thread([ex, returned = std::move(spin_returned)]() mutable {
+      ex->spin();
+      returned.set_value();
+    });
   } else {
     executor_->add_node(node);
   }

@@ -204,6 +204,45 @@ TEST_P(ContainerTest, LoadListUnloadTwoComponentsAndSurviveAThrowingOne) {
   EXPECT_EQ(names->full_node_names().size(), 1u);
 }
 
+// An isolated component's executor is cancelled by unload; one unloaded before its thread had
+// begun to spin must still stop (spin() clears an earlier cancel(), so a single cancel() could
+// be lost and unload() wait for the thread forever). Loaded and unloaded at once, many times;
+// a hang is reported (and the process ended) by the watchdog.
+class IsolatedUnloadTest : public ::testing::Test {
+ protected:
+  void SetUp() override { setenv("AFFORD_COMPONENT_PATH", AFFORD_COMPONENT_PREFIX, 1); }
+};
+TEST_F(IsolatedUnloadTest, AComponentUnloadedAtOnceStops) {
+  constexpr int kRaceDomain = 90;
+  auto ctx = make_context(kRaceDomain);
+  composition::ComponentManager manager(ctx, composition::ExecutorKind::Isolated, 1,
+                                        "race_container_" + std::to_string(getpid()));
+  auto done = std::make_shared<std::atomic<int>>(0);
+  constexpr int kRounds = 20;
+  std::thread rounds([&manager, done] {
+    for (int i = 0; i < kRounds; ++i) {
+      composition::LoadRequest req;
+      req.package_name = "afford_composition";
+      req.plugin_name = "afford_composition::Talker";
+      req.node_name = "quick_" + std::to_string(i);
+      const auto r = manager.load(req);
+      if (!r.success) {
+        ADD_FAILURE() << r.error_message;
+        break;
+      }
+      std::string error;
+      EXPECT_TRUE(manager.unload(r.unique_id, &error)) << error;
+      ++*done;
+    }
+  });
+  if (!wait_until([&] { return done->load() == kRounds; }, 30000ms)) {
+    ADD_FAILURE() << "unload() of an isolated component did not return (" << done->load() << " of "
+                  << kRounds << " rounds done)";
+    std::_Exit(1);  // the thread is stuck in join(): no clean way out
+  }
+  rounds.join();
+}
+
 INSTANTIATE_TEST_SUITE_P(Executors, ContainerTest,
                          ::testing::Values(composition::ExecutorKind::Single,
                                            composition::ExecutorKind::Multi,
