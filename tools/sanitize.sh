@@ -79,7 +79,11 @@ cmake_args=(
 
 mkdir -p "$reports"
 # The options hold while building too: gtest_discover_tests runs every test binary then.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1:log_path=$reports/asan"
+# new_delete_type_mismatch=0: Debian's Fast DDS 2.9 deletes its StatisticsReaderImpl and
+# StatisticsWriterImpl (in ~RTPSReader, ~RTPSWriter) through a pointer to a smaller type, inside
+# libfastrtps, on every reader and writer destroyed; ASan cannot suppress that one report by
+# library, only turn the check off (README.md, "Suppressions").
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1:new_delete_type_mismatch=0:log_path=$reports/asan"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
 export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1:print_suppressions=0:log_path=$reports/tsan"
