@@ -123,7 +123,9 @@ if [[ $test -eq 1 && $build_rc -eq 0 ]]; then
   find "$reports" -maxdepth 1 -type f -exec mv {} "$reports/build/" \;
   # Tests start installed binaries, scripts and the CLI: the sanitized ones.
   # shellcheck disable=SC1091
+  set +u  # colcon's setup scripts read variables that may be unset
   . "install-$tag/setup.bash"
+  set -u
   start=$(date +%s)
   "${nice_cmd[@]}" colcon --log-base "log-$tag" test "${bases[@]}" "${select_test[@]}" \
     --parallel-workers 1

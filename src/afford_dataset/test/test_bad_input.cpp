@@ -197,7 +197,14 @@ TEST(BadMat, WrongDimensions) {
   EXPECT_TRUE(has(e, "A is 60x")) << e.what();
   // One cell fewer in Y than videos.
   rewrite(mat, dir / "y.mat", {"Y"}, [](matvar_t* v) {
-    if (std::string(v->name) == "Y") v->dims[0] -= 1;
+    if (std::string(v->name) == "Y") {
+      // Y is a column of cells. The last one is freed before it is hidden: Mat_VarFree frees
+      // only the cells the dimensions count (LeakSanitizer found it leaked), and Mat_VarWrite
+      // counts them by nbytes.
+      Mat_VarFree(Mat_VarSetCell(v, static_cast<int>(v->dims[0]) - 1, nullptr));
+      v->dims[0] -= 1;
+      v->nbytes -= v->data_size;
+    }
     return true;
   });
   EXPECT_TRUE(has(read_error(dir / "y.mat"), "Y has 124 cells, expected 125")) << read_error(dir / "y.mat").what();
