@@ -28,6 +28,8 @@ PACKAGES=(
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   # fuzzing (tools/fuzz.sh): clang and its sanitizer and libFuzzer runtimes (-fsanitize=fuzzer)
   clang-14 libclang-rt-14-dev
+  # tools/sanitize.sh: GCC 12's AddressSanitizer, UBSan, ThreadSanitizer, LeakSanitizer runtimes
+  libasan8 libubsan1 libtsan2 liblsan0
   # the independent bag reader of test/bags (MCAP's TypeScript reader, Foxglove's CDR deserializer)
   nodejs npm
 )
