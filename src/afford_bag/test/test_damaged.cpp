@@ -84,16 +84,21 @@ TEST(Damaged, ACorruptChunkIsNamedAndTheOthersAreRead) {
   EXPECT_GE(n, 300u - 2 * 31);  // one chunk lost (two if the damage straddles a boundary)
 }
 
-TEST(Damaged, Sqlite3WithoutItsMessagesTable) {
-  TempDir tmp;
+// A sqlite3 bag of one message on /a; its database file.
+std::filesystem::path one_message_sqlite3_bag(const std::filesystem::path& bag) {
   StorageOptions storage;
   storage.storage_id = "sqlite3";
   {
-    BagWriter writer(tmp.path / "bag", storage);
+    BagWriter writer(bag, storage);
     writer.create_topic({"/a", "std_msgs/msg/String", "cdr", "", ""}, {});
     writer.write(cdr_message("/a", 5, 8, 1));
   }
-  const auto file = tmp.path / "bag" / "bag_0.db3";
+  return bag / "bag_0.db3";
+}
+
+TEST(Damaged, Sqlite3WithoutItsMessagesTable) {
+  TempDir tmp;
+  const auto file = one_message_sqlite3_bag(tmp.path / "bag");
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(db, "DROP TABLE messages", nullptr, nullptr, nullptr), SQLITE_OK);
@@ -183,14 +188,7 @@ TEST(Damaged, AChunkClaimingMoreThanItCanHoldIsRefusedBeforeAllocating) {
 // check saw) the connection sqlite3 opened for it is closed although the constructor threw.
 TEST(Damaged, Sqlite3HeaderWithoutItsPagesNamesTheFile) {
   TempDir tmp;
-  StorageOptions storage;
-  storage.storage_id = "sqlite3";
-  {
-    BagWriter writer(tmp.path / "bag", storage);
-    writer.create_topic({"/a", "std_msgs/msg/String", "cdr", "", ""}, {});
-    writer.write(cdr_message("/a", 5, 8, 1));
-  }
-  const auto file = tmp.path / "bag" / "bag_0.db3";
+  const auto file = one_message_sqlite3_bag(tmp.path / "bag");
   std::filesystem::resize_file(file, 100);  // the database header alone
   try {
     open_storage(file);

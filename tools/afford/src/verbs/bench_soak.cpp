@@ -30,6 +30,7 @@
 #include "afford_runtime/node.hpp"
 #include "verb_registry.hpp"
 #include "verbs/bench.hpp"
+#include "verbs/proc_status.hpp"
 
 namespace afford::cli {
 namespace bench_soak_verb {
@@ -125,21 +126,6 @@ double percentile(std::vector<double>& v, double p) {
   const auto k = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
-}
-
-double rss_mb(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::string rest;
-    std::getline(in, rest);
-  }
-  return -1;
 }
 
 long open_fds(pid_t pid) {
@@ -271,7 +257,7 @@ void soak(Options o) {
         std::lock_guard<std::mutex> lock(m);
         std::swap(done, current);
       }
-      done.rss_mb = rss_mb(container);
+      done.rss_mb = proc_status_mb(container, "VmRSS:");
       done.fds = open_fds(container);
       done.seconds = std::chrono::duration<double>(now - minute_start).count();
       done.load = load_average();

@@ -6,7 +6,6 @@
 
 #include <sys/types.h>
 
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -15,26 +14,11 @@
 
 #include "afford_launch/launcher.hpp"
 #include "afford_runtime/node.hpp"
+#include "verbs/proc_status.hpp"
 
 namespace afford::cli {
 
 constexpr double kPaperEndToEndFps = 16.0;   // paper: RGB-D to labels, features included, 2.93 GHz CPU
-
-// VmHWM of a process in MB (-1 when it cannot be read).
-inline double peak_rss_mb(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::string rest;
-    std::getline(in, rest);
-  }
-  return -1;
-}
 
 class PipelineUnderBench {
  public:
@@ -64,7 +48,7 @@ class PipelineUnderBench {
   }
 
   // The container's peak RSS so far (read before stop()).
-  double container_peak_rss_mb() const { return container_ > 0 ? peak_rss_mb(container_) : -1; }
+  double container_peak_rss_mb() const { return container_ > 0 ? proc_status_mb(container_, "VmHWM:") : -1; }
 
   void stop() {
     if (launcher_) launcher_->stop();
