@@ -257,8 +257,11 @@ TEST(LearningVerbs, TrainStoppedBySigintOrSigtermLeavesNoPartialModel) {
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       if (!freopen(log.c_str(), "w", stderr)) _exit(126);
+      // One subject, cvfold activity rows (the cross-subject ones need two), and a tolerance
+      // tight enough that training takes far longer than the 1.5 s before the signal (over 20 s
+      // here; at the default tolerance it can end first, and then the signal tests nothing).
       execl(AFFORD_BIN, AFFORD_BIN, "train", mat.parent_path().c_str(), "--folds", folds.c_str(), "--subjects", "2",
-            "--max-iterations", "500", "-q", "-j", "1", "-o", out.c_str(), nullptr);
+            "--activity-training", "cvfold", "--epsilon", "0.0001", "-q", "-j", "1", "-o", out.c_str(), nullptr);
       _exit(127);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // loading done, training
