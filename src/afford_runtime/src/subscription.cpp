@@ -9,7 +9,6 @@
 //    whose thread calls take_work() for one sample at a time.
 // The threading rules and the lock order are in the README ("Threads").
 #include <chrono>
-#include <condition_variable>
 #include <mutex>
 #include <thread>
 
@@ -46,14 +45,7 @@ struct SubscriptionBase::Impl : dds::DataReaderListener, detail::EndpointCore<Su
   // Set by the listener when data arrives, cleared by the executor before it takes: idle
   // subscriptions cost the executor an atomic load instead of a take() per wake-up.
   std::atomic<bool> notified{true};
-  // detach() waits for a listener-thread delivery in progress (`draining`, counted under
-  // drain_mutex). The delivery itself runs without drain_mutex: Fast DDS holds the reader's
-  // mutex around on_data_available and take() locks it again, so draining under drain_mutex
-  // ordered drain_mutex both after and before the reader's mutex (a cycle ThreadSanitizer
-  // reports, though only a re-entry of a mutex the thread already held closed it).
-  std::mutex drain_mutex;
-  std::condition_variable drained;
-  int draining = 0;
+  std::mutex drain_mutex;  // detach() waits for a listener-thread delivery in progress
   // Listener-thread delivery starts only once the derived object exists (attach()): samples of
   // a transient-local topic arrive while the reader is still being constructed.
   bool detached = true;
@@ -63,22 +55,8 @@ struct SubscriptionBase::Impl : dds::DataReaderListener, detail::EndpointCore<Su
   }
   void on_data_available(dds::DataReader*) override {
     if (options.on_listener_thread) {
-      {
-        std::lock_guard<std::mutex> lock(drain_mutex);
-        if (detached) return;
-        ++draining;
-      }
-      struct Done {
-        Impl& impl;
-        ~Done() {
-          {
-            std::lock_guard<std::mutex> lock(impl.drain_mutex);
-            --impl.draining;
-          }
-          impl.drained.notify_all();
-        }
-      } done{*this};
-      owner->drain();
+      std::lock_guard<std::mutex> lock(drain_mutex);
+      if (!detached) owner->drain();
     } else if (!deliver_in_place()) {
       notified = true;
       ctx->wake().notify();
@@ -198,9 +176,8 @@ void SubscriptionBase::attach() {
 void SubscriptionBase::detach() {
   {
     // Waits for a listener-thread delivery in progress; later ones see `detached`.
-    std::unique_lock<std::mutex> lock(impl_->drain_mutex);
+    std::lock_guard<std::mutex> lock(impl_->drain_mutex);
     impl_->detached = true;
-    impl_->drained.wait(lock, [this] { return impl_->draining == 0; });
   }
   // Not under drain_mutex (lock order above), and not from inside this reader's own listener
   // (see ~SubscriptionBase).
