@@ -56,8 +56,12 @@ inline void clear_scratch() {
   }
 }
 
-// The input split at each occurrence of `separator` (a line no real file holds, chosen per
-// harness and written into its dictionary, so the fuzzer finds it).
+// The separator of the harnesses whose input is several files: a line no real file holds,
+// written into their dictionaries (`"\x0a=====\x0a"`) so the fuzzer finds it, and used by the
+// seeds that join real files the same way.
+inline constexpr std::string_view kPartSeparator = "\n=====\n";
+
+// The input split at each occurrence of `separator`.
 inline std::vector<std::string_view> split(std::string_view input, std::string_view separator) {
   std::vector<std::string_view> parts;
   for (;;) {

@@ -26,6 +26,7 @@
 #include "afford_raw/skeleton.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "cdr_headers.inc"
+#include "fuzz_support.hpp"
 #include "model_seed.hpp"
 
 namespace fs = std::filesystem;
@@ -43,6 +44,15 @@ std::string slurp(const fs::path& file) {
 void spit(const fs::path& file, const std::string& bytes) {
   fs::create_directories(file.parent_path());
   std::ofstream(file, std::ios::binary) << bytes;
+}
+
+// The synthetic videos (afford_test_support's reduced layout, object lists cut to each video's
+// objects) in the released features' layout: every bit keeps its index inside its block, which
+// grows to its CAD-120 size, so write_mat's read-back (it accepts only that layout) takes them.
+ad::Dataset in_cad120_layout(ad::Dataset ds) {
+  ds.layout = ad::FeatureLayout{};
+  for (auto& v : ds.videos) v = afford::learning::synthetic::trimmed(std::move(v));
+  return ds;
 }
 
 // CAD120.mat seeds: the first `videos` videos of `ds` (small files the fuzzer can mutate fast).
@@ -68,7 +78,7 @@ void text_seeds(const ad::Dataset& ds, const std::string& tag, const fs::path& o
   const fs::path dir = tmp / ("text_" + tag);
   ad::write_text_format(one, dir);
   const std::string id = one.videos[0].id;
-  const std::string sep = "\n=====\n";
+  const std::string sep(afford::fuzz::kPartSeparator);
   const auto seg = [&](const std::string& name) { return slurp(dir / "data" / (id + "_" + name + ".txt")); };
   spit(out / "fuzz_text_format" / (tag + "_1.txt"), seg("1"));
   spit(out / "fuzz_text_format" / (tag + "_2.txt"), seg("1") + sep + seg("2") + sep + seg("1_2"));
@@ -205,7 +215,7 @@ int main(int argc, char** argv) {
   try {
     auto synthetic = afford::learning::synthetic::make_dataset(2, 5);
     for (auto& v : synthetic.videos) v.subject = 1;  // make_dataset's 2 is not a CAD-120 subject
-    mat_seeds(synthetic, "synthetic", out);
+    mat_seeds(in_cad120_layout(synthetic), "synthetic", out);
     text_seeds(synthetic, "synthetic", out, tmp);
     if (argc > 2 && fs::exists(fs::path(argv[2]) / "features/groundtruth/CAD120.mat")) {
       const auto real = ad::read_mat(fs::path(argv[2]) / "features/groundtruth/CAD120.mat");

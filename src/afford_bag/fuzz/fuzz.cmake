@@ -5,7 +5,7 @@ afford_fuzz_library(afford_bag
   SOURCES src/compression.cpp src/metadata.cpp src/mcap_reader.cpp src/mcap_writer.cpp
           src/sqlite_reader.cpp src/sqlite_writer.cpp src/storage_reader.cpp src/bag_reader.cpp
           src/bag_writer.cpp src/info.cpp src/qos_profiles.cpp
-  LIBRARIES PkgConfig::FUZZ_BAG_CODECS yaml-cpp)
+  LIBRARIES PkgConfig::FUZZ_BAG_CODECS yaml-cpp fuzz_afford_files)
 afford_fuzz_harness(fuzz_bag_mcap SOURCE fuzz/fuzz_bag_storage.cpp LIBRARIES fuzz_afford_bag
   DICT fuzz/fuzz_bag_mcap.dict)
 target_compile_definitions(fuzz_bag_mcap PRIVATE AFFORD_FUZZ_STORAGE_FILE="bag_0.mcap")

@@ -1,5 +1,5 @@
 // The authors' text feature format (text_format.hpp): the input holds up to three files split
-// at kSeparator: segment file 1, segment file 2, the temporal file 1_2. The harness writes them
+// at kPartSeparator: segment file 1, segment file 2, the temporal file 1_2. The harness writes them
 // under data/ with the video file that names them (relative paths, as the reader accepts) and
 // reads the video file.
 #include <string>
@@ -7,14 +7,10 @@
 #include "afford_dataset/text_format.hpp"
 #include "fuzz_support.hpp"
 
-namespace {
-constexpr std::string_view kSeparator = "\n=====\n";
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace fz = afford::fuzz;
   fz::clear_scratch();
-  const auto parts = fz::split(std::string_view(reinterpret_cast<const char*>(data), size), kSeparator);
+  const auto parts = fz::split(std::string_view(reinterpret_cast<const char*>(data), size), fz::kPartSeparator);
   std::string video;
   if (parts.size() >= 3) {
     video = "2 1\n../data/0100000001_1.txt\n../data/0100000001_2.txt\n../data/0100000001_1_2.txt\n";
