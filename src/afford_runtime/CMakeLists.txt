@@ -20,7 +20,7 @@ afford_library(afford_runtime_bench SOURCES bench/runtime_bench.cpp
   LIBRARIES afford_runtime std_msgs::std_msgs sensor_msgs::sensor_msgs)
 
 # afford_runtime::testing: the DDS test helpers of every package's tests (header-only,
-# testing/include/afford_runtime/{testing,test_watchdog}.hpp; its users also get
+# testing/include/afford_runtime/{testing,test_watchdog,raw_bytes_type}.hpp; its users also get
 # afford_test_support::core through afford_add_gtest).
 add_library(afford_runtime_testing INTERFACE)
 add_library(afford_runtime::testing ALIAS afford_runtime_testing)

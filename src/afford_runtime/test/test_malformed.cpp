@@ -8,47 +8,19 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <sensor_msgs/msg/Image.h>
 
 #include "afford_runtime/testing.hpp"
+#include "afford_runtime/raw_bytes_type.hpp"
 #include "afford_runtime/test_watchdog.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
 namespace fdds = eprosima::fastdds::dds;
-using Bytes = std::vector<uint8_t>;
 
 namespace {
 constexpr int kDomain = 65;
-
-// Sends whatever bytes it is given, under another type's DDS name.
-class RawType : public fdds::TopicDataType {
- public:
-  explicit RawType(const std::string& name) {
-    setName(name.c_str());
-    m_typeSize = 4096;
-    m_isGetKeyDefined = false;
-    auto_fill_type_information(false);
-    auto_fill_type_object(false);
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* p) override {
-    const auto& b = *static_cast<Bytes*>(data);
-    if (b.size() > p->max_size) return false;
-    std::copy(b.begin(), b.end(), p->data);
-    p->length = static_cast<uint32_t>(b.size());
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
-    const auto n = static_cast<uint32_t>(static_cast<Bytes*>(data)->size());
-    return [n] { return n; };
-  }
-  void* createData() override { return new Bytes(); }
-  void deleteData(void* d) override { delete static_cast<Bytes*>(d); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
 
 // A second participant with a raw writer on `topic`.
 struct RawWriter {
@@ -57,7 +29,7 @@ struct RawWriter {
   RawWriter(const std::string& topic, const std::string& type) {
     auto* f = fdds::DomainParticipantFactory::get_instance();
     participant = f->create_participant(kDomain, fdds::PARTICIPANT_QOS_DEFAULT);
-    fdds::TypeSupport ts(new RawType(type));
+    fdds::TypeSupport ts(new RawBytesType(type));
     ts.register_type(participant, type);
     auto* t = participant->create_topic(topic, type, fdds::TOPIC_QOS_DEFAULT);
     auto* pub = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

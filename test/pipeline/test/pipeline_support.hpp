@@ -32,6 +32,7 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "afford_runtime/raw_bytes_type.hpp"
 #include "afford_test_support/cad120.hpp"
 #include "afford_test_support/wait_until.hpp"
 
@@ -286,33 +287,9 @@ class RawParticipant {
   fdds::DomainParticipant* participant_ = nullptr;
 };
 
-// Sends whatever bytes it is given under another type's DDS name (malformed CDR).
-using Bytes = std::vector<uint8_t>;
-class RawBytesType : public fdds::TopicDataType {
- public:
-  RawBytesType() {
-    setName("raw_bytes");
-    m_typeSize = 65536;
-    m_isGetKeyDefined = false;
-    auto_fill_type_information(false);
-    auto_fill_type_object(false);
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* p) override {
-    const auto& b = *static_cast<Bytes*>(data);
-    if (b.size() > p->max_size) return false;
-    std::copy(b.begin(), b.end(), p->data);
-    p->length = static_cast<uint32_t>(b.size());
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
-    const auto n = static_cast<uint32_t>(static_cast<Bytes*>(data)->size());
-    return [n] { return n; };
-  }
-  void* createData() override { return new Bytes(); }
-  void deleteData(void* d) override { delete static_cast<Bytes*>(d); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
+// Malformed CDR for the fault tests: bytes under another type's DDS name.
+using afford::runtime::testing::Bytes;
+using afford::runtime::testing::RawBytesType;
 
 inline bool writer_matched(fdds::DataWriter* w) {
   fdds::PublicationMatchedStatus st;
