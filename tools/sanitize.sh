@@ -68,12 +68,26 @@ export AFFORD_CAD120_DIR="${AFFORD_CAD120_DIR:-}"
 flags="-fsanitize=$sanitizer -fno-omit-frame-pointer -g"
 # A UBSan report is an error, not a message the test run scrolls past.
 [[ "$sanitizer" == *undefined* ]] && flags+=" -fno-sanitize-recover=undefined"
+exe_link_flags="-fsanitize=$sanitizer"
+# TSan: glibc's pthread_mutex_clocklock, which Fast DDS's timed locks use, has no interceptor in
+# GCC 12's libtsan; tsan_clocklock.c, linked into every executable, forwards it to the
+# intercepted pthread_mutex_timedlock, so TSan sees those locks (the file says why).
+if [[ "$tag" == tsan ]]; then
+  mkdir -p "build-$tag"
+  cc -O1 -fPIC -Wall -Wextra -c "$supp/tsan_clocklock.c" -o "build-$tag/tsan_clocklock.o" || exit 1
+  exe_link_flags+=" $root/build-$tag/tsan_clocklock.o"
+  # The shim must take effect here, or every report below would be suspect.
+  c++ -std=c++17 -O1 -g -fsanitize=thread "$supp/tsan_clocklock_check.cpp" "build-$tag/tsan_clocklock.o" \
+    -o "build-$tag/tsan_clocklock_check" &&
+    TSAN_OPTIONS=halt_on_error=1:exitcode=66 "build-$tag/tsan_clocklock_check" ||
+    { echo "sanitize.sh: the pthread_mutex_clocklock shim does not work with this TSan" >&2; exit 1; }
+fi
 cmake_args=(
   "-DCMAKE_CXX_FLAGS=$flags"
   "-DCMAKE_C_FLAGS=$flags"
   "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
   "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG"
-  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$sanitizer"
+  "-DCMAKE_EXE_LINKER_FLAGS=$exe_link_flags"
   "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$sanitizer"
 )
 
