@@ -2,7 +2,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <regex>
 #include <stdexcept>
 
@@ -19,6 +22,17 @@ bool is_bool(const std::string& s, bool& out) {
   return false;
 }
 
+// The double a decimal number's text stands for; none when it is out of a double's range (errno
+// ERANGE: 1e999, 1e-999, an integer of 400 digits), where rcl_yaml_param_parser's strtod check
+// fails too, so ROS 2 keeps the text as a string and so does this.
+std::optional<double> finite_double(const std::string& s) {
+  errno = 0;
+  char* end = nullptr;
+  const double d = std::strtod(s.c_str(), &end);
+  if (errno == ERANGE || end != s.c_str() + s.size()) return std::nullopt;
+  return d;
+}
+
 // A plain (unquoted) scalar is typed; a quoted one is a string.
 ParameterValue scalar(const YAML::Node& n) {
   const std::string s = n.Scalar();
@@ -31,8 +45,9 @@ ParameterValue scalar(const YAML::Node& n) {
   if (std::regex_match(s, int_re)) {
     try {
       return ParameterValue(static_cast<int64_t>(std::stoll(s)));
-    } catch (const std::out_of_range&) {
-      return ParameterValue(std::stod(s));
+    } catch (const std::out_of_range&) {  // beyond int64: a double, as rcl's parser
+      const auto d = finite_double(s);
+      return d ? ParameterValue(*d) : ParameterValue(s);
     }
   }
   if (std::regex_match(s, float_re)) {
@@ -44,7 +59,8 @@ ParameterValue scalar(const YAML::Node& n) {
         s.find("NAN") != std::string::npos) {
       return ParameterValue(std::nan(""));
     }
-    return ParameterValue(std::stod(s));
+    const auto d = finite_double(s);
+    return d ? ParameterValue(*d) : ParameterValue(s);
   }
   return ParameterValue(s);
 }

@@ -89,6 +89,23 @@ TEST(ParameterFiles, RosParametersThatAreNotAMapNameTheFile) {
   }
 }
 
+// Found by fuzz_parameter_yaml: a number beyond a double's range threw std::stod's bare
+// "stod". rcl_yaml_param_parser's strtod check fails on ERANGE and keeps the text, so here too:
+// a string parameter; an integer beyond int64 but within a double's range is a double.
+TEST(ParameterFiles, NumbersOutOfRangeAreStringsAsInRos2) {
+  TempFile f("/**:\n  ros__parameters:\n    huge: 60.1e3080\n    tiny: 1.0e-400\n"
+             "    long_int: 123456789012345678901234567890\n    longer: 1" + std::string(400, '0') + "\n");
+  const auto p = load_parameter_file(f.path.string(), "/node");
+  ASSERT_EQ(p.at("huge").type(), ParameterType::String);
+  EXPECT_EQ(p.at("huge").get<std::string>(), "60.1e3080");
+  ASSERT_EQ(p.at("tiny").type(), ParameterType::String);
+  ASSERT_EQ(p.at("long_int").type(), ParameterType::Double);
+  EXPECT_DOUBLE_EQ(p.at("long_int").get<double>(), 1.2345678901234568e29);
+  ASSERT_EQ(p.at("longer").type(), ParameterType::String);
+  EXPECT_EQ(parse_parameter_value("1e999").type(), ParameterType::String);
+  EXPECT_DOUBLE_EQ(parse_parameter_value("2.5e3").get<double>(), 2500.0);
+}
+
 TEST(Parameters, YamlThenCommandLineThenDeclare) {
   TempFile f(kYaml);
   auto ctx = make_context(kDomain, {"--ros-args", "--params-file", f.path.string(), "-p",
