@@ -79,7 +79,7 @@ afford_pipeline_component(afford_perception_component CLASS afford_components::P
 # --- tests -----------------------------------------------------------------------------------
 # activity (domain 120): loads the component library (dlopen, as a container does).
 afford_add_gtest(test_activity_component SOURCES test/test_activity_component.cpp
-  LIBRARIES afford_activity_component afford_learning::afford_learning_mrf afford_test_support::data ${CMAKE_DL_LIBS}
+  LIBRARIES afford_activity_component afford_learning::afford_learning_mrf afford_test_support::data afford_runtime::testing ${CMAKE_DL_LIBS}
     TIMEOUT 120
   DEFINITIONS "AFFORD_ACTIVITY_LIBRARY=\"$<TARGET_FILE:afford_activity_component>\"")
 # streaming (feature source + labeling): DDS domains 110-119.

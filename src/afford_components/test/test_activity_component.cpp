@@ -20,6 +20,7 @@
 #include "afford_composition/component.hpp"
 #include "afford_learning/model/model_file.hpp"
 #include "afford_learning/model/model_training.hpp"
+#include "afford_runtime/testing.hpp"
 #include "afford_test_support/activity_model.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
 #include "afford_test_support/wait_until.hpp"
@@ -90,10 +91,11 @@ struct Harness {
   std::shared_ptr<runtime::Node> peer;
   std::shared_ptr<runtime::Publisher<LabelUpdate>> labels;
   std::shared_ptr<runtime::Subscription<ActivityEstimate>> sub;
-  std::unique_ptr<runtime::SingleThreadedExecutor> exec;
-  std::thread spinner;
   std::mutex m;
   std::vector<ActivityEstimate> received;
+  // Last, so that it stops first (Spinner::stop: a harness made and dropped at once used to hang
+  // in its teardown, the executor's cancel() coming before its spin() had begun).
+  std::unique_ptr<runtime::testing::Spinner> spinner;
 
   explicit Harness(const std::string& model) {
     runtime::Context::Options o;
@@ -113,14 +115,10 @@ struct Harness {
           std::lock_guard<std::mutex> lock(m);
           received.push_back(e);
         });
-    exec = std::make_unique<runtime::SingleThreadedExecutor>(ctx);
-    exec->add_node(activity);
-    exec->add_node(peer);
-    spinner = std::thread([this] { exec->spin(); });
-  }
-  ~Harness() {
-    exec->cancel();
-    spinner.join();
+    spinner = std::make_unique<runtime::testing::Spinner>(ctx);
+    spinner->add(activity);
+    spinner->add(peer);
+    spinner->start();
   }
   size_t count() {
     std::lock_guard<std::mutex> lock(m);

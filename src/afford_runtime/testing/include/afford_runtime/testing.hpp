@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <chrono>
+#include <future>
 #include <memory>
 #include <string>
 #include <thread>
@@ -61,16 +63,27 @@ class Spinner {
   explicit Spinner(std::shared_ptr<Context> ctx, size_t threads = 1) : exec_(std::move(ctx), threads) {}
   ~Spinner() { stop(); }
   void add(std::shared_ptr<Node> n) { exec_.add_node(std::move(n)); }
-  void start() { thread_ = std::thread([this] { exec_.spin(); }); }
+  void start() {
+    std::promise<void> returned;
+    returned_ = returned.get_future();
+    thread_ = std::thread([this, r = std::move(returned)]() mutable {
+      exec_.spin();
+      r.set_value();
+    });
+  }
+  // spin() begins uncancelled (as rclcpp's does), so a cancel() that comes before the thread has
+  // begun to spin is lost and a single cancel-then-join can wait forever (a harness made and
+  // dropped at once, on a loaded machine): cancel until the thread's spin() has returned.
   void stop() {
     if (!thread_.joinable()) return;
-    exec_.cancel();
+    while (returned_.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready) exec_.cancel();
     thread_.join();
   }
 
  private:
   Executor exec_;
   std::thread thread_;
+  std::future<void> returned_;
 };
 
 }  // namespace afford::runtime::testing
