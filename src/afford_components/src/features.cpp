@@ -62,8 +62,7 @@ Features::CallbackReturn Features::on_configure(const State&) {
         stumps_.skeleton.size() != static_cast<std::size_t>(ft::kSkeletonRawWithPose))
       throw std::invalid_argument(stumps.string() + ": " + std::to_string(stumps_.skeleton.size()) + " sub-activity thresholds, expected " +
                                   std::to_string(ft::kSkeletonRaw) + " or " + std::to_string(ft::kSkeletonRawWithPose));
-    check_hand_frame(stumps);
-    check_body_units(stumps);
+    check_recorded_frame(stumps);
     transforms_.clear();
     if (!calibration.empty()) transforms_ = afford::raw::read_global_transforms(calibration);
   } catch (const std::exception& e) {
@@ -74,34 +73,31 @@ Features::CallbackReturn Features::on_configure(const State&) {
   return CallbackReturn::SUCCESS;
 }
 
-void Features::check_hand_frame(const fs::path& stumps) const {
-  // The thresholds' hand frame: a model folder's manifest, or a features folder's hand_frame.txt.
+void Features::check_recorded_frame(const fs::path& stumps) const {
+  // What the thresholds were computed in: a model folder's manifest (loaded, with its checksums,
+  // once), or a features folder's hand_frame.txt and body_units.txt. Unknown refuses nothing.
   const bool model_folder = fs::exists(stumps / afford::learning::kManifestFile);
-  const auto recorded = model_folder ? afford::learning::canonical_hand(afford::learning::load_model_folder(stumps))
-                                     : afford::dataset::read_hand_frame(stumps);
-  if (!recorded || *recorded == options_.canonical_hand) return;
-  throw std::invalid_argument(
-      stumps.string() + ": its " + (model_folder ? "model was trained on" : "thresholds are of") +
-      " features with canonical_hand: " + afford::dataset::hand_frame_word(recorded) + " (" +
-      afford::dataset::hand_frame_meaning(recorded) + "), this component would compute canonical_hand: " +
-      afford::dataset::hand_frame_word(options_.canonical_hand) + " (" +
-      afford::dataset::hand_frame_meaning(options_.canonical_hand) + "); set the parameter canonical_hand to " +
-      (*recorded ? "true" : "false") + " or use a model of this frame");
-}
-
-void Features::check_body_units(const fs::path& stumps) const {
-  // The thresholds' body units: a model folder's manifest, or a features folder's body_units.txt.
-  const bool model_folder = fs::exists(stumps / afford::learning::kManifestFile);
-  const auto recorded = model_folder ? afford::learning::canonical_body(afford::learning::load_model_folder(stumps))
-                                     : afford::dataset::read_body_units(stumps);
-  if (!recorded || *recorded == options_.canonical_body) return;
-  throw std::invalid_argument(
-      stumps.string() + ": its " + (model_folder ? "model was trained on" : "thresholds are of") +
-      " features with canonical_body: " + afford::dataset::hand_frame_word(recorded) + " (" +
-      afford::dataset::body_units_meaning(recorded) + "), this component would compute canonical_body: " +
-      afford::dataset::hand_frame_word(options_.canonical_body) + " (" +
-      afford::dataset::body_units_meaning(options_.canonical_body) + "); set the parameter canonical_body to " +
-      (*recorded ? "true" : "false") + " or use a model of these units");
+  std::optional<bool> hand, body;
+  if (model_folder) {
+    const auto folder = afford::learning::load_model_folder(stumps);
+    hand = afford::learning::canonical_hand(folder);
+    body = afford::learning::canonical_body(folder);
+  } else {
+    hand = afford::dataset::read_hand_frame(stumps);
+    body = afford::dataset::read_body_units(stumps);
+  }
+  const auto check = [&](const char* parameter, std::optional<bool> recorded, bool computed,
+                         std::string (*meaning)(std::optional<bool>), const char* other) {
+    if (!recorded || *recorded == computed) return;
+    const std::string word = parameter;
+    throw std::invalid_argument(
+        stumps.string() + ": its " + (model_folder ? "model was trained on" : "thresholds are of") + " features with " +
+        word + ": " + afford::dataset::hand_frame_word(recorded) + " (" + meaning(recorded) + "), this component would compute " +
+        word + ": " + afford::dataset::hand_frame_word(computed) + " (" + meaning(computed) + "); set the parameter " + word +
+        " to " + (*recorded ? "true" : "false") + " or use a model of " + other);
+  };
+  check("canonical_hand", hand, options_.canonical_hand, afford::dataset::hand_frame_meaning, "this frame");
+  check("canonical_body", body, options_.canonical_body, afford::dataset::body_units_meaning, "these units");
 }
 
 Features::CallbackReturn Features::on_activate(const State&) {

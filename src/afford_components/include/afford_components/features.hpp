@@ -97,10 +97,9 @@ class Features : public PipelineComponent {
   void end_earlier_videos(const Video& current, bool from_tracks);
   void pair_frames(const std::string& id, Video& v);
   void compute_ready(const std::string& id, Video& v);
-  // Throws std::invalid_argument when the thresholds' recorded hand frame is not options_'s.
-  void check_hand_frame(const std::filesystem::path& stumps) const;
-  // The same for the body units.
-  void check_body_units(const std::filesystem::path& stumps) const;
+  // Throws std::invalid_argument when the thresholds' recorded hand frame or body units are not
+  // options_'s (the model folder, when `stumps` is one, is loaded once for both).
+  void check_recorded_frame(const std::filesystem::path& stumps) const;
 
   afford::features::BinStumps stumps_;
   afford::dataset::FeatureLayout layout_;
