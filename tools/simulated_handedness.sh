@@ -84,7 +84,9 @@ for m in $methods; do
       log=eval_${m}_${f}_${s}_$activity.log
       line+="$s "
       if [ -f "$log" ] && grep -q "full model, fold" "$log"; then
-        line+=$(grep "full model, fold" "$log" | head -1 | sed -E 's/.*affordance ([0-9.]+) +sub-activity ([0-9.]+) +high-level ([0-9.]+).*reference\): ([0-9.]+)\].*/\1 \2 \3 \4/')
+        fold_line=$(grep "full model, fold" "$log" | head -1)
+        line+=$(sed -E 's/.*affordance ([0-9.]+) +sub-activity ([0-9.]+) +high-level ([0-9.]+).*/\1 \2 \3/' <<< "$fold_line")
+        line+=" "$(grep -q "reference): " <<< "$fold_line" && sed -E 's/.*reference\): ([0-9.]+)\].*/\1/' <<< "$fold_line" || echo -)
       else
         line+="- - - -"
       fi
