@@ -9,6 +9,7 @@
 
 #include <afford_test_support/cad120.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -239,6 +240,30 @@ TEST(LearningVerbs, TrainIfMissingReusesOnlyAMatchingIntactModel) {
   const auto damaged = run(train + " --fold 1 --if-missing");
   EXPECT_EQ(damaged.code, 2) << damaged.out;
   EXPECT_NE(damaged.out.find("is not a usable model"), std::string::npos) << damaged.out;
+}
+
+// `afford segment --method uniform --size N` cuts N-frame segments (the option was once read and
+// not passed on: every uniform segmentation had 20 frames whatever was asked).
+TEST(LearningVerbs, SegmentUniformCutsTheGivenSize) {
+  TempDir tmp;
+  const auto sim = tmp.path / "sim";
+  ASSERT_EQ(run("simulate " + sim.string() + " --videos-per-pair 1 --activities having_meal -q").code, 0);
+  const auto first_segment_frames = [&](int size) {
+    const auto out = tmp.path / ("seg" + std::to_string(size));
+    const auto r = run("segment " + sim.string() + " -o " + out.string() + " --method uniform --size " + std::to_string(size) + " -q");
+    EXPECT_EQ(r.code, 0) << r.out;
+    std::ifstream in(out / "Segmentation.txt");
+    std::string line;
+    std::getline(in, line);  // id;1:f,f,...;2:...
+    const auto begin = line.find(";1:");
+    const auto end = line.find(';', begin + 1);
+    if (begin == std::string::npos || end == std::string::npos) return -1;
+    const std::string frames = line.substr(begin + 3, end - begin - 3);
+    return static_cast<int>(std::count(frames.begin(), frames.end(), ',')) + 1;
+  };
+  EXPECT_EQ(first_segment_frames(20), 20);
+  EXPECT_EQ(first_segment_frames(26), 26);
+  EXPECT_NE(run("segment " + sim.string() + " -o " + (tmp.path / "bad").string() + " --method uniform --size 0 -q").code, 0);
 }
 
 // SIGINT / SIGTERM during `afford train` (the batch verbs' shared case: train, evaluate,

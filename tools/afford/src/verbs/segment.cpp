@@ -24,6 +24,8 @@ void run(const Args& a) {
   } else if (a.method == "uniform") {
     o.method = segmentation::Method::Uniform;
     if (a.size < 1 || a.offset < 0) throw cli::ExitError{2, "--size must be >= 1 and --offset >= 0"};
+    o.uniform_size = a.size;   // they were checked and then dropped: every uniform run cut 20 frames
+    o.uniform_offset = a.offset;
   } else if (a.method == "m1" || a.method == "m2") {
     o.method = segmentation::Method::Graph;
     const int m = a.method == "m1" ? 1 : 2;
