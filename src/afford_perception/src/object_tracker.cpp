@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <unordered_map>
 
 #include <pcl/point_cloud.h>
@@ -29,7 +30,72 @@ namespace {
 using Point = pcl::PointXYZRGBNormal;
 using Cloud = pcl::PointCloud<Point>;
 using Particle = pcl::tracking::ParticleXYZRPY;
-using Filter = pcl::tracking::KLDAdaptiveParticleFilterOMPTracker<Point, Particle>;
+using PclFilter = pcl::tracking::KLDAdaptiveParticleFilterOMPTracker<Point, Particle>;
+
+// PCL's KLD tracker with its random draws taken from a generator of its own. PCL draws the
+// initial particles and the resampling noise from function-static generators seeded by
+// std::random_device (sampleNormal, sampleWithReplacement) and the motion step from rand(), so
+// two runs of the same video gave figures a few points apart. The two overrides below are PCL
+// 1.13's initParticles and KLD resample() line for line, with `rng_` for every draw.
+class Filter : public PclFilter {
+ public:
+  Filter(int threads, std::uint64_t seed) : PclFilter(threads), rng_(seed) {}
+
+ protected:
+  bool initCompute() override {
+    if (!particles_ || particles_->points.empty()) {  // PCL's initParticles(true), seeded
+      particles_.reset(new PointCloudState());
+      representative_state_ = Particle::toState(trans_);
+      representative_state_.weight = 1.0f / static_cast<float>(particle_num_);
+      for (int i = 0; i < particle_num_; ++i) {
+        Particle p;
+        p.zero();
+        add_noise(p, initial_noise_mean_, initial_noise_covariance_);
+        p = p + representative_state_;
+        p.weight = 1.0f / static_cast<float>(particle_num_);
+        particles_->points.push_back(p);
+      }
+    }
+    return PclFilter::initCompute();
+  }
+
+  void resample() override {
+    unsigned int k = 0, n = 0;
+    PointCloudStatePtr s(new PointCloudState);
+    std::vector<std::vector<int>> bins;
+    std::vector<int> a(particles_->size());
+    std::vector<double> q(particles_->size());
+    genAliasTable(a, q, particles_);
+    const std::vector<double> zero_mean(Particle::stateDimension(), 0.0);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    do {
+      // Walker's alias method (PCL's sampleWithReplacement).
+      double u = unit(rng_) * static_cast<double>(particles_->size());
+      const int j = static_cast<int>(u);
+      u -= j;
+      Particle x = (*particles_)[static_cast<std::size_t>(u < q[static_cast<std::size_t>(j)] ? j : a[static_cast<std::size_t>(j)])];
+      add_noise(x, zero_mean, step_noise_covariance_);
+      if (unit(rng_) < motion_ratio_) x = x + motion_;
+      s->points.push_back(x);
+      std::vector<int> bin(Particle::stateDimension());
+      for (int i = 0; i < Particle::stateDimension(); ++i) bin[static_cast<std::size_t>(i)] = static_cast<int>(x[i] / bin_size_[i]);
+      if (insertIntoBins(std::move(bin), bins)) ++k;
+      ++n;
+    } while (n < maximum_particle_number_ && (k < 2 || n < calcKLBound(static_cast<int>(k))));
+    particles_ = s;
+    particle_num_ = static_cast<int>(particles_->size());
+  }
+
+ private:
+  // ParticleXYZRPY::sample: a Gaussian of variance cov[i] around mean[i] on each of the six axes.
+  void add_noise(Particle& p, const std::vector<double>& mean, const std::vector<double>& cov) {
+    float* axes[6] = {&p.x, &p.y, &p.z, &p.roll, &p.pitch, &p.yaw};
+    for (std::size_t i = 0; i < 6; ++i)
+      *axes[i] += static_cast<float>(std::normal_distribution<double>(mean[i], std::sqrt(cov[i]))(rng_));
+  }
+
+  std::mt19937_64 rng_;
+};
 
 constexpr double kObjectMarginMm = 15;  // frame points this close to the estimated object count as its own
 
@@ -120,8 +186,16 @@ struct ObjectTracker::Impl {
   Impl(TrackerOptions options, const Eigen::Matrix4d& camera_to_world)
       : o(options), t(camera_to_world), camera_world(camera_to_world.block<3, 1>(0, 3)) {}
 
-  void make_filter(const Eigen::Vector3d& centre_mm) {
-    filter = std::make_shared<Filter>(1);  // one thread: the benchmark's one core
+  // The filter's draws depend on the options' seed and on where the track starts (frame and box),
+  // not on how many trackers ran before: the same video and seed give the same tracks.
+  void make_filter(const Eigen::Vector3d& centre_mm, const Detection& start) {
+    std::seed_seq seq{static_cast<std::uint32_t>(o.seed), static_cast<std::uint32_t>(o.seed >> 32),
+                      static_cast<std::uint32_t>(start.frame), static_cast<std::uint32_t>(start.image_box.x1),
+                      static_cast<std::uint32_t>(start.image_box.y1), static_cast<std::uint32_t>(start.image_box.x2),
+                      static_cast<std::uint32_t>(start.image_box.y2)};
+    std::uint32_t w[2];
+    seq.generate(w, w + 2);
+    filter = std::make_shared<Filter>(1, (std::uint64_t{w[0]} << 32) | w[1]);  // one thread: the benchmark's one core
     filter->setMaximumParticleNum(std::max(o.max_particles, o.particles));
     filter->setDelta(0.99);
     filter->setEpsilon(0.2);
@@ -205,7 +279,7 @@ bool ObjectTracker::reset(const raw::RgbdFrame& f, const Detection& d) {
   m.half_extent_mm = (hi - lo) / 2;
   m.last_box = d.image_box;
   m.last = d;
-  m.make_filter(centre);
+  m.make_filter(centre, d);
   return true;
 }
 

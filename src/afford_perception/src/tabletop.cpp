@@ -111,16 +111,37 @@ TabletopResult segment_tabletop(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
     above[i] = !person;
   }
   // Connected regions of the stride grid: 4-neighbours on the organised image, joined when their
-  // world points are closer than max(cluster_tolerance_mm, join_factor x range x stride). The
-  // join distance grows with the range because a surface seen at a grazing angle has its grid
-  // rows far apart in depth: a microwave's top seen from a camera 200 mm above it has 50-70 mm
-  // between rows at 1.6 m, and a fixed 25 mm Euclidean tolerance (PCL's, which this replaces) cut
-  // it into four or five bands, each a "tabletop object" the Perceiver then tracked.
+  // world points are closer than cluster_tolerance_mm, or closer than join_factor x range x stride
+  // where the surface runs on smoothly. The longer reach is for a surface seen at a grazing angle,
+  // whose grid rows lie far apart in depth: a microwave's top seen from a camera 200 mm above it
+  // has 50-70 mm between rows at 1.6 m, and a fixed 25 mm Euclidean tolerance (PCL's, which this
+  // replaces) cut it into four or five bands, each a "tabletop object" the Perceiver then tracked.
+  // It holds only where the step continues the step before it, or the one after it (their
+  // difference within cluster_tolerance_mm: a plane's rows step evenly): two boxes side by side,
+  // one 60-80 mm behind the other, have the same long step between them, but it breaks off the
+  // small steps of the faces on either side, and without that test they were one cluster (the
+  // third box of stacking_objects had no track at all).
   const int s = std::max(1, o.stride), gw = (f.width + s - 1) / s, gh = (f.height + s - 1) / s;
   const Eigen::Vector3d camera = t.topRightCorner<3, 1>();
   auto join2 = [&](const Eigen::Vector3d& p) {
     const double j = std::max(o.cluster_tolerance_mm, o.join_factor * (p - camera).norm() * s);
     return j * j;
+  };
+  const double tol2 = o.cluster_tolerance_mm * o.cluster_tolerance_mm;
+  auto grid_point = [&](int gu, int gv) -> const Eigen::Vector3d* {
+    if (gu < 0 || gv < 0 || gu >= gw || gv >= gh) return nullptr;
+    const int i = raw::pixel_index(gu * s, gv * s);
+    return above[i] ? &world[i] : nullptr;
+  };
+  // The step from grid point (gu, gv) to its neighbour (gu + du, gv + dv) continues the surface.
+  auto smooth_step = [&](int gu, int gv, int du, int dv) {
+    const Eigen::Vector3d* p = grid_point(gu, gv);
+    const Eigen::Vector3d* q = grid_point(gu + du, gv + dv);
+    const Eigen::Vector3d* before = grid_point(gu - du, gv - dv);
+    const Eigen::Vector3d* after = grid_point(gu + 2 * du, gv + 2 * dv);
+    const Eigen::Vector3d step = *q - *p;
+    return (before && (step - (*p - *before)).squaredNorm() <= tol2) ||
+           (after && ((*after - *q) - step).squaredNorm() <= tol2);
   };
   std::vector<int> grid_region(static_cast<std::size_t>(gw) * gh, -1), region_size, stack;
   for (int seed = 0; seed < gw * gh; ++seed) {
@@ -142,7 +163,9 @@ TabletopResult segment_tabletop(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
         const int nu = gu + k[0], nv = gv + k[1];
         if (nu < 0 || nv < 0 || nu >= gw || nv >= gh) continue;
         const int h = nv * gw + nu, hp = raw::pixel_index(nu * s, nv * s);
-        if (!above[hp] || grid_region[h] >= 0 || (world[hp] - p).squaredNorm() > limit) continue;
+        if (!above[hp] || grid_region[h] >= 0) continue;
+        const double d2 = (world[hp] - p).squaredNorm();
+        if (d2 > limit || (d2 > tol2 && !smooth_step(gu, gv, k[0], k[1]))) continue;
         grid_region[h] = r;
         stack.push_back(h);
       }

@@ -32,6 +32,42 @@ OverlapCounts overlap_counts(const raw::ObjectTrack& tracked, const raw::ObjectT
   return c;
 }
 
+MissCounts& MissCounts::operator+=(const MissCounts& o) {
+  not_visible += o.not_visible; no_track += o.no_track; wrong_object += o.wrong_object;
+  too_big += o.too_big; too_small += o.too_small; off += o.off; occluded += o.occluded; lost += o.lost;
+  return *this;
+}
+
+MissCounts classify_misses(const raw::ObjectTrack* tracked, const raw::ObjectTrack& reference,
+                           const std::vector<const raw::ObjectTrack*>& others, const std::vector<int>& lost_frames,
+                           double threshold) {
+  MissCounts c;
+  for (const raw::ObjectFrame& r : reference.frames) {
+    const ImageBox truth = box_of(r);
+    const int i = tracked ? tracked->index_of(r.frame) : -1;
+    const ImageBox box = i < 0 ? ImageBox{0, 0, -1, -1} : box_of(tracked->frames[static_cast<std::size_t>(i)]);
+    if (overlap(box, truth) >= threshold) continue;
+    const double visible = r.transform[0], unoccluded = r.transform[1];
+    if (unoccluded > 0 && 1 - visible / unoccluded >= 0.3) ++c.occluded;
+    if (std::binary_search(lost_frames.begin(), lost_frames.end(), r.frame)) ++c.lost;
+    const bool shown = r.box != std::array<double, 4>{0, 0, 0, 0};
+    const ImageBox inter{std::max(box.x1, truth.x1), std::max(box.y1, truth.y1), std::min(box.x2, truth.x2),
+                         std::min(box.y2, truth.y2)};
+    bool other = false;
+    for (const raw::ObjectTrack* o : others) {
+      const int j = o ? o->index_of(r.frame) : -1;
+      other = other || (j >= 0 && overlap(box, box_of(o->frames[static_cast<std::size_t>(j)])) >= threshold);
+    }
+    if (!shown) ++c.not_visible;
+    else if (box.area() <= 0) ++c.no_track;
+    else if (other) ++c.wrong_object;
+    else if (inter.area() >= 0.7 * truth.area()) ++c.too_big;
+    else if (inter.area() >= 0.7 * box.area()) ++c.too_small;
+    else ++c.off;
+  }
+  return c;
+}
+
 std::vector<int> match_tracks(const std::vector<raw::ObjectTrack>& tracked, const std::vector<raw::ObjectTrack>& reference) {
   struct Pair { double mean; std::size_t t, r; };
   std::vector<Pair> pairs;

@@ -232,10 +232,9 @@ double on_the_objects(const Clip& c, const std::vector<FrameObjects>& frames) {
 }
 }  // namespace
 
-// PCL's particle sampling (pcl::tracking::sampleNormal) draws from a static, time-seeded
-// generator, so two runs differ; what the test can check is that a delay covering the video
-// decides nothing before the video ends (the offline method: one decision on the whole graph)
-// and that a short delay gives the same frames, each once, in order, no later than the delay.
+// A delay covering the video decides nothing before the video ends (the offline method: one
+// decision on the whole graph); a short delay gives the same frames, each once, in order, no
+// later than the delay.
 TEST(Perceiver, ADelayCoveringTheVideoIsTheOfflineMethod) {
   const Clip& c = start_clip();
   PerceiverOptions offline;
@@ -254,6 +253,34 @@ TEST(Perceiver, ADelayCoveringTheVideoIsTheOfflineMethod) {
   for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s[i].frame, c.frames[i].frame);
   EXPECT_GE(on_the_objects(c, s), 0.7);
   EXPECT_GE(on_the_objects(c, a), 0.7);
+}
+
+// The particle filters draw from generators seeded by TrackerOptions::seed (PCL's own draw from
+// function-static generators seeded by std::random_device): the same seed gives the same boxes,
+// run after run; another seed gives other particles (the boxes differ somewhere).
+TEST(Perceiver, TheSameSeedGivesTheSameTracks) {
+  const Clip& c = carried_clip();
+  auto boxes = [&](std::uint64_t seed) {
+    PerceiverOptions o;
+    o.tracker = TrackerOptions::fast();
+    o.tracker.seed = seed;
+    Perceiver p(o, nullptr, c.video.global_transform);
+    std::vector<double> out;
+    auto take = [&](const std::vector<FrameObjects>& frames) {
+      for (const auto& f : frames)
+        for (const auto& obj : f.objects) {
+          const ImageBox& b = obj.detection.image_box;
+          out.insert(out.end(), {b.x1, b.y1, b.x2, b.y2, obj.detection.centroid.x(), obj.detection.centroid.z()});
+        }
+    };
+    for (std::size_t i = 0; i < c.frames.size(); ++i) take(p.push(c.frames[i], &c.video.skeleton.frames[i]));
+    take(p.finish());
+    return out;
+  };
+  const auto a = boxes(7), b = boxes(7), other = boxes(8);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, other);
 }
 
 TEST(Perceiver, AblationsRunAndTrackingBeatsNothing) {
@@ -437,4 +464,38 @@ TEST(TrackingEval, PrefersTheSimulatorsTrueBoxes) {
   raw::write_object_track({}, dir / "objects" / "0000000001_obj1_truth.txt");
   EXPECT_EQ(reference_track_path(dir, "0000000001", 1), dir / "objects" / "0000000001_obj1_truth.txt");
   fs::remove_all(dir);
+}
+
+// Each miss at 40 % gets one reason: hidden, no track, on another object, too big, too small, off.
+TEST(TrackingEval, ClassifiesWhyFramesMiss) {
+  raw::ObjectTrack truth, tracked, neighbour;
+  const std::array<double, 4> boxes[7] = {
+      {0, 0, 99, 99},      // met (not a miss)
+      {0, 0, 99, 99},      // the truth is hidden (0,0,0,0 below)
+      {0, 0, 99, 99},      // the track has no box this frame (frame left out below)
+      {300, 0, 399, 99},   // on the neighbour
+      {-50, -50, 149, 149},  // too big: holds the whole true box, IoU 0.25
+      {10, 10, 49, 49},    // too small: inside it, IoU 0.16
+      {80, 80, 179, 179}};  // off to a side
+  for (int f = 1; f <= 7; ++f) {
+    raw::ObjectFrame t{f, 1, {0, 0, 99, 99}, {10000, 10000, 0, 0, 0, 0}};
+    if (f == 2) t.box = {0, 0, 0, 0};
+    if (f == 6) t.transform = {1000, 10000, 0, 0, 0, 0};  // 90 % hidden by the person
+    truth.frames.push_back(t);
+    neighbour.frames.push_back({f, 2, {300, 0, 399, 99}, {}});
+    if (f != 3) tracked.frames.push_back({f, 1, boxes[f - 1], {}});
+  }
+  const MissCounts m = classify_misses(&tracked, truth, {&neighbour}, {5, 6});
+  EXPECT_EQ(m.not_visible, 1);
+  EXPECT_EQ(m.no_track, 1);
+  EXPECT_EQ(m.wrong_object, 1);
+  EXPECT_EQ(m.too_big, 1);
+  EXPECT_EQ(m.too_small, 1);
+  EXPECT_EQ(m.off, 1);
+  EXPECT_EQ(m.total(), 6);
+  EXPECT_EQ(m.occluded, 1);
+  EXPECT_EQ(m.lost, 2);
+  const MissCounts none = classify_misses(nullptr, truth, {}, {});
+  EXPECT_EQ(none.not_visible, 1);
+  EXPECT_EQ(none.no_track, 6);
 }

@@ -7,6 +7,7 @@
 // `stride` and a voxel grid of `voxel_mm`, which is what sets the speed.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include <Eigen/Core>
@@ -27,6 +28,7 @@ struct TrackerOptions {
   double step_noise_mm = 10;     // per-frame translation noise of the particles
   double step_noise_rad = 0.02;  // per-frame rotation noise
   bool use_normals = true;       // normal coherence beside colour (the paper uses both)
+  std::uint64_t seed = 1;        // the particles' random draws (with the track's start frame and box)
 
   // The faster option: 20 particles (no KLD growth), 30 mm voxels, every 4th pixel (and every
   // other pixel for the object's points).

@@ -2,6 +2,7 @@
 // options on the command line.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -17,6 +18,7 @@ struct PerceptionArgs {
   std::string mode = "combined";
   int interval = 10, delay = 30;
   bool fast = false;
+  std::uint64_t seed = 1;  // the trackers' random draws: the same seed, the same tracks
   std::string detector;   // a file of `afford train-detector`; "" = tabletop clusters near the hands
 
   void add_to(CLI::App* cmd, bool with_mode = true) {
@@ -27,6 +29,8 @@ struct PerceptionArgs {
     cmd->add_option("--delay", delay, "online: a frame is final this many frames later (>= --interval; a large value is the offline method)")
         ->capture_default_str();
     cmd->add_flag("--fast", fast, "the faster tracker (TrackerOptions::fast(): 20 particles, 30 mm voxels, every 4th pixel)");
+    cmd->add_option("--seed", seed, "seed of the particle filters' random draws (the same seed gives the same tracks)")
+        ->capture_default_str();
     cmd->add_option("--detector", detector,
                     "detector file of afford train-detector, used on detection frames near the hands "
                     "(default: the tabletop clusters there, scored by colour likeness)");
@@ -51,6 +55,7 @@ struct PerceptionArgs {
     else if (m == "tracking") o.use_detection = false;
     else if (m != "combined") throw ExitError{2, "--mode must be combined, tracking or tabletop"};
     if (fast) o.tracker = perception::TrackerOptions::fast();
+    o.tracker.seed = seed;
     return o;
   }
   perception::PerceiverOptions options() const { return options(mode); }

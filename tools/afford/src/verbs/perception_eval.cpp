@@ -25,7 +25,18 @@ struct Args {
   cli::PerceptionArgs perception;
   int max_videos = -1;
   bool quiet = false;
+  bool misses = false;
 };
+
+std::string miss_row(const std::string& name, const perception::MissCounts& m, int frames) {
+  auto pct = [&](int n) { return frames ? 100.0 * n / frames : 0.0; };
+  std::ostringstream s;
+  s << "  " << std::left << std::setw(26) << name << std::right << std::fixed << std::setprecision(1);
+  for (int n : {m.not_visible, m.no_track, m.wrong_object, m.too_big, m.too_small, m.off, m.occluded, m.lost})
+    s << std::setw(8) << pct(n);
+  s << "\n";
+  return s.str();
+}
 
 std::string row(const std::string& name, const perception::OverlapCounts& c) {
   auto pct = [&](int n) { return c.frames ? 100.0 * n / c.frames : 0.0; };
@@ -50,6 +61,8 @@ void run(const Args& a) {
       const auto options = a.perception.options(mode);
       perception::OverlapCounts all;
       std::map<std::string, perception::OverlapCounts> per_type;
+      perception::MissCounts all_misses;
+      std::map<std::string, perception::MissCounts> misses;
       double seconds = 0;
       std::size_t frames = 0;
       for (const auto& e : with_rgbd) {
@@ -70,10 +83,20 @@ void run(const Args& a) {
         }
         const auto match = perception::match_tracks(tracked, reference);
         for (std::size_t k = 0; k < reference.size(); ++k) {
-          const auto c = match[k] < 0 ? perception::overlap_counts({}, reference[k])
-                                      : perception::overlap_counts(tracked[static_cast<std::size_t>(match[k])], reference[k]);
+          const raw::ObjectTrack* mine = match[k] < 0 ? nullptr : &tracked[static_cast<std::size_t>(match[k])];
+          const auto c = perception::overlap_counts(mine ? *mine : raw::ObjectTrack{}, reference[k]);
           all += c;
           per_type[e.label.object_types[k]] += c;
+          if (!a.misses) continue;
+          std::vector<const raw::ObjectTrack*> others;
+          for (std::size_t j = 0; j < reference.size(); ++j) if (j != k) others.push_back(&reference[j]);
+          std::vector<int> lost;
+          for (const auto& f : v.frames)
+            for (const auto& o : f.objects)
+              if (match[k] >= 0 && o.track_id == match[k] + 1 && o.lost != perception::LostReason::None) lost.push_back(f.frame);
+          const auto m = perception::classify_misses(mine, reference[k], others, lost);
+          all_misses += m;
+          misses[e.label.object_types[k]] += m;
         }
         if (!a.quiet) std::cerr << "  " << mode << ": " << e.label.id << " (" << v.frames.size() << " frames, " << v.tracks << " tracks)\n";
       }
@@ -81,11 +104,18 @@ void run(const Args& a) {
              << "  object                      >=40%   >=20%   >=10%   frames\n";
       for (const auto& [type, c] : per_type) report << row(type, c);
       report << row("all", all);
+      if (a.misses) {
+        report << "  misses at 40 %, % of the frames: not visible, no track, wrong object, too big, too small, off;\n"
+                  "  of those: during hand occlusion (>= 30 %), the track lost\n"
+                  "  object                      nvis   notrk   wrong     big   small     off    occl    lost\n";
+        for (const auto& [type, m] : misses) report << miss_row(type, m, per_type[type].frames);
+        report << miss_row("all", all_misses, all.frames);
+      }
     }
     std::cout << "tracking evaluation on " << with_rgbd.size() << " videos, reference: "
               << (truth ? "the simulator's true boxes (objects/<id>_obj<k>_truth.txt)" : "the annotated boxes <id>_obj<k>.txt")
               << ", interval " << a.perception.interval << ", delay " << a.perception.delay
-              << (a.perception.fast ? ", fast tracker" : "")
+              << (a.perception.fast ? ", fast tracker" : "") << ", seed " << a.perception.seed
               << (detector ? ", detectors of " + a.perception.detector : ", no detectors") << "\n"
               << report.str()
               << "paper (CAD-120, other data): tracking w/o detection 49.2 / 65.7 / 75.0 %, tracking + detection "
@@ -110,6 +140,9 @@ void add_perception_eval(CLI::App& root) {
   a->perception.add_to(cmd, false);
   cmd->add_option("--max-videos", a->max_videos, "at most this many videos (-1: all)")->capture_default_str();
   cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");
+  cmd->add_flag("--misses", a->misses,
+                "also why the frames below 40 % miss, per object type: not visible, no track, wrong object, box too big, "
+                "too small, off to a side; and how many of them are during hand occlusion or with the track lost");
   cmd->callback([a] { run(*a); });
 }
 
