@@ -41,6 +41,11 @@ class Filter : public PclFilter {
  public:
   Filter(int threads, std::uint64_t seed) : PclFilter(threads), rng_(seed) {}
 
+  // This frame's resampling moves `share` of the particles by `step` (metres) besides their noise:
+  // the step of the hand that holds the object. The rest stay put, so a hand that only passes by
+  // does not drag the estimate off a standing object: the weights choose.
+  void set_hint(const Eigen::Vector3f& step, double share) { hint_ = step; hint_share_ = share; }
+
  protected:
   bool initCompute() override {
     if (!particles_ || particles_->points.empty()) {  // PCL's initParticles(true), seeded
@@ -76,6 +81,9 @@ class Filter : public PclFilter {
       Particle x = (*particles_)[static_cast<std::size_t>(u < q[static_cast<std::size_t>(j)] ? j : a[static_cast<std::size_t>(j)])];
       add_noise(x, zero_mean, step_noise_covariance_);
       if (unit(rng_) < motion_ratio_) x = x + motion_;
+      if (hint_share_ > 0 && unit(rng_) < hint_share_) {
+        x.x += hint_.x(); x.y += hint_.y(); x.z += hint_.z();
+      }
       s->points.push_back(x);
       std::vector<int> bin(Particle::stateDimension());
       for (int i = 0; i < Particle::stateDimension(); ++i) bin[static_cast<std::size_t>(i)] = static_cast<int>(x[i] / bin_size_[i]);
@@ -84,6 +92,7 @@ class Filter : public PclFilter {
     } while (n < maximum_particle_number_ && (k < 2 || n < calcKLBound(static_cast<int>(k))));
     particles_ = s;
     particle_num_ = static_cast<int>(particles_->size());
+    hint_share_ = 0;
   }
 
  private:
@@ -95,6 +104,8 @@ class Filter : public PclFilter {
   }
 
   std::mt19937_64 rng_;
+  Eigen::Vector3f hint_ = Eigen::Vector3f::Zero();
+  double hint_share_ = 0;
 };
 
 constexpr double kObjectMarginMm = 15;  // frame points this close to the estimated object count as its own
@@ -283,7 +294,7 @@ bool ObjectTracker::reset(const raw::RgbdFrame& f, const Detection& d) {
   return true;
 }
 
-ObjectTracker::Result ObjectTracker::track(const raw::RgbdFrame& f, const TablePlane& table) {
+ObjectTracker::Result ObjectTracker::track(const raw::RgbdFrame& f, const TablePlane& table, const Eigen::Vector3d& hand_step_mm) {
   Impl& m = *impl_;
   Result r;
   r.detection = m.last;
@@ -291,8 +302,23 @@ ObjectTracker::Result ObjectTracker::track(const raw::RgbdFrame& f, const TableP
   r.detection.num_points = 0;
   r.detection.indices.clear();
   if (!m.filter) { r.lost = LostReason::Occluded; return r; }
-  const ImageBox window = clip({m.last_box.x1 - m.o.window_px, m.last_box.y1 - m.o.window_px,
-                                m.last_box.x2 + m.o.window_px, m.last_box.y2 + m.o.window_px}, f);
+  // With a hand step, the window also moves with the hand (by the step's shift in the image at
+  // the object), so that an object lifted fast stays inside it.
+  double du = 0, dv = 0;
+  if (hand_step_mm.squaredNorm() > 0 && m.o.hand_motion_share > 0) {
+    m.filter->set_hint((hand_step_mm / 1000.0).cast<float>(), m.o.hand_motion_share);
+    const Eigen::Matrix4d inv = m.t.inverse();
+    const Eigen::Vector3d a = (inv * m.last.centroid.homogeneous()).head<3>();
+    const Eigen::Vector3d b = (inv * (m.last.centroid + hand_step_mm).homogeneous()).head<3>();
+    if (a.y() > 0 && b.y() > 0) {
+      const Eigen::Vector3d pa = raw::project(a), pb = raw::project(b);
+      du = pb.x() - pa.x();
+      dv = pb.y() - pa.y();
+    }
+  }
+  const double grow = m.o.window_px;
+  const ImageBox window = clip({m.last_box.x1 - grow + std::min(0.0, du), m.last_box.y1 - grow + std::min(0.0, dv),
+                                m.last_box.x2 + grow + std::max(0.0, du), m.last_box.y2 + grow + std::max(0.0, dv)}, f);
   Cloud::Ptr cloud = m.window_cloud(f, table, window);
   if (cloud->size() < 3) {
     bool any_depth = false;

@@ -6,6 +6,7 @@
 #include "afford_perception/perceiver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <map>
 #include <optional>
@@ -65,6 +66,7 @@ struct Perceiver::State {
   std::vector<int> committed;                  // per object: the last node its output has passed
   std::vector<ColourHistogram> models;         // per object: its initial appearance
   std::deque<raw::RgbdFrame> buffer;           // frames since the last detection frame
+  std::array<std::optional<Eigen::Vector3d>, 2> last_hands;  // the last frame's tracked hands, world mm
   // Tabletop-only: the last output per object.
   std::vector<TrackedObject> last;
   std::size_t emitted = 0;
@@ -294,8 +296,41 @@ struct Perceiver::State {
     return ends;
   }
 
-  void advance(const raw::RgbdFrame& f) {
-    for (Live& l : live) graph.node(l.node).forward.push_back(step(l.tracker, f, &l.last_colour));
+  std::array<std::optional<Eigen::Vector3d>, 2> hands_of(const raw::SkeletonFrame* s) const {
+    std::array<std::optional<Eigen::Vector3d>, 2> h;
+    if (!s) return h;
+    const int joints[2] = {raw::kLeftHand, raw::kRightHand};
+    for (int i = 0; i < 2; ++i)
+      if (s->joints[joints[i]].position_confidence > 0) h[i] = raw::joint_to_world(t, s->joints[joints[i]].position);
+    return h;
+  }
+
+  // The step since the last frame of a hand within hand_grip_mm of the object's last 3-D box
+  // (the nearer hand when both are); zero when none is, or the hand was not tracked in both frames.
+  Eigen::Vector3d hand_step(const Detection& last, const std::array<std::optional<Eigen::Vector3d>, 2>& now) const {
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    if (!o.use_hand_motion || last.world_box.max.x() < last.world_box.min.x()) return best;
+    double nearest = o.hand_grip_mm;
+    for (int i = 0; i < 2; ++i) {
+      if (!last_hands[i] || !now[i]) continue;
+      const Eigen::Vector3d c = last.world_box.min.cwiseMax(last_hands[i]->cwiseMin(last.world_box.max));
+      const double d = (c - *last_hands[i]).norm();
+      if (d <= nearest) { nearest = d; best = *now[i] - *last_hands[i]; }
+    }
+    return best;
+  }
+
+  void advance(const raw::RgbdFrame& f, const raw::SkeletonFrame* skeleton) {
+    const auto now = hands_of(skeleton);
+    for (Live& l : live) {
+      GraphNode& n = graph.node(l.node);
+      const Eigen::Vector3d hint = hand_step(n.forward.empty() ? n.detection : n.forward.back().detection, now);
+      ObjectTracker::Result r = l.tracker.track(f, table, hint);
+      if (r.lost != LostReason::None && frame_reason.count(f.frame)) r.lost = frame_reason.at(f.frame);
+      l.last_colour = colour_histogram(f, r.detection.indices);
+      strip(r.detection);
+      n.forward.push_back({std::move(r.detection), r.lost});
+    }
   }
 
   // Tabletop-only: every frame's clusters, each object taking its most similar one.
@@ -364,6 +399,12 @@ struct Perceiver::State {
   }
 
   std::vector<FrameObjects> push(const raw::RgbdFrame& in, const raw::SkeletonFrame* skeleton) {
+    std::vector<FrameObjects> out = push_frame(in, skeleton);
+    last_hands = hands_of(skeleton);
+    return out;
+  }
+
+  std::vector<FrameObjects> push_frame(const raw::RgbdFrame& in, const raw::SkeletonFrame* skeleton) {
     if (!frames.empty() && in.frame <= newest)
       throw std::invalid_argument("perceiver: frame " + std::to_string(in.frame) + " after frame " + std::to_string(newest));
     const raw::RgbdFrame f = checked(in);
@@ -400,7 +441,7 @@ struct Perceiver::State {
       out.push_back(std::move(fo));
       return out;
     }
-    advance(f);
+    advance(f, skeleton);
     if (detection && depth) {
       detection_frame(f, skeleton, seg);
       buffer.clear();

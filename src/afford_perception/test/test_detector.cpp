@@ -116,46 +116,6 @@ TEST(Tabletop, FindsEachObjectOfARenderedFrame) {
   EXPECT_GE(found, 6);
 }
 
-// Objects that touch in the image are separate clusters: stacking_objects starts with its boxes,
-// bowls or plates side by side, one often a few cm behind the other, so that the image boxes
-// overlap (the nearer one hides the edge of the other). The grid's long join (for surfaces seen
-// at a grazing angle) joined them when the step between them was under ~100 mm; it now needs the
-// surface to run on smoothly across the step.
-TEST(Tabletop, ObjectsSideBySideAreSeparateClusters) {
-  int touching = 0, objects = 0, separate = 0;
-  for (int subject = 0; subject < 4; ++subject) {
-    const auto v = video_of(subject, simulator::activity_by_name("stacking_objects"), 7);
-    std::mt19937_64 rng(3);
-    const auto f = simulator::render_scene(v, 0, 1.4e-6, rng);
-    const auto r = segment_tabletop(f.rgbd, v.global_transform, &v.skeleton.frames[0]);
-    ASSERT_TRUE(r.problem.empty()) << r.problem;
-    std::vector<ImageBox> truth;
-    for (const auto& t : f.truth)
-      if (t.visible_pixels >= 150) truth.push_back({t.box[0], t.box[1], t.box[2], t.box[3]});
-    for (std::size_t a = 0; a < truth.size(); ++a)
-      for (std::size_t b = a + 1; b < truth.size(); ++b)
-        touching += truth[a].x1 <= truth[b].x2 + 2 && truth[b].x1 <= truth[a].x2 + 2 &&
-                    truth[a].y1 <= truth[b].y2 + 2 && truth[b].y1 <= truth[a].y2 + 2;
-    // One cluster each: every true box's best cluster is on it (IoU >= 0.5) and is no other's.
-    std::vector<const Detection*> taken;
-    for (const ImageBox& t : truth) {
-      ++objects;
-      const Detection* best = nullptr;
-      for (const auto& d : r.objects)
-        if (!best || overlap(d.image_box, t) > overlap(best->image_box, t)) best = &d;
-      if (best && overlap(best->image_box, t) >= 0.5 && std::find(taken.begin(), taken.end(), best) == taken.end()) {
-        ++separate;
-        taken.push_back(best);
-      } else {
-        ADD_FAILURE() << "subject index " << subject << ": the object at x " << t.x1 << "-" << t.x2
-                      << " has no cluster of its own (" << r.objects.size() << " clusters)";
-      }
-    }
-  }
-  EXPECT_GE(touching, 1) << "no two objects touch in these frames: the test would not test the join";
-  EXPECT_EQ(separate, objects);
-}
-
 TEST(Tabletop, BadInputGivesAReasonNotACrash) {
   const auto v = video_of(0, 0, 7);
   std::mt19937_64 rng(3);

@@ -108,6 +108,46 @@ TEST(ObjectTracker, FollowsAMovingObjectAcrossRenderedFrames) {
   }
 }
 
+// A held object moves with the hand. On every 4th frame of the carried clip the object moves
+// 4x as far between frames as it does at 30 Hz (as taking_medicine's box lifted to the mouth at
+// 35 mm a frame), past the particles' 10 mm noise: given the step of the hand that carries it,
+// the tracker keeps up; without it, it falls behind.
+TEST(ObjectTracker, FollowsAFastHeldObjectWithTheHandsStep) {
+  const Clip& c = carried_clip();
+  const auto& truth = c.video.objects[static_cast<std::size_t>(c.object)].frames;
+  const Eigen::Matrix4d& t = c.video.global_transform;
+  const TablePlane table = find_table(c.frames[0], t);
+  ASSERT_TRUE(table.found);
+  const ObjectCloud first = object_cloud(c.frames[0], t, table, truth[0].box);
+  ASSERT_FALSE(first.occluded());
+  Detection d;
+  d.frame = c.frames[0].frame;
+  d.image_box = box_of(truth[0].box);
+  d.indices = first.indices;
+  // The hand nearest the object over the clip carries it.
+  auto hand = [&](std::size_t i, int joint) { return raw::joint_to_world(t, c.video.skeleton.frames[i].joints[joint].position); };
+  double near[2] = {0, 0};
+  for (std::size_t i = 0; i < c.frames.size(); ++i)
+    for (int h = 0; h < 2; ++h)
+      near[h] += (hand(i, h ? raw::kRightHand : raw::kLeftHand) - c.video.true_centres[c.object][i]).norm();
+  const int joint = near[1] < near[0] ? raw::kRightHand : raw::kLeftHand;
+  auto followed = [&](bool with_hand) {
+    ObjectTracker tracker(TrackerOptions::fast(), t);
+    EXPECT_TRUE(tracker.reset(c.frames[0], d));
+    int good = 0, frames = 0;
+    for (std::size_t i = 4; i < c.frames.size(); i += 4) {
+      const Eigen::Vector3d step = with_hand ? Eigen::Vector3d(hand(i, joint) - hand(i - 4, joint)) : Eigen::Vector3d::Zero();
+      const auto r = tracker.track(c.frames[i], table, step);
+      ++frames;
+      good += overlap(r.detection.image_box, box_of(truth[i].box)) >= 0.4;
+    }
+    return static_cast<double>(good) / frames;
+  };
+  const double with = followed(true), without = followed(false);
+  EXPECT_GE(with, 0.8) << "without the hand's step: " << without;
+  EXPECT_GT(with, without);
+}
+
 TEST(ObjectTracker, RefusesAnObjectWithoutPoints) {
   const Clip& c = carried_clip();
   ObjectTracker tracker(TrackerOptions{}, c.video.global_transform);

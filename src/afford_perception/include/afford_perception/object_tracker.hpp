@@ -29,6 +29,7 @@ struct TrackerOptions {
   double step_noise_rad = 0.02;  // per-frame rotation noise
   bool use_normals = true;       // normal coherence beside colour (the paper uses both)
   std::uint64_t seed = 1;        // the particles' random draws (with the track's start frame and box)
+  double hand_motion_share = 0.5;  // of the particles moved by the hand's step when track() is given one
 
   // The faster option: 20 particles (no KLD growth), 30 mm voxels, every 4th pixel (and every
   // other pixel for the object's points).
@@ -50,11 +51,15 @@ class ObjectTracker {
   // The object in the next frame (either direction in time): box, centroid and points of the
   // frame's points near the estimated pose, above the table when there is one. With too few
   // points near the estimate the result keeps the predicted box with 0 points and `lost` says why.
+  // `hand_step_mm`: the step (world mm) since the last frame of a hand at the object, when there
+  // is one: hand_motion_share of the particles take it (a held object moves with the hand; one
+  // the hand passes by does not), and the search window follows it.
   struct Result {
     Detection detection;
     LostReason lost = LostReason::None;
   };
-  Result track(const raw::RgbdFrame& frame, const TablePlane& table);
+  Result track(const raw::RgbdFrame& frame, const TablePlane& table,
+               const Eigen::Vector3d& hand_step_mm = Eigen::Vector3d::Zero());
 
  private:
   struct Impl;

@@ -28,6 +28,12 @@ struct PerceiverOptions {
   bool use_detection = true;     // ablation switches: tabletop-only, tracking-only, combined
   bool use_tracking = true;
   bool keep_indices = false;     // keep each object's cloud indices in the output
+  // A tracked object whose 3-D box is within hand_grip_mm of a hand (the skeleton's, last frame)
+  // may be held: its tracker is told the hand's step (TrackerOptions::hand_motion_share of the
+  // particles take it). Without it, an object lifted at 1 m/s (taking_medicine's box to the
+  // mouth: 35 mm a frame) outran the particles' 10 mm noise and the track stayed behind.
+  bool use_hand_motion = true;
+  double hand_grip_mm = 100;
   // The tabletop segmentation (detection.tabletop: initial objects and detection candidates, every
   // frame in tabletop-only), the volume around the hands (detection.hand_radius_mm: candidates
   // whose 3-D box comes this close to a hand) and the trained detectors' thresholds.

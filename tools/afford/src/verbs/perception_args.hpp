@@ -18,6 +18,7 @@ struct PerceptionArgs {
   std::string mode = "combined";
   int interval = 10, delay = 30;
   bool fast = false;
+  bool no_hand_motion = false;  // ablation: trackers not told the step of the hand holding the object
   std::uint64_t seed = 1;  // the trackers' random draws: the same seed, the same tracks
   std::string detector;   // a file of `afford train-detector`; "" = tabletop clusters near the hands
 
@@ -29,6 +30,8 @@ struct PerceptionArgs {
     cmd->add_option("--delay", delay, "online: a frame is final this many frames later (>= --interval; a large value is the offline method)")
         ->capture_default_str();
     cmd->add_flag("--fast", fast, "the faster tracker (TrackerOptions::fast(): 20 particles, 30 mm voxels, every 4th pixel)");
+    cmd->add_flag("--no-hand-motion", no_hand_motion,
+                  "ablation: do not give a tracker the step of a hand at its object (PerceiverOptions::use_hand_motion)");
     cmd->add_option("--seed", seed, "seed of the particle filters' random draws (the same seed gives the same tracks)")
         ->capture_default_str();
     cmd->add_option("--detector", detector,
@@ -56,6 +59,7 @@ struct PerceptionArgs {
     else if (m != "combined") throw ExitError{2, "--mode must be combined, tracking or tabletop"};
     if (fast) o.tracker = perception::TrackerOptions::fast();
     o.tracker.seed = seed;
+    o.use_hand_motion = !no_hand_motion;
     return o;
   }
   perception::PerceiverOptions options() const { return options(mode); }

@@ -105,9 +105,11 @@ void run(const Args& a) {
       for (const auto& [type, c] : per_type) report << row(type, c);
       report << row("all", all);
       if (a.misses) {
-        report << "  misses at 40 %, % of the frames: not visible, no track, wrong object, too big, too small, off;\n"
-                  "  of those: during hand occlusion (>= 30 %), the track lost\n"
-                  "  object                      nvis   notrk   wrong     big   small     off    occl    lost\n";
+        report << "  misses at 40 %, % of the frames: hidden (no true box), no track, on the wrong object, box too big,\n"
+                  "  too small, off to a side; and of those: during hand occlusion (>= 30 %), with the track lost\n"
+               << "  " << std::left << std::setw(26) << "object" << std::right;
+        for (const char* h : {"hidden", "notrack", "wrong", "big", "small", "off", "occl", "lost"}) report << std::setw(8) << h;
+        report << "\n";
         for (const auto& [type, m] : misses) report << miss_row(type, m, per_type[type].frames);
         report << miss_row("all", all_misses, all.frames);
       }
@@ -116,6 +118,7 @@ void run(const Args& a) {
               << (truth ? "the simulator's true boxes (objects/<id>_obj<k>_truth.txt)" : "the annotated boxes <id>_obj<k>.txt")
               << ", interval " << a.perception.interval << ", delay " << a.perception.delay
               << (a.perception.fast ? ", fast tracker" : "") << ", seed " << a.perception.seed
+              << (a.perception.no_hand_motion ? ", no hand motion" : "")
               << (detector ? ", detectors of " + a.perception.detector : ", no detectors") << "\n"
               << report.str()
               << "paper (CAD-120, other data): tracking w/o detection 49.2 / 65.7 / 75.0 %, tracking + detection "
