@@ -108,6 +108,46 @@ TEST(ObjectTracker, FollowsAMovingObjectAcrossRenderedFrames) {
   }
 }
 
+// A held object moves with the hand. On every 4th frame of the carried clip the object moves
+// 4x as far between frames as it does at 30 Hz (as taking_medicine's box lifted to the mouth at
+// 35 mm a frame), past the particles' 10 mm noise: given the step of the hand that carries it,
+// the tracker keeps up; without it, it falls behind.
+TEST(ObjectTracker, FollowsAFastHeldObjectWithTheHandsStep) {
+  const Clip& c = carried_clip();
+  const auto& truth = c.video.objects[static_cast<std::size_t>(c.object)].frames;
+  const Eigen::Matrix4d& t = c.video.global_transform;
+  const TablePlane table = find_table(c.frames[0], t);
+  ASSERT_TRUE(table.found);
+  const ObjectCloud first = object_cloud(c.frames[0], t, table, truth[0].box);
+  ASSERT_FALSE(first.occluded());
+  Detection d;
+  d.frame = c.frames[0].frame;
+  d.image_box = box_of(truth[0].box);
+  d.indices = first.indices;
+  // The hand nearest the object over the clip carries it.
+  auto hand = [&](std::size_t i, int joint) { return raw::joint_to_world(t, c.video.skeleton.frames[i].joints[joint].position); };
+  double near[2] = {0, 0};
+  for (std::size_t i = 0; i < c.frames.size(); ++i)
+    for (int h = 0; h < 2; ++h)
+      near[h] += (hand(i, h ? raw::kRightHand : raw::kLeftHand) - c.video.true_centres[c.object][i]).norm();
+  const int joint = near[1] < near[0] ? raw::kRightHand : raw::kLeftHand;
+  auto followed = [&](bool with_hand) {
+    ObjectTracker tracker(TrackerOptions::fast(), t);
+    EXPECT_TRUE(tracker.reset(c.frames[0], d));
+    int good = 0, frames = 0;
+    for (std::size_t i = 4; i < c.frames.size(); i += 4) {
+      const Eigen::Vector3d step = with_hand ? Eigen::Vector3d(hand(i, joint) - hand(i - 4, joint)) : Eigen::Vector3d::Zero();
+      const auto r = tracker.track(c.frames[i], table, step);
+      ++frames;
+      good += overlap(r.detection.image_box, box_of(truth[i].box)) >= 0.4;
+    }
+    return static_cast<double>(good) / frames;
+  };
+  const double with = followed(true), without = followed(false);
+  EXPECT_GE(with, 0.8) << "without the hand's step: " << without;
+  EXPECT_GT(with, without);
+}
+
 TEST(ObjectTracker, RefusesAnObjectWithoutPoints) {
   const Clip& c = carried_clip();
   ObjectTracker tracker(TrackerOptions{}, c.video.global_transform);
@@ -232,10 +272,9 @@ double on_the_objects(const Clip& c, const std::vector<FrameObjects>& frames) {
 }
 }  // namespace
 
-// PCL's particle sampling (pcl::tracking::sampleNormal) draws from a static, time-seeded
-// generator, so two runs differ; what the test can check is that a delay covering the video
-// decides nothing before the video ends (the offline method: one decision on the whole graph)
-// and that a short delay gives the same frames, each once, in order, no later than the delay.
+// A delay covering the video decides nothing before the video ends (the offline method: one
+// decision on the whole graph); a short delay gives the same frames, each once, in order, no
+// later than the delay.
 TEST(Perceiver, ADelayCoveringTheVideoIsTheOfflineMethod) {
   const Clip& c = start_clip();
   PerceiverOptions offline;
@@ -254,6 +293,34 @@ TEST(Perceiver, ADelayCoveringTheVideoIsTheOfflineMethod) {
   for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s[i].frame, c.frames[i].frame);
   EXPECT_GE(on_the_objects(c, s), 0.7);
   EXPECT_GE(on_the_objects(c, a), 0.7);
+}
+
+// The particle filters draw from generators seeded by TrackerOptions::seed (PCL's own draw from
+// function-static generators seeded by std::random_device): the same seed gives the same boxes,
+// run after run; another seed gives other particles (the boxes differ somewhere).
+TEST(Perceiver, TheSameSeedGivesTheSameTracks) {
+  const Clip& c = carried_clip();
+  auto boxes = [&](std::uint64_t seed) {
+    PerceiverOptions o;
+    o.tracker = TrackerOptions::fast();
+    o.tracker.seed = seed;
+    Perceiver p(o, nullptr, c.video.global_transform);
+    std::vector<double> out;
+    auto take = [&](const std::vector<FrameObjects>& frames) {
+      for (const auto& f : frames)
+        for (const auto& obj : f.objects) {
+          const ImageBox& b = obj.detection.image_box;
+          out.insert(out.end(), {b.x1, b.y1, b.x2, b.y2, obj.detection.centroid.x(), obj.detection.centroid.z()});
+        }
+    };
+    for (std::size_t i = 0; i < c.frames.size(); ++i) take(p.push(c.frames[i], &c.video.skeleton.frames[i]));
+    take(p.finish());
+    return out;
+  };
+  const auto a = boxes(7), b = boxes(7), other = boxes(8);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, other);
 }
 
 TEST(Perceiver, AblationsRunAndTrackingBeatsNothing) {
@@ -437,4 +504,38 @@ TEST(TrackingEval, PrefersTheSimulatorsTrueBoxes) {
   raw::write_object_track({}, dir / "objects" / "0000000001_obj1_truth.txt");
   EXPECT_EQ(reference_track_path(dir, "0000000001", 1), dir / "objects" / "0000000001_obj1_truth.txt");
   fs::remove_all(dir);
+}
+
+// Each miss at 40 % gets one reason: hidden, no track, on another object, too big, too small, off.
+TEST(TrackingEval, ClassifiesWhyFramesMiss) {
+  raw::ObjectTrack truth, tracked, neighbour;
+  const std::array<double, 4> boxes[7] = {
+      {0, 0, 99, 99},      // met (not a miss)
+      {0, 0, 99, 99},      // the truth is hidden (0,0,0,0 below)
+      {0, 0, 99, 99},      // the track has no box this frame (frame left out below)
+      {300, 0, 399, 99},   // on the neighbour
+      {-50, -50, 149, 149},  // too big: holds the whole true box, IoU 0.25
+      {10, 10, 49, 49},    // too small: inside it, IoU 0.16
+      {80, 80, 179, 179}};  // off to a side
+  for (int f = 1; f <= 7; ++f) {
+    raw::ObjectFrame t{f, 1, {0, 0, 99, 99}, {10000, 10000, 0, 0, 0, 0}};
+    if (f == 2) t.box = {0, 0, 0, 0};
+    if (f == 6) t.transform = {1000, 10000, 0, 0, 0, 0};  // 90 % hidden by the person
+    truth.frames.push_back(t);
+    neighbour.frames.push_back({f, 2, {300, 0, 399, 99}, {}});
+    if (f != 3) tracked.frames.push_back({f, 1, boxes[f - 1], {}});
+  }
+  const MissCounts m = classify_misses(&tracked, truth, {&neighbour}, {5, 6});
+  EXPECT_EQ(m.not_visible, 1);
+  EXPECT_EQ(m.no_track, 1);
+  EXPECT_EQ(m.wrong_object, 1);
+  EXPECT_EQ(m.too_big, 1);
+  EXPECT_EQ(m.too_small, 1);
+  EXPECT_EQ(m.off, 1);
+  EXPECT_EQ(m.total(), 6);
+  EXPECT_EQ(m.occluded, 1);
+  EXPECT_EQ(m.lost, 2);
+  const MissCounts none = classify_misses(nullptr, truth, {}, {});
+  EXPECT_EQ(none.not_visible, 1);
+  EXPECT_EQ(none.no_track, 6);
 }
