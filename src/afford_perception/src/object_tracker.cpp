@@ -35,8 +35,9 @@ using PclFilter = pcl::tracking::KLDAdaptiveParticleFilterOMPTracker<Point, Part
 // PCL's KLD tracker with its random draws taken from a generator of its own. PCL draws the
 // initial particles and the resampling noise from function-static generators seeded by
 // std::random_device (sampleNormal, sampleWithReplacement) and the motion step from rand(), so
-// two runs of the same video gave figures a few points apart. The two overrides below are PCL
-// 1.13's initParticles and KLD resample() line for line, with `rng_` for every draw.
+// two runs of the same video gave figures a few points apart. The two overrides below take the
+// steps of PCL 1.13's initParticles and KLD resample() (alias-table draws, Gaussian noise per
+// axis, the KLD bound on the particle count), drawing every number from `rng_`.
 class Filter : public PclFilter {
  public:
   Filter(int threads, std::uint64_t seed) : PclFilter(threads), rng_(seed) {}
