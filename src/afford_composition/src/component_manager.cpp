@@ -66,12 +66,8 @@ ComponentManager::~ComponentManager() {
 
 void ComponentManager::stop(Loaded& l) {
   if (l.own_executor) {
-    // spin() starts by clearing an earlier cancel(): a component unloaded before its thread
-    // began to spin would keep spinning, and the join below wait forever. So cancel until
-    // the thread says its spin() has returned.
-    while (l.own_spin_returned.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready) {
-      l.own_executor->cancel();
-    }
+    // Kept by the executor when the thread has not begun to spin yet: its spin() returns at once.
+    l.own_executor->cancel();
     if (l.own_thread.joinable()) l.own_thread.join();
   } else {
     executor_->remove_node(l.node);
@@ -139,13 +135,7 @@ LoadResult ComponentManager::load(const LoadRequest& req) {
   if (kind_ == ExecutorKind::Isolated) {
     l.own_executor = std::make_unique<runtime::SingleThreadedExecutor>(context());
     l.own_executor->add_node(node);
-    auto* ex = l.own_executor.get();
-    std::promise<void> spin_returned;
-    l.own_spin_returned = spin_returned.get_future();
-    l.own_thread = std::thread([ex, returned = std::move(spin_returned)]() mutable {
-      ex->spin();
-      returned.set_value();
-    });
+    l.own_thread = std::thread([ex = l.own_executor.get()] { ex->spin(); });
   } else {
     executor_->add_node(node);
   }

@@ -13,6 +13,15 @@ namespace afford::runtime {
 
 using Clock = std::chrono::steady_clock;
 
+namespace {
+// A spin consumes the cancel request that ended it, or that was waiting for it (see cancel()),
+// whichever way it returns, so the spin after it runs.
+struct ConsumeCancel {
+  std::atomic<bool>& cancelled;
+  ~ConsumeCancel() { cancelled = false; }
+};
+}  // namespace
+
 Executor::Executor(std::shared_ptr<Context> ctx, size_t threads)
     : ctx_(std::move(ctx)),
       threads_(threads == 0 ? 1 : threads),
@@ -142,7 +151,7 @@ void Executor::spin() {
     spinning_--;
     throw std::runtime_error("executor is already spinning");
   }
-  cancelled_ = false;
+  ConsumeCancel consume{cancelled_};
   gate_->open();
   std::vector<std::thread> pool;
   for (size_t i = 1; i < threads_; ++i) pool.emplace_back([this] { worker({}, Clock::time_point::max()); });
@@ -152,9 +161,13 @@ void Executor::spin() {
   spinning_--;
 }
 
-void Executor::spin_some() { while (run_ready(false)) {} }
+void Executor::spin_some() {
+  ConsumeCancel consume{cancelled_};
+  while (run_ready(false)) {}
+}
 
 bool Executor::spin_once(std::chrono::nanoseconds timeout) {
+  ConsumeCancel consume{cancelled_};
   const auto until = Clock::now() + timeout;
   while (!cancelled_ && ctx_->ok()) {
     const auto gen = ctx_->wake().generation();
@@ -170,7 +183,7 @@ bool Executor::spin_once(std::chrono::nanoseconds timeout) {
 }
 
 bool Executor::spin_until(const std::function<bool()>& done, std::chrono::nanoseconds timeout) {
-  cancelled_ = false;
+  ConsumeCancel consume{cancelled_};
   const auto until = Clock::now() + timeout;
   std::vector<std::thread> pool;
   for (size_t i = 1; i < threads_; ++i) pool.emplace_back([&] { worker(done, until); });

@@ -1,6 +1,7 @@
 // Executors, timers and callback groups; shutdown with callbacks in flight, by cancel() and by
 // SIGINT.
 #include <csignal>
+#include <future>
 
 #include "afford_runtime/testing.hpp"
 #include "afford_runtime/test_watchdog.hpp"
@@ -77,6 +78,33 @@ TEST(Shutdown, CancelWaitsForCallbacksInFlight) {
   exec.cancel();
   spinner.join();  // spin() returned...
   EXPECT_TRUE(finished.load());  // ...only after the callback in flight completed
+}
+
+// A harness that starts a spinner thread and stops it at once: the cancel() may come before the
+// thread has begun to spin. The executor keeps it, so spin() returns; the spin after it runs.
+TEST(Shutdown, CancelBeforeSpinIsKeptForTheNextSpinOnly) {
+  auto ctx = make_context(kDomain);
+  auto node = std::make_shared<Node>(ctx, "cancelled_early");
+  std::atomic<int> ticks{0};
+  auto timer = node->create_wall_timer(5ms, [&] { ++ticks; });
+  SingleThreadedExecutor exec(ctx);
+  exec.add_node(node);
+  exec.cancel();
+  auto spun = std::async(std::launch::async, [&] { exec.spin(); });
+  ASSERT_EQ(spun.wait_for(10s), std::future_status::ready) << "spin() lost a cancel() made before it";
+  EXPECT_EQ(ticks.load(), 0) << "a spin that starts cancelled runs nothing";
+  EXPECT_TRUE(exec.spin_until([&] { return ticks >= 3; }, 5s)) << "the cancel was not cleared";
+
+  exec.cancel();
+  EXPECT_FALSE(exec.spin_once(1s)) << "spin_once keeps the cancel too";
+  EXPECT_TRUE(exec.spin_once(1s)) << "and clears it";
+
+  // Made and dropped within microseconds, many times: every join returns.
+  for (int i = 0; i < 50; ++i) {
+    std::thread spinner([&] { exec.spin(); });
+    exec.cancel();
+    spinner.join();
+  }
 }
 
 TEST(Shutdown, SigintShutsTheContextDownAndSpinReturns) {

@@ -12,7 +12,6 @@
 #pragma once
 
 #include <cstdint>
-#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -63,7 +62,6 @@ class ComponentManager : public runtime::Node {
     std::shared_ptr<runtime::Node> node;
     std::unique_ptr<runtime::Executor> own_executor;  // Isolated only
     std::thread own_thread;
-    std::future<void> own_spin_returned;  // ready once own_thread's spin() has returned
   };
   void stop(Loaded& l);
 

@@ -2,7 +2,10 @@
 // callback at a time; a multi-threaded one runs up to N, honouring callback groups (a
 // MutuallyExclusive group runs one callback at a time, a Reentrant group any number).
 // spin() returns after cancel() or context shutdown (SIGINT/SIGTERM), once callbacks in flight
-// have finished.
+// have finished. A cancel() that comes while nothing spins is kept: the next spin* returns at
+// once (as rclcpp's do since ros2/rclcpp#3174; Humble's lost such a cancel, so a thread started
+// to spin and cancelled before it began spun forever). Each spin* clears the request it
+// returned for, so the one after it runs.
 //
 // Threading contract (README, "Threads"): while spin() runs, a subscription's callback runs in
 // place on the Fast DDS thread that received the sample when one of the executor's callback
@@ -52,6 +55,7 @@ class Executor {
         [&] { return future.wait_for(std::chrono::seconds(0)) == std::future_status::ready; },
         timeout);
   }
+  // Makes the running spin* return, or the next one if none runs.
   void cancel();
   size_t thread_count() const { return threads_; }
 

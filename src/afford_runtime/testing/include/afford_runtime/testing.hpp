@@ -11,7 +11,6 @@
 
 #include <cctype>
 #include <chrono>
-#include <future>
 #include <memory>
 #include <string>
 #include <thread>
@@ -64,26 +63,18 @@ class Spinner {
   ~Spinner() { stop(); }
   void add(std::shared_ptr<Node> n) { exec_.add_node(std::move(n)); }
   void start() {
-    std::promise<void> returned;
-    returned_ = returned.get_future();
-    thread_ = std::thread([this, r = std::move(returned)]() mutable {
-      exec_.spin();
-      r.set_value();
-    });
+    thread_ = std::thread([this] { exec_.spin(); });
   }
-  // spin() begins uncancelled (as rclcpp's does), so a cancel() that comes before the thread has
-  // begun to spin is lost and a single cancel-then-join can wait forever (a harness made and
-  // dropped at once, on a loaded machine): cancel until the thread's spin() has returned.
+  // A cancel() that comes before the thread has begun to spin is kept by the executor.
   void stop() {
     if (!thread_.joinable()) return;
-    while (returned_.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready) exec_.cancel();
+    exec_.cancel();
     thread_.join();
   }
 
  private:
   Executor exec_;
   std::thread thread_;
-  std::future<void> returned_;
 };
 
 }  // namespace afford::runtime::testing
