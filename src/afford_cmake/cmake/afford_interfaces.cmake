@@ -149,7 +149,9 @@ function(afford_interfaces)
       OUTPUT ${_files}
       COMMAND ${CMAKE_COMMAND} -E rm -rf "${_tmp}"
       COMMAND ${CMAKE_COMMAND} -E make_directory "${_tmp}" "${_out}"
-      COMMAND ${AFFORD_FASTDDSGEN} -typeros2 -replace ${_includes} -d "${_tmp}" ${_idl_files}
+      # -t: its preprocessed copies (X.idl.cc) go to the scratch folder, not to a fixed name in
+      # /tmp, where two builds on one machine (CI and a developer's) would write the same file.
+      COMMAND ${AFFORD_FASTDDSGEN} -typeros2 -replace -t "${_tmp}" ${_includes} -d "${_tmp}" ${_idl_files}
               > "${_tmp}/fastddsgen.log"
       COMMAND ${CMAKE_COMMAND} -E copy ${_generated} "${_out}"
       ${_append}
