@@ -21,6 +21,8 @@ PACKAGES=(
   iproute2
   # math, vision, point clouds, optimisation, data files
   libeigen3-dev libopencv-dev libpcl-dev libflann-dev libglpk-dev glpk-utils libmatio-dev zlib1g-dev
+  # RGB-D recordings: the PNG pairs' image data inflated with libdeflate (afford_raw png_reader)
+  libdeflate-dev
   libyaml-cpp-dev
   # bags: MCAP chunk compression (zstd, lz4), sqlite3 storage, CRC32 (zlib, above)
   libzstd-dev liblz4-dev libsqlite3-dev

@@ -9,6 +9,7 @@
   <depend>afford_files</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
+  <depend>libdeflate-dev</depend>
   <test_depend>afford_test_support</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -4,12 +4,32 @@
 //                                       component_container_mt, component_container_isolated)
 //   --threads N                        (multi: threads, default one per core)
 // The node is named ComponentManager unless remapped (--ros-args -r __node:=my_container).
+#include <malloc.h>
+
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "afford_composition/component_manager.hpp"
 
+namespace {
+
+// Camera pipelines allocate and free frame-sized buffers (images of 0.6-0.9 MB, point clouds of
+// up to 15 MB) many times a frame. With glibc's defaults each one above the (dynamic) mmap
+// threshold is mapped and unmapped, and a freed heap top beyond 128 KB is trimmed, so every frame
+// pays page faults on fresh pages: a fifth of the RGB-D container's time (`afford bench pipeline
+// --recordings`). Fixed thresholds keep those buffers in the heap for reuse. GLIBC_TUNABLES in
+// the environment, when set, is left to decide instead.
+void keep_frame_buffers_in_the_heap() {
+  if (std::getenv("GLIBC_TUNABLES")) return;
+  mallopt(M_MMAP_THRESHOLD, 16 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  keep_frame_buffers_in_the_heap();
   try {
     auto ctx = afford::runtime::Context::create(argc, argv);
     auto kind = afford::composition::ExecutorKind::Single;

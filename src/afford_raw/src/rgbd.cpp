@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "afford_raw/parse_error.hpp"
+#include "afford_raw/png_reader.hpp"
 #include "afford_raw/text_fields.hpp"
 
 namespace afford::raw {
@@ -118,21 +119,16 @@ void write_png_pair(const RgbdFrame& fr, const std::filesystem::path& dir) {
   if (!cv::imwrite(depth_file.string(), depth)) throw ParseError(depth_file, 0, "", "cannot write PNG");
 }
 
-RgbdFrame read_png_pair(const std::filesystem::path& dir, int frame) {
-  const auto rgb_file = dir / ("RGB_" + std::to_string(frame) + ".png");
-  const auto depth_file = dir / ("Depth_" + std::to_string(frame) + ".png");
-  for (const auto& f : {rgb_file, depth_file})
-    if (!std::filesystem::exists(f)) throw ParseError(f, 0, "", "missing PNG of frame " + std::to_string(frame));
-  const cv::Mat rgb = cv::imread(rgb_file.string(), cv::IMREAD_COLOR);
-  if (rgb.empty()) throw ParseError(rgb_file, 0, "", "not a readable image");
-  const cv::Mat depth = cv::imread(depth_file.string(), cv::IMREAD_ANYDEPTH);
-  if (depth.empty()) throw ParseError(depth_file, 0, "", "not a readable image");
-  if (depth.type() != CV_16UC1) throw ParseError(depth_file, 0, "", "depth PNG must be 16-bit single channel (mm)");
-  if (rgb.size() != depth.size())
-    throw ParseError(depth_file, 0, "", "size differs from " + rgb_file.filename().string());
-  RgbdFrame fr;
-  fr.frame = frame;
-  fr.resize(rgb.cols, rgb.rows);
+namespace {
+
+// The general decoder (OpenCV) for PNGs of other forms than PngReader's: palette, alpha, other
+// depths (BGR in OpenCV, so the channels are swapped back).
+void read_rgb_with_opencv(const std::filesystem::path& file, RgbdFrame& fr) {
+  const cv::Mat rgb = cv::imread(file.string(), cv::IMREAD_COLOR);
+  if (rgb.empty()) throw ParseError(file, 0, "", "not a readable image");
+  fr.width = rgb.cols;
+  fr.height = rgb.rows;
+  fr.rgb.resize(static_cast<std::size_t>(rgb.cols) * rgb.rows * 3);
   for (int v = 0; v < rgb.rows; ++v)
     for (int u = 0; u < rgb.cols; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * fr.width + u;
@@ -140,8 +136,41 @@ RgbdFrame read_png_pair(const std::filesystem::path& dir, int frame) {
       fr.rgb[i * 3] = bgr[2];
       fr.rgb[i * 3 + 1] = bgr[1];
       fr.rgb[i * 3 + 2] = bgr[0];
-      fr.depth[i] = depth.at<std::uint16_t>(v, u);
     }
+}
+
+void read_depth_with_opencv(const std::filesystem::path& file, std::vector<std::uint16_t>& out, int& w, int& h) {
+  const cv::Mat depth = cv::imread(file.string(), cv::IMREAD_ANYDEPTH);
+  if (depth.empty()) throw ParseError(file, 0, "", "not a readable image");
+  if (depth.type() != CV_16UC1) throw ParseError(file, 0, "", "depth PNG must be 16-bit single channel (mm)");
+  w = depth.cols;
+  h = depth.rows;
+  out.resize(static_cast<std::size_t>(w) * h);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) out[static_cast<std::size_t>(v) * w + u] = depth.at<std::uint16_t>(v, u);
+}
+
+}  // namespace
+
+void read_png_pair(const std::filesystem::path& dir, int frame, RgbdFrame& fr, PngReader& reader) {
+  const auto rgb_file = dir / ("RGB_" + std::to_string(frame) + ".png");
+  const auto depth_file = dir / ("Depth_" + std::to_string(frame) + ".png");
+  for (const auto& f : {rgb_file, depth_file})
+    if (!std::filesystem::exists(f)) throw ParseError(f, 0, "", "missing PNG of frame " + std::to_string(frame));
+  fr.frame = frame;
+  if (!reader.decode(rgb_file, PngReader::Form::Rgb8, fr.width, fr.height, &fr.rgb, nullptr))
+    read_rgb_with_opencv(rgb_file, fr);
+  int w = 0, h = 0;
+  if (!reader.decode(depth_file, PngReader::Form::Grey16, w, h, nullptr, &fr.depth))
+    read_depth_with_opencv(depth_file, fr.depth, w, h);
+  if (w != fr.width || h != fr.height)
+    throw ParseError(depth_file, 0, "", "size differs from " + rgb_file.filename().string());
+}
+
+RgbdFrame read_png_pair(const std::filesystem::path& dir, int frame) {
+  PngReader reader;
+  RgbdFrame fr;
+  read_png_pair(dir, frame, fr, reader);
   return fr;
 }
 

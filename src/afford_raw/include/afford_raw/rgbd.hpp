@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "afford_raw/camera.hpp"
+#include "afford_raw/png_reader.hpp"
 
 namespace afford::raw {
 
@@ -56,5 +57,8 @@ void write_png_pair(const RgbdFrame& frame, const std::filesystem::path& dir);
 // Reads RGB_<frame>.png and Depth_<frame>.png from dir; ParseError naming the file when either is
 // missing, unreadable, of the wrong type, or the two sizes differ.
 RgbdFrame read_png_pair(const std::filesystem::path& dir, int frame);
+// The same into `into`, reusing its buffers and the reader's (a player reading frame after frame):
+// 8-bit RGB and 16-bit grey PNGs are decoded by PngReader, other forms by OpenCV.
+void read_png_pair(const std::filesystem::path& dir, int frame, RgbdFrame& into, PngReader& reader);
 
 }  // namespace afford::raw

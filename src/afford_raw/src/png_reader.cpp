@@ -1,0 +1,165 @@
+#include "afford_raw/png_reader.hpp"
+
+#include <libdeflate.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "afford_raw/parse_error.hpp"
+
+namespace afford::raw {
+
+namespace {
+
+constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+std::uint32_t be32(const unsigned char* p) {
+  return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
+}
+
+// The PNG predictor of filter type 4 (PNG specification, 9.4).
+inline unsigned char paeth(int a, int b, int c) {
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  if (pa <= pb && pa <= pc) return static_cast<unsigned char>(a);
+  return static_cast<unsigned char>(pb <= pc ? b : c);
+}
+
+}  // namespace
+
+struct PngReader::Impl {
+  libdeflate_decompressor* inflater = nullptr;
+  std::vector<unsigned char> file, idat, rows;
+
+  Impl() : inflater(libdeflate_alloc_decompressor()) {
+    if (!inflater) throw std::bad_alloc();
+  }
+  ~Impl() { libdeflate_free_decompressor(inflater); }
+
+  void read_file(const std::filesystem::path& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw ParseError(path, 0, "", "cannot open PNG");
+    std::fseek(f, 0, SEEK_END);
+    const long size = std::ftell(f);
+    std::fseek(f, 0, SEEK_SET);
+    file.resize(size > 0 ? static_cast<std::size_t>(size) : 0);
+    const std::size_t got = file.empty() ? 0 : std::fread(file.data(), 1, file.size(), f);
+    std::fclose(f);
+    if (size < 0 || got != file.size()) throw ParseError(path, 0, "", "cannot read PNG");
+  }
+
+  // Undoes the row filters in place: `rows` holds height rows of (1 filter byte + row bytes).
+  void unfilter(const std::filesystem::path& path, std::size_t row_bytes, int height, int bpp) {
+    const std::size_t stride = row_bytes + 1;
+    for (int y = 0; y < height; ++y) {
+      unsigned char* row = rows.data() + static_cast<std::size_t>(y) * stride;
+      const unsigned char filter = row[0];
+      unsigned char* cur = row + 1;
+      const unsigned char* prev = y > 0 ? cur - stride : nullptr;   // nullptr: the row above is zeros
+      switch (filter) {
+        case 0: break;
+        case 1:
+          for (std::size_t i = bpp; i < row_bytes; ++i) cur[i] = static_cast<unsigned char>(cur[i] + cur[i - bpp]);
+          break;
+        case 2:
+          if (prev)
+            for (std::size_t i = 0; i < row_bytes; ++i) cur[i] = static_cast<unsigned char>(cur[i] + prev[i]);
+          break;
+        case 3:
+          for (std::size_t i = 0; i < row_bytes; ++i) {
+            const int left = i >= static_cast<std::size_t>(bpp) ? cur[i - bpp] : 0, up = prev ? prev[i] : 0;
+            cur[i] = static_cast<unsigned char>(cur[i] + ((left + up) >> 1));
+          }
+          break;
+        case 4:
+          for (std::size_t i = 0; i < row_bytes; ++i) {
+            const bool has_left = i >= static_cast<std::size_t>(bpp);
+            const int left = has_left ? cur[i - bpp] : 0, up = prev ? prev[i] : 0;
+            const int up_left = has_left && prev ? prev[i - bpp] : 0;
+            cur[i] = static_cast<unsigned char>(cur[i] + paeth(left, up, up_left));
+          }
+          break;
+        default:
+          throw ParseError(path, 0, "", "corrupt PNG: row " + std::to_string(y) + " has filter type " +
+                                            std::to_string(filter) + " (0-4)");
+      }
+    }
+  }
+};
+
+PngReader::PngReader() : impl_(std::make_unique<Impl>()) {}
+PngReader::~PngReader() = default;
+PngReader::PngReader(PngReader&&) noexcept = default;
+PngReader& PngReader::operator=(PngReader&&) noexcept = default;
+
+bool PngReader::decode(const std::filesystem::path& path, Form form, int& width, int& height,
+                       std::vector<std::uint8_t>* rgb, std::vector<std::uint16_t>* grey) {
+  auto& im = *impl_;
+  im.read_file(path);
+  const auto& buf = im.file;
+  const auto corrupt = [&](const std::string& what) { return ParseError(path, 0, "", "corrupt PNG: " + what); };
+  if (buf.size() < 8 || std::memcmp(buf.data(), kSignature, 8) != 0) throw ParseError(path, 0, "", "not a PNG file");
+  std::size_t at = 8;
+  std::uint32_t w = 0, h = 0;
+  bool header = false, end = false;
+  im.idat.clear();
+  while (!end) {
+    if (buf.size() - at < 12) throw corrupt("truncated (no IEND chunk)");
+    const std::uint32_t length = be32(&buf[at]);
+    if (length > buf.size() - at - 12) throw corrupt("truncated chunk at byte " + std::to_string(at));
+    const unsigned char* type = &buf[at + 4];
+    const unsigned char* data = type + 4;
+    const std::string name(reinterpret_cast<const char*>(type), 4);
+    if (be32(data + length) != static_cast<std::uint32_t>(libdeflate_crc32(0, type, length + 4)))
+      throw corrupt("CRC mismatch in chunk " + name + " at byte " + std::to_string(at));
+    if (name == "IHDR") {
+      if (length != 13) throw corrupt("IHDR of " + std::to_string(length) + " bytes");
+      w = be32(data);
+      h = be32(data + 4);
+      const int depth = data[8], colour = data[9];
+      if (w == 0 || h == 0 || w > 1u << 15 || h > 1u << 15)
+        throw corrupt("size " + std::to_string(w) + "x" + std::to_string(h));
+      if (data[10] != 0 || data[11] != 0) throw corrupt("unknown compression or filter method");
+      const bool ours = data[12] == 0 && (form == Form::Rgb8 ? depth == 8 && colour == 2 : depth == 16 && colour == 0);
+      if (!ours) return false;   // another form: the caller's general decoder
+      header = true;
+    } else if (!header) {
+      throw corrupt("chunk " + name + " before IHDR");
+    } else if (name == "IDAT") {
+      im.idat.insert(im.idat.end(), data, data + length);
+    } else if (name == "IEND") {
+      end = true;
+    } else if (!(type[0] & 0x20)) {   // an unknown critical chunk (PLTE has no place in these forms)
+      throw corrupt("unexpected critical chunk " + name);
+    }
+    at += 12 + length;
+  }
+  if (!header) throw corrupt("no IHDR chunk");
+  if (im.idat.empty()) throw corrupt("no image data (IDAT)");
+  const int bpp = form == Form::Rgb8 ? 3 : 2;
+  const std::size_t row_bytes = static_cast<std::size_t>(w) * bpp;
+  im.rows.resize((row_bytes + 1) * h);
+  const auto r = libdeflate_zlib_decompress(im.inflater, im.idat.data(), im.idat.size(), im.rows.data(), im.rows.size(), nullptr);
+  if (r == LIBDEFLATE_SHORT_OUTPUT) throw corrupt("image data shorter than " + std::to_string(w) + "x" + std::to_string(h));
+  if (r == LIBDEFLATE_INSUFFICIENT_SPACE) throw corrupt("image data longer than " + std::to_string(w) + "x" + std::to_string(h));
+  if (r != LIBDEFLATE_SUCCESS) throw corrupt("image data does not inflate (bad deflate stream or Adler-32)");
+  im.unfilter(path, row_bytes, static_cast<int>(h), bpp);
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+  const std::size_t pixels = static_cast<std::size_t>(w) * h;
+  if (form == Form::Rgb8) {
+    rgb->resize(pixels * 3);
+    for (std::uint32_t y = 0; y < h; ++y) std::memcpy(rgb->data() + y * row_bytes, &im.rows[y * (row_bytes + 1) + 1], row_bytes);
+  } else {
+    grey->resize(pixels);
+    for (std::uint32_t y = 0; y < h; ++y) {
+      const unsigned char* src = &im.rows[y * (row_bytes + 1) + 1];
+      std::uint16_t* out = grey->data() + static_cast<std::size_t>(y) * w;
+      for (std::uint32_t x = 0; x < w; ++x) out[x] = static_cast<std::uint16_t>(src[2 * x] << 8 | src[2 * x + 1]);   // PNG is big-endian
+    }
+  }
+  return true;
+}
+
+}  // namespace afford::raw
