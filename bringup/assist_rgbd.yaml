@@ -22,6 +22,7 @@ launch:
   - arg: {name: videos, default: "[]", description: "video ids to play; [] = all"}
   - arg: {name: namespace, default: /, description: "namespace of every node and topic"}
   - arg: {name: timeout, default: "1800", description: "seconds after which the report gives up"}
+  - arg: {name: skeleton_readers, default: "3", description: "subscribers of skeleton the source waits for: segmentation, features and perception, one more per observer elsewhere (afford bench pipeline)"}
   - arg: {name: features_readers, default: "2", description: "subscribers of features the source waits for: labeling and the report, one more per observer elsewhere (afford assist report on another host)"}
   - container:
       name: assist_rgbd_container
@@ -56,6 +57,7 @@ launch:
           plugin: afford_components::RecordingSource
           name: recording_source
           parameters: [config/assist_rgbd.yaml, {recordings_folder: "$(var recordings)", rate: $(var rate), videos: $(var videos),
+                        wait_for_subscribers: $(var skeleton_readers),
                         wait_for_topic: features, wait_for_topic_subscribers: $(var features_readers)}]
   # Consumers first, the source last: no frame is published before the stages that read it are
   # Active (a lifecycle manager activates node_names in order).

@@ -3,14 +3,17 @@
 # file and the pace are launch arguments.
 /**/recording_source:
   ros__parameters:
-    # Frames start once `skeleton` has its readers: segmentation, features and perception.
+    # Frames start once `skeleton` has its readers: segmentation, features and perception
+    # (bringup/assist_rgbd.yaml sets it from its launch argument skeleton_readers, default 3).
     wait_for_subscribers: 3
     publish_object_tracks: false   # the perception stage writes object_tracks
-    # At rate 0 ("as fast as it goes") frames go out at most 48 ahead of the object tracks
-    # perception has made: more than its delay bound (max_delay_frames + image_wait_frames, or
-    # the source would wait for output that waits for input: 30 + 16), fewer than its image queue.
+    # At rate 0 ("as fast as it goes") frames go out at most 40 ahead of the object tracks
+    # perception has made: more than its delay bound (max_delay_frames: 30, or the source would
+    # wait for output that waits for input), fewer than its image queue.
     pace_topic: object_tracks
-    max_frames_ahead: 48
+    max_frames_ahead: 40   # each frame ahead holds its images (1.5 MB) in perception's queue
+    # PNG pairs decoded this many frames ahead on a thread of their own (the second core).
+    decode_ahead: 8
 /**/perception:
   ros__parameters:
     detection_interval: 10   # frames between detection frames
@@ -22,9 +25,12 @@
     tracker: fast
     # A frame's images may come this many skeleton frames (and seconds) after its skeleton: the
     # paced source runs max_frames_ahead frames ahead on the reliable skeleton topic while the
-    # best-effort images wait behind the frame being perceived; at 5 frames / 0.5 s a loaded
-    # 2-core machine paired a quarter of the frames without their depth image.
-    image_wait_frames: 16
+    # best-effort images wait behind the frame being perceived, so at rate 0 no frame is given
+    # up for the count alone (max_frames_ahead); an image is given up at once when a later one of
+    # its topic has come (lost). At 5 frames / 0.5 s a loaded 2-core machine paired a quarter of
+    # the frames without their depth image; at 16 frames, with the source decoding ahead, 11
+    # frames of 2341 in a run.
+    image_wait_frames: 40
     image_wait: 2.0
     video_timeout: 10.0
     image_queue_depth: 64    # holds the paced source's max_frames_ahead frames while one is perceived

@@ -7,6 +7,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 # The RGB-D pairs' own two PNG forms are inflated with libdeflate (png_reader.cpp: several times
 # zlib's speed; the recording source decodes two PNGs a frame).
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)   # the tests write PNGs of their own
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 afford_library(afford_raw
@@ -29,5 +30,5 @@ afford_library(afford_raw
 afford_add_gtest(test_afford_raw
   SOURCES test/test_skeleton.cpp test/test_object_track.cpp test/test_label_files.cpp
           test/test_rgbd_camera.cpp test/test_segmentation_files.cpp test/test_png_reader.cpp
-  LIBRARIES afford_raw opencv_core opencv_imgcodecs)
+  LIBRARIES afford_raw opencv_core opencv_imgcodecs ZLIB::ZLIB)
 afford_install_package()

@@ -14,6 +14,7 @@ afford_library(afford_streaming
 
 afford_add_gtest(test_afford_streaming
   SOURCES test/test_playback_plan.cpp test/test_segment_check.cpp test/test_online_labeler.cpp
+          test/test_ordered_prefetch.cpp
   LIBRARIES afford_streaming afford_test_support::data)
 afford_add_gtest(test_afford_streaming_real_data SOURCES test/test_real_data.cpp
   LIBRARIES afford_streaming TIMEOUT 900)

@@ -282,7 +282,7 @@ void Perception::perceive(const PairedFrame& f) {
     drop("bad_skeleton", where + ": " + e.what() + ": perceived without the skeleton");
   }
   try {
-    for (auto& out : v.perceiver->push(rgbd, skeleton ? &*skeleton : nullptr)) v.output[out.frame] = std::move(out);
+    for (auto& out : v.perceiver->push(std::move(rgbd), skeleton ? &*skeleton : nullptr)) v.output[out.frame] = std::move(out);
     p.perceived = true;
     ++counts_.frames_perceived;
     // The timeout counts from when the video last had our attention: a frame that took long to

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -65,9 +66,14 @@ raw::RgbdFrame rgbd_from_images(const sensor_msgs::msg::Image& color, const sens
     std::copy_n(color.data().begin() + static_cast<std::ptrdiff_t>(v * color.step()), 3 * w,
                 f.rgb.begin() + static_cast<std::ptrdiff_t>(3 * w * v));
   const bool big = depth.is_bigendian() != 0;
+  constexpr bool host_little = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
   for (std::size_t v = 0; v < h; ++v) {
     const uint8_t* row = depth.data().data() + v * depth.step();
     uint16_t* out = f.depth.data() + w * v;
+    if (host_little && !big) {
+      std::memcpy(out, row, 2 * w);   // the host's order already
+      continue;
+    }
     for (std::size_t u = 0; u < w; ++u) {
       const uint8_t a = row[2 * u], b = row[2 * u + 1];
       out[u] = big ? static_cast<uint16_t>(a << 8 | b) : static_cast<uint16_t>(b << 8 | a);
@@ -84,6 +90,8 @@ int64_t stamp_ns(const std_msgs::msg::Header& header) {
 
 void FramePairer::add_image(std::map<Key, sensor_msgs::msg::Image>& into, const sensor_msgs::msg::Image& m) {
   const Key key{stamp_ns(m.header()), m.header().frame_id()};
+  auto& newest = &into == &colors_ ? newest_color_ : newest_depth_;
+  if (auto [it, fresh] = newest.emplace(key.frame_id, key.stamp); !fresh) it->second = std::max(it->second, key.stamp);
   for (auto& w : frames_)
     if (!(w.key < key) && !(key < w.key)) {
       (&into == &colors_ ? w.frame.color : w.frame.depth) = m;
@@ -130,6 +138,11 @@ void FramePairer::add_skeleton(const afford_msgs::msg::Skeleton& m, Clock::time_
     }
 }
 
+bool FramePairer::lost(const std::map<std::string, int64_t>& newest, const Key& key) const {
+  const auto it = newest.find(key.frame_id);
+  return it != newest.end() && it->second > key.stamp;
+}
+
 PairedFrame FramePairer::release(Waiting& w) {
   PairedFrame f = std::move(w.frame);
   if (!f.color && !f.depth) f.missing = "colour and depth";
@@ -143,8 +156,10 @@ std::vector<PairedFrame> FramePairer::take(Clock::time_point now) {
   while (!frames_.empty()) {
     auto& w = frames_.front();
     const bool complete = w.frame.color && w.frame.depth;
+    // Each topic comes in order: an image of a later stamp means this frame's will not come.
+    const bool known_lost = (w.frame.color || lost(newest_color_, w.key)) && (w.frame.depth || lost(newest_depth_, w.key));
     const bool overtaken = static_cast<int>(frames_.size()) > wait_frames_;
-    if (!complete && !overtaken && now - w.since < wait_) break;
+    if (!complete && !known_lost && !overtaken && now - w.since < wait_) break;
     out.push_back(release(w));
     frames_.pop_front();
   }

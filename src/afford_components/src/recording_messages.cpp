@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <stdexcept>
 
@@ -12,6 +13,8 @@ namespace afford_components {
 namespace raw = afford::raw;
 
 namespace {
+
+constexpr bool kHostLittleEndian = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
 
 void require_finite(double v, const std::string& field) {
   if (!std::isfinite(v)) throw std::invalid_argument(field + " is not finite");
@@ -122,14 +125,29 @@ std::vector<TrackedObject> from_message(const afford_msgs::msg::ObjectTrackArray
   return out;
 }
 
-sensor_msgs::msg::Image color_image(const raw::RgbdFrame& f) {
+namespace {
+
+sensor_msgs::msg::Image color_header_of(const raw::RgbdFrame& f) {
   sensor_msgs::msg::Image m;
   m.width(static_cast<uint32_t>(f.width));
   m.height(static_cast<uint32_t>(f.height));
   m.encoding("rgb8");
   m.is_bigendian(0);
   m.step(static_cast<uint32_t>(3 * f.width));
+  return m;
+}
+
+}  // namespace
+
+sensor_msgs::msg::Image color_image(const raw::RgbdFrame& f) {
+  auto m = color_header_of(f);
   m.data() = f.rgb;
+  return m;
+}
+
+sensor_msgs::msg::Image color_image(raw::RgbdFrame&& f) {
+  auto m = color_header_of(f);
+  m.data() = std::move(f.rgb);   // a camera driver's frame goes out without a copy
   return m;
 }
 
@@ -142,9 +160,13 @@ sensor_msgs::msg::Image depth_image(const raw::RgbdFrame& f) {
   m.step(static_cast<uint32_t>(2 * f.width));
   auto& d = m.data();
   d.resize(f.depth.size() * 2);
-  for (std::size_t i = 0; i < f.depth.size(); ++i) {
-    d[2 * i] = static_cast<uint8_t>(f.depth[i] & 0xff);
-    d[2 * i + 1] = static_cast<uint8_t>(f.depth[i] >> 8);
+  if constexpr (kHostLittleEndian) {
+    std::memcpy(d.data(), f.depth.data(), d.size());   // already the message's byte order
+  } else {
+    for (std::size_t i = 0; i < f.depth.size(); ++i) {
+      d[2 * i] = static_cast<uint8_t>(f.depth[i] & 0xff);
+      d[2 * i + 1] = static_cast<uint8_t>(f.depth[i] >> 8);
+    }
   }
   return m;
 }

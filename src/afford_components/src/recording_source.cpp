@@ -30,6 +30,7 @@ RecordingSource::RecordingSource(std::shared_ptr<afford::runtime::Context> ctx,
   declare_parameter<bool>("publish_object_tracks", true);
   declare_parameter<std::string>("pace_topic", "");
   declare_parameter<int64_t>("max_frames_ahead", 8);
+  declare_parameter<int64_t>("decode_ahead", 8);
   color_pub_ = create_lifecycle_publisher<sensor_msgs::msg::Image>("camera/color/image_raw", QoS::sensor_data());
   depth_pub_ = create_lifecycle_publisher<sensor_msgs::msg::Image>("camera/depth/image_raw", QoS::sensor_data());
   info_pub_ = create_lifecycle_publisher<sensor_msgs::msg::CameraInfo>("camera/color/camera_info", QoS::sensor_data());
@@ -68,8 +69,11 @@ RecordingSource::CallbackReturn RecordingSource::on_configure(const State&) {
     return refuse("max_frames_ahead " + std::to_string(max_frames_ahead_) + " must be >= 1");
   if (rate_ < 0)
     return refuse("rate " + std::to_string(rate_) + " is negative (1 = the recording's pace, 0 = as fast as possible)");
+  const int64_t decode_ahead = get_parameter_as<int64_t>("decode_ahead");
+  if (decode_ahead < 0) return refuse("decode_ahead " + std::to_string(decode_ahead) + " is negative (frames; 0 = decode in the timer)");
   try {
     player_.emplace(folder, get_parameter_as<std::vector<std::string>>("videos"));
+    player_->set_decode_ahead(static_cast<std::size_t>(decode_ahead));
   } catch (const std::exception& e) {
     get_logger().error(std::string("cannot play the recordings: ") + e.what());
     player_.reset();
@@ -160,7 +164,7 @@ void RecordingSource::tick() {
                     std::to_string(player_->recordings().size()) + " recordings");
 }
 
-void RecordingSource::publish(const afford::streaming::RecordedFrame& f) {
+void RecordingSource::publish(afford::streaming::RecordedFrame& f) {
   const auto at = *stamp_base_ + std::chrono::duration_cast<std::chrono::system_clock::duration>(
                                      std::chrono::duration<double>(f.due_seconds));
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(at.time_since_epoch()).count();
@@ -174,8 +178,8 @@ void RecordingSource::publish(const afford::streaming::RecordedFrame& f) {
   clock.clock(stamp);
   clock_pub_->publish(clock);
   if (f.rgbd) {
-    auto color = color_image(*f.rgbd);
     auto depth = depth_image(*f.rgbd);
+    auto color = color_image(std::move(*f.rgbd));   // its pixels go out without a copy
     auto info = kinect_camera_info(f.rgbd->width, f.rgbd->height);
     color.header(header);
     depth.header(header);

@@ -170,23 +170,53 @@ TEST(FramePairer, AFrameWithoutItsImagesGoesOnAfterLaterFramesOrTheWait) {
   FramePairer p(2, 1s);
   const auto t0 = FramePairer::Clock::now();
   p.add_skeleton(skeleton_msg(1), t0);
-  p.add_depth(depth_msg(1));   // depth without colour
+  p.add_depth(depth_msg(1));   // depth without colour (yet)
   p.add_skeleton(skeleton_msg(2), t0);
-  p.add_color(color_msg(2));
-  p.add_depth(depth_msg(2));
-  EXPECT_TRUE(p.take(t0).empty()) << "frame 1 holds frame 2 back (order) within its wait";
+  EXPECT_TRUE(p.take(t0).empty()) << "frame 1 within its wait";
   p.add_skeleton(skeleton_msg(3), t0);   // two later skeletons: frame 1 goes on without colour
   auto out = p.take(t0);
-  ASSERT_EQ(out.size(), 2u);
+  ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].frame, 1);
   EXPECT_EQ(out[0].missing, "colour");
   EXPECT_FALSE(out[0].color);
-  EXPECT_EQ(out[1].frame, 2);
-  EXPECT_TRUE(out[1].missing.empty());
+  p.add_color(color_msg(2));
+  p.add_depth(depth_msg(2));
+  out = p.take(t0);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].frame, 2);
+  EXPECT_TRUE(out[0].missing.empty());
   EXPECT_TRUE(p.take(t0 + 999ms).empty()) << "frame 3 within its wait";
   out = p.take(t0 + 1001ms);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].missing, "colour and depth");
+}
+
+// A source running ahead (rate 0) sends many skeletons before a busy reader gets to the images:
+// a frame then waits for its images however many skeletons come, but not for one that an image of
+// a later frame on the same topic shows to be lost.
+TEST(FramePairer, AnImageOfALaterFrameShowsTheEarlierOneLost) {
+  FramePairer p(100, 10s);
+  const auto t0 = FramePairer::Clock::now();
+  for (int f = 1; f <= 3; ++f) p.add_skeleton(skeleton_msg(f), t0);
+  p.add_depth(depth_msg(1));
+  auto other = color_msg(2);
+  other.header().frame_id("another_camera");
+  p.add_color(other);
+  EXPECT_TRUE(p.take(t0).empty()) << "another camera's colour says nothing of this one's";
+  p.add_color(color_msg(2));   // frame 1's colour is lost
+  auto out = p.take(t0);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].frame, 1);
+  EXPECT_EQ(out[0].missing, "colour");
+  p.add_depth(depth_msg(3));   // frame 2's depth is lost; frame 3 still lacks colour
+  out = p.take(t0);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].frame, 2);
+  EXPECT_EQ(out[0].missing, "depth");
+  p.add_color(color_msg(3));
+  out = p.take(t0);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(out[0].missing.empty());
 }
 
 TEST(FramePairer, ImagesWhoseSkeletonNeverComesAreCountedNotKept) {

@@ -3,7 +3,8 @@
 // 16UC1 mm with the Kinect camera model), the camera topics best effort (a reliable reader does
 // not match them), stamps 1/30 s apart and on /clock, the pace never ahead of the recording's
 // times / rate, video_end per video and stream_end once; bad files skipped or dropped, counted,
-// and the component stays Active; configure refuses what it cannot play.
+// and the component stays Active; configure refuses what it cannot play. The player behind it
+// decodes frames ahead on its own thread without losing or reordering any (no DDS).
 #include <afford_msgs/msg/ObjectTrackArrayPubSubTypes.h>
 #include <afford_msgs/msg/SkeletonPubSubTypes.h>
 #include <rosgraph_msgs/msg/ClockPubSubTypes.h>
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 
 #include "afford_components/recording_messages.hpp"
 #include "afford_components/recording_source.hpp"
@@ -286,5 +288,65 @@ TEST(RecordingSource, WithoutItsTracksPacedOnAConsumersTopic) {
   EXPECT_EQ(skeletons.size(), 5u);
   EXPECT_EQ(tracks.sub->publisher_count(), 0u) << "publish_object_tracks false: no writer";
   EXPECT_EQ(tracks.size(), 0u);
+  fs::remove_all(folder);
+}
+
+// The player behind the source, without DDS: decoding ahead on its thread gives every frame the
+// synchronous player gives, in the same order, with a damaged PNG's note (naming the file) in its
+// frame's place, and again after a rewind.
+TEST(RecordingPlayer, DecodingAheadKeepsEveryFrameInOrderAndTheErrorsInPlace) {
+  const auto folder = simulate("recording_player_ahead", {0}, 12);
+  const auto entries = raw::find_recordings(folder);
+  ASSERT_EQ(entries.size(), 1u);
+  const auto dir = entries[0].folder / entries[0].label.id;
+  const auto frames = features::load_recording(entries[0]).skeleton.frames;
+  ASSERT_GE(frames.size(), 12u);
+  const auto damaged = dir / ("RGB_" + std::to_string(frames[5].frame) + ".png");
+  {
+    std::ifstream in(damaged, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    std::ofstream(damaged, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  }
+  struct Seen {
+    int frame;
+    bool images;
+    std::vector<std::uint8_t> rgb;
+    std::vector<std::uint16_t> depth;
+    std::vector<std::string> notes;
+  };
+  const auto play = [&](streaming::RecordingPlayer& p) {
+    std::vector<Seen> seen;
+    streaming::RecordedFrame f;
+    while (p.next(f)) seen.push_back({f.frame, bool(f.rgbd), f.rgbd ? f.rgbd->rgb : std::vector<std::uint8_t>{},
+                                      f.rgbd ? f.rgbd->depth : std::vector<std::uint16_t>{}, p.take_notes()});
+    return seen;
+  };
+  streaming::RecordingPlayer sync(folder);
+  const auto expected = play(sync);
+  ASSERT_EQ(expected.size(), frames.size());
+  ASSERT_EQ(sync.counters().image_errors, 1u);
+  ASSERT_EQ(sync.counters().images, 11u);
+  for (std::size_t depth : {1u, 3u}) {
+    streaming::RecordingPlayer ahead(folder);
+    ahead.set_decode_ahead(depth);
+    for (int round = 0; round < 2; ++round) {   // the second after a rewind
+      const auto got = play(ahead);
+      ASSERT_EQ(got.size(), expected.size());
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        SCOPED_TRACE("depth " + std::to_string(depth) + " round " + std::to_string(round) + " frame " + std::to_string(i));
+        EXPECT_EQ(got[i].frame, expected[i].frame);
+        EXPECT_EQ(got[i].images, expected[i].images);
+        EXPECT_TRUE(got[i].rgb == expected[i].rgb && got[i].depth == expected[i].depth);
+        EXPECT_EQ(got[i].notes, expected[i].notes);
+      }
+      EXPECT_EQ(ahead.counters().image_errors, 1u);
+      EXPECT_EQ(ahead.counters().images, 11u);
+      ahead.rewind();
+    }
+  }
+  ASSERT_EQ(expected[5].notes.size(), 1u);
+  EXPECT_NE(expected[5].notes[0].find(damaged.filename().string()), std::string::npos) << expected[5].notes[0];
+  EXPECT_NE(expected[5].notes[0].find("corrupt PNG"), std::string::npos) << expected[5].notes[0];
   fs::remove_all(folder);
 }

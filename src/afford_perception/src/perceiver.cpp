@@ -27,19 +27,16 @@ bool has_depth(const raw::RgbdFrame& f) {
 }
 
 // An empty frame (no pixels) is read as a frame without any depth reading; other sizes must match.
-raw::RgbdFrame checked(const raw::RgbdFrame& f) {
+void check(raw::RgbdFrame& f) {
   if (f.depth.empty() && f.rgb.empty()) {
-    raw::RgbdFrame z;
-    z.frame = f.frame;
-    z.resize(raw::kImageWidth, raw::kImageHeight);
-    return z;
+    f.resize(raw::kImageWidth, raw::kImageHeight);
+    return;
   }
   const std::size_t n = static_cast<std::size_t>(f.width) * f.height;
   if (f.width <= 0 || f.height <= 0 || f.depth.size() != n || f.rgb.size() != 3 * n)
     throw std::invalid_argument("perceiver: frame " + std::to_string(f.frame) + " is " + std::to_string(f.width) + "x" +
                                 std::to_string(f.height) + " with " + std::to_string(f.depth.size()) + " depth and " +
                                 std::to_string(f.rgb.size()) + " colour values");
-  return f;
 }
 
 struct Live {  // a node whose track runs forward
@@ -398,16 +395,17 @@ struct Perceiver::State {
     return out;
   }
 
-  std::vector<FrameObjects> push(const raw::RgbdFrame& in, const raw::SkeletonFrame* skeleton) {
-    std::vector<FrameObjects> out = push_frame(in, skeleton);
+  std::vector<FrameObjects> push(raw::RgbdFrame in, const raw::SkeletonFrame* skeleton) {
+    std::vector<FrameObjects> out = push_frame(std::move(in), skeleton);
     last_hands = hands_of(skeleton);
     return out;
   }
 
-  std::vector<FrameObjects> push_frame(const raw::RgbdFrame& in, const raw::SkeletonFrame* skeleton) {
-    if (!frames.empty() && in.frame <= newest)
-      throw std::invalid_argument("perceiver: frame " + std::to_string(in.frame) + " after frame " + std::to_string(newest));
-    const raw::RgbdFrame f = checked(in);
+  // `f` is ours: kept in the buffer without a copy.
+  std::vector<FrameObjects> push_frame(raw::RgbdFrame f, const raw::SkeletonFrame* skeleton) {
+    if (!frames.empty() && f.frame <= newest)
+      throw std::invalid_argument("perceiver: frame " + std::to_string(f.frame) + " after frame " + std::to_string(newest));
+    check(f);
     newest = f.frame;
     frames.push_back(f.frame);
     const bool depth = has_depth(f);
@@ -423,7 +421,10 @@ struct Perceiver::State {
     if (!initialised()) {
       if (depth && !frame_reason.count(f.frame)) initialise(f, seg);
       if (initialised()) {
-        if (o.use_detection && o.use_tracking) buffer.assign(1, f);
+        if (o.use_detection && o.use_tracking) {
+          buffer.clear();
+          buffer.push_back(std::move(f));   // f is not used after
+        }
         return emit(newest - delay());
       }
       return emit(newest);
@@ -446,7 +447,7 @@ struct Perceiver::State {
       detection_frame(f, skeleton, seg);
       buffer.clear();
     }
-    if (o.use_detection) buffer.push_back(f);
+    if (o.use_detection) buffer.push_back(std::move(f));   // f is not used after
     return emit(newest - delay());
   }
 };
@@ -460,6 +461,9 @@ Perceiver& Perceiver::operator=(Perceiver&&) noexcept = default;
 
 std::vector<FrameObjects> Perceiver::push(const raw::RgbdFrame& frame, const raw::SkeletonFrame* skeleton) {
   return state_->push(frame, skeleton);
+}
+std::vector<FrameObjects> Perceiver::push(raw::RgbdFrame&& frame, const raw::SkeletonFrame* skeleton) {
+  return state_->push(std::move(frame), skeleton);
 }
 std::vector<FrameObjects> Perceiver::finish() { return state_->emit(state_->newest); }
 int Perceiver::delay_frames() const { return state_->delay(); }

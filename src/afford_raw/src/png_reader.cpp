@@ -19,11 +19,12 @@ std::uint32_t be32(const unsigned char* p) {
   return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
 }
 
-// The PNG predictor of filter type 4 (PNG specification, 9.4).
-inline unsigned char paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  if (pa <= pb && pa <= pc) return static_cast<unsigned char>(a);
-  return static_cast<unsigned char>(pb <= pc ? b : c);
+// The PNG predictor of filter type 4 (PNG specification, 9.4), written so that it compiles to
+// selects rather than branches.
+inline int paeth(int a, int b, int c) {
+  const int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);
+  const int ab = pb < pa ? b : a;   // a unless b is nearer
+  return pc < (pb < pa ? pb : pa) ? c : ab;
 }
 
 }  // namespace
@@ -51,34 +52,40 @@ struct PngReader::Impl {
 
   // Undoes the row filters in place: `rows` holds height rows of (1 filter byte + row bytes).
   void unfilter(const std::filesystem::path& path, std::size_t row_bytes, int height, int bpp) {
+    if (bpp == 3) unfilter_rows<3>(path, row_bytes, height);
+    else unfilter_rows<2>(path, row_bytes, height);
+  }
+
+  // The byte distance to the same channel of the pixel on the left is a constant, so that the
+  // compiler unrolls and keeps the channels apart; the first pixel and the first row (whose
+  // left / upper neighbours are zero) are done on their own, so the inner loops have no branch.
+  template <int Bpp>
+  void unfilter_rows(const std::filesystem::path& path, std::size_t row_bytes, int height) {
     const std::size_t stride = row_bytes + 1;
+    std::vector<unsigned char>& zeros = zero_row;
+    zeros.assign(row_bytes, 0);
     for (int y = 0; y < height; ++y) {
       unsigned char* row = rows.data() + static_cast<std::size_t>(y) * stride;
       const unsigned char filter = row[0];
       unsigned char* cur = row + 1;
-      const unsigned char* prev = y > 0 ? cur - stride : nullptr;   // nullptr: the row above is zeros
+      const unsigned char* prev = y > 0 ? cur - stride : zeros.data();
       switch (filter) {
         case 0: break;
         case 1:
-          for (std::size_t i = bpp; i < row_bytes; ++i) cur[i] = static_cast<unsigned char>(cur[i] + cur[i - bpp]);
+          for (std::size_t i = Bpp; i < row_bytes; ++i) cur[i] = static_cast<unsigned char>(cur[i] + cur[i - Bpp]);
           break;
         case 2:
-          if (prev)
-            for (std::size_t i = 0; i < row_bytes; ++i) cur[i] = static_cast<unsigned char>(cur[i] + prev[i]);
+          for (std::size_t i = 0; i < row_bytes; ++i) cur[i] = static_cast<unsigned char>(cur[i] + prev[i]);
           break;
         case 3:
-          for (std::size_t i = 0; i < row_bytes; ++i) {
-            const int left = i >= static_cast<std::size_t>(bpp) ? cur[i - bpp] : 0, up = prev ? prev[i] : 0;
-            cur[i] = static_cast<unsigned char>(cur[i] + ((left + up) >> 1));
-          }
+          for (std::size_t i = 0; i < Bpp; ++i) cur[i] = static_cast<unsigned char>(cur[i] + (prev[i] >> 1));
+          for (std::size_t i = Bpp; i < row_bytes; ++i)
+            cur[i] = static_cast<unsigned char>(cur[i] + ((cur[i - Bpp] + prev[i]) >> 1));
           break;
         case 4:
-          for (std::size_t i = 0; i < row_bytes; ++i) {
-            const bool has_left = i >= static_cast<std::size_t>(bpp);
-            const int left = has_left ? cur[i - bpp] : 0, up = prev ? prev[i] : 0;
-            const int up_left = has_left && prev ? prev[i - bpp] : 0;
-            cur[i] = static_cast<unsigned char>(cur[i] + paeth(left, up, up_left));
-          }
+          for (std::size_t i = 0; i < Bpp; ++i) cur[i] = static_cast<unsigned char>(cur[i] + prev[i]);   // Paeth(0, b, 0) = b
+          for (std::size_t i = Bpp; i < row_bytes; ++i)
+            cur[i] = static_cast<unsigned char>(cur[i] + paeth(cur[i - Bpp], prev[i], prev[i - Bpp]));
           break;
         default:
           throw ParseError(path, 0, "", "corrupt PNG: row " + std::to_string(y) + " has filter type " +
@@ -86,6 +93,7 @@ struct PngReader::Impl {
       }
     }
   }
+  std::vector<unsigned char> zero_row;
 };
 
 PngReader::PngReader() : impl_(std::make_unique<Impl>()) {}

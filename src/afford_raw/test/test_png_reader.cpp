@@ -1,10 +1,13 @@
-// PngReader against OpenCV's decoder (libpng) as the oracle, on images whose rows make libpng's
-// adaptive filter choice differ (flat, gradients, noise), and on damaged files.
+// PngReader against OpenCV's decoder (libpng) as the oracle: on files OpenCV writes (the
+// simulator's), on files written here with each of the five row filters, and on damaged files.
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <zlib.h>
+
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -59,7 +62,101 @@ std::string error_of(PngReader& r, const std::filesystem::path& p, PngReader::Fo
   return "";
 }
 
+// A PNG written here, row filter by row filter (OpenCV's encoder picks one filter for all rows):
+// filter type y % 5 for row y (PNG specification, 9.2), or `bad_filter` for row 1.
+void put32(std::string& out, std::uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) out += static_cast<char>((v >> s) & 0xff);
+}
+
+void put_chunk(std::string& out, const char* type, const std::string& data) {
+  put32(out, static_cast<std::uint32_t>(data.size()));
+  const std::string body = std::string(type, 4) + data;
+  out += body;
+  put32(out, static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+}
+
+int paeth_predictor(int a, int b, int c) {   // the specification's own form
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  if (pa <= pb && pa <= pc) return a;
+  return pb <= pc ? b : c;
+}
+
+// `pixels`: row-major bytes as the PNG stores them (RGB, or big-endian 16-bit grey).
+std::string png_with_every_filter(int w, int h, bool rgb, const std::vector<unsigned char>& pixels, int bad_filter = -1) {
+  const int bpp = rgb ? 3 : 2;
+  const std::size_t row_bytes = static_cast<std::size_t>(w) * bpp;
+  std::string filtered;
+  for (int y = 0; y < h; ++y) {
+    const int filter = y == 1 && bad_filter >= 0 ? bad_filter : y % 5;
+    filtered += static_cast<char>(filter);
+    for (std::size_t i = 0; i < row_bytes; ++i) {
+      const int x = pixels[y * row_bytes + i];
+      const int a = i >= static_cast<std::size_t>(bpp) ? pixels[y * row_bytes + i - bpp] : 0;
+      const int b = y > 0 ? pixels[(y - 1) * row_bytes + i] : 0;
+      const int c = y > 0 && i >= static_cast<std::size_t>(bpp) ? pixels[(y - 1) * row_bytes + i - bpp] : 0;
+      const int predicted = filter == 1 ? a : filter == 2 ? b : filter == 3 ? (a + b) / 2 : filter == 4 ? paeth_predictor(a, b, c) : 0;
+      filtered += static_cast<char>((x - predicted) & 0xff);
+    }
+  }
+  std::vector<Bytef> packed(compressBound(static_cast<uLong>(filtered.size())));
+  uLongf packed_size = static_cast<uLongf>(packed.size());
+  compress(packed.data(), &packed_size, reinterpret_cast<const Bytef*>(filtered.data()), static_cast<uLong>(filtered.size()));
+  std::string out = "\x89PNG\r\n\x1a\n";
+  std::string ihdr;
+  put32(ihdr, static_cast<std::uint32_t>(w));
+  put32(ihdr, static_cast<std::uint32_t>(h));
+  ihdr += std::string{static_cast<char>(rgb ? 8 : 16), static_cast<char>(rgb ? 2 : 0), 0, 0, 0};
+  put_chunk(out, "IHDR", ihdr);
+  const std::string data(reinterpret_cast<const char*>(packed.data()), packed_size);
+  put_chunk(out, "IDAT", data.substr(0, data.size() / 2));   // two IDAT chunks: they are one stream
+  put_chunk(out, "IDAT", data.substr(data.size() / 2));
+  put_chunk(out, "IEND", "");
+  return out;
+}
+
 }  // namespace
+
+TEST(PngReader, UndoesEveryRowFilterAsLibpngDoes) {
+  TempDir d;
+  std::mt19937 rng(11);
+  for (const bool rgb : {true, false}) {
+    const int w = 23, h = 17, bpp = rgb ? 3 : 2;
+    std::vector<unsigned char> pixels(static_cast<std::size_t>(w) * h * bpp);
+    for (std::size_t i = 0; i < pixels.size(); ++i)   // smooth with noise: every predictor matters
+      pixels[i] = static_cast<unsigned char>((i % 7) * 30 + (i / (w * bpp)) * 9 + rng() % 40);
+    const auto file = d.path / (rgb ? "filters_rgb.png" : "filters_grey.png");
+    d.write(file.filename().string(), png_with_every_filter(w, h, rgb, pixels));
+    PngReader r;
+    int dw = 0, dh = 0;
+    std::vector<std::uint8_t> colour;
+    std::vector<std::uint16_t> grey;
+    ASSERT_TRUE(r.decode(file, rgb ? PngReader::Form::Rgb8 : PngReader::Form::Grey16, dw, dh, &colour, &grey));
+    ASSERT_EQ(dw, w);
+    ASSERT_EQ(dh, h);
+    const cv::Mat oracle = cv::imread(file.string(), rgb ? cv::IMREAD_COLOR : cv::IMREAD_ANYDEPTH);
+    ASSERT_FALSE(oracle.empty());
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        if (rgb) {
+          const auto bgr = oracle.at<cv::Vec3b>(y, x);
+          ASSERT_EQ(colour[3 * i], bgr[2]) << "row " << y << " (filter " << y % 5 << ") column " << x;
+          ASSERT_EQ(colour[3 * i + 1], bgr[1]);
+          ASSERT_EQ(colour[3 * i + 2], bgr[0]);
+          ASSERT_EQ(colour[3 * i], pixels[3 * i]);
+        } else {
+          ASSERT_EQ(grey[i], oracle.at<std::uint16_t>(y, x)) << "row " << y << " (filter " << y % 5 << ") column " << x;
+          ASSERT_EQ(grey[i], pixels[2 * i] << 8 | pixels[2 * i + 1]);
+        }
+      }
+  }
+  // A filter type the specification does not have.
+  d.write("filter5.png", png_with_every_filter(4, 3, true, std::vector<unsigned char>(36, 9), 5));
+  PngReader r;
+  const std::string e = error_of(r, d.path / "filter5.png", PngReader::Form::Rgb8);
+  EXPECT_NE(e.find("filter5.png"), std::string::npos) << e;
+  EXPECT_NE(e.find("row 1 has filter type 5"), std::string::npos) << e;
+}
 
 TEST(PngReader, DecodesAsOpenCvDoesAndReusesOneReader) {
   TempDir d;

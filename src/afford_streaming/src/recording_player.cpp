@@ -1,10 +1,12 @@
 #include "afford_streaming/recording_player.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <utility>
 
 #include "afford_raw/parse_error.hpp"
 #include "afford_raw/recording_folders.hpp"
+#include "afford_streaming/ordered_prefetch.hpp"
 
 namespace afford::streaming {
 
@@ -45,9 +47,10 @@ class RgbdFrames {
       pending_.reset();
       return out;
     }
-    if (has_png_ && fs::exists(png_dir_ / ("RGB_" + std::to_string(frame) + ".png")))
-      return raw::read_png_pair(png_dir_, frame);
-    return std::nullopt;
+    if (!has_png_ || !fs::exists(png_dir_ / ("RGB_" + std::to_string(frame) + ".png"))) return std::nullopt;
+    std::optional<raw::RgbdFrame> out(std::in_place);
+    raw::read_png_pair(png_dir_, frame, *out, png_);
+    return out;
   }
 
  private:
@@ -55,6 +58,7 @@ class RgbdFrames {
   bool has_png_ = false;
   std::optional<raw::RgbdTextReader> text_;
   std::optional<raw::RgbdFrame> pending_;
+  raw::PngReader png_;   // its buffers serve frame after frame
 };
 
 struct Video {
@@ -63,14 +67,54 @@ struct Video {
   double start_seconds = 0;
 };
 
+// Where the frames come from, for whichever thread decodes them (one at a time, in order).
+struct RgbdDecoder {
+  const std::vector<Video>* videos;
+  std::size_t video = SIZE_MAX;
+  std::optional<RgbdFrames> frames;
+
+  std::optional<raw::RgbdFrame> at(std::size_t v, int frame) {
+    if (v != video) {
+      frames.reset();   // a text reader of a video left is closed before the next one opens
+      frames.emplace((*videos)[v].entry.folder, (*videos)[v].recording.id);
+      video = v;
+    }
+    return frames->at(frame);
+  }
+};
+
 }  // namespace
 
 struct RecordingPlayer::Impl {
   std::vector<Video> videos;
   std::vector<features::Recording> recordings;   // the same, for recordings()
+  // Stream position -> (video, frame index), for the decoding thread.
+  std::vector<std::pair<std::size_t, std::size_t>> order;
   std::size_t video = 0, frame = 0;
-  std::optional<RgbdFrames> rgbd;
+  std::size_t position = 0;   // of the next frame in the whole stream
+  std::optional<RgbdDecoder> rgbd;   // decoding in next()
+  std::size_t decode_ahead = 0;
+  std::unique_ptr<OrderedPrefetch<std::optional<raw::RgbdFrame>>> ahead;   // or on its own thread
+
   std::vector<std::string> notes;
+
+  void start_decoding_ahead() {
+    ahead.reset();   // joins a worker of an earlier position first
+    if (decode_ahead == 0 || position >= order.size()) return;
+    auto decoder = std::make_shared<RgbdDecoder>(RgbdDecoder{&videos, SIZE_MAX, std::nullopt});
+    const std::size_t from = position;
+    ahead = std::make_unique<OrderedPrefetch<std::optional<raw::RgbdFrame>>>(
+        order.size() - from, decode_ahead, [this, decoder, from](std::size_t i) {
+          const auto [v, f] = order[from + i];
+          return decoder->at(v, videos[v].recording.skeleton.frames[f].frame);
+        });
+  }
+
+  std::optional<raw::RgbdFrame> rgbd_of(std::size_t v, int frame) {
+    if (ahead) return ahead->take();
+    if (!rgbd) rgbd.emplace(RgbdDecoder{&videos, SIZE_MAX, std::nullopt});
+    return rgbd->at(v, frame);
+  }
 
   double due(std::size_t v, std::size_t f) const {
     const auto& frames = videos[v].recording.skeleton.frames;
@@ -124,6 +168,14 @@ RecordingPlayer::RecordingPlayer(const fs::path& root, const std::vector<std::st
   }
   if (impl_->videos.empty())
     throw raw::ParseError(root, 0, "", "no playable recording (" + std::to_string(counters_.videos_skipped) + " skipped)");
+  for (std::size_t v = 0; v < impl_->videos.size(); ++v)
+    for (std::size_t f = 0; f < impl_->videos[v].recording.skeleton.frames.size(); ++f) impl_->order.emplace_back(v, f);
+}
+
+void RecordingPlayer::set_decode_ahead(std::size_t frames) {
+  impl_->decode_ahead = frames;
+  impl_->rgbd.reset();
+  impl_->start_decoding_ahead();
 }
 
 RecordingPlayer::~RecordingPlayer() = default;
@@ -141,8 +193,9 @@ double RecordingPlayer::next_due_seconds() const {
 }
 
 void RecordingPlayer::rewind() {
-  impl_->video = impl_->frame = 0;
+  impl_->video = impl_->frame = impl_->position = 0;
   impl_->rgbd.reset();
+  impl_->start_decoding_ahead();
   counters_.frames = counters_.images = counters_.image_errors = 0;
 }
 
@@ -156,7 +209,6 @@ bool RecordingPlayer::next(RecordedFrame& out) {
   const auto& v = im.videos[im.video];
   const auto& rec = v.recording;
   const auto& sk = rec.skeleton.frames[im.frame];
-  if (im.frame == 0) im.rgbd.emplace(v.entry.folder, rec.id);
 
   out = RecordedFrame{};
   out.video_id = rec.id;
@@ -179,7 +231,8 @@ bool RecordingPlayer::next(RecordedFrame& out) {
     out.objects.push_back(std::move(o));
   }
   try {
-    out.rgbd = im.rgbd->at(sk.frame);
+    ++im.position;   // taken, whether or not its images can be read
+    out.rgbd = im.rgbd_of(im.video, sk.frame);
     if (out.rgbd) ++counters_.images;
   } catch (const std::exception& e) {
     im.notes.push_back("video " + rec.id + " frame " + std::to_string(sk.frame) + ": RGB-D frame dropped: " + e.what());
@@ -189,7 +242,6 @@ bool RecordingPlayer::next(RecordedFrame& out) {
   if (++im.frame == rec.skeleton.frames.size()) {
     im.frame = 0;
     ++im.video;
-    im.rgbd.reset();
   }
   return true;
 }

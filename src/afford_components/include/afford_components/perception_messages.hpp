@@ -53,8 +53,10 @@ struct PairedFrame {
 
 // Pairs each skeleton with the colour and depth image of the same stamp and frame_id. Frames
 // leave in the order their skeletons came: the oldest as soon as its images are in, or without
-// them once `wait_frames` later skeletons have come or it has waited `wait` (so the end of a
-// stream does not hold the last frames). Images whose skeleton has not come yet wait, at most
+// them once each missing image is known lost (an image of a later stamp and the same frame_id
+// has come on its topic, which a camera publishes in order), or once `wait_frames` later
+// skeletons have come or it has waited `wait` (so the end of a stream does not hold the last
+// frames). Images whose skeleton has not come yet wait, at most
 // `max_unpaired` of each kind (the oldest is dropped and counted).
 class FramePairer {
  public:
@@ -91,8 +93,11 @@ class FramePairer {
   PairedFrame release(Waiting& w);
   void add_image(std::map<Key, sensor_msgs::msg::Image>& into, const sensor_msgs::msg::Image& m);
 
+  bool lost(const std::map<std::string, int64_t>& newest, const Key& key) const;
+
   int wait_frames_;
   Clock::duration wait_;
+  std::map<std::string, int64_t> newest_color_, newest_depth_;   // frame_id -> newest stamp seen
   std::size_t max_unpaired_;
   std::deque<Waiting> frames_;
   std::map<Key, sensor_msgs::msg::Image> colors_, depths_;

@@ -44,6 +44,7 @@ struct TrackedObject {
 std::vector<TrackedObject> from_message(const afford_msgs::msg::ObjectTrackArray& message);
 
 sensor_msgs::msg::Image color_image(const afford::raw::RgbdFrame& frame);   // rgb8
+sensor_msgs::msg::Image color_image(afford::raw::RgbdFrame&& frame);        // the same, taking its pixels
 sensor_msgs::msg::Image depth_image(const afford::raw::RgbdFrame& frame);   // 16UC1, mm, little-endian
 sensor_msgs::msg::CameraInfo kinect_camera_info(int width, int height);
 

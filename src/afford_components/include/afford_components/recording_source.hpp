@@ -22,6 +22,9 @@
 //   max_frames_ahead     8             stage's object_tracks): frames go out at most this many ahead
 //                                      of the messages seen there, so best-effort images are not
 //                                      lost to a slower consumer; "" = no pacing
+//   decode_ahead         8             RGB-D frames decoded ahead on a thread of the player's own
+//                                      (in order, none lost), so that reading PNG files overlaps
+//                                      publishing and the stages downstream; 0 = in the timer
 // Topics (published while Active; stamps = stream start + frame time, the same on every topic):
 //   camera/color/image_raw    sensor_msgs/Image rgb8           sensor-data QoS (best effort, keep 5)
 //   camera/depth/image_raw    sensor_msgs/Image 16UC1, mm      sensor-data QoS; 0 = no reading (OpenNI)
@@ -77,7 +80,7 @@ class RecordingSource : public PipelineComponent {
 
  private:
   void tick();
-  void publish(const afford::streaming::RecordedFrame& frame);
+  void publish(afford::streaming::RecordedFrame& frame);   // takes the frame's images
   void log_notes();
   void reanchor();
   std::shared_ptr<afford::lifecycle::LifecyclePublisher<afford_msgs::msg::ObjectTrackArray>> make_tracks_publisher();

@@ -59,6 +59,9 @@ class Perceiver {
   // `skeleton` may be null (no skeleton for this frame). Frames must come in increasing order;
   // std::invalid_argument otherwise.
   std::vector<FrameObjects> push(const raw::RgbdFrame& frame, const raw::SkeletonFrame* skeleton);
+  // The same, keeping the frame (the perceiver buffers frames since its last detection frame)
+  // without a copy: for a caller that has no more use for it.
+  std::vector<FrameObjects> push(raw::RgbdFrame&& frame, const raw::SkeletonFrame* skeleton);
   std::vector<FrameObjects> finish();
   int delay_frames() const;
 

@@ -63,6 +63,11 @@ class RecordingPlayer {
 
   // The next frame in stream order; false once every video is over.
   bool next(RecordedFrame& out);
+  // Decode the RGB-D frames up to `frames` ahead of next() on a thread of the player's own (an
+  // OrderedPrefetch: in stream order, none lost, a bad frame's error in its place), from the frame
+  // next() returns next on; 0 (the default) decodes in next(). The recording source sets it so
+  // that PNG decoding overlaps the publishing and the stages downstream.
+  void set_decode_ahead(std::size_t frames);
   // Stream time of the frame next() returns next (the last frame's when over).
   double next_due_seconds() const;
   bool finished() const;

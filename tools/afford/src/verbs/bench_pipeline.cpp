@@ -193,6 +193,9 @@ void add_bench_pipeline(CLI::App& root) {
                   "RGB-D path: play this recordings folder (afford simulate OUT --rgbd png) through "
                   "bringup/assist_rgbd.yaml and measure frames per second end to end");
   cmd->add_option("--detector", rgbd->detector, "RGB-D path: detector file for the perception stage");
+  cmd->add_option("--outputs", rgbd->outputs,
+                  "RGB-D path: write every frame's object tracks and every video's final labels to this "
+                  "file (sorted lines), to compare the outputs of two builds");
   auto* rate_option = cmd->get_option("--rate");
   cmd->callback([o, rgbd, rate_option] {
     try {

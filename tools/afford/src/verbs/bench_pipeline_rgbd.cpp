@@ -39,7 +39,29 @@ struct Run {
   Clock::time_point first_skeleton = Clock::time_point::max(), last_final = Clock::time_point::min(),
                     last_message = Clock::now();
   bool ended = false;
+  // --outputs: what the pipeline decided, to compare two builds' runs (sorted lines, no times).
+  std::set<std::string> output_lines;
 };
+
+std::string track_lines(const afford_msgs::msg::ObjectTrackArray& m) {
+  std::string out;
+  for (const auto& t : m.tracks())
+    out += "track " + m.video_id() + " " + std::to_string(m.frame()) + " " + std::to_string(t.track_id()) + " " +
+           std::to_string(t.x1()) + " " + std::to_string(t.y1()) + " " + std::to_string(t.x2()) + " " +
+           std::to_string(t.y2()) + (t.occluded() ? " occluded" : "") + "\n";
+  return out;
+}
+
+std::string label_lines(const afford_msgs::msg::LabelUpdate& m) {
+  std::string out;
+  for (const auto& s : m.segments()) {
+    out += "labels " + m.video_id() + " " + std::to_string(s.segment().start_frame()) + "-" +
+           std::to_string(s.segment().end_frame()) + " sub_activity " + std::to_string(s.sub_activity());
+    for (const auto& o : s.objects()) out += " " + std::to_string(o.track_id()) + ":" + std::to_string(o.affordance());
+    out += "\n";
+  }
+  return out;
+}
 
 }  // namespace bench_pipeline_rgbd_verb
 using namespace bench_pipeline_rgbd_verb;  // inside afford::cli only
@@ -48,7 +70,9 @@ void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
   PipelineUnderBench bench(o.launch_file,
                            {{"model", o.model}, {"recordings", o.recordings}, {"detector", o.detector},
                             {"rate", std::to_string(o.rate)},
-                            {"features_readers", "1"}},  // labeling: the bench reads what it measures before it starts
+                            // labeling, and the bench's own skeleton reader (a process of its own, matched
+                            // later than the container's): it counts every frame it measures
+                            {"features_readers", "1"}, {"skeleton_readers", "4"}},
                            o.domain, "bench_pipeline_rgbd");
   auto& node = bench.observer();
   Run r;
@@ -73,12 +97,16 @@ void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
         ++r.tracks;
         if (!m.tracks().empty()) ++r.track_messages_with_objects;
         for (const auto& t : m.tracks()) r.occluded_tracks += t.occluded();
+        if (!o.outputs.empty()) r.output_lines.insert(track_lines(m));
       }), so);
   auto labels = node.create_subscription<Labels>("labels", reliable, std::function<void(const Labels&)>(
       [&](const Labels& m) {
         std::lock_guard<std::mutex> lock(r.m);
         r.last_message = Clock::now();
-        if (m.is_final() && r.final_videos.insert(m.video_id()).second) r.last_final = Clock::now();
+        if (m.is_final() && r.final_videos.insert(m.video_id()).second) {
+          r.last_final = Clock::now();
+          if (!o.outputs.empty()) r.output_lines.insert(label_lines(m));
+        }
       }), so);
   auto end = node.create_subscription<std_msgs::msg::Bool>(
       "stream_end", rt::QoS(1).transient_local(), std::function<void(const std_msgs::msg::Bool&)>(
@@ -119,6 +147,12 @@ void run_rgbd_pipeline_bench(const RgbdBenchOptions& o) {
               kPaperEndToEndFps);
   std::printf("%-34s %.2f x the goal of %.0f fps (%s)\n", "", fps / kGoalFps, kGoalFps, fps >= kGoalFps ? "met" : "NOT met");
   std::printf("%-34s %.1f MB\n", "container peak RSS (VmHWM)", rss);
+  if (!o.outputs.empty()) {
+    std::ofstream out(o.outputs);
+    for (const auto& l : r.output_lines) out << l;
+    if (!out) throw ExitError{1, "cannot write " + o.outputs};
+    std::printf("%-34s %s (object tracks of every frame, final labels of every video)\n", "outputs written to", o.outputs.c_str());
+  }
   if (!complete) throw ExitError{3, "the stream did not complete within the timeout"};
 }
 

@@ -12,6 +12,7 @@ struct RgbdBenchOptions {
   double rate = 0;
   int domain = -1;
   double timeout = 1800;
+  std::string outputs;   // file for the object tracks and final labels ("" = none)
 };
 
 void run_rgbd_pipeline_bench(const RgbdBenchOptions& options);
