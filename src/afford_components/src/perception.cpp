@@ -158,11 +158,12 @@ void Perception::on_skeleton(const afford_msgs::msg::Skeleton& m) {
   v.last_seen = Clock::now();
   ++counts_.frames_in;
   if (new_video) {
-    // Without video_end, a video is over when frames of another one come (as Features decides).
-    std::vector<std::string> over;
-    for (const auto& [id, other] : videos_)
-      if (id != m.video_id() && !other.end_frame) over.push_back(id);
-    for (const auto& id : over) finish(id, "frames of video " + m.video_id() + " came");
+    // Without video_end, a video is over when frames of another one come (as Features decides):
+    // its last skeleton is the one seen last. It finishes once that frame is out of the pairer
+    // (process()), not at once: its last frames' images may still be on their way (best effort,
+    // behind this reliable skeleton), and would be given up.
+    for (auto& [id, other] : videos_)
+      if (id != m.video_id() && !other.end_frame) other.end_frame = other.last_frame;
   }
   pairer_->add_skeleton(m);
   process(pairer_->take());

@@ -97,7 +97,7 @@ class Perception : public PipelineComponent {
     std::map<int, afford::perception::FrameObjects> output;   // from the perceiver, not yet sent
     int last_frame = 0;                                        // the newest skeleton frame
     int taken = 0;                                             // the newest frame out of the pairer
-    std::optional<int> end_frame;                              // from video_end
+    std::optional<int> end_frame;   // from video_end, or its last skeleton once frames of another video came
     std::chrono::steady_clock::time_point last_seen;
   };
   void on_skeleton(const afford_msgs::msg::Skeleton& m);
