@@ -199,6 +199,53 @@ TEST(Perception, TracksEveryFrameAndSurvivesBadInput) {
   }
 }
 
+// A source plays videos back to back: the next video's first skeleton (reliable) may overtake
+// the last images (best effort) and the video_end of the one before. That video finishes once
+// its last frame is out of the pairer, with those images, not at once without them.
+TEST(Perception, AVideoOvertakenByTheNextOnesFirstSkeletonKeepsItsLastImages) {
+  const auto folder = simulate("perception_overtaken", {0}, 5);
+  const auto frames = simulated_frames(folder);
+  ASSERT_EQ(frames.images.size(), 5u);
+  // Domain 201 again (AVideoThatNeverEnds..., run after this one in the same process).
+  Harness h(201, {{"video_timeout", 30.0}, {"image_wait", 20.0}, {"image_wait_frames", int64_t{100}},
+                  {"max_delay_frames", int64_t{2}}});
+  ASSERT_TRUE(h.start());
+  const auto images_of = [&](int f) {
+    auto color = afford_components::color_image(frames.images[f - 1]);
+    auto depth = afford_components::depth_image(frames.images[f - 1]);
+    color.header(header_of(f));
+    depth.header(header_of(f));
+    return std::make_pair(color, depth);
+  };
+  const auto skeleton_of = [&](const std::string& video, int f, int stamp_frame) {
+    auto m = afford_components::to_message(frames.skeletons[f - 1], video);
+    m.frame(static_cast<uint32_t>(f));
+    m.header(header_of(stamp_frame));
+    return m;
+  };
+  for (int f = 1; f <= 4; ++f) {
+    h.skeletons->publish(skeleton_of("A", f, f));
+    const auto [color, depth] = images_of(f);
+    h.colors->publish(color);
+    h.depths->publish(depth);
+    ASSERT_TRUE(wait_for([&] { return h.perception->counts().frames_paired == static_cast<std::size_t>(f); }, 10s));
+  }
+  h.skeletons->publish(skeleton_of("A", 5, 5));
+  h.skeletons->publish(skeleton_of("B", 1, 100));   // before A's last images
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(h.perception->counts().videos_finished, 0u) << "A waits for its last frame's images";
+  const auto [color, depth] = images_of(5);
+  h.colors->publish(color);
+  h.depths->publish(depth);
+  ASSERT_TRUE(wait_for([&] { return h.perception->counts().videos_finished == 1; }, 10s));
+  const auto n = h.perception->counts();
+  EXPECT_EQ(n.frames_perceived, 5u) << "every frame of A with its images";
+  EXPECT_EQ(n.dropped.count("color_without_depth") + n.dropped.count("depth_without_color") + n.dropped.count("no_images"), 0u);
+  ASSERT_TRUE(wait_for([&] { return h.tracks.size() == 5u; }, 10s)) << h.tracks.size();
+  std::lock_guard<std::mutex> lock(h.tracks.mutex);
+  for (const auto& [m, at] : h.tracks.got) EXPECT_EQ(m.video_id(), "A");
+}
+
 TEST(Perception, AVideoThatNeverEndsIsFinishedAfterTheTimeout) {
   const auto folder = simulate("perception_timeout", {0}, 5);
   const auto frames = simulated_frames(folder);
