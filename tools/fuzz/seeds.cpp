@@ -3,13 +3,16 @@
 // valid input the fuzzer mutates from: small CAD120.mat and text-format videos cut from the real
 // features (synthetic ones too, and alone when the data is absent), a model file and a model
 // folder's manifest, raw recording text files, small bags of every storage and compression, and
-// one default sample of every CDR type. Real files used as they are (label files, bags, YAML)
+// one default sample of every CDR type, and small PNGs of the RGB-D pairs' two forms (every row
+// filter type, one and two IDAT chunks). Real files used as they are (label files, bags, YAML)
 // are copied by tools/fuzz.sh.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <libdeflate.h>
 
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -196,6 +199,46 @@ void cdr_seeds(const fs::path& out) {
   }
 }
 
+// A PNG of `w` x `h` pixels (8-bit RGB, or 16-bit grey when !rgb), row y with filter type y % 5,
+// the image data split into `idats` chunks: the reader's every path from valid input.
+std::string png_seed(int w, int h, bool rgb, int idats) {
+  const auto put32 = [](std::string& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xff);
+  };
+  const auto chunk = [&](std::string& out, const std::string& type, const std::string& data) {
+    put32(out, static_cast<std::uint32_t>(data.size()));
+    const std::string body = type + data;
+    out += body;
+    put32(out, libdeflate_crc32(0, body.data(), body.size()));
+  };
+  const int bpp = rgb ? 3 : 2;
+  std::string rows;
+  for (int y = 0; y < h; ++y) {
+    rows += static_cast<char>(y % 5);
+    for (int i = 0; i < w * bpp; ++i) rows += static_cast<char>((i * 7 + y * 13) & 0xff);  // filtered bytes: any are valid
+  }
+  libdeflate_compressor* c = libdeflate_alloc_compressor(6);
+  std::string packed(libdeflate_zlib_compress_bound(c, rows.size()), '\0');
+  packed.resize(libdeflate_zlib_compress(c, rows.data(), rows.size(), packed.data(), packed.size()));
+  libdeflate_free_compressor(c);
+  std::string out = "\x89PNG\r\n\x1a\n", ihdr;
+  put32(ihdr, static_cast<std::uint32_t>(w));
+  put32(ihdr, static_cast<std::uint32_t>(h));
+  ihdr += std::string{static_cast<char>(rgb ? 8 : 16), static_cast<char>(rgb ? 2 : 0), 0, 0, 0};
+  chunk(out, "IHDR", ihdr);
+  const std::size_t part = (packed.size() + idats - 1) / idats;
+  for (std::size_t at = 0; at < packed.size(); at += part) chunk(out, "IDAT", packed.substr(at, part));
+  chunk(out, "IEND", "");
+  return out;
+}
+
+void png_seeds(const fs::path& out) {
+  spit(out / "fuzz_png" / "rgb_6x5.png", png_seed(6, 5, true, 1));
+  spit(out / "fuzz_png" / "depth_6x5.png", png_seed(6, 5, false, 1));
+  spit(out / "fuzz_png" / "rgb_16x10_two_idat.png", png_seed(16, 10, true, 2));
+  spit(out / "fuzz_png" / "depth_1x1.png", png_seed(1, 1, false, 1));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -209,7 +252,7 @@ int main(int argc, char** argv) {
   fs::create_directories(tmp);
   for (const char* h : {"fuzz_cad120_mat", "fuzz_text_format", "fuzz_model_file", "fuzz_model_folder",
                         "fuzz_raw_text", "fuzz_bag_mcap", "fuzz_bag_sqlite", "fuzz_bag_metadata",
-                        "fuzz_cdr_types"}) {
+                        "fuzz_cdr_types", "fuzz_png"}) {
     fs::create_directories(out / h);
   }
   try {
@@ -226,6 +269,7 @@ int main(int argc, char** argv) {
     raw_seeds(out, tmp);
     bag_seeds(out, tmp);
     cdr_seeds(out);
+    png_seeds(out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "afford_fuzz_seeds: %s\n", e.what());
     return 1;

@@ -147,6 +147,12 @@ bool PngReader::decode(const std::filesystem::path& path, Form form, int& width,
   if (im.idat.empty()) throw corrupt("no image data (IDAT)");
   const int bpp = form == Form::Rgb8 ? 3 : 2;
   const std::size_t row_bytes = static_cast<std::size_t>(w) * bpp;
+  // Deflate expands at most 1032:1 (a 258-byte match per 2 bits, RFC 1951): a header that claims
+  // more than its data can hold is refused before the buffer is made, so that a file of a few
+  // bytes cannot have a 3 GB buffer (32768 x 32768 x 3) allocated and zeroed.
+  if ((row_bytes + 1) * h / 1032 > im.idat.size())
+    throw corrupt("image data of " + std::to_string(im.idat.size()) + " bytes cannot hold " + std::to_string(w) + "x" +
+                  std::to_string(h));
   im.rows.resize((row_bytes + 1) * h);
   const auto r = libdeflate_zlib_decompress(im.inflater, im.idat.data(), im.idat.size(), im.rows.data(), im.rows.size(), nullptr);
   if (r == LIBDEFLATE_SHORT_OUTPUT) throw corrupt("image data shorter than " + std::to_string(w) + "x" + std::to_string(h));

@@ -216,6 +216,19 @@ TEST(PngReader, DamagedFilesAreErrorsNamingTheFileAndTheProblem) {
   check("flipped.png", flipped, "CRC mismatch in chunk IDAT");
   check("truncated.png", std::vector<char>(good.begin(), good.begin() + static_cast<long>(good.size() / 2)), "truncated");
   check("text.png", std::vector<char>{'n', 'o', 't', ' ', 'a', ' ', 'p', 'n', 'g'}, "not a PNG file");
+  // A header claiming 30000 x 30000 over a few bytes of data: refused before a 2.7 GB buffer.
+  {
+    const std::string small = png_with_every_filter(4, 3, true, std::vector<unsigned char>(36, 7));
+    std::string huge = small;
+    std::string ihdr;
+    put32(ihdr, 30000);
+    put32(ihdr, 30000);
+    ihdr += std::string{8, 2, 0, 0, 0};
+    std::string chunk;
+    put_chunk(chunk, "IHDR", ihdr);
+    huge.replace(8, chunk.size(), chunk);   // IHDR is the first chunk, 25 bytes
+    check("huge.png", std::vector<char>(huge.begin(), huge.end()), "cannot hold 30000x30000");
+  }
   check("empty.png", {}, "not a PNG file");
   EXPECT_NE(error_of(r, d.path / "missing.png", PngReader::Form::Rgb8).find("cannot open"), std::string::npos);
   // The reader is still good for the next file after each error.
