@@ -1,5 +1,6 @@
 #include "afford_perception/perceive_video.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "afford_perception/perceive_recording.hpp"
@@ -18,7 +19,10 @@ PerceivedVideo perceive_video(const raw::RecordingEntry& e, const PerceiverOptio
   const Eigen::Matrix4d t = fs::exists(gt) ? raw::read_global_transform(gt) : Eigen::Matrix4d::Identity();
   const fs::path skeleton_file = e.folder / (id + ".txt");
   const raw::Skeleton skeleton = fs::exists(skeleton_file) ? raw::read_skeleton(skeleton_file) : raw::Skeleton{};
-  Perceiver perceiver(options, std::move(detector), t);
+  PerceiverOptions o = options;
+  // One track per object of the recording: new objects (PerceiverOptions::track_new_objects) up to its count.
+  if (o.max_objects == 0) o.max_objects = static_cast<int>(e.label.object_types.size());
+  Perceiver perceiver(o, std::move(detector), t);
   PerceivedVideo out;
   out.id = id;
   auto take = [&](std::vector<FrameObjects> frames) {
@@ -42,9 +46,19 @@ PerceivedVideo perceive_video(const raw::RecordingEntry& e, const PerceiverOptio
   return out;
 }
 
+// An object found after frames that were already final (online) has no entry in them: it gets
+// an empty box there, so that every object's file has the same frames.
 std::vector<raw::ObjectTrack> object_tracks(const std::vector<FrameObjects>& frames, int tracks) {
   std::vector<raw::ObjectTrack> out(static_cast<std::size_t>(tracks));
-  for (const FrameObjects& f : frames)
+  for (const FrameObjects& f : frames) {
+    for (int k = 1; k <= tracks; ++k)
+      if (std::none_of(f.objects.begin(), f.objects.end(), [&](const TrackedObject& o) { return o.track_id == k; })) {
+        raw::ObjectFrame row;
+        row.frame = f.frame;
+        row.object_id = k;
+        row.transform = {1, 0, 0, 0, 1, 0};
+        out[static_cast<std::size_t>(k - 1)].frames.push_back(row);
+      }
     for (const TrackedObject& o : f.objects) {
       if (o.track_id < 1 || o.track_id > tracks) continue;
       raw::ObjectTrack& t = out[static_cast<std::size_t>(o.track_id - 1)];
@@ -53,23 +67,29 @@ std::vector<raw::ObjectTrack> object_tracks(const std::vector<FrameObjects>& fra
       row.frame = f.frame;
       row.object_id = o.track_id;
       row.box = {std::round(b.x1), std::round(b.y1), std::round(b.x2), std::round(b.y2)};
-      const double du = t.frames.empty() ? 0 : (row.box[0] + row.box[2] - t.frames.back().box[0] - t.frames.back().box[2]) / 2;
-      const double dv = t.frames.empty() ? 0 : (row.box[1] + row.box[3] - t.frames.back().box[1] - t.frames.back().box[3]) / 2;
+      const bool after_box = !t.frames.empty() && t.frames.back().box != std::array<double, 4>{0, 0, 0, 0};
+      const double du = !after_box ? 0 : (row.box[0] + row.box[2] - t.frames.back().box[0] - t.frames.back().box[2]) / 2;
+      const double dv = !after_box ? 0 : (row.box[1] + row.box[3] - t.frames.back().box[1] - t.frames.back().box[3]) / 2;
       row.transform = {1, 0, du, 0, 1, dv};
       t.frames.push_back(row);
     }
+  }
   return out;
 }
 
 std::vector<raw::CentroidTrack> centroid_tracks(const std::vector<FrameObjects>& frames, int tracks) {
   std::vector<raw::CentroidTrack> out(static_cast<std::size_t>(tracks));
-  for (const FrameObjects& f : frames)
+  for (const FrameObjects& f : frames) {
+    for (int k = 1; k <= tracks; ++k)
+      if (std::none_of(f.objects.begin(), f.objects.end(), [&](const TrackedObject& o) { return o.track_id == k; }))
+        out[static_cast<std::size_t>(k - 1)].push_back({f.frame, Eigen::Vector3d::Zero(), 0});
     for (const TrackedObject& o : f.objects) {
       if (o.track_id < 1 || o.track_id > tracks) continue;
       const bool seen = o.lost == LostReason::None && o.detection.num_points >= raw::kMinObjectPoints;
       out[static_cast<std::size_t>(o.track_id - 1)].push_back(
           {f.frame, seen ? o.detection.centroid : Eigen::Vector3d::Zero(), seen ? o.detection.num_points : 0});
     }
+  }
   return out;
 }
 

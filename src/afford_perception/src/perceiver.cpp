@@ -42,6 +42,13 @@ raw::RgbdFrame checked(const raw::RgbdFrame& f) {
   return f;
 }
 
+// A tabletop cluster no track explains, waiting to be seen again before it becomes an object.
+struct Pending {
+  Detection detection;      // the latest sighting (its points, for the tracker)
+  ColourHistogram colour;
+  int seen = 1;             // detection frames in a row
+};
+
 struct Live {  // a node whose track runs forward
   int node;
   ObjectTracker tracker;
@@ -65,6 +72,10 @@ struct Perceiver::State {
   std::vector<Live> live;
   std::vector<int> committed;                  // per object: the last node its output has passed
   std::vector<ColourHistogram> models;         // per object: its initial appearance
+  std::vector<int> birth;                      // per object: its first node (later objects: not on the first frame)
+  std::vector<int> parent;                     // per object: the object whose box it has before its backward track (-1: none)
+  std::vector<Pending> pending;                // clusters no track explained on the last detection frame
+  std::deque<std::shared_ptr<const raw::RgbdFrame>> history;  // the frames before the newest, for new objects' backward tracks
   std::deque<raw::RgbdFrame> buffer;           // frames since the last detection frame
   std::array<std::optional<Eigen::Vector3d>, 2> last_hands;  // the last frame's tracked hands, world mm
   // Tabletop-only: the last output per object.
@@ -122,6 +133,8 @@ struct Perceiver::State {
       n.detection = d;
       const int id = graph.add_node(std::move(n));
       committed.push_back(id);
+      birth.push_back(id);
+      parent.push_back(-1);
       live.push_back({id, std::move(tr), true, 0, models.back()});
       TrackedObject out;
       out.track_id = static_cast<int>(last.size()) + 1;
@@ -286,6 +299,116 @@ struct Perceiver::State {
     last_detection_frame = f.frame;
   }
 
+  // Where a running track stands now (its latest step, or its node on the node's own frame).
+  const Detection& current(const Live& l) const {
+    const GraphNode& n = graph.node(l.node);
+    return n.forward.empty() ? n.detection : n.forward.back().detection;
+  }
+
+  bool explained(const Detection& d, const std::vector<int>& ends) const {
+    const ImageBox& c = d.image_box;
+    for (const Live& l : live) {
+      // Only where the objects' paths stand: a hypothesis off them (an isolated detection's track,
+      // anchored or not) is what may become a new object, not what rules one out.
+      if (std::find(ends.begin(), ends.end(), l.node) == ends.end()) continue;
+      const ImageBox& b = current(l).image_box;
+      const ImageBox inter{std::max(b.x1, c.x1), std::max(b.y1, c.y1), std::min(b.x2, c.x2), std::min(b.y2, c.y2)};
+      if (overlap(b, c) >= o.new_object_overlap || (inter.x2 >= inter.x1 && inter.y2 >= inter.y1 && inter.area() >= 0.5 * c.area()))
+        return true;
+    }
+    return false;
+  }
+
+  // The detection frame's clusters no running track explains, matched to those of the detection
+  // frame before; those seen new_object_frames times in a row are returned (and no longer wait).
+  std::vector<Detection> new_objects(const raw::RgbdFrame& f, const std::vector<Detection>& clusters) {
+    std::vector<Detection> out;
+    if (!o.track_new_objects) return out;
+    const std::vector<int> ends = path_ends();
+    std::vector<Pending> next;
+    std::vector<bool> taken(pending.size(), false);
+    for (const Detection& d : clusters) {
+      if (d.num_points < o.new_object_min_points || explained(d, ends)) continue;
+      Pending p{d, colour_histogram(f, d.indices), 1};
+      int best = -1;
+      double best_s = o.graph.merge_similarity;
+      for (std::size_t j = 0; j < pending.size(); ++j) {
+        if (taken[j]) continue;
+        const Pending& q = pending[j];
+        const bool near = overlap(q.detection.image_box, d.image_box) >= 0.3 ||
+                          (q.detection.centroid - d.centroid).norm() <= o.new_object_step_mm;
+        const double s = similarity(q.colour, p.colour);
+        if (near && s >= best_s) { best_s = s; best = static_cast<int>(j); }
+      }
+      if (best >= 0) {
+        taken[static_cast<std::size_t>(best)] = true;
+        p.seen = pending[static_cast<std::size_t>(best)].seen + 1;
+      }
+      if (p.seen >= o.new_object_frames) out.push_back(std::move(p.detection));
+      else next.push_back(std::move(p));
+    }
+    pending = std::move(next);
+    return out;
+  }
+
+  // A new object from cluster `d` of frame f: a node tracked forward, and back over the kept frames.
+  void start_object(const raw::RgbdFrame& f, Detection d) {
+    if (o.max_objects > 0 && static_cast<int>(committed.size()) >= o.max_objects) return;
+    ObjectTracker fwd(o.tracker, t), back(o.tracker, t);
+    if (!fwd.reset(f, d) || !back.reset(f, d)) return;
+    GraphNode n;
+    n.frame = f.frame;
+    n.sighting = sighting_of(f, d, 1);
+    for (auto it = history.rbegin(); it != history.rend(); ++it) n.backward.push_back(step(back, **it, nullptr));
+    // The object it came from: the one whose path's box overlaps the backward track's oldest box
+    // most (a plate taken off a stack was, before that, part of the stack's box).
+    int from = -1;
+    if (!n.backward.empty()) {
+      const int oldest = f.frame - static_cast<int>(n.backward.size());
+      const ImageBox& b = n.backward.back().detection.image_box;
+      double best = 0;
+      for (std::size_t k = 0; k < committed.size(); ++k) {
+        TrackStep s;
+        if (graph.node(committed[k]).frame > oldest ||
+            !graph.box_at(graph.best_path(committed[k]), committed[k], oldest, s))
+          continue;
+        const ImageBox& a = s.detection.image_box;
+        const ImageBox inter{std::max(a.x1, b.x1), std::max(a.y1, b.y1), std::min(a.x2, b.x2), std::min(a.y2, b.y2)};
+        const double inside = inter.x2 >= inter.x1 && inter.y2 >= inter.y1 && b.area() > 0 ? inter.area() / b.area() : 0;
+        if (inside >= 0.5 && inside > best) { best = inside; from = static_cast<int>(k); }
+      }
+    }
+    strip(d);
+    n.detection = d;
+    models.push_back(n.sighting.colour);
+    const int id = graph.add_node(std::move(n));
+    committed.push_back(id);
+    birth.push_back(id);
+    parent.push_back(from);
+    live.push_back({id, std::move(fwd), true, 0, models.back()});
+    TrackedObject out;
+    out.track_id = static_cast<int>(last.size()) + 1;
+    out.detection = graph.node(id).detection;
+    last.push_back(out);
+  }
+
+  // What a later object says about frame g before its first node: its backward track, else the
+  // box of the object it came from (already in `fo`: parents are older objects), else nothing.
+  void before_birth(std::size_t k, int g, const FrameObjects& fo, TrackedObject& out) const {
+    const GraphNode& n = graph.node(birth[k]);
+    const std::size_t i = static_cast<std::size_t>(n.frame - g - 1);
+    if (i < n.backward.size() && n.backward[i].lost == LostReason::None) {
+      out.detection = n.backward[i].detection;
+      out.lost = LostReason::None;
+    } else if (parent[k] >= 0) {
+      out.detection = fo.objects[static_cast<std::size_t>(parent[k])].detection;
+      out.lost = fo.objects[static_cast<std::size_t>(parent[k])].lost;
+    } else {  // not seen yet: no box (0,0,0,0 in <id>_obj<k>.txt), not the box it will have
+      out.detection = Detection{};
+      out.lost = LostReason::Occluded;
+    }
+  }
+
   // The nodes where the objects' best paths end now.
   std::vector<int> path_ends() const {
     std::vector<int> ends;
@@ -377,7 +500,9 @@ struct Perceiver::State {
       path.erase(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(used));
       TrackStep s;
       TrackedObject& out = last[k];
-      if (graph.box_at(path, committed[k], g, s)) {
+      if (g < graph.node(birth[k]).frame) {
+        before_birth(k, g, fo, out);
+      } else if (graph.box_at(path, committed[k], g, s)) {
         out.detection = std::move(s.detection);
         out.lost = s.lost;
       } else {  // the path's track has ended: the last box stays, the object is not seen
@@ -396,6 +521,15 @@ struct Perceiver::State {
     std::vector<FrameObjects> out;
     while (emitted < frames.size() && frames[emitted] <= up_to) out.push_back(output(frames[emitted++]));
     return out;
+  }
+
+  // The frames a new object's backward track may cover: those not emitted yet (online), at most
+  // max_backtrack_frames of them.
+  void keep_for_backtracking(const raw::RgbdFrame& f) {
+    const int keep = std::min(delay(), o.max_backtrack_frames);
+    if (!o.track_new_objects || keep <= 0) return;
+    history.push_back(std::make_shared<const raw::RgbdFrame>(f));
+    while (static_cast<int>(history.size()) > keep) history.pop_front();
   }
 
   std::vector<FrameObjects> push(const raw::RgbdFrame& in, const raw::SkeletonFrame* skeleton) {
@@ -423,7 +557,10 @@ struct Perceiver::State {
     if (!initialised()) {
       if (depth && !frame_reason.count(f.frame)) initialise(f, seg);
       if (initialised()) {
-        if (o.use_detection && o.use_tracking) buffer.assign(1, f);
+        if (o.use_detection && o.use_tracking) {
+          buffer.assign(1, f);
+          keep_for_backtracking(f);
+        }
         return emit(newest - delay());
       }
       return emit(newest);
@@ -443,10 +580,15 @@ struct Perceiver::State {
     }
     advance(f, skeleton);
     if (detection && depth) {
+      // Before the detections take seg's clusters; only with the person removed (without a
+      // skeleton, the arms and torso over the table are clusters no track explains).
+      const std::vector<Detection> fresh = skeleton ? new_objects(f, seg.objects) : std::vector<Detection>{};
       detection_frame(f, skeleton, seg);
+      for (const Detection& d : fresh) start_object(f, d);
       buffer.clear();
     }
     if (o.use_detection) buffer.push_back(f);
+    keep_for_backtracking(f);
     return emit(newest - delay());
   }
 };

@@ -165,7 +165,7 @@ TabletopResult segment_tabletop(const raw::RgbdFrame& f, const Eigen::Matrix4d& 
         const int h = nv * gw + nu, hp = raw::pixel_index(nu * s, nv * s);
         if (!above[hp] || grid_region[h] >= 0) continue;
         const double d2 = (world[hp] - p).squaredNorm();
-        if (d2 > limit || (d2 > tol2 && !smooth_step(gu, gv, k[0], k[1]))) continue;
+        if (d2 > limit || (o.smooth_join && d2 > tol2 && !smooth_step(gu, gv, k[0], k[1]))) continue;
         grid_region[h] = r;
         stack.push_back(h);
       }

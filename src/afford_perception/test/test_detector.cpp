@@ -116,6 +116,38 @@ TEST(Tabletop, FindsEachObjectOfARenderedFrame) {
   EXPECT_GE(found, 6);
 }
 
+// The smooth join (TabletopOptions::smooth_join): the range-scaled reach only where the surface
+// runs on smoothly. Against the plain join (that reach everywhere) on the first frames of
+// unstacking_objects (4 subject styles x video seeds 7, 8, 9 x noise seeds 1, 2, 3), where
+// objects stand close behind one another: more true boxes (>= 150 visible pixels) have a cluster
+// of their own (IoU >= 0.5), and a microwave top seen at a grazing angle stays one cluster
+// either way (FindsEachObjectOfARenderedFrame, with the smooth join).
+TEST(Tabletop, TheSmoothJoinSeparatesObjectsThePlainJoinMerges) {
+  int found[2] = {0, 0}, objects = 0;
+  for (int subject = 0; subject < 4; ++subject)
+    for (std::uint64_t seed : {7u, 8u, 9u}) {
+      const auto v = video_of(subject, simulator::activity_by_name("unstacking_objects"), seed);
+      for (std::uint64_t noise : {1u, 2u, 3u}) {
+        std::mt19937_64 rng(noise);
+        const auto f = simulator::render_scene(v, 0, 1.4e-6, rng);
+        for (bool smooth : {false, true}) {
+          TabletopOptions o;
+          o.smooth_join = smooth;
+          const auto r = segment_tabletop(f.rgbd, v.global_transform, &v.skeleton.frames[0], o);
+          for (const auto& t : f.truth) {
+            if (t.visible_pixels < 150) continue;
+            objects += smooth;
+            const ImageBox truth{t.box[0], t.box[1], t.box[2], t.box[3]};
+            double best = 0;
+            for (const auto& d : r.objects) best = std::max(best, overlap(d.image_box, truth));
+            found[smooth] += best >= 0.5;
+          }
+        }
+      }
+    }
+  EXPECT_GT(found[1], found[0]) << "smooth " << found[1] << ", plain " << found[0] << " of " << objects;
+}
+
 TEST(Tabletop, BadInputGivesAReasonNotACrash) {
   const auto v = video_of(0, 0, 7);
   std::mt19937_64 rng(3);

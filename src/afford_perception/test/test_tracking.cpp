@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 #include <random>
 
 #include "afford_perception/detector.hpp"
@@ -10,6 +12,7 @@
 #include "afford_perception/object_tracker.hpp"
 #include "afford_perception/perceive_video.hpp"
 #include "afford_perception/perceiver.hpp"
+#include "afford_perception/tabletop.hpp"
 #include "afford_perception/track_graph.hpp"
 #include "afford_perception/tracking_eval.hpp"
 #include "afford_raw/camera.hpp"
@@ -36,21 +39,43 @@ struct Clip {
   int object = 0;
 };
 
-Clip make_clip(const std::string& activity, int n, bool moving) {
+// The clip's object and first frame, chosen from the whole video.
+using ClipStart = std::function<std::pair<int, int>(const simulator::SimulatedVideo&, int n)>;
+
+// The object and window with the largest displacement of the true centre (or the first frames).
+ClipStart farthest_move(bool moving) {
+  return [moving](const simulator::SimulatedVideo& v, int n) {
+    int best_k = 0, best_first = 0;
+    double best_d = -1;
+    const int total = static_cast<int>(v.scenes.size());
+    for (std::size_t k = 0; k < v.true_centres.size(); ++k)
+      for (int f = 0; f + n <= (moving ? total : n); f += 5) {
+        const double d = (v.true_centres[k][static_cast<std::size_t>(f + n - 1)] - v.true_centres[k][static_cast<std::size_t>(f)]).norm();
+        if (d > best_d) { best_d = d; best_k = static_cast<int>(k); best_first = f; }
+      }
+    return std::make_pair(best_k, best_first);
+  };
+}
+
+// The first object to move 50 mm from where it stood at the start, from `before` frames before it does.
+ClipStart first_to_move(int before) {
+  return [before](const simulator::SimulatedVideo& v, int n) {
+    const int total = static_cast<int>(v.scenes.size());
+    for (int f = 0; f < total; ++f)
+      for (std::size_t k = 0; k < v.true_centres.size(); ++k)
+        if ((v.true_centres[k][static_cast<std::size_t>(f)] - v.true_centres[k][0]).norm() > 50)
+          return std::make_pair(static_cast<int>(k), std::clamp(f - before, 0, total - n));
+    return std::make_pair(0, 0);
+  };
+}
+
+Clip make_clip(const std::string& activity, int n, const ClipStart& start) {
   simulator::VideoOptions o;
   o.activity = simulator::activity_by_name(activity);
   o.style = simulator::default_styles()[0];
   o.seed = 5;
   simulator::SimulatedVideo v = simulator::simulate_video(o);
-  // The object and window with the largest displacement of the true centre.
-  int best_k = 0, best_first = 0;
-  double best_d = -1;
-  const int total = static_cast<int>(v.scenes.size());
-  for (std::size_t k = 0; k < v.true_centres.size(); ++k)
-    for (int f = 0; f + n <= (moving ? total : n); f += 5) {
-      const double d = (v.true_centres[k][static_cast<std::size_t>(f + n - 1)] - v.true_centres[k][static_cast<std::size_t>(f)]).norm();
-      if (d > best_d) { best_d = d; best_k = static_cast<int>(k); best_first = f; }
-    }
+  const auto [best_k, best_first] = start(v, n);
   Clip c;
   c.object = best_k;
   auto cut = [&](auto& vec) { vec.erase(vec.begin(), vec.begin() + best_first); vec.resize(static_cast<std::size_t>(n)); };
@@ -69,12 +94,12 @@ Clip make_clip(const std::string& activity, int n, bool moving) {
 }
 
 const Clip& carried_clip() {
-  static const Clip clip = make_clip("picking_objects", 40, true);
+  static const Clip clip = make_clip("picking_objects", 40, farthest_move(true));
   return clip;
 }
 
 const Clip& start_clip() {
-  static const Clip clip = make_clip("picking_objects", 30, false);
+  static const Clip clip = make_clip("picking_objects", 30, farthest_move(false));
   return clip;
 }
 
@@ -390,7 +415,7 @@ TEST(Perceiver, BadFramesMarkTracksLostAndTheyRecover) {
 // tabletop step that keeps the person's arms, or cuts the microwave's top into bands, makes more
 // tracks than objects (15 for these 2 before the fix), and Features then drops every frame.
 TEST(Perceiver, OneTrackPerObjectWithAndWithoutTheDetectors) {
-  static const Clip c = make_clip("microwaving_food", 30, false);
+  static const Clip c = make_clip("microwaving_food", 30, farthest_move(false));
   // A quick detector (three frames of another subject's video): the Perceiver's detection path
   // with a model, not its accuracy (test_detector.cpp has that).
   DetectorTrainer trainer;
@@ -421,6 +446,119 @@ TEST(Perceiver, OneTrackPerObjectWithAndWithoutTheDetectors) {
     for (const auto& f : out) ASSERT_EQ(f.objects.size(), c.video.objects.size()) << "frame " << f.frame << (detector ? ", detectors" : "");
     EXPECT_GE(on_the_objects(c, out), 0.7) << (detector ? "detectors" : "no detectors");
   }
+}
+
+// ---------------------------------------------------------------- objects found after the first frame
+
+namespace {
+// The share of object k's frames from clip index `from` on whose true box the track matching it
+// (matched as perception-eval does, on those frames) overlaps by >= 40 %.
+double followed_from(const Clip& c, const std::vector<FrameObjects>& frames, std::size_t k, int from) {
+  int tracks = 0;
+  for (const auto& f : frames) tracks = std::max(tracks, static_cast<int>(f.objects.size()));
+  const auto perceived = object_tracks(frames, tracks);
+  std::vector<raw::ObjectTrack> truth = c.video.objects;
+  for (auto& t : truth) t.frames.erase(t.frames.begin(), t.frames.begin() + from);
+  const auto match = match_tracks(perceived, truth);
+  const OverlapCounts n = match[k] < 0 ? overlap_counts({}, truth[k]) : overlap_counts(perceived[static_cast<std::size_t>(match[k])], truth[k]);
+  return n.frames ? static_cast<double>(n.at40) / n.frames : 0;
+}
+
+PerceiverOptions without_new_objects(PerceiverOptions o) {
+  o.track_new_objects = false;
+  return o;
+}
+
+std::vector<Detection> clusters(const Clip& c, std::size_t i) {
+  return segment_tabletop(c.frames[i], c.video.global_transform, &c.video.skeleton.frames[i], TabletopOptions{}).objects;
+}
+
+// Whether object k has a tabletop cluster (IoU >= 0.5) in the clip's frame i.
+bool own_cluster(const Clip& c, std::size_t k, std::size_t i) {
+  for (const auto& d : clusters(c, i))
+    if (overlap(d.image_box, box_of(c.video.objects[k].frames[i].box)) >= 0.5) return true;
+  return false;
+}
+
+// Whether the cluster nearest object k in frame i is another object's too (IoU >= 0.3): a stack.
+bool shares_a_cluster(const Clip& c, std::size_t k, std::size_t i) {
+  const auto found = clusters(c, i);
+  const ImageBox mine = box_of(c.video.objects[k].frames[i].box);
+  const auto best = std::max_element(found.begin(), found.end(), [&](const Detection& a, const Detection& b) {
+    return overlap(a.image_box, mine) < overlap(b.image_box, mine);
+  });
+  if (best == found.end() || overlap(best->image_box, mine) < 0.3) return false;
+  for (std::size_t j = 0; j < c.video.objects.size(); ++j)
+    if (j != k && overlap(best->image_box, box_of(c.video.objects[j].frames[i].box)) >= 0.3) return true;
+  return false;
+}
+}  // namespace
+
+// unstacking_objects starts with its objects stacked: one tabletop cluster on the first frame, so
+// one track. The first object taken off the stack is a cluster no track explains once it is
+// away: it gets a track of its own, followed from then on, and the stack keeps its own.
+TEST(Perceiver, AStackThatComesApartGetsATrackForThePartTakenOff) {
+  constexpr int before = 10;
+  static const Clip c = make_clip("unstacking_objects", 70, first_to_move(before));
+  const auto k = static_cast<std::size_t>(c.object);
+  ASSERT_LT(clusters(c, 0).size(), c.video.objects.size());
+  ASSERT_TRUE(shares_a_cluster(c, k, 0)) << "the object should start in the stack";
+  // From when it is off the stack (150 mm from where it stood) on.
+  int apart = 0;
+  while (apart + 1 < static_cast<int>(c.frames.size()) &&
+         (c.video.true_centres[k][static_cast<std::size_t>(apart)] - c.video.true_centres[k][0]).norm() < 150) ++apart;
+  ASSERT_LT(apart, 45) << "the clip should show the object away from the stack";
+  PerceiverOptions online, offline;
+  offline.max_delay_frames = static_cast<int>(c.frames.size());
+  const double with = followed_from(c, run(c, online), k, apart);
+  const double with_offline = followed_from(c, run(c, offline), k, apart);
+  const double without = followed_from(c, run(c, without_new_objects(online)), k, apart);
+  std::printf("taken off the stack from frame %d: with new objects %.2f (offline %.2f), without %.2f\n", apart, with, with_offline, without);
+  EXPECT_GE(with, 0.6) << "without: " << without;
+  EXPECT_GE(with_offline, 0.6);
+  EXPECT_GT(with, without + 0.2);
+}
+
+// An object hidden (no depth, no colour) for the clip's first 15 frames appears on the table: it
+// gets a track that covers it from then on, tracked back to the frames before the detection frames
+// that found it; before it appears no box is claimed for it.
+TEST(Perceiver, AnObjectAppearingMidClipGetsATrackCoveringIt) {
+  constexpr int appears = 15;
+  static const Clip base = make_clip("making_cereal", 50, farthest_move(false));
+  Clip c = base;
+  // The largest object (its true box on the first frame) is the one that appears.
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < c.video.objects.size(); ++j)
+    if (box_of(c.video.objects[j].frames[0].box).area() > box_of(c.video.objects[k].frames[0].box).area()) k = j;
+  for (int i = 0; i < appears; ++i) {
+    raw::RgbdFrame& f = c.frames[static_cast<std::size_t>(i)];
+    const auto& b = c.video.objects[k].frames[static_cast<std::size_t>(i)].box;
+    for (int v = std::max(0, int(b[1])); v <= std::min(f.height - 1, int(b[3])); ++v)
+      for (int u = std::max(0, int(b[0])); u <= std::min(f.width - 1, int(b[2])); ++u) {
+        const std::size_t p = static_cast<std::size_t>(raw::pixel_index(u, v));
+        f.depth[p] = 0;
+        f.rgb[3 * p] = f.rgb[3 * p + 1] = f.rgb[3 * p + 2] = 0;
+      }
+  }
+  ASSERT_FALSE(own_cluster(c, k, 0));
+  ASSERT_TRUE(own_cluster(c, k, appears));
+  const auto with = run(c, PerceiverOptions{});
+  const double covered = followed_from(c, with, k, appears);
+  const double without = followed_from(c, run(c, without_new_objects(PerceiverOptions{})), k, appears);
+  EXPECT_GE(covered, 0.7) << "without: " << without;
+  EXPECT_LT(without, 0.1);
+  // The new track is the one on the object; before it appears it claims no box there.
+  int tracks = 0;
+  for (const auto& f : with) tracks = std::max(tracks, static_cast<int>(f.objects.size()));
+  EXPECT_EQ(tracks, static_cast<int>(c.video.objects.size())) << "one track per object";
+  const auto perceived = object_tracks(with, tracks);
+  const auto match = match_tracks(perceived, c.video.objects);
+  ASSERT_GE(match[k], 0);
+  int claimed = 0;
+  for (int i = 0; i < appears; ++i)
+    claimed += overlap(box_of(perceived[static_cast<std::size_t>(match[k])].frames[static_cast<std::size_t>(i)].box),
+                       box_of(c.video.objects[k].frames[static_cast<std::size_t>(i)].box)) >= 0.4;
+  EXPECT_LE(claimed, 2) << "frames before it appears with a box on it";
 }
 
 TEST(Perceiver, RejectsFramesOutOfOrderOrOfTheWrongSize) {

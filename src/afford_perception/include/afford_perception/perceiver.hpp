@@ -34,6 +34,24 @@ struct PerceiverOptions {
   // mouth: 35 mm a frame) outran the particles' 10 mm noise and the track stayed behind.
   bool use_hand_motion = true;
   double hand_grip_mm = 100;
+  // Objects that are not their own tabletop cluster on the first frame (a stack is one cluster,
+  // so are touching neighbours) or that appear later (combined only: it needs the detection
+  // frames' tabletop segmentation). A cluster of a detection frame that no running track explains
+  // (IoU < new_object_overlap with every object's track and hypothesis, and less than half of it
+  // inside one) and that is seen again, where it was or new_object_step_mm from there and with
+  // the same colour, on new_object_frames detection frames in a row starts a new object: a node
+  // on that frame, tracked forward like the initial ones and back over the frames not yet
+  // emitted (at most max_backtrack_frames, the frames kept for it; the online bound keeps them
+  // few), and before that the box of the object its backward track ends on (the stack it came
+  // from) when there is one. At most max_objects objects (0: no bound; perceive_video sets it to
+  // the recording's object count when its labels give one).
+  bool track_new_objects = true;
+  int new_object_frames = 2;
+  double new_object_overlap = 0.2;
+  double new_object_step_mm = 150;
+  int new_object_min_points = 300;  // pixels (the tabletop's own floor is about 160)
+  int max_backtrack_frames = 60;
+  int max_objects = 0;
   // The tabletop segmentation (detection.tabletop: initial objects and detection candidates, every
   // frame in tabletop-only), the volume around the hands (detection.hand_radius_mm: candidates
   // whose 3-D box comes this close to a hand) and the trained detectors' thresholds.

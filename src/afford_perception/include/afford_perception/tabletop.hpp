@@ -33,6 +33,7 @@ struct TabletopOptions {
   double edge_margin_mm = 40;         // beyond the table's extent (its inliers' 2nd-98th percentile)
   double cluster_tolerance_mm = 25;  // the join distance's floor (near the camera)
   double join_factor = 0.03;          // grid neighbours join within this x range x stride (96 mm at 1.6 m)
+  bool smooth_join = true;            // the longer reach only where the surface runs on smoothly (tabletop.cpp)
   int min_cluster_points = 40;        // on the stride grid (about 160 pixels for stride 2)
   int stride = 2;
   int min_box_px = 8;                 // clusters narrower or lower than this in the image are dropped

@@ -19,6 +19,8 @@ struct PerceptionArgs {
   int interval = 10, delay = 30;
   bool fast = false;
   bool no_hand_motion = false;  // ablation: trackers not told the step of the hand holding the object
+  bool no_new_objects = false;  // ablation: the objects are the first frame's tabletop clusters only
+  bool plain_join = false;      // ablation: tabletop grid neighbours join by distance only (no smooth join)
   std::uint64_t seed = 1;  // the trackers' random draws: the same seed, the same tracks
   std::string detector;   // a file of `afford train-detector`; "" = tabletop clusters near the hands
 
@@ -32,6 +34,12 @@ struct PerceptionArgs {
     cmd->add_flag("--fast", fast, "the faster tracker (TrackerOptions::fast(): 20 particles, 30 mm voxels, every 4th pixel)");
     cmd->add_flag("--no-hand-motion", no_hand_motion,
                   "ablation: do not give a tracker the step of a hand at its object (PerceiverOptions::use_hand_motion)");
+    cmd->add_flag("--no-new-objects", no_new_objects,
+                  "ablation: no objects after the first frame's (PerceiverOptions::track_new_objects: clusters no "
+                  "track explains, a stack's parts taken off it)");
+    cmd->add_flag("--plain-join", plain_join,
+                  "ablation: the tabletop segmentation's range-scaled join everywhere, not only where the surface runs on "
+                  "smoothly (TabletopOptions::smooth_join)");
     cmd->add_option("--seed", seed, "seed of the particle filters' random draws (the same seed gives the same tracks)")
         ->capture_default_str();
     cmd->add_option("--detector", detector,
@@ -60,6 +68,8 @@ struct PerceptionArgs {
     if (fast) o.tracker = perception::TrackerOptions::fast();
     o.tracker.seed = seed;
     o.use_hand_motion = !no_hand_motion;
+    o.track_new_objects = !no_new_objects;
+    o.detection.tabletop.smooth_join = !plain_join;
     return o;
   }
   perception::PerceiverOptions options() const { return options(mode); }

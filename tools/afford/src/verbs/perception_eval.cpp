@@ -119,6 +119,7 @@ void run(const Args& a) {
               << ", interval " << a.perception.interval << ", delay " << a.perception.delay
               << (a.perception.fast ? ", fast tracker" : "") << ", seed " << a.perception.seed
               << (a.perception.no_hand_motion ? ", no hand motion" : "")
+              << (a.perception.no_new_objects ? ", no new objects" : "") << (a.perception.plain_join ? ", plain join" : "")
               << (detector ? ", detectors of " + a.perception.detector : ", no detectors") << "\n"
               << report.str()
               << "paper (CAD-120, other data): tracking w/o detection 49.2 / 65.7 / 75.0 %, tracking + detection "
