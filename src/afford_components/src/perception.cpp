@@ -63,6 +63,9 @@ Perception::CallbackReturn Perception::on_configure(const State&) {
   o.max_delay_frames = static_cast<int>(get_parameter_as<int64_t>("max_delay_frames"));
   o.use_detection = get_parameter_as<bool>("use_detection");
   o.use_tracking = get_parameter_as<bool>("use_tracking");
+  // The published objects are fixed at the video's first perceived frame (TrackSlots): an object
+  // the Perceiver would start later could not be published, only counted as a drop.
+  o.track_new_objects = false;
   const std::string tracker = get_parameter_as<std::string>("tracker");
   if (tracker == "fast") o.tracker = perception::TrackerOptions::fast();
   else if (tracker != "paper") return refuse("tracker '" + tracker + "' is neither \"fast\" nor \"paper\"");
