@@ -45,15 +45,18 @@ void run(const Args& a) {
 
   struct Config { const char* name; perception::PerceiverOptions o; };
   std::vector<Config> configs;
-  auto add = [&](const char* name, bool tracking, bool detection, bool fast) {
+  auto add = [&](const char* name, bool tracking, bool detection, bool fast, bool new_objects = true) {
     perception::PerceiverOptions p;
     p.use_tracking = tracking;
     p.use_detection = detection;
+    p.track_new_objects = new_objects;
     if (fast) p.tracker = perception::TrackerOptions::fast();
     configs.push_back({name, p});
   };
   add("combined, paper's tracker", true, true, false);  // the baseline
   add("combined, fast tracker", true, true, true);
+  // As the perception component runs it: its objects are the first frame's.
+  add("combined, fast, no new objects", true, true, true, false);
   add("tracking only, paper's tracker", true, false, false);
   add("tracking only, fast tracker", true, false, true);
   add("tabletop only", false, false, false);
@@ -89,10 +92,11 @@ void add_bench_perception(CLI::App& root) {
       "perception", "Frames per second of perception (tabletop, tracking, graph) on simulated 640x480 RGB-D");
   cmd->footer(
       "Renders --frames RGB-D frames of a simulated stacking video with 4 objects, then times the\n"
-      "Perceiver (afford_perception) single-threaded on them in five configurations: combined and\n"
+      "Perceiver (afford_perception) single-threaded on them in six configurations: combined and\n"
       "tracking-only with the paper-like particle filter (the baseline) and with the fast tracker,\n"
-      "and tabletop segmentation alone, in process CPU time (one thread). Rendering and reading the\n"
-      "frames are not timed.");
+      "combined with the fast tracker and no objects after the first frame's (as the perception\n"
+      "component runs), and tabletop segmentation alone, in process CPU time (one thread).\n"
+      "Rendering and reading the frames are not timed.");
   cmd->add_option("--frames", a->frames, "frames to render and perceive")->capture_default_str();
   cmd->add_option("--repeats", a->repeats, "runs to time")->capture_default_str();
   cmd->add_option("--seed", a->seed, "simulation seed")->capture_default_str();
