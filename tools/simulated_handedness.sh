@@ -3,10 +3,13 @@
 # activity), with honest bins per fold: each fold's features are fitted without its test subject.
 #
 #   tools/simulated_handedness.sh WORKDIR [options]
-#     --methods "m1 uniform gt"      segmentations (m1: graph-based, k = 500; uniform: 20 frames)
+#     --methods "m1 uniform gt"      segmentations (m1: graph-based, k = 500; uniform: 20 frames;
+#                                    m1-pace, uniform-pace: afford segment --follow-pace, the
+#                                    reference pace fitted per fold without its test subject)
 #     --features "default body"      default = afford featurize's defaults, body = --body-units
 #     --subjects "1 3 4 5"           test subjects (fold 1..4 = subject 1, 3, 4, 5)
-#     --activity-training cvfold     afford evaluate's rows of the activity SVM
+#     --activity-training truth+cvfold  afford evaluate's rows of the activity SVM (the issue's
+#                                    commands name cvfold: 30 rows here, too few; see the README)
 #     --jobs 2                       afford evaluate --jobs
 #     --table                        print the table of what WORKDIR holds, run nothing
 #
@@ -24,7 +27,7 @@ usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [ $# -ge 1 ] || usage
 work=$1; shift
 methods="m1 uniform gt"; feature_modes="default body"; subjects="1 3 4 5"
-activity=cvfold; jobs=2; table_only=0
+activity=truth+cvfold; jobs=2; table_only=0
 while [ $# -gt 0 ]; do
   case $1 in
     --methods) methods=$2; shift 2 ;;
@@ -41,7 +44,17 @@ cd "$work"
 
 fold_of() { case $1 in 1) echo 1 ;; 3) echo 2 ;; 4) echo 3 ;; 5) echo 4 ;; *) echo "unknown subject $1" >&2; exit 2 ;; esac; }
 feature_flags() { case $1 in default) ;; body) echo --body-units ;; *) echo "unknown features '$1'" >&2; exit 2 ;; esac; }
-segment_flags() { case $1 in m1) echo --method m1 --k 500 ;; uniform | gt) echo --method "$1" ;; *) echo "unknown method '$1'" >&2; exit 2 ;; esac; }
+segment_flags() {
+  case $1 in
+    m1) echo --method m1 --k 500 ;;
+    uniform | gt) echo --method "$1" ;;
+    m1-pace) echo --method m1 --k 500 --follow-pace --test-subject "$2" ;;
+    uniform-pace) echo --method uniform --follow-pace --test-subject "$2" ;;
+    *) echo "unknown method '$1'" >&2; exit 2 ;;
+  esac
+}
+# The segmentation folder of method $1 for test subject $2: pace-following ones are fitted per fold.
+seg_dir() { case $1 in *-pace) echo "seg_$1_$2" ;; *) echo "seg_$1" ;; esac; }
 
 # Runs a step unless its output folder exists; records its wall time.
 step() {
@@ -60,13 +73,14 @@ step() {
 if [ "$table_only" = 0 ]; then
   step sim simulate afford simulate sim --videos-per-pair 3 -q
   for m in $methods; do
-    # shellcheck disable=SC2046
-    step "seg_$m" "segment $m" afford segment sim -o "seg_$m" $(segment_flags "$m") -q
     for f in $feature_modes; do
       for s in $subjects; do
         tag=${m}_${f}_$s
+        seg=$(seg_dir "$m" "$s")
         # shellcheck disable=SC2046
-        step "feat_$tag" "featurize $tag" afford featurize sim "seg_$m" -o "feat_$tag" --test-subject "$s" $(feature_flags "$f") -q
+        step "$seg" "segment $m" afford segment sim -o "$seg" $(segment_flags "$m" "$s") -q
+        # shellcheck disable=SC2046
+        step "feat_$tag" "featurize $tag" afford featurize sim "$seg" -o "feat_$tag" --test-subject "$s" $(feature_flags "$f") -q
         step "eval_${tag}_$activity" "evaluate $tag $activity" afford evaluate "feat_$tag" --folds sim/folds --fold "$(fold_of "$s")" \
           --rows max_class,full --activity-training "$activity" --jobs "$jobs" --out "eval_${tag}_$activity"
       done

@@ -1,15 +1,45 @@
 #include "afford_segmentation/segment_recordings.hpp"
 
+#include <sstream>
+#include <stdexcept>
+
 #include "afford_raw/recording_folders.hpp"
 #include "afford_raw/segmentation_files.hpp"
+#include "afford_raw/text_fields.hpp"
+#include "afford_segmentation/person_pace.hpp"
 
 namespace afford::segmentation {
 
 namespace fs = std::filesystem;
 
+double fit_pace_reference(const fs::path& recordings, int test_subject) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& e : raw::find_recordings(recordings)) {
+    if (test_subject != 0 && e.label.subject == test_subject) continue;
+    const double p = recording_body_pace(raw::read_skeleton(e.folder / (e.label.id + ".txt")));
+    if (p > 0) {
+      sum += p;
+      ++n;
+    }
+  }
+  if (n == 0)
+    throw std::runtime_error(recordings.string() + ": no recording" +
+                             (test_subject ? " of a subject other than " + std::to_string(test_subject) : "") +
+                             " in which a hand moves: no pace to follow");
+  return sum / n;
+}
+
 SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out, const SegmentOptions& o,
                                  const std::function<void(const std::string&)>& progress) {
   SegmentResult r;
+  PaceOptions pace = o.pace;
+  const bool paced = pace.follow && o.method != Method::GroundTruth;
+  if (paced) {
+    if (pace.reference == 0) pace.reference = fit_pace_reference(recordings, o.pace_test_subject);
+    check_pace_options(pace);
+    r.pace_reference = pace.reference;
+  }
   std::vector<raw::VideoSegmentation> raw_records, sampled_records;
   std::vector<raw::SegmentLabel> labels;
   for (const auto& e : raw::find_recordings(recordings)) {
@@ -18,8 +48,14 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
       segs = ground_truth_segmentation(e.intervals);
     } else {
       const raw::Skeleton sk = raw::read_skeleton(e.folder / (e.label.id + ".txt"));
-      if (o.method == Method::Graph) {
+      if (o.method == Method::Graph && paced) {
+        GraphOptions uncapped = o.graph;
+        uncapped.max_segment_length = 0;
+        segs = paced_cap_segments(graph_segmentation(sk, uncapped), o.graph.max_segment_length, sk, pace);
+      } else if (o.method == Method::Graph) {
         segs = graph_segmentation(sk, o.graph);
+      } else if (paced) {
+        segs = paced_uniform_segmentation(sk, o.uniform_size, o.uniform_offset, pace);
       } else {
         std::vector<int> frames;
         for (const auto& f : sk.frames) frames.push_back(f.frame);
@@ -41,6 +77,18 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
   raw::write_segmentation(raw_records, out / "Segmentation.txt");
   raw::write_segmentation(sampled_records, out / "Segmentation_sampled.txt");
   raw::write_segment_labels(labels, out / "Segmentation_labeling.txt");
+  if (paced) {
+    std::ostringstream t;
+    t << "reference_body_pace: " << pace.reference << "\n"
+      << "fitted_on: "
+      << (o.pace.reference != 0 ? std::string("given")
+                                : o.pace_test_subject ? "subjects other than " + std::to_string(o.pace_test_subject)
+                                                      : std::string("every recording"))
+      << "\nfactor_range: " << pace.min_factor << " " << pace.max_factor << "\n";
+    raw::write_text_file(out / "pace.txt", t.str());
+  } else {
+    fs::remove(out / "pace.txt");  // an earlier run's record would describe other segments
+  }
   return r;
 }
 

@@ -1,6 +1,7 @@
 // `afford segment`: every recording under a folder -> Segmentation.txt (the raw segments),
 // Segmentation_labeling.txt and Segmentation_sampled.txt (merged, labelled and sampled, no dummy
-// segment) in an output folder.
+// segment) in an output folder; pace-following, also pace.txt (the reference and what it was fitted
+// on, read back by nothing: a record of the run).
 #pragma once
 
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "afford_segmentation/merge_and_sample.hpp"
+#include "afford_segmentation/paced_segmentation.hpp"
 #include "afford_segmentation/segmentation.hpp"
 
 namespace afford::segmentation {
@@ -19,12 +21,22 @@ struct SegmentOptions {
   GraphOptions graph;          // Graph
   int uniform_size = 20;       // Uniform
   int uniform_offset = 0;
+  // Uniform windows and the graph cap follow the person's pace (paced_segmentation.hpp); with
+  // pace.reference 0 it is fitted: fit_pace_reference(recordings, pace_test_subject).
+  PaceOptions pace;
+  int pace_test_subject = 0;
   MergeOptions merge;
 };
 
 struct SegmentResult {
   int videos = 0, raw_segments = 0, segments = 0;
+  double pace_reference = 0;  // the reference used (0: not pace-following)
 };
+
+// The mean body pace (person_pace.hpp, over each whole recording) of the recordings under
+// `recordings` whose subject is not `test_subject` (0: all) and whose hands moved;
+// std::runtime_error naming the folder when there is none.
+double fit_pace_reference(const std::filesystem::path& recordings, int test_subject);
 
 SegmentResult segment_recordings(const std::filesystem::path& recordings, const std::filesystem::path& out,
                                  const SegmentOptions& options,

@@ -13,8 +13,9 @@ using namespace afford;
 struct Args {
   std::string recordings, out, method = "gt", filter = "median", distance = "euclidean";
   double k = 500;
-  int size = 20, offset = 0, min_length = 4, cap = 50;
-  bool released_code = false, shipped_sampling = false, quiet = false;
+  int size = 20, offset = 0, min_length = 4, cap = 50, test_subject = 0;
+  double pace_reference = 0;
+  bool released_code = false, shipped_sampling = false, quiet = false, follow_pace = false;
 };
 
 void run(const Args& a) {
@@ -47,6 +48,17 @@ void run(const Args& a) {
   } else {
     throw cli::ExitError{2, "--method must be gt, uniform, m1 or m2"};
   }
+  if (a.follow_pace) {
+    if (o.method == segmentation::Method::GroundTruth)
+      throw cli::ExitError{2, "--follow-pace needs --method uniform, m1 or m2 (the ground truth has no lengths)"};
+    if (a.pace_reference < 0 || a.test_subject < 0)
+      throw cli::ExitError{2, "--pace-reference and --test-subject must be >= 0"};
+    o.pace.follow = true;
+    o.pace.reference = a.pace_reference;
+    o.pace_test_subject = a.test_subject;
+  } else if (a.pace_reference != 0 || a.test_subject != 0) {
+    throw cli::ExitError{2, "--pace-reference and --test-subject go with --follow-pace"};
+  }
   o.merge.min_length = a.min_length;
   o.merge.shipped_sampling = a.shipped_sampling;
   try {
@@ -55,8 +67,12 @@ void run(const Args& a) {
     });
     std::cout << "segmented " << r.videos << " videos: " << r.raw_segments << " segments, " << r.segments
               << " after merging and dropping unlabelled ones; wrote " << a.out
-              << "/Segmentation{,_labeling,_sampled}.txt\n";
+              << "/Segmentation{,_labeling,_sampled}.txt";
+    if (r.pace_reference > 0) std::cout << " and pace.txt (reference body pace " << r.pace_reference << " mm/frame)";
+    std::cout << "\n";
   } catch (const raw::ParseError& e) {
+    throw cli::ExitError{1, e.what()};
+  } catch (const std::runtime_error& e) {
     throw cli::ExitError{1, e.what()};
   }
 }
@@ -73,7 +89,11 @@ void add_segment(CLI::App& root) {
       "frame dropped). Segments are cut every 50 frames, short ones (< 4 frames) merged, labelled\n"
       "by the majority ground-truth interval and sampled as the authors' mergeAndSampleSegments.pl\n"
       "(without its dummy segment). Writes Segmentation.txt, Segmentation_labeling.txt and\n"
-      "Segmentation_sampled.txt to --out.");
+      "Segmentation_sampled.txt to --out.\n"
+      "--follow-pace (beyond the paper): the uniform window and the graph cap are lengths at a\n"
+      "reference pace, stretched to the person's pace so far (hand speed in body sizes per frame,\n"
+      "afford_segmentation/paced_segmentation.hpp); the reference is --pace-reference, else the mean\n"
+      "pace of the recordings of every subject but --test-subject (0: all). Writes pace.txt too.");
   cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
   cmd->add_option("--out,-o", a->out, "output folder")->required();
   cmd->add_option("--method", a->method, "gt, uniform, m1 or m2")->capture_default_str();
@@ -86,6 +106,9 @@ void add_segment(CLI::App& root) {
   cmd->add_option("--cap", a->cap, "cut graph segments every N frames (0: never)")->capture_default_str();
   cmd->add_option("--min-length", a->min_length, "merge segments shorter than this")->capture_default_str();
   cmd->add_flag("--shipped-sampling", a->shipped_sampling, "sample 0,1,1+s,... like the shipped example file");
+  cmd->add_flag("--follow-pace", a->follow_pace, "uniform window / graph cap follow the person's pace (beyond the paper)");
+  cmd->add_option("--pace-reference", a->pace_reference, "--follow-pace: reference body pace, mm/frame (0: fitted)")->capture_default_str();
+  cmd->add_option("--test-subject", a->test_subject, "--follow-pace: fit the reference without this subject's recordings")->capture_default_str();
   cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");
   cmd->callback([a] { run(*a); });
 }
