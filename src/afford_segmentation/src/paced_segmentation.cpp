@@ -14,6 +14,8 @@ void check_pace_options(const PaceOptions& o) {
   if (!(o.reference > 0) || !std::isfinite(o.reference))
     throw std::invalid_argument("pace-following segmentation needs a reference pace > 0 (got " +
                                 std::to_string(o.reference) + ")");
+  if (o.person_pace < 0 || !std::isfinite(o.person_pace))
+    throw std::invalid_argument("a person's pace must be >= 0 (0: the recording's own pace so far)");
   if (!(o.min_factor > 0 && o.min_factor <= 1 && o.max_factor >= 1 && std::isfinite(o.max_factor)))
     throw std::invalid_argument("pace-following segmentation needs 0 < min factor <= 1 <= max factor");
 }
@@ -29,6 +31,11 @@ std::vector<double> body_pace_before(const raw::Skeleton& skeleton) {
   return out;
 }
 
+std::vector<double> window_paces(const raw::Skeleton& skeleton, const PaceOptions& o) {
+  if (o.person_pace > 0) return std::vector<double>(skeleton.frames.size(), o.person_pace);
+  return body_pace_before(skeleton);
+}
+
 int paced_length(int length, double pace, const PaceOptions& o) {
   if (pace <= 0) return length;
   const double factor = std::clamp(o.reference / pace, o.min_factor, o.max_factor);
@@ -39,7 +46,7 @@ Segments paced_uniform_segmentation(const raw::Skeleton& skeleton, int size, int
   if (size < 1) throw std::invalid_argument("uniform segment size must be >= 1");
   if (offset < 0) throw std::invalid_argument("uniform offset must be >= 0");
   check_pace_options(o);
-  const auto pace = body_pace_before(skeleton);
+  const auto pace = window_paces(skeleton, o);
   const std::size_t n = skeleton.frames.size();
   Segments out;
   std::size_t i = 0;
@@ -57,7 +64,7 @@ Segments paced_uniform_segmentation(const raw::Skeleton& skeleton, int size, int
 Segments paced_cap_segments(const Segments& segments, int cap, const raw::Skeleton& skeleton, const PaceOptions& o) {
   if (cap <= 0) return segments;
   check_pace_options(o);
-  const auto pace = body_pace_before(skeleton);
+  const auto pace = window_paces(skeleton, o);
   std::unordered_map<int, double> pace_at;  // frame number -> pace before it
   for (std::size_t i = 0; i < skeleton.frames.size(); ++i) pace_at.emplace(skeleton.frames[i].frame, pace[i]);
   Segments out;

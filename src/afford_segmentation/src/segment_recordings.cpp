@@ -12,17 +12,42 @@ namespace afford::segmentation {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+struct PaceSums {
+  double sum = 0;
+  int n = 0;
+};
+
+// subject -> the sum and count of its recordings' body paces (those in which a hand moves).
+std::map<int, PaceSums> pace_sums(const fs::path& recordings) {
+  std::map<int, PaceSums> out;
+  for (const auto& e : raw::find_recordings(recordings)) {
+    const double p = recording_body_pace(raw::read_skeleton(e.folder / (e.label.id + ".txt")));
+    if (p > 0) {
+      out[e.label.subject].sum += p;
+      ++out[e.label.subject].n;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::map<int, double> subject_paces(const fs::path& recordings) {
+  std::map<int, double> out;
+  for (const auto& [subject, s] : pace_sums(recordings)) out[subject] = s.sum / s.n;
+  return out;
+}
+
 double fit_pace_reference(const fs::path& recordings, int test_subject) {
   double sum = 0;
   int n = 0;
-  for (const auto& e : raw::find_recordings(recordings)) {
-    if (test_subject != 0 && e.label.subject == test_subject) continue;
-    const double p = recording_body_pace(raw::read_skeleton(e.folder / (e.label.id + ".txt")));
-    if (p > 0) {
-      sum += p;
-      ++n;
+  for (const auto& [subject, s] : pace_sums(recordings))
+    if (test_subject == 0 || subject != test_subject) {
+      sum += s.sum;
+      n += s.n;
     }
-  }
   if (n == 0)
     throw std::runtime_error(recordings.string() + ": no recording" +
                              (test_subject ? " of a subject other than " + std::to_string(test_subject) : "") +
@@ -40,6 +65,8 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
     check_pace_options(pace);
     r.pace_reference = pace.reference;
   }
+  std::map<int, double> person;
+  if (paced && o.pace_source == PaceSource::Person) person = subject_paces(recordings);
   std::vector<raw::VideoSegmentation> raw_records, sampled_records;
   std::vector<raw::SegmentLabel> labels;
   for (const auto& e : raw::find_recordings(recordings)) {
@@ -48,6 +75,10 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
       segs = ground_truth_segmentation(e.intervals);
     } else {
       const raw::Skeleton sk = raw::read_skeleton(e.folder / (e.label.id + ".txt"));
+      if (!person.empty()) {
+        const auto it = person.find(e.label.subject);
+        pace.person_pace = it == person.end() ? 0 : it->second;  // never moved: lengths as given
+      }
       if (o.method == Method::Graph && paced) {
         GraphOptions uncapped = o.graph;
         uncapped.max_segment_length = 0;
@@ -84,7 +115,9 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
       << (o.pace.reference != 0 ? std::string("given")
                                 : o.pace_test_subject ? "subjects other than " + std::to_string(o.pace_test_subject)
                                                       : std::string("every recording"))
-      << "\nfactor_range: " << pace.min_factor << " " << pace.max_factor << "\n";
+      << "\nfactor_range: " << pace.min_factor << " " << pace.max_factor << "\n"
+      << "follows: " << (o.pace_source == PaceSource::Person ? "person" : "recording") << "\n";
+    for (const auto& [subject, p] : person) t << "subject_" << subject << "_body_pace: " << p << "\n";
     raw::write_text_file(out / "pace.txt", t.str());
   } else {
     fs::remove(out / "pace.txt");  // an earlier run's record would describe other segments

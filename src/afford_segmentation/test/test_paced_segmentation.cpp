@@ -198,3 +198,22 @@ TEST(PacedSegmentation, NoMovingHandNoReference) {
   EXPECT_THROW(segment_recordings(root, root / "seg", o), std::runtime_error);
   std::filesystem::remove_all(root);
 }
+
+TEST(PacedSegmentation, PersonPaceHoldsFromTheFirstWindow) {
+  const auto root = two_subjects("person", 16);
+  const auto paces = subject_paces(root);
+  ASSERT_EQ(paces.size(), 2u);
+  EXPECT_NEAR(paces.at(1), 8, 1e-6);
+  EXPECT_NEAR(paces.at(2), 16, 1e-6);
+  SegmentOptions o;
+  o.method = Method::Uniform;
+  o.pace.follow = true;
+  o.pace_source = PaceSource::Person;
+  o.pace_test_subject = 2;  // reference 8: subject 2 in 10-frame windows from its first frame
+  EXPECT_EQ(segment_recordings(root, root / "seg", o).raw_segments, 10 + 20);
+  EXPECT_NE(read_all(root / "seg" / "pace.txt").find("subject_2_body_pace: 16"), std::string::npos);
+  PaceOptions bad = reference(8);
+  bad.person_pace = -1;
+  EXPECT_THROW(paced_uniform_segmentation(walking_hand(50, 0, 8), 20, 0, bad), std::invalid_argument);
+  std::filesystem::remove_all(root);
+}

@@ -27,6 +27,9 @@ struct PaceOptions {
   bool follow = false;     // false: the paper's fixed lengths
   double reference = 0;    // body pace (mm per frame of a kNominalBodyMm person) of the lengths given
   double min_factor = 0.5, max_factor = 2;
+  // > 0: the pace of every window, measured beforehand (the person's over their recordings,
+  // segment_recordings' PaceSource::Person), instead of this recording's pace so far.
+  double person_pace = 0;
 };
 
 // std::invalid_argument unless reference > 0 and 0 < min_factor <= 1 <= max_factor.
@@ -34,6 +37,8 @@ void check_pace_options(const PaceOptions& options);
 
 // Per skeleton frame index i: the body pace after frames 0..i-1 (0 before any hand moved).
 std::vector<double> body_pace_before(const raw::Skeleton& skeleton);
+// The pace each frame's window follows: body_pace_before, or options.person_pace everywhere.
+std::vector<double> window_paces(const raw::Skeleton& skeleton, const PaceOptions& options);
 
 // `length` frames stretched to the person's pace (>= 1).
 int paced_length(int length, double pace, const PaceOptions& options);

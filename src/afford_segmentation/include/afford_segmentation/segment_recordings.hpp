@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 
 #include "afford_segmentation/merge_and_sample.hpp"
@@ -15,6 +16,11 @@
 namespace afford::segmentation {
 
 enum class Method { GroundTruth, Uniform, Graph };
+// Whose pace a pace-following segmentation follows: each recording's own pace so far (causal
+// within the video), or the person's: the mean body pace of that subject's recordings, measured on
+// their skeletons alone (no labels; a robot that knows the person keeps it from earlier
+// encounters; offline, it reads the test subject's unlabelled recordings: transductive).
+enum class PaceSource { Recording, Person };
 
 struct SegmentOptions {
   Method method = Method::GroundTruth;
@@ -24,6 +30,7 @@ struct SegmentOptions {
   // Uniform windows and the graph cap follow the person's pace (paced_segmentation.hpp); with
   // pace.reference 0 it is fitted: fit_pace_reference(recordings, pace_test_subject).
   PaceOptions pace;
+  PaceSource pace_source = PaceSource::Recording;
   int pace_test_subject = 0;
   MergeOptions merge;
 };
@@ -37,6 +44,8 @@ struct SegmentResult {
 // `recordings` whose subject is not `test_subject` (0: all) and whose hands moved;
 // std::runtime_error naming the folder when there is none.
 double fit_pace_reference(const std::filesystem::path& recordings, int test_subject);
+// Each subject's mean body pace over their recordings in which a hand moves.
+std::map<int, double> subject_paces(const std::filesystem::path& recordings);
 
 SegmentResult segment_recordings(const std::filesystem::path& recordings, const std::filesystem::path& out,
                                  const SegmentOptions& options,

@@ -11,7 +11,7 @@ namespace segment_verb {
 using namespace afford;
 
 struct Args {
-  std::string recordings, out, method = "gt", filter = "median", distance = "euclidean";
+  std::string recordings, out, method = "gt", filter = "median", distance = "euclidean", pace_of = "recording";
   double k = 500;
   int size = 20, offset = 0, min_length = 4, cap = 50, test_subject = 0;
   double pace_reference = 0;
@@ -56,8 +56,10 @@ void run(const Args& a) {
     o.pace.follow = true;
     o.pace.reference = a.pace_reference;
     o.pace_test_subject = a.test_subject;
-  } else if (a.pace_reference != 0 || a.test_subject != 0) {
-    throw cli::ExitError{2, "--pace-reference and --test-subject go with --follow-pace"};
+    if (a.pace_of == "person") o.pace_source = segmentation::PaceSource::Person;
+    else if (a.pace_of != "recording") throw cli::ExitError{2, "--pace-of must be recording or person"};
+  } else if (a.pace_reference != 0 || a.test_subject != 0 || a.pace_of != "recording") {
+    throw cli::ExitError{2, "--pace-reference, --test-subject and --pace-of go with --follow-pace"};
   }
   o.merge.min_length = a.min_length;
   o.merge.shipped_sampling = a.shipped_sampling;
@@ -93,7 +95,9 @@ void add_segment(CLI::App& root) {
       "--follow-pace (beyond the paper): the uniform window and the graph cap are lengths at a\n"
       "reference pace, stretched to the person's pace so far (hand speed in body sizes per frame,\n"
       "afford_segmentation/paced_segmentation.hpp); the reference is --pace-reference, else the mean\n"
-      "pace of the recordings of every subject but --test-subject (0: all). Writes pace.txt too.");
+      "pace of the recordings of every subject but --test-subject (0: all). --pace-of person: each\n"
+      "recording follows its subject's mean pace over all their recordings (skeletons only, no\n"
+      "labels; offline that reads the test subject's unlabelled recordings). Writes pace.txt too.");
   cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
   cmd->add_option("--out,-o", a->out, "output folder")->required();
   cmd->add_option("--method", a->method, "gt, uniform, m1 or m2")->capture_default_str();
@@ -109,6 +113,7 @@ void add_segment(CLI::App& root) {
   cmd->add_flag("--follow-pace", a->follow_pace, "uniform window / graph cap follow the person's pace (beyond the paper)");
   cmd->add_option("--pace-reference", a->pace_reference, "--follow-pace: reference body pace, mm/frame (0: fitted)")->capture_default_str();
   cmd->add_option("--test-subject", a->test_subject, "--follow-pace: fit the reference without this subject's recordings")->capture_default_str();
+  cmd->add_option("--pace-of", a->pace_of, "--follow-pace: recording (its pace so far) or person (their recordings' mean)")->capture_default_str();
   cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");
   cmd->callback([a] { run(*a); });
 }
