@@ -266,6 +266,30 @@ TEST(LearningVerbs, SegmentUniformCutsTheGivenSize) {
   EXPECT_NE(run("segment " + sim.string() + " -o " + (tmp.path / "bad").string() + " --method uniform --size 0 -q").code, 0);
 }
 
+// `afford segment --follow-pace`: the reference fitted without the test subject is recorded in
+// pace.txt, the person's pace per subject with --pace-of person; the pace options alone, on the
+// ground truth, or with an unknown source are refused.
+TEST(LearningVerbs, SegmentFollowPaceRecordsItsReference) {
+  TempDir tmp;
+  const auto sim = tmp.path / "sim";
+  ASSERT_EQ(run("simulate " + sim.string() + " --videos-per-pair 1 --activities having_meal -q").code, 0);
+  const auto seg = [&](const std::string& name, const std::string& flags) {
+    return run("segment " + sim.string() + " -o " + (tmp.path / name).string() + " " + flags + " -q");
+  };
+  const auto r = seg("paced", "--method uniform --follow-pace --pace-of person --test-subject 4");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("reference body pace"), std::string::npos) << r.out;
+  std::ifstream in(tmp.path / "paced" / "pace.txt");
+  const std::string pace{std::istreambuf_iterator<char>(in), {}};
+  EXPECT_NE(pace.find("fitted_on: subjects other than 4"), std::string::npos) << pace;
+  EXPECT_NE(pace.find("follows: person"), std::string::npos) << pace;
+  EXPECT_NE(pace.find("subject_4_body_pace: "), std::string::npos) << pace;
+  EXPECT_EQ(seg("a", "--method uniform --test-subject 4").code, 2);
+  EXPECT_EQ(seg("b", "--method gt --follow-pace").code, 2);
+  EXPECT_EQ(seg("c", "--method m1 --follow-pace --pace-of nobody").code, 2);
+  EXPECT_EQ(seg("d", "--method m1 --follow-pace --pace-reference -1").code, 2);
+}
+
 // SIGINT / SIGTERM during `afford train` (the batch verbs' shared case: train, evaluate,
 // featurize, segment, simulate, label, train-detector, perceive keep the default action, so the
 // process ends at once with the signal and the shell reports 128 + n, 130 / 143): nothing is
