@@ -5,6 +5,8 @@
 // graph cap stretched alike, the reference fitted without the test subject, bad options refused.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -143,7 +145,7 @@ namespace {
 // Two subjects' recordings under a temporary folder: subject 1's hand moves at 8 mm per frame,
 // subject 2's at `speed2`; 200 frames, one labelled interval.
 std::filesystem::path two_subjects(const std::string& name, double speed2) {
-  const auto root = std::filesystem::temp_directory_path() / ("afford_paced_" + name);
+  const auto root = std::filesystem::temp_directory_path() / ("afford_paced_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
   const std::pair<int, double> people[] = {{1, 8}, {2, speed2}};
   for (const auto& [subject, speed] : people) {
