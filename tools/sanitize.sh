@@ -68,6 +68,13 @@ export AFFORD_CAD120_DIR="${AFFORD_CAD120_DIR:-}"
 flags="-fsanitize=$sanitizer -fno-omit-frame-pointer -g"
 # A UBSan report is an error, not a message the test run scrolls past.
 [[ "$sanitizer" == *undefined* ]] && flags+=" -fno-sanitize-recover=undefined"
+# Eigen stops trusting malloc's 16-byte alignment when it sees __SANITIZE_ADDRESS__ and stores an
+# offset before each block instead, but Debian's PCL (no ASan) allocates its clouds with plain
+# malloc: a cloud made in libpcl and freed in our code read that offset out of bounds (ASan:
+# heap-buffer-overflow in Eigen::internal::handmade_aligned_free, every perception test). ASan's
+# malloc is 16-byte aligned on x86-64 as glibc's is (checked for every size up to 5000), so both
+# sides use plain malloc.
+[[ "$sanitizer" == *address* ]] && flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 exe_link_flags="-fsanitize=$sanitizer"
 # TSan: glibc's pthread_mutex_clocklock, which Fast DDS's timed locks use, has no interceptor in
 # GCC 12's libtsan; tsan_clocklock.c, linked into every executable, forwards it to the
@@ -75,9 +82,13 @@ exe_link_flags="-fsanitize=$sanitizer"
 if [[ "$tag" == tsan ]]; then
   mkdir -p "build-$tag"
   cc -O1 -fPIC -Wall -Wextra -c "$supp/tsan_clocklock.c" -o "build-$tag/tsan_clocklock.o" || exit 1
-  exe_link_flags+=" $root/build-$tag/tsan_clocklock.o"
+  # Exported: libfastrtps resolves it in the global scope, where only an exported definition comes
+  # before glibc's (the linker exports it already, libc defining the name; explicit, so it stays).
+  shim_flags="$root/build-$tag/tsan_clocklock.o -Wl,--export-dynamic-symbol=pthread_mutex_clocklock"
+  exe_link_flags+=" $shim_flags"
   # The shim must take effect here, or every report below would be suspect.
-  c++ -std=c++17 -O1 -g -fsanitize=thread "$supp/tsan_clocklock_check.cpp" "build-$tag/tsan_clocklock.o" \
+  # shellcheck disable=SC2086  # shim_flags is two words
+  c++ -std=c++17 -O1 -g -fsanitize=thread "$supp/tsan_clocklock_check.cpp" $shim_flags -ldl \
     -o "build-$tag/tsan_clocklock_check" &&
     TSAN_OPTIONS=halt_on_error=1:exitcode=66 "build-$tag/tsan_clocklock_check" ||
     { echo "sanitize.sh: the pthread_mutex_clocklock shim does not work with this TSan" >&2; exit 1; }
@@ -100,7 +111,10 @@ mkdir -p "$reports"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1:new_delete_type_mismatch=0:log_path=$reports/asan"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
-export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1:print_suppressions=0:log_path=$reports/tsan"
+# die_after_fork=0: the participant-QoS tests run each case in a forked child (Fast DDS reads its
+# profiles once per process) of a parent whose one other thread is the test watchdog; TSan would
+# kill every such child at its first thread. The child is checked as any process is, from the fork.
+export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:print_suppressions=0:log_path=$reports/tsan"
 if [[ "$tag" == tsan ]]; then
   export AFFORD_TEST_TIME_SCALE="${AFFORD_TEST_TIME_SCALE:-5}"
 else

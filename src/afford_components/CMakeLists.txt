@@ -47,7 +47,7 @@ afford_pipeline_component(afford_features_component CLASS afford_components::Fea
 # --- labeling --------------------------------------------------------------------------------
 afford_pipeline_component(afford_labeling_component CLASS afford_components::Labeling
   SOURCES src/labeling.cpp
-  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf afford_test_support::data)
+  LIBRARIES afford_components_segment_messages afford_learning::afford_learning_mrf)
 
 # --- activity --------------------------------------------------------------------------------
 find_package(afford_assist REQUIRED)

@@ -1,9 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 project(afford_runtime VERSION 0.1.0 LANGUAGES CXX)
 find_package(afford_cmake REQUIRED)
+# Threads is in the exported link interface, so the package config must find it too (a package
+# built on this one with -DBUILD_TESTING=OFF found no Threads::Threads: GTest had found it before).
 afford_package(DEPENDS fastcdr fastrtps yaml-cpp builtin_interfaces std_msgs std_srvs sensor_msgs
-  rcl_interfaces rmw_dds_common)
-find_package(Threads REQUIRED)
+  rcl_interfaces rmw_dds_common Threads)
 
 afford_library(afford_runtime
   SOURCES

@@ -14,6 +14,7 @@
 
 #include "afford_runtime/executor.hpp"
 #include "afford_simulator/simulator.hpp"
+#include "afford_test_support/temp_dir.hpp"
 #include "afford_test_support/wait_until.hpp"
 
 namespace rgbd_test {
@@ -22,10 +23,12 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 // One activity's videos for the chosen subject styles (0..3 = subjects 1, 3, 4, 5), PNG RGB-D for
-// the first `image_frames` frames.
+// the first `image_frames` frames, in a folder of this process's that goes when the process ends
+// (tests kept every simulated folder in /tmp before: dozens a full run).
 inline fs::path simulate(const std::string& name, std::vector<int> styles, int image_frames = 0,
                          const std::string& activity = "microwaving_food") {
-  const fs::path out = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  static const afford::testing::TempDir root("afford_rgbd_recordings");
+  const fs::path out = root / name;
   fs::remove_all(out);
   afford::simulator::DatasetOptions o;
   o.activities = {afford::simulator::activity_by_name(activity)};

@@ -22,8 +22,22 @@ struct ProbDeleter {
   void operator()(glp_prob* p) const { glp_delete_prob(p); }
 };
 
+// GLPK keeps an environment per thread (created by its first call there) that only
+// glp_free_env() releases: each worker thread that ever solved left ~5 KB behind (LeakSanitizer,
+// 16 environments in one afford_inference test process). Released when a thread that built a
+// model ends; no glp_prob outlives its solve, so none is alive then.
+struct GlpkEnvironmentOfThisThread {
+  ~GlpkEnvironmentOfThisThread() { glp_free_env(); }
+};
+thread_local GlpkEnvironmentOfThisThread glpk_environment_of_this_thread;
+
+glp_prob* create_prob() {
+  (void)&glpk_environment_of_this_thread;  // constructed in this thread: released at its end
+  return glp_create_prob();
+}
+
 struct Model {
-  std::unique_ptr<glp_prob, ProbDeleter> prob{glp_create_prob()};
+  std::unique_ptr<glp_prob, ProbDeleter> prob{create_prob()};
   std::vector<std::vector<int>> x_col;   // [node][class] -> GLPK column (1-based)
 };
 

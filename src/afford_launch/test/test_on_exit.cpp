@@ -50,9 +50,11 @@ TEST(OnExit, KilledShutdownProcessGives128PlusSignal) {
   d.processes.push_back(process("victim", {"sleep", "60"}, true));
   Launcher l(d, [](const std::string&) {});
   l.start();
+  const pid_t victim = l.children().at(0).pid;  // before supervise() runs (it updates children())
+  ASSERT_GT(victim, 0);
   auto done = supervise(l);
   std::this_thread::sleep_for(200ms);
-  kill(l.children().at(0).pid, SIGKILL);
+  kill(victim, SIGKILL);
   ASSERT_EQ(done.wait_for(20s), std::future_status::ready);
   EXPECT_EQ(l.exit_code(), 128 + SIGKILL);
   l.stop(2000ms);

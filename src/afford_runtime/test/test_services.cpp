@@ -4,9 +4,11 @@
 
 #include "afford_runtime/testing.hpp"
 #include "afford_runtime/test_watchdog.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
+using afford::testing::scaled;
 using std_srvs::srv::Trigger;
 
 namespace {
@@ -43,12 +45,12 @@ TEST(Services, RoundTripBetweenParticipants) {
   auto ctx = make_context(kDomain);
   auto node = std::make_shared<Node>(ctx, "caller");
   auto client = node->create_client<Trigger>(name);
-  ASSERT_TRUE(client->wait_for_service(3s));
-  auto r1 = client->call(Trigger::Request(), 2s);
+  ASSERT_TRUE(client->wait_for_service(scaled(3s)));
+  auto r1 = client->call(Trigger::Request(), scaled(2s));
   ASSERT_TRUE(r1.has_value());
   EXPECT_TRUE(r1->success());
   EXPECT_EQ(r1->message(), "call 1");
-  auto r2 = client->call(Trigger::Request(), 2s);
+  auto r2 = client->call(Trigger::Request(), scaled(2s));
   ASSERT_TRUE(r2.has_value());
   EXPECT_EQ(r2->message(), "call 2");
   EXPECT_EQ(client->pending_count(), 0u);
@@ -61,8 +63,8 @@ TEST(Services, AsyncCallsEachGetTheirOwnReply) {
   auto node = std::make_shared<Node>(ctx, "async_caller");
   auto a = node->create_client<Trigger>(name);
   auto b = node->create_client<Trigger>(name);  // a second client on the same service
-  ASSERT_TRUE(a->wait_for_service(3s));
-  ASSERT_TRUE(b->wait_for_service(3s));
+  ASSERT_TRUE(a->wait_for_service(scaled(3s)));
+  ASSERT_TRUE(b->wait_for_service(scaled(3s)));
   auto fa = a->async_send_request(Trigger::Request());
   auto fb = b->async_send_request(Trigger::Request());
   ASSERT_EQ(fa.wait_for(2s), std::future_status::ready);
@@ -81,8 +83,8 @@ TEST(Services, ClientTimesOutWhenTheServerIsGone) {
   auto client = node->create_client<Trigger>(name);
   {
     Server server(name);
-    ASSERT_TRUE(client->wait_for_service(3s));
-    ASSERT_TRUE(client->call(Trigger::Request(), 2s).has_value());
+    ASSERT_TRUE(client->wait_for_service(scaled(3s)));
+    ASSERT_TRUE(client->call(Trigger::Request(), scaled(2s)).has_value());
   }  // the server process is gone
   const auto t0 = std::chrono::steady_clock::now();
   auto r = client->call(Trigger::Request(), 300ms);
@@ -106,6 +108,6 @@ TEST(Services, ServerStoppedBeforeReplyingLeavesTheCallUnanswered) {
     r.success(true);
   });
   auto client = node->create_client<Trigger>(name);
-  ASSERT_TRUE(client->wait_for_service(3s));
+  ASSERT_TRUE(client->wait_for_service(scaled(3s)));
   EXPECT_FALSE(client->call(Trigger::Request(), 200ms).has_value());
 }

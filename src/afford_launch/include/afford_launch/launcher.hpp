@@ -52,6 +52,8 @@ class Launcher {
   // The status the launch should end with: that of the on_exit: shutdown process that ended it
   // (its exit code, or 128 + the signal that killed it), else 0.
   int exit_code() const { return exit_code_; }
+  // What start() started. supervise() updates it (a pid goes to -1, a respawn gets a new one)
+  // without a lock: read it before supervise() runs or after it has returned.
   const std::vector<Child>& children() const { return children_; }
 
  private:
