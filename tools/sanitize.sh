@@ -73,8 +73,12 @@ flags="-fsanitize=$sanitizer -fno-omit-frame-pointer -g"
 # malloc: a cloud made in libpcl and freed in our code read that offset out of bounds (ASan:
 # heap-buffer-overflow in Eigen::internal::handmade_aligned_free, every perception test). ASan's
 # malloc is 16-byte aligned on x86-64 as glibc's is (checked for every size up to 5000), so both
-# sides use plain malloc.
-[[ "$sanitizer" == *address* ]] && flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
+# sides use plain malloc. And Debian's PCL is built as C++14, where Eigen gives PointCloud a class
+# operator new (malloc); in our C++17 code Eigen leaves that to C++17's aligned new, so a cloud
+# made in libpcl was deleted with the global operator delete (ASan: alloc-dealloc-mismatch, the
+# particle-filter tracker). Harmless in a release build (glibc's delete is free); under ASan both
+# sides take Eigen's class operators.
+[[ "$sanitizer" == *address* ]] && flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1 -DEIGEN_HAS_CXX17_OVERALIGN=0"
 exe_link_flags="-fsanitize=$sanitizer"
 # TSan: glibc's pthread_mutex_clocklock, which Fast DDS's timed locks use, has no interceptor in
 # GCC 12's libtsan; tsan_clocklock.c, linked into every executable, forwards it to the
