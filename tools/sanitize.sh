@@ -71,7 +71,7 @@ flags="-fsanitize=$sanitizer -fno-omit-frame-pointer -g"
 # Eigen stops trusting malloc's 16-byte alignment when it sees __SANITIZE_ADDRESS__ and stores an
 # offset before each block instead, but Debian's PCL (no ASan) allocates its clouds with plain
 # malloc: a cloud made in libpcl and freed in our code read that offset out of bounds (ASan:
-# heap-buffer-overflow in Eigen::internal::handmade_aligned_free, every perception test). ASan's
+# heap-buffer-overflow in Eigen::internal::handmade_aligned_free, 17 perception tests). ASan's
 # malloc is 16-byte aligned on x86-64 as glibc's is (checked for every size up to 5000), so both
 # sides use plain malloc. And Debian's PCL is built as C++14, where Eigen gives PointCloud a class
 # operator new (malloc); in our C++17 code Eigen leaves that to C++17's aligned new, so a cloud

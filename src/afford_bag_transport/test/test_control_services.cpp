@@ -25,6 +25,7 @@
 #include "afford_bag_transport/recorder.hpp"
 #include "afford_runtime/testing.hpp"
 #include "afford_test_support/temp_dir.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
@@ -32,6 +33,7 @@ namespace bt = afford::bag_transport;
 namespace bag = afford::bag;
 namespace srv = rosbag2_interfaces::srv;
 using afford::testing::TempDir;
+using afford::testing::scaled;
 
 namespace {
 
@@ -51,7 +53,7 @@ std::vector<std::uint8_t> string_cdr(const std::string& s) {
 template <class Srv>
 typename Srv::Response call(Node& node, const std::string& name, const typename Srv::Request& request = {}) {
   auto client = node.create_client<Srv>(name);
-  EXPECT_TRUE(client->wait_for_service(5s)) << "no service " << name;
+  EXPECT_TRUE(client->wait_for_service(scaled(5s))) << "no service " << name;
   auto reply = client->call(request, 5s);
   EXPECT_TRUE(reply.has_value()) << "no reply from " << name;
   return reply ? *reply : typename Srv::Response{};

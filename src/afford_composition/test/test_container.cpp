@@ -33,6 +33,7 @@ std::shared_ptr<runtime::Context> make_context(int domain = kDomain) {
   return runtime::Context::create(std::move(o));
 }
 using afford::testing::wait_until;
+using afford::testing::scaled;
 
 struct Container {
   std::shared_ptr<runtime::Context> ctx;
@@ -81,7 +82,7 @@ TEST(LifecycleManagerComponent, LoadedIntoAContainerItBringsUpItsNodes) {
   auto cctx = make_context(kManagerDomain);
   auto caller = std::make_shared<runtime::Node>(cctx, "lm_caller");
   auto load = caller->create_client<ci::LoadNode>("/" + cname + "/_container/load_node");
-  ASSERT_TRUE(load->wait_for_service(5s));
+  ASSERT_TRUE(load->wait_for_service(scaled(5s)));
   auto parameter = [](const std::string& name, const runtime::ParameterValue& v) {
     rcl_interfaces::msg::Parameter p;
     p.name(name);
@@ -109,13 +110,13 @@ TEST(LifecycleManagerComponent, LoadedIntoAContainerItBringsUpItsNodes) {
   EXPECT_EQ(m.full_node_name(), "/" + mname);
 
   auto is_active = caller->create_client<std_srvs::srv::Trigger>("/" + mname + "/is_active");
-  ASSERT_TRUE(is_active->wait_for_service(5s));
+  ASSERT_TRUE(is_active->wait_for_service(scaled(5s)));
   ASSERT_TRUE(wait_until([&] {
     auto r = is_active->call(std_srvs::srv::Trigger_Request(), 2s);
     return r && r->success();
   }, 20000ms));
   auto get_state = caller->create_client<lifecycle_msgs::srv::GetState>("/" + talker + "/get_state");
-  ASSERT_TRUE(get_state->wait_for_service(5s));
+  ASSERT_TRUE(get_state->wait_for_service(scaled(5s)));
   auto s = get_state->call(lifecycle_msgs::srv::GetState_Request(), 5s);
   ASSERT_TRUE(s.has_value());
   EXPECT_EQ(s->current_state().id(), lifecycle::state::kActive);
@@ -131,7 +132,7 @@ TEST_P(ContainerTest, LoadListUnloadTwoComponentsAndSurviveAThrowingOne) {
   auto load = caller->create_client<ci::LoadNode>("/" + cname + "/_container/load_node");
   auto unload = caller->create_client<ci::UnloadNode>("/" + cname + "/_container/unload_node");
   auto list = caller->create_client<ci::ListNodes>("/" + cname + "/_container/list_nodes");
-  ASSERT_TRUE(load->wait_for_service(5s) && unload->wait_for_service(5s) && list->wait_for_service(5s));
+  ASSERT_TRUE(load->wait_for_service(scaled(5s)) && unload->wait_for_service(scaled(5s)) && list->wait_for_service(scaled(5s)));
 
   auto load_one = [&](const std::string& plugin, const std::string& name) {
     ci::LoadNode_Request req;
@@ -169,7 +170,7 @@ TEST_P(ContainerTest, LoadListUnloadTwoComponentsAndSurviveAThrowingOne) {
       [&](const std_msgs::msg::String&) { ++got; }, so);
   auto change = [&](const std::string& node, uint8_t id) {
     auto c = caller->create_client<lifecycle_msgs::srv::ChangeState>(node + "/change_state");
-    EXPECT_TRUE(c->wait_for_service(5s));
+    EXPECT_TRUE(c->wait_for_service(scaled(5s)));
     lifecycle_msgs::srv::ChangeState_Request req;
     req.transition().id(id);
     auto r = c->call(req, 5s);

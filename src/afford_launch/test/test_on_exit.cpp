@@ -10,11 +10,13 @@
 #include <thread>
 
 #include "afford_launch/launcher.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace std::chrono_literals;
 using afford::launch::LaunchDescription;
 using afford::launch::Launcher;
 using afford::launch::ProcessSpec;
+using afford::testing::scaled;
 
 namespace {
 ProcessSpec process(std::string name, std::vector<std::string> cmd, bool shutdown) {
@@ -39,7 +41,7 @@ TEST(OnExit, ShutdownProcessEndsTheLaunchWithItsStatusAndStopsTheRest) {
   const pid_t bystander = l.children().at(0).pid;
   ASSERT_GT(bystander, 0);
   auto done = supervise(l);
-  ASSERT_EQ(done.wait_for(20s), std::future_status::ready) << "supervise() did not return";
+  ASSERT_EQ(done.wait_for(scaled(20s)), std::future_status::ready) << "supervise() did not return";
   EXPECT_EQ(l.exit_code(), 3);
   l.stop(2000ms);
   EXPECT_NE(kill(bystander, 0), 0) << "the other process is still running";
@@ -55,7 +57,7 @@ TEST(OnExit, KilledShutdownProcessGives128PlusSignal) {
   auto done = supervise(l);
   std::this_thread::sleep_for(200ms);
   kill(victim, SIGKILL);
-  ASSERT_EQ(done.wait_for(20s), std::future_status::ready);
+  ASSERT_EQ(done.wait_for(scaled(20s)), std::future_status::ready);
   EXPECT_EQ(l.exit_code(), 128 + SIGKILL);
   l.stop(2000ms);
 }
@@ -66,9 +68,9 @@ TEST(OnExit, WithoutItAnExitingProcessLeavesTheLaunchRunning) {
   Launcher l(d, [](const std::string&) {});
   l.start();
   auto done = supervise(l);
-  EXPECT_EQ(done.wait_for(1500ms), std::future_status::timeout);
+  EXPECT_EQ(done.wait_for(scaled(1500ms)), std::future_status::timeout);
   l.request_stop();
-  ASSERT_EQ(done.wait_for(5s), std::future_status::ready);
+  ASSERT_EQ(done.wait_for(scaled(5s)), std::future_status::ready);
   EXPECT_EQ(l.exit_code(), 0);
   l.stop(2000ms);
 }

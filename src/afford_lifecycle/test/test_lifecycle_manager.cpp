@@ -16,10 +16,12 @@
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "afford_runtime/testing.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace afford::lifecycle;
 using namespace afford::runtime::testing;
 using Manager = LifecycleManager;
+using afford::testing::scaled;
 
 namespace {
 constexpr int kDomain = 71;
@@ -125,7 +127,7 @@ TEST(LifecycleManager, ManageNodesAndIsActiveServices) {
   auto caller = std::make_shared<afford::runtime::Node>(cctx, "caller");
   auto manage = caller->create_client<nav2_msgs::srv::ManageLifecycleNodes>("/" + mname + "/manage_nodes");
   auto active = caller->create_client<std_srvs::srv::Trigger>("/" + mname + "/is_active");
-  ASSERT_TRUE(manage->wait_for_service(3s) && active->wait_for_service(3s));
+  ASSERT_TRUE(manage->wait_for_service(scaled(3s)) && active->wait_for_service(scaled(3s)));
   auto send = [&](uint8_t cmd) {
     nav2_msgs::srv::ManageLifecycleNodes_Request req;
     req.command(cmd);

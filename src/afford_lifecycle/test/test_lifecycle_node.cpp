@@ -10,9 +10,11 @@
 #include "afford_lifecycle/lifecycle_node.hpp"
 #include "afford_lifecycle/lifecycle_types.hpp"
 #include "afford_runtime/testing.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace afford::lifecycle;
 using namespace afford::runtime::testing;
+using afford::testing::scaled;
 namespace srvs = lifecycle_msgs::srv;
 
 namespace {
@@ -63,7 +65,7 @@ struct Fixture : ::testing::Test {
   std::shared_ptr<afford::runtime::Client<srvs::GetState>> get_client =
       caller->create_client<srvs::GetState>("/" + name + "/get_state");
   bool change(uint8_t id, const std::string& label = "") {
-    EXPECT_TRUE(change_client->wait_for_service(10s)) << "no " << change_client->service_name();
+    EXPECT_TRUE(change_client->wait_for_service(scaled(10s))) << "no " << change_client->service_name();
     srvs::ChangeState_Request req;
     req.transition().id(id);
     req.transition().label(label);
@@ -72,7 +74,7 @@ struct Fixture : ::testing::Test {
     return r && r->success();
   }
   uint8_t remote_state() {
-    EXPECT_TRUE(get_client->wait_for_service(10s)) << "no " << get_client->service_name();
+    EXPECT_TRUE(get_client->wait_for_service(scaled(10s))) << "no " << get_client->service_name();
     auto r = get_client->call(srvs::GetState_Request(), 10s);
     EXPECT_TRUE(r.has_value()) << "no reply from " << get_client->service_name();
     return r ? r->current_state().id() : 255;
@@ -99,7 +101,7 @@ TEST_F(Fixture, StateAndTransitionQueries) {
   auto states = caller->create_client<srvs::GetAvailableStates>("/" + name + "/get_available_states");
   auto avail = caller->create_client<srvs::GetAvailableTransitions>("/" + name + "/get_available_transitions");
   auto graph = caller->create_client<srvs::GetAvailableTransitions>("/" + name + "/get_transition_graph");
-  ASSERT_TRUE(states->wait_for_service(10s) && avail->wait_for_service(10s) && graph->wait_for_service(10s));
+  ASSERT_TRUE(states->wait_for_service(scaled(10s)) && avail->wait_for_service(scaled(10s)) && graph->wait_for_service(scaled(10s)));
   auto s = states->call(srvs::GetAvailableStates_Request(), 10s);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->available_states().size(), 10u);

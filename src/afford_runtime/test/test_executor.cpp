@@ -5,9 +5,11 @@
 
 #include "afford_runtime/testing.hpp"
 #include "afford_runtime/test_watchdog.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
+using afford::testing::scaled;
 
 namespace {
 constexpr int kDomain = 64;
@@ -91,7 +93,7 @@ TEST(Shutdown, CancelBeforeSpinIsKeptForTheNextSpinOnly) {
   exec.add_node(node);
   exec.cancel();
   auto spun = std::async(std::launch::async, [&] { exec.spin(); });
-  ASSERT_EQ(spun.wait_for(10s), std::future_status::ready) << "spin() lost a cancel() made before it";
+  ASSERT_EQ(spun.wait_for(scaled(10s)), std::future_status::ready) << "spin() lost a cancel() made before it";
   EXPECT_EQ(ticks.load(), 0) << "a spin that starts cancelled runs nothing";
   EXPECT_TRUE(exec.spin_until([&] { return ticks >= 3; }, 5s)) << "the cancel was not cleared";
 

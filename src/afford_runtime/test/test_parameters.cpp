@@ -8,9 +8,11 @@
 #include "afford_runtime/ros_types.hpp"
 #include "afford_runtime/testing.hpp"
 #include "afford_runtime/test_watchdog.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
+using afford::testing::scaled;
 namespace fs = std::filesystem;
 
 namespace {
@@ -181,10 +183,10 @@ TEST(Parameters, RemoteServicesGetSetListDescribeAndEvents) {
   auto get = tool->create_client<rcl_interfaces::srv::GetParameters>(base + "/get_parameters");
   auto list = tool->create_client<rcl_interfaces::srv::ListParameters>(base + "/list_parameters");
   auto describe = tool->create_client<rcl_interfaces::srv::DescribeParameters>(base + "/describe_parameters");
-  ASSERT_TRUE(set->wait_for_service(3s));
-  ASSERT_TRUE(get->wait_for_service(3s));
-  ASSERT_TRUE(list->wait_for_service(3s));
-  ASSERT_TRUE(describe->wait_for_service(3s));
+  ASSERT_TRUE(set->wait_for_service(scaled(3s)));
+  ASSERT_TRUE(get->wait_for_service(scaled(3s)));
+  ASSERT_TRUE(list->wait_for_service(scaled(3s)));
+  ASSERT_TRUE(describe->wait_for_service(scaled(3s)));
   ASSERT_TRUE(wait_until([&] { return events_sub->publisher_count() > 0; }));
 
   rcl_interfaces::srv::SetParameters::Request req;

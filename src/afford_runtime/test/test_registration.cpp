@@ -12,10 +12,12 @@
 
 #include "afford_runtime/testing.hpp"
 #include "afford_runtime/test_watchdog.hpp"
+#include "afford_test_support/wait_until.hpp"
 
 using namespace afford::runtime;
 using namespace afford::runtime::testing;
 using std_msgs::msg::String;
+using afford::testing::scaled;
 
 namespace {
 constexpr int kDomain = 140;
@@ -80,7 +82,7 @@ TEST(Registration, ServiceTagFromTheGeneratedHeaderServesAndCalls) {
         r.message("poked");
       });
   auto client = node->create_client<std_srvs::srv::Trigger>("~/poke");
-  ASSERT_TRUE(client->wait_for_service(10s));
+  ASSERT_TRUE(client->wait_for_service(scaled(10s)));
   SingleThreadedExecutor exec(ctx);
   exec.add_node(node);
   auto future = client->async_send_request(std_srvs::srv::Trigger::Request());

@@ -67,8 +67,8 @@ TEST(Services, AsyncCallsEachGetTheirOwnReply) {
   ASSERT_TRUE(b->wait_for_service(scaled(3s)));
   auto fa = a->async_send_request(Trigger::Request());
   auto fb = b->async_send_request(Trigger::Request());
-  ASSERT_EQ(fa.wait_for(2s), std::future_status::ready);
-  ASSERT_EQ(fb.wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(fa.wait_for(scaled(2s)), std::future_status::ready);
+  ASSERT_EQ(fb.wait_for(scaled(2s)), std::future_status::ready);
   // Two calls were served; each client got exactly one distinct reply.
   EXPECT_NE(fa.get().message(), fb.get().message());
   EXPECT_EQ(server.calls.load(), 2);
