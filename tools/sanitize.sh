@@ -21,7 +21,8 @@ starts is written there (one file a process), then summarised.
 
 --no-build  only run the tests of an earlier build   --no-test  only build
 Environment: SANITIZE_JOBS (make -j of each package, default 1), SANITIZE_NICE (default 10),
-AFFORD_TEST_TIME_SCALE (multiplies the tests' waits; default 3, 5 for thread).
+AFFORD_TEST_TIME_SCALE (multiplies the tests' waits, and their ctest timeouts when set for the
+build as here; default 3, 5 for thread).
 EOF
 }
 

@@ -111,6 +111,24 @@ function(afford_executable name)
   endif()
 endfunction()
 
+# ctest's TIMEOUT times $AFFORD_TEST_TIME_SCALE as it is when the package is configured (a number
+# >= 1, rounded up; 1 when unset or not such a number): the factor afford_test_support's waits
+# take at run time (wait_until.hpp). tools/sanitize.sh sets it for the build and the tests alike,
+# so a test whose scaled waits outlast its unscaled ctest limit is not killed by ctest first.
+function(_afford_scaled_timeout var)
+  set(_scale "$ENV{AFFORD_TEST_TIME_SCALE}")
+  if(NOT _scale MATCHES "^([0-9]+)(\\.([0-9]*))?$" OR CMAKE_MATCH_1 LESS 1)
+    return()
+  endif()
+  set(_factor "${CMAKE_MATCH_1}")
+  set(_fraction "${CMAKE_MATCH_3}")
+  if(_fraction MATCHES "[1-9]")
+    math(EXPR _factor "${_factor} + 1")
+  endif()
+  math(EXPR _scaled "${${var}} * ${_factor}")
+  set(${var} ${_scaled} PARENT_SCOPE)
+endfunction()
+
 # A GoogleTest binary whose tests ctest discovers one by one, so colcon's summary names them.
 # Each links afford_test_support::core (temporary folders, run_command, wait_until, the CAD-120
 # skip helper). Tests find the real data through afford_test_support/cad120.hpp
@@ -125,6 +143,7 @@ function(afford_add_gtest name)
   if(NOT _AT_TIMEOUT)
     set(_AT_TIMEOUT 300)
   endif()
+  _afford_scaled_timeout(_AT_TIMEOUT)
   add_executable(${name} ${_AT_SOURCES})
   target_link_libraries(${name} PRIVATE ${_AT_LIBRARIES} GTest::gtest GTest::gtest_main GTest::gmock)
   # A package whose tests include its headers lists <test_depend>afford_test_support</test_depend>
