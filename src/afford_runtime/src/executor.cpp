@@ -57,21 +57,21 @@ void Executor::remove_node(const std::shared_ptr<Node>& node) {
   for (auto& w : ws) w->clear_dispatch_gate(gate_.get());
 }
 
-std::vector<std::shared_ptr<Waitable>> Executor::collect() {
-  std::vector<std::shared_ptr<Node>> nodes;  // released after the lock: ~Node must not run under it
-  std::vector<std::shared_ptr<Waitable>> out;
+Executor::Snapshot Executor::collect() {
+  Snapshot out;  // released by the caller, after the lock: ~Node must not run under it
   std::lock_guard<std::mutex> lock(nodes_mutex_);
   for (auto& w : nodes_) {
-    if (auto n = w.lock()) nodes.push_back(std::move(n));
+    if (auto n = w.lock()) out.nodes.push_back(std::move(n));
   }
-  for (auto& n : nodes) n->collect_waitables(out);
-  for (auto& w : out) w->set_dispatch_gate(gate_);
+  for (auto& n : out.nodes) n->collect_waitables(out.waitables);
+  for (auto& w : out.waitables) w->set_dispatch_gate(gate_);
   return out;
 }
 
 bool Executor::run_ready(bool just_one, bool* blocked) {
   bool ran = false;
-  for (auto& w : collect()) {
+  const Snapshot pass = collect();
+  for (auto& w : pass.waitables) {
     if (cancelled_ || !ctx_->ok()) break;
     if (!gate_->try_enter_worker()) {
       // In-place deliveries hold every slot: register, then look once more, so the one that
@@ -116,7 +116,8 @@ bool Executor::run_ready(bool just_one, bool* blocked) {
 Clock::time_point Executor::next_wake(Clock::time_point cap) {
   const auto now = Clock::now();
   auto wake = cap;
-  for (auto& w : collect()) {
+  const Snapshot pass = collect();
+  for (auto& w : pass.waitables) {
     if (auto d = w->next_deadline()) {
       if (*d > now && *d < wake) wake = *d;
     }

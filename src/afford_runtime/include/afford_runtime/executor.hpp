@@ -60,7 +60,17 @@ class Executor {
   size_t thread_count() const { return threads_; }
 
  private:
-  std::vector<std::shared_ptr<Waitable>> collect();
+  // The nodes and their waitables of one pass. The nodes outlive the waitables (members are
+  // destroyed in reverse order): a node whose last other reference went during the pass is
+  // destroyed after it, once its waitables are released here, so its subscriptions' destructors
+  // detach them before the objects their callbacks point to are gone. Releasing the nodes first
+  // (ASan, session 12) let a dying node's bond subscription, still held by the pass, receive
+  // another node's goodbye and call into its freed Bond.
+  struct Snapshot {
+    std::vector<std::shared_ptr<Node>> nodes;
+    std::vector<std::shared_ptr<Waitable>> waitables;
+  };
+  Snapshot collect();
   // Runs at most one job of each ready waitable; true if anything ran. `*blocked`: stopped
   // because in-place deliveries held every callback slot (the caller is a registered waiter).
   bool run_ready(bool just_one, bool* blocked = nullptr);
