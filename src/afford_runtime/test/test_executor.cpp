@@ -1,7 +1,8 @@
 // Executors, timers and callback groups; shutdown with callbacks in flight, by cancel() and by
-// SIGINT.
+// SIGINT; nodes whose last reference goes while a pass holds their subscriptions.
 #include <csignal>
 #include <future>
+#include <set>
 
 #include "afford_runtime/testing.hpp"
 #include "afford_runtime/test_watchdog.hpp"
@@ -138,4 +139,122 @@ TEST(Executor, ThrowingCallbackDoesNotStopTheExecutor) {
   SingleThreadedExecutor exec(ctx);
   exec.add_node(node);
   EXPECT_TRUE(exec.spin_until([&] { return good >= 3; }, 2s));
+}
+
+// Nodes released while an executor pass holds their subscriptions, as a component container's
+// teardown does. The listener's subscription, as Bond's, calls into the object that owns it, and
+// the farewell node publishes from its destructor, as Bond's goodbye does. The pass must not keep
+// a destroyed node's subscription attached: before the fix (ASan, session 12) it released the
+// nodes before their waitables, so the listener went while its subscription stayed matched, and
+// the goodbye ran the listener's callback on freed memory. The registry sees such a call without
+// a sanitizer: the callback looks its object up by address before it touches it.
+namespace {
+struct Registry {
+  std::mutex mutex;
+  std::set<const void*> live;
+  int calls = 0;
+  int calls_into_destroyed = 0;
+  std::thread::id listener_destroyed_on, farewell_destroyed_on;
+};
+
+class Listener : public Node {
+ public:
+  Listener(std::shared_ptr<Context> ctx, const std::string& topic, Registry& registry)
+      : Node(std::move(ctx), "teardown_listener"), registry_(registry) {
+    {
+      std::lock_guard<std::mutex> lock(registry_.mutex);
+      registry_.live.insert(this);
+    }
+    sub_ = create_subscription<std_msgs::msg::String>(
+        topic, QoS(10), [this](const std_msgs::msg::String&) { on_message(); });
+  }
+  // Leaves the registry before its members go, as ~Bond runs before the node's own destructor.
+  ~Listener() override {
+    std::lock_guard<std::mutex> lock(registry_.mutex);
+    registry_.live.erase(this);
+    registry_.listener_destroyed_on = std::this_thread::get_id();
+  }
+
+ private:
+  void on_message() {
+    std::lock_guard<std::mutex> lock(registry_.mutex);
+    if (!registry_.live.count(this)) {
+      ++registry_.calls_into_destroyed;  // `this` is gone: touch nothing of it
+      return;
+    }
+    ++registry_.calls;
+  }
+  Registry& registry_;
+  std::shared_ptr<Subscription<std_msgs::msg::String>> sub_;
+};
+
+class Farewell : public Node {
+ public:
+  Farewell(std::shared_ptr<Context> ctx, const std::string& topic, Registry& registry)
+      : Node(std::move(ctx), "teardown_farewell"),
+        registry_(registry),
+        pub_(create_publisher<std_msgs::msg::String>(topic, QoS(10))) {}
+  ~Farewell() override {
+    pub_->publish(text("goodbye"));
+    std::lock_guard<std::mutex> lock(registry_.mutex);
+    registry_.farewell_destroyed_on = std::this_thread::get_id();
+  }
+  void hello() { pub_->publish(text("hello")); }
+
+ private:
+  Registry& registry_;
+  std::shared_ptr<Publisher<std_msgs::msg::String>> pub_;
+};
+}  // namespace
+
+TEST(Teardown, NodesReleasedDuringAPassDetachBeforeTheirObjectsGo) {
+  auto ctx = make_context(kDomain);
+  const std::string topic = unique_topic();
+  Registry registry;
+  auto trigger = std::make_shared<Node>(ctx, "teardown_trigger");
+  auto listener = std::make_shared<Listener>(ctx, topic, registry);
+  auto farewell = std::make_shared<Farewell>(ctx, topic, registry);
+  std::atomic<bool> armed{false};
+  std::promise<void> in_pass, released;
+  std::shared_future<void> released_future = released.get_future().share();
+  auto timer = trigger->create_wall_timer(5ms, [&] {
+    if (!armed.exchange(false)) return;
+    in_pass.set_value();
+    released_future.wait();  // the test drops its references while this pass holds the nodes
+  });
+  // Two callback slots: while the timer holds one, a sample published on the test's thread may
+  // take the other and run the listener's callback there, in place.
+  MultiThreadedExecutor exec(ctx, 2);
+  exec.add_node(trigger);
+  exec.add_node(listener);
+  exec.add_node(farewell);
+  std::thread spinner([&] { exec.spin(); });
+
+  // Matched and delivering before the teardown.
+  ASSERT_TRUE(wait_until([&] {
+    farewell->hello();
+    std::lock_guard<std::mutex> lock(registry.mutex);
+    return registry.calls > 0;
+  }));
+  auto in_pass_future = in_pass.get_future();
+  armed = true;
+  ASSERT_EQ(in_pass_future.wait_for(scaled(10s)), std::future_status::ready);
+  listener.reset();
+  farewell.reset();  // its goodbye, from here, while the pass still holds the listener's subscription
+  released.set_value();
+
+  // Both are gone by the end of the pass, wherever their last reference went.
+  EXPECT_TRUE(wait_until([&] {
+    std::lock_guard<std::mutex> lock(registry.mutex);
+    return registry.live.empty() && registry.farewell_destroyed_on != std::thread::id();
+  }));
+  exec.cancel();
+  spinner.join();
+
+  std::lock_guard<std::mutex> lock(registry.mutex);
+  EXPECT_EQ(registry.calls_into_destroyed, 0)
+      << "a destroyed node's subscription stayed attached and ran its callback";
+  // The pass held the last references: both went on an executor thread, after it, not here.
+  EXPECT_NE(registry.listener_destroyed_on, std::this_thread::get_id());
+  EXPECT_NE(registry.farewell_destroyed_on, std::this_thread::get_id());
 }
