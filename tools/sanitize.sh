@@ -7,7 +7,7 @@ set -uo pipefail
 
 usage() {
   cat <<'EOF'
-usage: tools/sanitize.sh [--help] [--no-build] [--no-test] SANITIZER [PACKAGE...]
+usage: tools/sanitize.sh [--help] [--no-build] [--no-test] SANITIZER [PACKAGE...] [-- CTEST_ARG...]
 
 SANITIZER  address | undefined | address,undefined | thread
 PACKAGE    test these packages (built with --packages-up-to: they and what they depend on).
@@ -20,6 +20,8 @@ root, <tag> = asan, ubsan, asan-ubsan or tsan. Every sanitizer report of every p
 starts is written there (one file a process), then summarised.
 
 --no-build  only run the tests of an earlier build   --no-test  only build
+-- CTEST_ARG...  passed to ctest (colcon test --ctest-args), e.g. -- -E 'Perception\.' to leave
+           out tests run on their own
 Environment: SANITIZE_JOBS (make -j of each package, default 1), SANITIZE_NICE (default 10),
 AFFORD_TEST_TIME_SCALE (multiplies the tests' waits, and their ctest timeouts when set for the
 build as here; default 3, 5 for thread).
@@ -30,8 +32,12 @@ build=1
 test=1
 sanitizer=""
 packages=()
-for arg in "$@"; do
+ctest_args=()
+while [[ $# -gt 0 ]]; do
+  arg="$1"
+  shift
   case "$arg" in
+    --) ctest_args=("$@"); break ;;
     -h | --help) usage; exit 0 ;;
     --no-build) build=0 ;;
     --no-test) test=0 ;;
@@ -129,9 +135,10 @@ export MAKEFLAGS="-j${SANITIZE_JOBS:-1}"
 
 select_build=()
 select_test=()
+[[ ${#ctest_args[@]} -gt 0 ]] && select_test+=(--ctest-args "${ctest_args[@]}")
 if [[ ${#packages[@]} -gt 0 ]]; then
   select_build=(--packages-up-to "${packages[@]}")
-  select_test=(--packages-select "${packages[@]}")
+  select_test+=(--packages-select "${packages[@]}")
 fi
 bases=(--build-base "build-$tag" --install-base "install-$tag")
 nice_cmd=(nice -n "${SANITIZE_NICE:-10}")
