@@ -165,8 +165,10 @@ class Listener : public Node {
       std::lock_guard<std::mutex> lock(registry_.mutex);
       registry_.live.insert(this);
     }
+    // The registry is captured by reference, not reached through `this`, so that a call after
+    // the destruction (the defect this test exists for) reads nothing of the freed listener.
     sub_ = create_subscription<std_msgs::msg::String>(
-        topic, QoS(10), [this](const std_msgs::msg::String&) { on_message(); });
+        topic, QoS(10), [this, &registry](const std_msgs::msg::String&) { on_message(registry, this); });
   }
   // Leaves the registry before its members go, as ~Bond runs before the node's own destructor.
   ~Listener() override {
@@ -176,13 +178,13 @@ class Listener : public Node {
   }
 
  private:
-  void on_message() {
-    std::lock_guard<std::mutex> lock(registry_.mutex);
-    if (!registry_.live.count(this)) {
-      ++registry_.calls_into_destroyed;  // `this` is gone: touch nothing of it
+  static void on_message(Registry& registry, const Listener* self) {
+    std::lock_guard<std::mutex> lock(registry.mutex);
+    if (!registry.live.count(self)) {
+      ++registry.calls_into_destroyed;  // `self` is gone: touch nothing of it
       return;
     }
-    ++registry_.calls;
+    ++registry.calls;
   }
   Registry& registry_;
   std::shared_ptr<Subscription<std_msgs::msg::String>> sub_;
