@@ -154,9 +154,30 @@ class GraphListener : public dds::DomainParticipantListener {
   WakeSignal& wake_;
 };
 
-// Live contexts, for the signal watcher.
-std::mutex g_contexts_mutex;
-std::vector<std::weak_ptr<Context>> g_contexts;
+// What a context's participant needs beside it: its listener (kept here so the header stays free
+// of Fast DDS types) and the participant factory, held so that it outlives the participant.
+struct Participation {
+  std::unique_ptr<GraphListener> listener;
+  std::shared_ptr<dds::DomainParticipantFactory> factory;
+};
+
+// The process's registries: the live contexts, for the signal watcher, and their participations.
+// Never destroyed: the signal watcher is a detached thread, and a context whose last reference it
+// held is destroyed on it, possibly while the process exits, after static destruction has begun
+// (ASan, session 13: SIGINT just before a test's main returned; ~Context then asked Fast DDS's
+// static factory reference, already destroyed, to delete the participant). Its participation
+// keeps the factory alive, and this registry outlives every static.
+struct Registries {
+  std::mutex contexts_mutex;
+  std::vector<std::weak_ptr<Context>> contexts;
+  std::mutex participations_mutex;
+  std::map<const Context*, Participation> participations;
+};
+Registries& registries() {
+  static auto* r = new Registries;  // leaked on purpose: see above
+  return *r;
+}
+
 sem_t g_signal_sem;
 std::once_flag g_signal_once;
 volatile std::sig_atomic_t g_last_signal = 0;
@@ -165,10 +186,6 @@ void on_signal(int sig) {
   g_last_signal = sig;
   sem_post(&g_signal_sem);  // async-signal-safe
 }
-
-// One listener object per participant; kept here so the header stays free of Fast DDS types.
-std::mutex g_listeners_mutex;
-std::map<const Context*, std::unique_ptr<GraphListener>> g_listeners;
 
 }  // namespace
 
@@ -181,8 +198,9 @@ void Context::install_signal_handlers() {
         }
         std::vector<std::shared_ptr<Context>> live;
         {
-          std::lock_guard<std::mutex> lock(g_contexts_mutex);
-          for (auto& w : g_contexts) {
+          auto& r = registries();
+          std::lock_guard<std::mutex> lock(r.contexts_mutex);
+          for (auto& w : r.contexts) {
             if (auto c = w.lock()) live.push_back(c);
           }
         }
@@ -212,11 +230,12 @@ std::shared_ptr<Context> Context::create_with(Options options, const SecurityOpt
   const bool signals = options.install_signal_handlers;
   std::shared_ptr<Context> ctx(new Context(std::move(options), security));
   {
-    std::lock_guard<std::mutex> lock(g_contexts_mutex);
-    g_contexts.erase(std::remove_if(g_contexts.begin(), g_contexts.end(),
+    auto& r = registries();
+    std::lock_guard<std::mutex> lock(r.contexts_mutex);
+    r.contexts.erase(std::remove_if(r.contexts.begin(), r.contexts.end(),
                                     [](const std::weak_ptr<Context>& w) { return w.expired(); }),
-                     g_contexts.end());
-    g_contexts.push_back(ctx);
+                     r.contexts.end());
+    r.contexts.push_back(ctx);
   }
   if (signals) install_signal_handlers();
   return ctx;
@@ -250,7 +269,7 @@ Context::Context(Options options, const SecurityOptions* security_options)
   }
   graph_ = std::make_unique<Graph>();
 
-  auto* factory = dds::DomainParticipantFactory::get_instance();
+  auto factory = dds::DomainParticipantFactory::get_shared_instance();
   ParticipantQosChoice choice = choose_participant_qos(read_discovery_environment());
   dds::DomainParticipantQos& pqos = choice.qos;
   pqos.name(options.participant_name.empty() ? "afford_" + std::to_string(getpid())
@@ -279,8 +298,9 @@ Context::Context(Options options, const SecurityOptions* security_options)
                           : std::string()));
   }
   {
-    std::lock_guard<std::mutex> lock(g_listeners_mutex);
-    g_listeners[this] = std::move(listener);
+    auto& r = registries();
+    std::lock_guard<std::mutex> lock(r.participations_mutex);
+    r.participations[this] = Participation{std::move(listener), factory};
   }
   // The line a user reads to find out why two robots do not see each other.
   Logger log("afford.context");
@@ -297,13 +317,20 @@ Context::Context(Options options, const SecurityOptions* security_options)
 
 Context::~Context() {
   shutdown("context destroyed");
-  if (participant_) {
+  Participation participation;  // released after the participant is deleted
+  {
+    auto& r = registries();
+    std::lock_guard<std::mutex> lock(r.participations_mutex);
+    if (auto it = r.participations.find(this); it != r.participations.end()) {
+      participation = std::move(it->second);
+      r.participations.erase(it);
+    }
+  }
+  if (participant_ && participation.factory) {
     participant_->set_listener(nullptr);
     participant_->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participation.factory->delete_participant(participant_);
   }
-  std::lock_guard<std::mutex> lock(g_listeners_mutex);
-  g_listeners.erase(this);
 }
 
 void Context::shutdown(const std::string& reason) {

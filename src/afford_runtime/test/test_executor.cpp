@@ -1,6 +1,7 @@
 // Executors, timers and callback groups; shutdown with callbacks in flight, by cancel() and by
 // SIGINT; nodes whose last reference goes while a pass holds their subscriptions.
 #include <csignal>
+#include <cstdlib>
 #include <future>
 #include <set>
 
@@ -128,6 +129,51 @@ TEST(Shutdown, SigintShutsTheContextDownAndSpinReturns) {
   const int frozen = ticks;
   exec.spin_until([] { return false; }, 50ms);
   EXPECT_EQ(ticks.load(), frozen);
+}
+
+// SIGINT just before main returns: the signal watcher (a detached thread) may hold a context's
+// last reference and so destroy it while the process exits, after Fast DDS's static reference to
+// its participant factory is gone (ASan, session 13: ~Context asked that destroyed reference to
+// delete the participant and read the freed factory). The child makes that order certain: an exit
+// handler registered before the first participant (so it runs after Fast DDS's statics are
+// destroyed) lets the watcher's shutdown callback return only then, so the watcher releases the
+// last reference during exit, and waits until the context is gone. The child must exit cleanly;
+// under ASan (tools/sanitize.sh) the freed read of the old code stops it with a report.
+namespace exit_race {
+// Leaked, not static objects: they are used during static destruction.
+auto* const exiting = new std::atomic<bool>(false);
+auto* const callback_started = new std::atomic<bool>(false);
+auto* const released = new std::weak_ptr<Context>();
+
+void let_the_watcher_release() {
+  exiting->store(true);
+  const auto until = std::chrono::steady_clock::now() + scaled(10s);
+  while (!released->expired() && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(1ms);
+  }
+}
+
+[[noreturn]] void run() {
+  std::atexit(let_the_watcher_release);  // before Fast DDS's statics: runs after they are gone
+  auto ctx = make_context(kDomain);
+  Context::install_signal_handlers();
+  ctx->on_shutdown([] {  // on the watcher's thread, which holds `ctx` now
+    callback_started->store(true);
+    while (!exiting->load()) std::this_thread::sleep_for(1ms);
+  });
+  *released = ctx;
+  std::raise(SIGINT);
+  while (!callback_started->load()) std::this_thread::sleep_for(1ms);
+  ctx.reset();  // the watcher's reference is the last
+  std::exit(0);
+}
+}  // namespace exit_race
+
+TEST(ShutdownDeathTest, ContextReleasedBySignalWatcherDuringExitEndsCleanly) {
+  // A fresh process (the binary run again for this test only): the order above needs Fast DDS's
+  // statics made after the exit handler, which a forked copy of this process would not have.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(exit_race::run(), ::testing::ExitedWithCode(0), "");
 }
 
 TEST(Executor, ThrowingCallbackDoesNotStopTheExecutor) {
