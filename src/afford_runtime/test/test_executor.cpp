@@ -1,5 +1,6 @@
 // Executors, timers and callback groups; shutdown with callbacks in flight, by cancel() and by
-// SIGINT; nodes whose last reference goes while a pass holds their subscriptions.
+// SIGINT (also as the process exits); nodes whose last reference goes while a pass holds their
+// subscriptions.
 #include <csignal>
 #include <cstdlib>
 #include <future>
