@@ -22,5 +22,8 @@ afford_add_gtest(test_afford_bag_transport
   LIBRARIES afford_bag_transport afford_runtime::testing std_msgs::std_msgs sensor_msgs::sensor_msgs
     rosgraph_msgs::rosgraph_msgs TIMEOUT 120
   DEFINITIONS "AFFORD_INTERFACES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../interfaces\""
-    AFFORD_DEFAULT_ROSBAG2_DIR="${_rosbag2}")
+    AFFORD_DEFAULT_ROSBAG2_DIR="${_rosbag2}"
+  # The recorder's and player's services have fixed names (/rosbag2_recorder/..., as rosbag2's):
+  # two of these tests at once (ctest -j) would answer each other's calls.
+  PROPERTIES RESOURCE_LOCK rosbag2_service_names)
 afford_install_package()

@@ -98,7 +98,7 @@ TEST(PlayerServices, RosbagServicesControlWhatIsPlayed) {
   });
   Executor exec(ctx);
   exec.add_node(node);
-  std::thread spin([&] { exec.spin(); });
+  SpinningThread spin(exec);
 
   auto session = afford::introspection::open_session(std::chrono::milliseconds(0));
   bt::PlayOptions options;
@@ -167,7 +167,6 @@ TEST(PlayerServices, RosbagServicesControlWhatIsPlayed) {
     play.join();
     EXPECT_EQ(call<srv::Burst>(*node, p + "burst", burst).actually_burst(), 0u) << "the bag is played: nothing to burst";
   }
-  exec.cancel();
   spin.join();
   const std::vector<std::string> expected = {"m0", "m1", "m2", "m4", "m0", "m1", "m2", "m3", "m4", "m5"};
   EXPECT_EQ(got.all(), expected);
@@ -318,7 +317,7 @@ TEST(PlayOptions, PlaybackDurationAndClockTopics) {
   });
   Executor exec(ctx);
   exec.add_node(node);
-  std::thread spin([&] { exec.spin(); });
+  SpinningThread spin(exec);
   bt::PlayOptions options;
   options.start_paused = true;
   options.clock_topics = {ticks};
@@ -340,7 +339,6 @@ TEST(PlayOptions, PlaybackDurationAndClockTopics) {
   std::this_thread::sleep_for(200ms);
   player.stop();
   play.join();
-  exec.cancel();
   spin.join();
   std::lock_guard<std::mutex> lock(m);
   EXPECT_EQ(clock, (std::vector<std::int64_t>{1 * kSecond, 2 * kSecond}));

@@ -105,7 +105,7 @@ TEST(RecordPlay, EveryMessageIsRecordedAndPlayedBackIntact) {
   });
   Executor exec(ctx);
   exec.add_node(node);
-  std::thread spin([&] { exec.spin(); });
+  SpinningThread spin(exec);
   text_pub.reset();  // the recorded source is gone: only the player publishes now
   image_pub.reset();
   {
@@ -123,7 +123,6 @@ TEST(RecordPlay, EveryMessageIsRecordedAndPlayedBackIntact) {
       return texts.size() == kMessages && frames.size() == kMessages;
     }));
   }
-  exec.cancel();
   spin.join();
   std::lock_guard<std::mutex> lock(m);
   ASSERT_EQ(texts.size(), static_cast<std::size_t>(kMessages));
@@ -161,7 +160,7 @@ TEST(RecordPlay, PausedPlaybackReleasesOneMessagePerStep) {
   });
   Executor exec(ctx);
   exec.add_node(node);
-  std::thread spin([&] { exec.spin(); });
+  SpinningThread spin(exec);
   auto session = afford::introspection::open_session(std::chrono::milliseconds(0));
   bt::PlayOptions options;
   options.start_paused = true;
@@ -182,7 +181,6 @@ TEST(RecordPlay, PausedPlaybackReleasesOneMessagePerStep) {
   EXPECT_EQ(count(), 2u);  // still paused between steps
   player.stop();
   play.join();
-  exec.cancel();
   spin.join();
   EXPECT_EQ(got[0], "step 0");
   EXPECT_EQ(got[1], "step 1");

@@ -144,6 +144,9 @@ function(afford_add_gtest name)
     set(_AT_TIMEOUT 300)
   endif()
   _afford_scaled_timeout(_AT_TIMEOUT)
+  # Listing the tests runs the binary once at build time: slow under a sanitizer, so scaled too.
+  set(_discovery_timeout 60)
+  _afford_scaled_timeout(_discovery_timeout)
   add_executable(${name} ${_AT_SOURCES})
   target_link_libraries(${name} PRIVATE ${_AT_LIBRARIES} GTest::gtest GTest::gtest_main GTest::gmock)
   # A package whose tests include its headers lists <test_depend>afford_test_support</test_depend>
@@ -155,7 +158,7 @@ function(afford_add_gtest name)
   get_filename_component(_data "${CMAKE_BINARY_DIR}/../../../shared/cad120" ABSOLUTE)
   target_compile_definitions(${name} PRIVATE AFFORD_DEFAULT_CAD120_DIR="${_data}" ${_AT_DEFINITIONS})
   afford_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_AT_TIMEOUT} ${_AT_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${_discovery_timeout} PROPERTIES TIMEOUT ${_AT_TIMEOUT} ${_AT_PROPERTIES})
   # The package's tests share one precompiled gtest/gmock header (decided once the directory is
   # read, see _afford_gtest_pch).
   get_property(_tests DIRECTORY PROPERTY AFFORD_GTESTS)

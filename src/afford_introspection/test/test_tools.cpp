@@ -199,7 +199,7 @@ TEST(Tools, TypedCallAnswersAndNamesAMissingService) {
       });
   Executor exec(ctx);
   exec.add_node(node);
-  std::thread spinner([&] { exec.spin(); });
+  SpinningThread spinner(exec);
   auto s = tools::open_session(std::chrono::milliseconds(0));
   const auto reply = tools::call<std_srvs::srv::Trigger>(s, node->get_fully_qualified_name() + "/poke",
                                                          std_srvs::srv::Trigger::Request(), 10s, 10s);
@@ -213,6 +213,5 @@ TEST(Tools, TypedCallAnswersAndNamesAMissingService) {
   }
   EXPECT_EQ(tools::absolute_name("talker"), "/talker");
   EXPECT_EQ(tools::absolute_name("/ns/talker"), "/ns/talker");
-  exec.cancel();
   spinner.join();
 }

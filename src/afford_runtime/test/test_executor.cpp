@@ -78,9 +78,8 @@ TEST(Shutdown, CancelWaitsForCallbacksInFlight) {
   }, group);
   MultiThreadedExecutor exec(ctx, 3);
   exec.add_node(node);
-  std::thread spinner([&] { exec.spin(); });
+  SpinningThread spinner(exec);
   ASSERT_TRUE(wait_until([&] { return started.load(); }));
-  exec.cancel();
   spinner.join();  // spin() returned...
   EXPECT_TRUE(finished.load());  // ...only after the callback in flight completed
 }
@@ -106,8 +105,7 @@ TEST(Shutdown, CancelBeforeSpinIsKeptForTheNextSpinOnly) {
 
   // Made and dropped within microseconds, many times: every join returns.
   for (int i = 0; i < 50; ++i) {
-    std::thread spinner([&] { exec.spin(); });
-    exec.cancel();
+    SpinningThread spinner(exec);
     spinner.join();
   }
 }
@@ -122,8 +120,8 @@ TEST(Shutdown, SigintShutsTheContextDownAndSpinReturns) {
   });
   SingleThreadedExecutor exec(ctx);
   exec.add_node(node);
-  std::thread spinner([&] { exec.spin(); });
-  ASSERT_TRUE(wait_until([&] { return !ctx->ok(); }));
+  std::thread spinner([&] { exec.spin(); });  // not SpinningThread: spin() must return unasked
+  EXPECT_TRUE(wait_until([&] { return !ctx->ok(); }));
   spinner.join();
   EXPECT_GE(ticks.load(), 3);
   // After shutdown nothing runs any more.
@@ -277,7 +275,7 @@ TEST(Teardown, NodesReleasedDuringAPassDetachBeforeTheirObjectsGo) {
   exec.add_node(trigger);
   exec.add_node(listener);
   exec.add_node(farewell);
-  std::thread spinner([&] { exec.spin(); });
+  SpinningThread spinner(exec);
 
   // Matched and delivering before the teardown.
   ASSERT_TRUE(wait_until([&] {
@@ -297,7 +295,6 @@ TEST(Teardown, NodesReleasedDuringAPassDetachBeforeTheirObjectsGo) {
     std::lock_guard<std::mutex> lock(registry.mutex);
     return registry.live.empty() && registry.farewell_destroyed_on != std::thread::id();
   }));
-  exec.cancel();
   spinner.join();
 
   std::lock_guard<std::mutex> lock(registry.mutex);

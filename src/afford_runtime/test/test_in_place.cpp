@@ -36,16 +36,6 @@ struct Remote {
       : pub(node->create_publisher<std_msgs::msg::String>(topic, QoS(100))) {}
 };
 
-// Runs `exec.spin()` on a thread of its own; cancels and joins on destruction.
-struct ExecutorThread {
-  Executor& exec;
-  std::thread t;
-  explicit ExecutorThread(Executor& e) : exec(e), t([this] { exec.spin(); }) {}
-  ~ExecutorThread() {
-    exec.cancel();
-    t.join();
-  }
-};
 }  // namespace
 
 TEST(InPlace, SingleThreadedExecutorNeverOverlapsCallbacks) {
@@ -75,8 +65,8 @@ TEST(InPlace, SingleThreadedExecutorNeverOverlapsCallbacks) {
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1 && sub->publisher_count() == 1; }));
   {
-    ExecutorThread spinner(exec);
-    const std::thread::id spin_thread = spinner.t.get_id();
+    SpinningThread spinner(exec);
+    const std::thread::id spin_thread = spinner.thread_id();
     for (int i = 0; i < 200; ++i) {
       remote.pub->publish(text("m" + std::to_string(i)));
       std::this_thread::sleep_for(300us);
@@ -110,7 +100,7 @@ TEST(InPlace, MutuallyExclusiveGroupHoldsAcrossThreads) {
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1 && sub->publisher_count() == 1; }));
   {
-    ExecutorThread spinner(exec);
+    SpinningThread spinner(exec);
     for (int i = 0; i < 200; ++i) {
       remote.pub->publish(text("m"));
       std::this_thread::sleep_for(300us);
@@ -136,7 +126,7 @@ TEST(InPlace, SubscriptionMayDropItselfFromItsCallback) {
   exec.add_node(node);
   ASSERT_TRUE(wait_until([&] { return remote.pub->subscription_count() == 1; }));
   {
-    ExecutorThread spinner(exec);
+    SpinningThread spinner(exec);
     remote.pub->publish(text("once"));
     ASSERT_TRUE(wait_until([&] { return got > 0; }));
     // Gone from the graph: the reader was deleted (off the listener thread).

@@ -163,7 +163,7 @@ TEST(Parameters, RemoteServicesGetSetListDescribeAndEvents) {
   node->declare_parameter<int64_t>("a.b", 1);
   Executor exec(srv_ctx);
   exec.add_node(node);
-  std::thread spinner([&] { exec.spin(); });
+  SpinningThread spinner(exec);
 
   auto ctx = make_context(kDomain);
   auto tool = std::make_shared<Node>(ctx, "param_tool");
@@ -187,7 +187,15 @@ TEST(Parameters, RemoteServicesGetSetListDescribeAndEvents) {
   ASSERT_TRUE(get->wait_for_service(scaled(3s)));
   ASSERT_TRUE(list->wait_for_service(scaled(3s)));
   ASSERT_TRUE(describe->wait_for_service(scaled(3s)));
+  // Both sides of /parameter_events must have matched before the change: the tool's reader the
+  // node's writer, and the node's participant the tool's reader (a VOLATILE writer sends nothing
+  // to a reader it has not matched yet, so an event written in between would be lost).
   ASSERT_TRUE(wait_until([&] { return events_sub->publisher_count() > 0; }));
+  ASSERT_TRUE(wait_until([&] {
+    for (const auto& e : srv_ctx->graph().endpoints_of("rt/parameter_events"))
+      if (!e.is_writer && !e.local) return true;
+    return false;
+  }));
 
   rcl_interfaces::srv::SetParameters::Request req;
   rcl_interfaces::msg::Parameter good, bad;
@@ -242,6 +250,5 @@ TEST(Parameters, RemoteServicesGetSetListDescribeAndEvents) {
       for (const auto& p : e.changed_parameters()) EXPECT_NE(p.value().double_value(), 7.5);
     }
   }
-  exec.cancel();
   spinner.join();
 }

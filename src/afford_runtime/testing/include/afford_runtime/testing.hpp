@@ -56,6 +56,27 @@ inline std_msgs::msg::String text(const std::string& s) {
   return m;
 }
 
+// Spins an executor the test owns on a thread of its own. join() cancels the executor and waits
+// for spin() to return; the destructor does the same, so an ASSERT's early return ends the test
+// with its failure listed, not with std::terminate on a joinable thread.
+class SpinningThread {
+ public:
+  explicit SpinningThread(Executor& exec) : exec_(exec), thread_([this] { exec_.spin(); }) {}
+  ~SpinningThread() { join(); }
+  SpinningThread(const SpinningThread&) = delete;
+  SpinningThread& operator=(const SpinningThread&) = delete;
+  std::thread::id thread_id() const { return thread_.get_id(); }
+  void join() {
+    if (!thread_.joinable()) return;
+    exec_.cancel();
+    thread_.join();
+  }
+
+ private:
+  Executor& exec_;
+  std::thread thread_;
+};
+
 // An executor spinning on its own thread until destroyed.
 class Spinner {
  public:
