@@ -6,7 +6,8 @@
 #     --methods "m1 uniform gt"      segmentations (m1: graph-based, k = 500; uniform: 20 frames;
 #                                    m1-pace, uniform-pace: afford segment --follow-pace, the
 #                                    reference pace fitted per fold without its test subject;
-#                                    m1-person, uniform-person: the same with --pace-of person)
+#                                    m1-person, uniform-person: the same with --pace-of person;
+#                                    m1-earlier, uniform-earlier: with --pace-of earlier, causal)
 #     --features "default body"      default = afford featurize's defaults, body = --body-units
 #     --subjects "1 3 4 5"           test subjects (fold 1..4 = subject 1, 3, 4, 5)
 #     --activity-training truth+cvfold  afford evaluate's rows of the activity SVM (the issue's
@@ -24,7 +25,7 @@
 # are a gap under 5 points and high-level >= 80 % on every fold.
 set -euo pipefail
 
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [ $# -ge 1 ] || usage
 work=$1; shift
 methods="m1 uniform gt"; feature_modes="default body"; subjects="1 3 4 5"
@@ -53,11 +54,13 @@ segment_flags() {
     uniform-pace) echo --method uniform --follow-pace --test-subject "$2" ;;
     m1-person) echo --method m1 --k 500 --follow-pace --pace-of person --test-subject "$2" ;;
     uniform-person) echo --method uniform --follow-pace --pace-of person --test-subject "$2" ;;
+    m1-earlier) echo --method m1 --k 500 --follow-pace --pace-of earlier --test-subject "$2" ;;
+    uniform-earlier) echo --method uniform --follow-pace --pace-of earlier --test-subject "$2" ;;
     *) echo "unknown method '$1'" >&2; exit 2 ;;
   esac
 }
 # The segmentation folder of method $1 for test subject $2: pace-following ones are fitted per fold.
-seg_dir() { case $1 in *-pace | *-person) echo "seg_$1_$2" ;; *) echo "seg_$1" ;; esac; }
+seg_dir() { case $1 in *-pace | *-person | *-earlier) echo "seg_$1_$2" ;; *) echo "seg_$1" ;; esac; }
 
 # Runs a step unless its output folder exists; records its wall time.
 step() {

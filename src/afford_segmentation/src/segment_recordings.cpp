@@ -1,5 +1,6 @@
 #include "afford_segmentation/segment_recordings.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,29 +15,70 @@ namespace fs = std::filesystem;
 
 namespace {
 
+struct RecordingPace {
+  std::string id;
+  int subject = 0;
+  double pace = 0;  // recording_body_pace: 0 when no hand moved
+};
+
+// Every recording's body pace, in video id order.
+std::vector<RecordingPace> recording_paces(const fs::path& recordings) {
+  std::vector<RecordingPace> out;
+  for (const auto& e : raw::find_recordings(recordings))
+    out.push_back({e.label.id, e.label.subject,
+                   recording_body_pace(raw::read_skeleton(e.folder / (e.label.id + ".txt")))});
+  std::sort(out.begin(), out.end(), [](const RecordingPace& a, const RecordingPace& b) { return a.id < b.id; });
+  return out;
+}
+
 struct PaceSums {
   double sum = 0;
   int n = 0;
+  void add(double pace) {
+    if (pace <= 0) return;  // a recording in which no hand moves has no pace
+    sum += pace;
+    ++n;
+  }
 };
 
 // subject -> the sum and count of its recordings' body paces (those in which a hand moves).
 std::map<int, PaceSums> pace_sums(const fs::path& recordings) {
   std::map<int, PaceSums> out;
-  for (const auto& e : raw::find_recordings(recordings)) {
-    const double p = recording_body_pace(raw::read_skeleton(e.folder / (e.label.id + ".txt")));
-    if (p > 0) {
-      out[e.label.subject].sum += p;
-      ++out[e.label.subject].n;
-    }
-  }
+  for (const auto& r : recording_paces(recordings)) out[r.subject].add(r.pace);
   return out;
 }
 
 }  // namespace
 
+const char* pace_source_name(PaceSource source) {
+  switch (source) {
+    case PaceSource::Recording: return "recording";
+    case PaceSource::Person: return "person";
+    case PaceSource::Earlier: return "earlier";
+  }
+  return "?";
+}
+
+PaceSource parse_pace_source(const std::string& name) {
+  for (PaceSource s : {PaceSource::Recording, PaceSource::Person, PaceSource::Earlier})
+    if (name == pace_source_name(s)) return s;
+  throw std::invalid_argument("unknown pace source '" + name + "' (recording, person or earlier)");
+}
+
 std::map<int, double> subject_paces(const fs::path& recordings) {
   std::map<int, double> out;
   for (const auto& [subject, s] : pace_sums(recordings)) out[subject] = s.sum / s.n;
+  return out;
+}
+
+std::map<std::string, double> earlier_paces(const fs::path& recordings) {
+  std::map<std::string, double> out;
+  std::map<int, PaceSums> so_far;  // per subject, over the recordings before the current one
+  for (const auto& r : recording_paces(recordings)) {
+    PaceSums& s = so_far[r.subject];
+    if (s.n > 0) out[r.id] = s.sum / s.n;
+    s.add(r.pace);
+  }
   return out;
 }
 
@@ -66,7 +108,9 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
     r.pace_reference = pace.reference;
   }
   std::map<int, double> person;
+  std::map<std::string, double> earlier;
   if (paced && o.pace_source == PaceSource::Person) person = subject_paces(recordings);
+  if (paced && o.pace_source == PaceSource::Earlier) earlier = earlier_paces(recordings);
   std::vector<raw::VideoSegmentation> raw_records, sampled_records;
   std::vector<raw::SegmentLabel> labels;
   for (const auto& e : raw::find_recordings(recordings)) {
@@ -75,17 +119,25 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
       segs = ground_truth_segmentation(e.intervals);
     } else {
       const raw::Skeleton sk = raw::read_skeleton(e.folder / (e.label.id + ".txt"));
-      if (!person.empty()) {
+      if (o.pace_source == PaceSource::Person) {
         const auto it = person.find(e.label.subject);
         pace.person_pace = it == person.end() ? 0 : it->second;  // never moved: lengths as given
       }
-      if (o.method == Method::Graph && paced) {
+      // Earlier: a person met for the first time keeps the lengths as given (not the recording's
+      // own pace so far, which a person_pace of 0 would mean).
+      bool follow = paced;
+      if (paced && o.pace_source == PaceSource::Earlier) {
+        const auto it = earlier.find(e.label.id);
+        follow = it != earlier.end();
+        pace.person_pace = follow ? it->second : 0;
+      }
+      if (o.method == Method::Graph && follow) {
         GraphOptions uncapped = o.graph;
         uncapped.max_segment_length = 0;
         segs = paced_cap_segments(graph_segmentation(sk, uncapped), o.graph.max_segment_length, sk, pace);
       } else if (o.method == Method::Graph) {
         segs = graph_segmentation(sk, o.graph);
-      } else if (paced) {
+      } else if (follow) {
         segs = paced_uniform_segmentation(sk, o.uniform_size, o.uniform_offset, pace);
       } else {
         std::vector<int> frames;
@@ -116,8 +168,9 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
                                 : o.pace_test_subject ? "subjects other than " + std::to_string(o.pace_test_subject)
                                                       : std::string("every recording"))
       << "\nfactor_range: " << pace.min_factor << " " << pace.max_factor << "\n"
-      << "follows: " << (o.pace_source == PaceSource::Person ? "person" : "recording") << "\n";
+      << "follows: " << pace_source_name(o.pace_source) << "\n";
     for (const auto& [subject, p] : person) t << "subject_" << subject << "_body_pace: " << p << "\n";
+    for (const auto& [id, p] : earlier) t << "video_" << id << "_earlier_body_pace: " << p << "\n";
     raw::write_text_file(out / "pace.txt", t.str());
   } else {
     fs::remove(out / "pace.txt");  // an earlier run's record would describe other segments

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "afford_segmentation/paced_segmentation.hpp"
 #include "afford_segmentation/person_pace.hpp"
@@ -159,6 +160,20 @@ std::filesystem::path two_subjects(const std::string& name, double speed2) {
   return root;
 }
 
+// Recordings {subject, id, hand speed} of 200 frames each (one "reaching" interval).
+std::filesystem::path recordings(const std::string& name, const std::vector<std::tuple<int, std::string, double>>& rs) {
+  const auto root = std::filesystem::temp_directory_path() / ("afford_paced_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  for (const auto& [subject, id, speed] : rs) {
+    const auto folder = root / ("Subject" + std::to_string(subject) + "_annotations") / ("reaching_" + id);
+    std::filesystem::create_directories(folder);
+    raw::write_activity_labels({{id, "reaching", subject, {"box"}}}, folder / "activityLabel.txt");
+    raw::write_labeling({{id, 1, 200, "reaching", {"reachable"}}}, folder / "labeling.txt");
+    raw::write_skeleton(walking_hand(200, 0, speed), folder / (id + ".txt"));
+  }
+  return root;
+}
+
 std::string read_all(const std::filesystem::path& f) {
   std::ifstream in(f);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -218,4 +233,34 @@ TEST(PacedSegmentation, PersonPaceHoldsFromTheFirstWindow) {
   bad.person_pace = -1;
   EXPECT_THROW(paced_uniform_segmentation(walking_hand(50, 0, 8), 20, 0, bad), std::invalid_argument);
   std::filesystem::remove_all(root);
+}
+
+TEST(PacedSegmentation, EarlierPaceFollowsOnlyThePersonsEarlierRecordings) {
+  // Subject 1 fast (16) then slow (8); subject 2 met once. Folder order is not id order.
+  const auto root = recordings("earlier", {{1, "0001000002", 8}, {2, "0002000001", 16}, {1, "0001000001", 16}});
+  const auto earlier = earlier_paces(root);
+  ASSERT_EQ(earlier.size(), 1u);  // first meetings have no earlier pace
+  EXPECT_NEAR(earlier.at("0001000002"), 16, 1e-6);
+  SegmentOptions o;
+  o.method = Method::Uniform;
+  o.pace.follow = true;
+  o.pace.reference = 8;
+  o.pace_source = PaceSource::Earlier;
+  // 0001000001 and 0002000001: lengths as given, 10 x 20 each; 0001000002 follows 16 from its
+  // first frame, not its own 8: 20 x 10 (its own pace would keep 20 frames, the person's mean 12
+  // would give 13).
+  EXPECT_EQ(segment_recordings(root, root / "seg", o).raw_segments, 10 + 10 + 20);
+  const std::string record = read_all(root / "seg" / "pace.txt");
+  EXPECT_NE(record.find("follows: earlier"), std::string::npos);
+  EXPECT_NE(record.find("video_0001000002_earlier_body_pace: 16"), std::string::npos);
+  o.pace_source = PaceSource::Person;  // the same recordings, transductively: 16 + 16 + 20 x 10
+  EXPECT_EQ(segment_recordings(root, root / "seg", o).raw_segments, 16 + 16 + 20);
+  std::filesystem::remove_all(root);
+}
+
+TEST(PacedSegmentation, PaceSourcesHaveOneNameEach) {
+  for (PaceSource s : {PaceSource::Recording, PaceSource::Person, PaceSource::Earlier})
+    EXPECT_EQ(parse_pace_source(pace_source_name(s)), s);
+  EXPECT_EQ(std::string(pace_source_name(PaceSource::Earlier)), "earlier");
+  EXPECT_THROW(parse_pace_source("yesterday"), std::invalid_argument);
 }

@@ -16,11 +16,20 @@
 namespace afford::segmentation {
 
 enum class Method { GroundTruth, Uniform, Graph };
-// Whose pace a pace-following segmentation follows: each recording's own pace so far (causal
-// within the video), or the person's: the mean body pace of that subject's recordings, measured on
-// their skeletons alone (no labels; a robot that knows the person keeps it from earlier
-// encounters; offline, it reads the test subject's unlabelled recordings: transductive).
-enum class PaceSource { Recording, Person };
+// Whose pace a pace-following segmentation follows:
+//   Recording  each recording's own pace so far (causal within the video);
+//   Person     the mean body pace of all that subject's recordings, measured on their skeletons
+//              alone (no labels), the current one included: offline this reads the test
+//              subject's unlabelled recordings (transductive);
+//   Earlier    the mean body pace of that subject's recordings that come before this one (video
+//              id order: CAD-120's ids are the recording's date and time), as a robot that met
+//              the person before keeps it: causal across recordings. A person's first recording
+//              (or one whose earlier recordings never moved a hand) keeps the lengths as given.
+enum class PaceSource { Recording, Person, Earlier };
+// "recording", "person", "earlier" (the CLI's --pace-of and pace.txt's names) and back; the parse
+// throws std::invalid_argument naming the three for another name.
+const char* pace_source_name(PaceSource source);
+PaceSource parse_pace_source(const std::string& name);
 
 struct SegmentOptions {
   Method method = Method::GroundTruth;
@@ -46,6 +55,9 @@ struct SegmentResult {
 double fit_pace_reference(const std::filesystem::path& recordings, int test_subject);
 // Each subject's mean body pace over their recordings in which a hand moves.
 std::map<int, double> subject_paces(const std::filesystem::path& recordings);
+// Per video id: the mean body pace of the same subject's recordings with a smaller id in which a
+// hand moves (PaceSource::Earlier); a video with no such recording is absent.
+std::map<std::string, double> earlier_paces(const std::filesystem::path& recordings);
 
 SegmentResult segment_recordings(const std::filesystem::path& recordings, const std::filesystem::path& out,
                                  const SegmentOptions& options,

@@ -56,8 +56,11 @@ void run(const Args& a) {
     o.pace.follow = true;
     o.pace.reference = a.pace_reference;
     o.pace_test_subject = a.test_subject;
-    if (a.pace_of == "person") o.pace_source = segmentation::PaceSource::Person;
-    else if (a.pace_of != "recording") throw cli::ExitError{2, "--pace-of must be recording or person"};
+    try {
+      o.pace_source = segmentation::parse_pace_source(a.pace_of);
+    } catch (const std::invalid_argument&) {
+      throw cli::ExitError{2, "--pace-of must be recording, person or earlier"};
+    }
   } else if (a.pace_reference != 0 || a.test_subject != 0 || a.pace_of != "recording") {
     throw cli::ExitError{2, "--pace-reference, --test-subject and --pace-of go with --follow-pace"};
   }
@@ -97,7 +100,9 @@ void add_segment(CLI::App& root) {
       "afford_segmentation/paced_segmentation.hpp); the reference is --pace-reference, else the mean\n"
       "pace of the recordings of every subject but --test-subject (0: all). --pace-of person: each\n"
       "recording follows its subject's mean pace over all their recordings (skeletons only, no\n"
-      "labels; offline that reads the test subject's unlabelled recordings). Writes pace.txt too.");
+      "labels; offline that reads the test subject's unlabelled recordings). --pace-of earlier: the\n"
+      "mean pace of the subject's recordings before this one (video id order), as a robot that met\n"
+      "the person before knows it; a first recording keeps the lengths. Writes pace.txt too.");
   cmd->add_option("RECORDINGS", a->recordings, "recordings folder")->required();
   cmd->add_option("--out,-o", a->out, "output folder")->required();
   cmd->add_option("--method", a->method, "gt, uniform, m1 or m2")->capture_default_str();
@@ -113,7 +118,7 @@ void add_segment(CLI::App& root) {
   cmd->add_flag("--follow-pace", a->follow_pace, "uniform window / graph cap follow the person's pace (beyond the paper)");
   cmd->add_option("--pace-reference", a->pace_reference, "--follow-pace: reference body pace, mm/frame (0: fitted)")->capture_default_str();
   cmd->add_option("--test-subject", a->test_subject, "--follow-pace: fit the reference without this subject's recordings")->capture_default_str();
-  cmd->add_option("--pace-of", a->pace_of, "--follow-pace: recording (its pace so far) or person (their recordings' mean)")->capture_default_str();
+  cmd->add_option("--pace-of", a->pace_of, "--follow-pace: recording (its pace so far), person (their recordings' mean) or earlier (their earlier recordings' mean)")->capture_default_str();
   cmd->add_flag("--quiet,-q", a->quiet, "no progress lines");
   cmd->callback([a] { run(*a); });
 }
