@@ -42,10 +42,42 @@ struct PaceSums {
 };
 
 // subject -> the sum and count of its recordings' body paces (those in which a hand moves).
-std::map<int, PaceSums> pace_sums(const fs::path& recordings) {
+std::map<int, PaceSums> pace_sums(const std::vector<RecordingPace>& paces) {
   std::map<int, PaceSums> out;
-  for (const auto& r : recording_paces(recordings)) out[r.subject].add(r.pace);
+  for (const auto& r : paces) out[r.subject].add(r.pace);
   return out;
+}
+
+std::map<int, double> subject_paces(const std::vector<RecordingPace>& paces) {
+  std::map<int, double> out;
+  for (const auto& [subject, s] : pace_sums(paces)) out[subject] = s.sum / s.n;
+  return out;
+}
+
+std::map<std::string, double> earlier_paces(const std::vector<RecordingPace>& paces) {
+  std::map<std::string, double> out;
+  std::map<int, PaceSums> so_far;  // per subject, over the recordings before the current one
+  for (const auto& r : paces) {  // in id order
+    PaceSums& s = so_far[r.subject];
+    if (s.n > 0) out[r.id] = s.sum / s.n;
+    s.add(r.pace);
+  }
+  return out;
+}
+
+double fit_pace_reference(const std::vector<RecordingPace>& paces, const fs::path& recordings, int test_subject) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& [subject, s] : pace_sums(paces))
+    if (test_subject == 0 || subject != test_subject) {
+      sum += s.sum;
+      n += s.n;
+    }
+  if (n == 0)
+    throw std::runtime_error(recordings.string() + ": no recording" +
+                             (test_subject ? " of a subject other than " + std::to_string(test_subject) : "") +
+                             " in which a hand moves: no pace to follow");
+  return sum / n;
 }
 
 }  // namespace
@@ -65,36 +97,14 @@ PaceSource parse_pace_source(const std::string& name) {
   throw std::invalid_argument("unknown pace source '" + name + "' (recording, person or earlier)");
 }
 
-std::map<int, double> subject_paces(const fs::path& recordings) {
-  std::map<int, double> out;
-  for (const auto& [subject, s] : pace_sums(recordings)) out[subject] = s.sum / s.n;
-  return out;
-}
+std::map<int, double> subject_paces(const fs::path& recordings) { return subject_paces(recording_paces(recordings)); }
 
 std::map<std::string, double> earlier_paces(const fs::path& recordings) {
-  std::map<std::string, double> out;
-  std::map<int, PaceSums> so_far;  // per subject, over the recordings before the current one
-  for (const auto& r : recording_paces(recordings)) {
-    PaceSums& s = so_far[r.subject];
-    if (s.n > 0) out[r.id] = s.sum / s.n;
-    s.add(r.pace);
-  }
-  return out;
+  return earlier_paces(recording_paces(recordings));
 }
 
 double fit_pace_reference(const fs::path& recordings, int test_subject) {
-  double sum = 0;
-  int n = 0;
-  for (const auto& [subject, s] : pace_sums(recordings))
-    if (test_subject == 0 || subject != test_subject) {
-      sum += s.sum;
-      n += s.n;
-    }
-  if (n == 0)
-    throw std::runtime_error(recordings.string() + ": no recording" +
-                             (test_subject ? " of a subject other than " + std::to_string(test_subject) : "") +
-                             " in which a hand moves: no pace to follow");
-  return sum / n;
+  return fit_pace_reference(recording_paces(recordings), recordings, test_subject);
 }
 
 SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out, const SegmentOptions& o,
@@ -102,15 +112,17 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
   SegmentResult r;
   PaceOptions pace = o.pace;
   const bool paced = pace.follow && o.method != Method::GroundTruth;
-  if (paced) {
-    if (pace.reference == 0) pace.reference = fit_pace_reference(recordings, o.pace_test_subject);
-    check_pace_options(pace);
-    r.pace_reference = pace.reference;
-  }
   std::map<int, double> person;
   std::map<std::string, double> earlier;
-  if (paced && o.pace_source == PaceSource::Person) person = subject_paces(recordings);
-  if (paced && o.pace_source == PaceSource::Earlier) earlier = earlier_paces(recordings);
+  if (paced) {
+    // Every skeleton is read once for the paces (the reference, the person's, the earlier ones).
+    const auto paces = recording_paces(recordings);
+    if (pace.reference == 0) pace.reference = fit_pace_reference(paces, recordings, o.pace_test_subject);
+    check_pace_options(pace);
+    r.pace_reference = pace.reference;
+    if (o.pace_source == PaceSource::Person) person = subject_paces(paces);
+    if (o.pace_source == PaceSource::Earlier) earlier = earlier_paces(paces);
+  }
   std::vector<raw::VideoSegmentation> raw_records, sampled_records;
   std::vector<raw::SegmentLabel> labels;
   for (const auto& e : raw::find_recordings(recordings)) {
@@ -119,7 +131,7 @@ SegmentResult segment_recordings(const fs::path& recordings, const fs::path& out
       segs = ground_truth_segmentation(e.intervals);
     } else {
       const raw::Skeleton sk = raw::read_skeleton(e.folder / (e.label.id + ".txt"));
-      if (o.pace_source == PaceSource::Person) {
+      if (paced && o.pace_source == PaceSource::Person) {
         const auto it = person.find(e.label.subject);
         pace.person_pace = it == person.end() ? 0 : it->second;  // never moved: lengths as given
       }

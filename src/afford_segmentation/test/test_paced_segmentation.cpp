@@ -143,23 +143,6 @@ TEST(PacedSegmentation, RefusesBadOptions) {
 
 namespace {
 
-// Two subjects' recordings under a temporary folder: subject 1's hand moves at 8 mm per frame,
-// subject 2's at `speed2`; 200 frames, one labelled interval.
-std::filesystem::path two_subjects(const std::string& name, double speed2) {
-  const auto root = std::filesystem::temp_directory_path() / ("afford_paced_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(root);
-  const std::pair<int, double> people[] = {{1, 8}, {2, speed2}};
-  for (const auto& [subject, speed] : people) {
-    const auto folder = root / ("Subject" + std::to_string(subject) + "_annotations") / "reaching";
-    std::filesystem::create_directories(folder);
-    const std::string id = "000" + std::to_string(subject) + "000001";
-    raw::write_activity_labels({{id, "reaching", subject, {"box"}}}, folder / "activityLabel.txt");
-    raw::write_labeling({{id, 1, 200, "reaching", {"reachable"}}}, folder / "labeling.txt");
-    raw::write_skeleton(walking_hand(200, 0, speed), folder / (id + ".txt"));
-  }
-  return root;
-}
-
 // Recordings {subject, id, hand speed} of 200 frames each (one "reaching" interval).
 std::filesystem::path recordings(const std::string& name, const std::vector<std::tuple<int, std::string, double>>& rs) {
   const auto root = std::filesystem::temp_directory_path() / ("afford_paced_" + name + "_" + std::to_string(::getpid()));
@@ -172,6 +155,11 @@ std::filesystem::path recordings(const std::string& name, const std::vector<std:
     raw::write_skeleton(walking_hand(200, 0, speed), folder / (id + ".txt"));
   }
   return root;
+}
+
+// Subject 1 at 8 mm per frame, subject 2 at `speed2`: one recording each.
+std::filesystem::path two_subjects(const std::string& name, double speed2) {
+  return recordings(name, {{1, "0001000001", 8}, {2, "0002000001", speed2}});
 }
 
 std::string read_all(const std::filesystem::path& f) {
