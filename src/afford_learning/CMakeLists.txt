@@ -13,7 +13,7 @@ afford_library(afford_learning
 afford_library(afford_learning_mrf
   SOURCES src/mrf_problem.cpp src/model_file.cpp src/activity_classifier.cpp src/model_training.cpp
           src/node_classifier.cpp src/training_options.cpp src/cross_subject.cpp
-          src/model_folder.cpp
+          src/model_folder.cpp src/segmentation_combination.cpp
   LIBRARIES afford_learning afford_mrf::afford_mrf afford_inference::afford_inference
             afford_dataset::afford_dataset
   PRIVATE_LIBRARIES afford_files::afford_files)
@@ -23,6 +23,6 @@ afford_add_gtest(test_afford_learning
   LIBRARIES afford_learning)
 afford_add_gtest(test_afford_learning_mrf
   SOURCES test/test_model_file.cpp test/test_activity_classifier.cpp test/test_mrf_problem.cpp
-          test/test_model_folder.cpp
+          test/test_model_folder.cpp test/test_segmentation_combination.cpp
   LIBRARIES afford_learning_mrf afford_test_support::data)
 afford_install_package()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace afford::evaluation {
 
@@ -44,6 +45,13 @@ long ConfusionMatrix::total() const {
   long s = 0;
   for (int k = 0; k < classes_; ++k) s += tc(k);
   return s;
+}
+
+void add_frames(ConfusionMatrix& m, const std::vector<int>& truth, const std::vector<int>& predicted) {
+  if (truth.size() != predicted.size())
+    throw std::invalid_argument("add_frames: " + std::to_string(truth.size()) + " true frames but " +
+                                std::to_string(predicted.size()) + " predicted");
+  for (std::size_t f = 0; f < truth.size(); ++f) m.add(truth[f], predicted[f]);
 }
 
 Scores score(const ConfusionMatrix& m, MacroAverage rule) {

@@ -302,19 +302,27 @@ void log_fold(std::ostream& log, const RowSpec& row, const FoldVideos& f, const 
 
 std::vector<RowSpec> paper_rows() {
   using O = mrf::ModelOptions;
-  return {{"max class", "max_class", Method::MaxClass, O::full()},
-          {"SVM multiclass (nodes only)", "nodes_only", Method::StructuredSvm, O::nodes_only()},
-          {"SVM multiclass, C tuned (nodes only)", "nodes_only_tuned", Method::NodeClassifiers, O::nodes_only()},
-          {"object only", "object_only", Method::StructuredSvm, O::object_only()},
-          {"sub-activity only", "sub_activity_only", Method::StructuredSvm, O::sub_activity_only()},
-          {"no temporal interactions", "no_temporal", Method::StructuredSvm, O::no_temporal()},
-          {"no object interactions", "no_object_object", Method::StructuredSvm, O::no_object_object()},
-          {"full model", "full", Method::StructuredSvm, O::full()}};
+  return {{"max class", "max_class", Method::MaxClass, O::full(), {}},
+          {"SVM multiclass (nodes only)", "nodes_only", Method::StructuredSvm, O::nodes_only(), {}},
+          {"SVM multiclass, C tuned (nodes only)", "nodes_only_tuned", Method::NodeClassifiers, O::nodes_only(), {}},
+          {"object only", "object_only", Method::StructuredSvm, O::object_only(), {}},
+          {"sub-activity only", "sub_activity_only", Method::StructuredSvm, O::sub_activity_only(), {}},
+          {"no temporal interactions", "no_temporal", Method::StructuredSvm, O::no_temporal(), {}},
+          {"no object interactions", "no_object_object", Method::StructuredSvm, O::no_object_object(), {}},
+          {"full model", "full", Method::StructuredSvm, O::full(), {}}};
+}
+
+std::vector<RowSpec> beyond_paper_rows() {
+  // The authors' QPBO oracle solves a relaxation without sum-to-one, so the SSVM learns to
+  // separate fractional labelings that test-time MAP never returns; the exact engine gives the
+  // loss-augmented MAP itself (measured in src/afford_evaluation/RESULTS.md).
+  return {{"full model, exact oracle", "full_exact", Method::StructuredSvm, mrf::ModelOptions::full(), "exact"}};
 }
 
 std::vector<RowSpec> select_rows(const std::string& list) {
-  const auto all = paper_rows();
-  if (list.empty() || list == "all") return all;
+  if (list.empty() || list == "all") return paper_rows();
+  auto all = paper_rows();
+  for (auto& r : beyond_paper_rows()) all.push_back(std::move(r));
   std::vector<RowSpec> out;
   std::size_t start = 0;
   while (start <= list.size()) {
@@ -333,7 +341,9 @@ std::vector<RowSpec> select_rows(const std::string& list) {
 }
 
 RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds,
-                       const RowSpec& row, const ProtocolOptions& opt) {
+                       const RowSpec& row, const ProtocolOptions& given) {
+  ProtocolOptions opt = given;
+  if (!row.oracle.empty()) opt.train.ssvm.oracle = row.oracle;
   RowResult result;
   result.name = row.name;
   result.key = row.key;

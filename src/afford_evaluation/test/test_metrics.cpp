@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "afford_evaluation/metrics.hpp"
 
@@ -126,4 +129,29 @@ TEST(Segmental, UnlabelledTruthRemovedAndLengthsUsed) {
   EXPECT_EQ(w.fp, 1);
   EXPECT_EQ(w.fn, 2);
   EXPECT_THROW(add_segmental(w, {0}, {0, 1}, 0.5), std::invalid_argument);
+}
+
+// Frames, not segments, are the units once the scored labels come from another segmentation:
+// truth cut 1-4 | 5-8 (classes 0, 1), the prediction cut 1-3 | 4-8, frame 9 unlabelled.
+TEST(Frames, CountEveryFrameOnceByHand) {
+  const std::vector<int> truth = {0, 0, 0, 0, 1, 1, 1, 1, -1};
+  const std::vector<int> predicted = {0, 0, 0, 1, 1, 1, 1, 1, 1};
+  ConfusionMatrix m(2);
+  add_frames(m, truth, predicted);
+  EXPECT_EQ(m.total(), 8);
+  // class 0: tp 3, pc 3, tc 4; class 1: tp 4, pc 5, tc 4.
+  const auto s = score(m, MacroAverage::AllClasses);
+  EXPECT_DOUBLE_EQ(s.micro_p, 7.0 / 8.0);
+  EXPECT_DOUBLE_EQ(s.micro_r, 7.0 / 8.0);
+  EXPECT_DOUBLE_EQ(s.macro_p, (1.0 + 0.8) / 2.0);
+  EXPECT_DOUBLE_EQ(s.macro_r, (0.75 + 1.0) / 2.0);
+  // F1_0 = 2*1*0.75/1.75 = 6/7, F1_1 = 2*0.8*1/1.8 = 8/9.
+  EXPECT_DOUBLE_EQ(s.macro_f1, (6.0 / 7.0 + 8.0 / 9.0) / 2.0);
+  // Segmental F1 over the same frames: IoU 3/4 for the first segment, 4/5 for the second.
+  for (const auto& [overlap, f1] : std::vector<std::pair<double, double>>{{0.5, 1.0}, {0.8, 0.5}, {0.85, 0.0}}) {
+    SegmentalCounts c;
+    add_segmental(c, truth, predicted, overlap);
+    EXPECT_DOUBLE_EQ(c.f1(), f1) << overlap;
+  }
+  EXPECT_THROW(add_frames(m, truth, {0, 1}), std::invalid_argument);
 }

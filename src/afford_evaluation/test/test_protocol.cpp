@@ -8,10 +8,12 @@
 #include <set>
 
 #include <afford_test_support/cad120.hpp>
+#include <afford_test_support/temp_dir.hpp>
 
 #include "afford_dataset/dataset.hpp"
 #include "afford_evaluation/protocol.hpp"
 #include "afford_learning/model/cross_subject.hpp"
+#include "afford_learning/model/model_file.hpp"
 #include "afford_learning/model/model_training.hpp"
 #include "afford_learning/model/node_classifier.hpp"
 #include "afford_test_support/synthetic_videos.hpp"
@@ -50,6 +52,35 @@ TEST(Protocol, RowsAndSelection) {
   EXPECT_EQ(rows.back().name, "full model");
   EXPECT_EQ(select_rows("full,max_class").size(), 2u);
   EXPECT_THROW(select_rows("full,bogus"), std::invalid_argument);
+  // The rows beyond the paper are chosen by name; "all" stays the paper's table.
+  EXPECT_EQ(select_rows("all").size(), 8u);
+  const auto beyond = select_rows("full,full_exact");
+  ASSERT_EQ(beyond.size(), 2u);
+  EXPECT_EQ(beyond[0].oracle, "");
+  EXPECT_EQ(beyond[1].oracle, "exact");
+  EXPECT_EQ(beyond[1].name, "full model, exact oracle");
+}
+
+TEST(Protocol, ExactOracleRowTrainsItsSsvmsWithTheExactEngine) {
+  auto data = learning::synthetic::make_dataset(24, 17, 0.1);
+  const auto folds = synthetic_folds(data);
+  afford::testing::TempDir dir;
+  ProtocolOptions opt;
+  opt.train.ssvm.C = 10.0;
+  opt.train.jobs = 2;
+  opt.train.activity = learning::ActivityTraining::CvFold;
+  opt.only_fold = 0;
+  opt.models_dir = dir.path;
+  const auto row = select_rows("full_exact")[0];
+  const auto r = evaluate_row(data, folds, row, opt);
+  ASSERT_EQ(r.folds.size(), 1u);
+  EXPECT_EQ(r.key, "full_exact");
+  EXPECT_GE(r.folds[0].scores[kSubActivity]->micro_p, 0.85);
+  EXPECT_EQ(learning::load_model(dir.path / "full_exact_fold1.model").oracle, "exact");
+  // The options' oracle is the caller's: the row overrides it for itself only.
+  EXPECT_EQ(opt.train.ssvm.oracle, "qpbo");
+  evaluate_row(data, folds, select_rows("full")[0], opt);
+  EXPECT_EQ(learning::load_model(dir.path / "full_fold1.model").oracle, "qpbo");
 }
 
 TEST(Protocol, FullModelLearnsSyntheticLabels) {

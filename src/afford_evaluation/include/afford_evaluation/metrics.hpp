@@ -45,6 +45,12 @@ struct Scores {
 };
 Scores score(const ConfusionMatrix& m, MacroAverage rule);
 
+// Frame-level counting, for labels that come from a segmentation other than the one scored
+// against (automatic or combined segmentations): every frame is one unit, truth[f] and
+// predicted[f] as add() takes them (afford_mrf's FrameLabels tracks, aligned on the same frames).
+// Throws std::invalid_argument when the sizes differ.
+void add_frames(ConfusionMatrix&, const std::vector<int>& truth, const std::vector<int>& predicted);
+
 struct MeanSe {
   double mean = 0, se = 0;
 };

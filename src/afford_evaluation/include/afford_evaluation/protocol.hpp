@@ -33,13 +33,20 @@ struct RowSpec {
   std::string key;   // for --rows
   Method method = Method::StructuredSvm;
   mrf::ModelOptions options;  // which node kinds the row labels (and the SSVM's variant)
+  // The loss-augmented engine of the row's SSVMs (its cross-subject ones included); empty: the
+  // options' (--oracle). Set by the rows beyond the paper.
+  std::string oracle;
 };
 
 // max class, SVM multiclass (nodes only), SVM multiclass with C tuned (nodes only), object only,
 // sub-activity only, no temporal interactions, no object interactions, full model.
 std::vector<RowSpec> paper_rows();
-// "all" or a comma list of keys (max_class, nodes_only, nodes_only_tuned, object_only,
-// sub_activity_only, no_temporal, no_object_object, full); std::invalid_argument naming the known keys otherwise.
+// Rows beyond the paper, each one change to the full model: full_exact (the SSVM trained with
+// exact loss-augmented MAP instead of the authors' QPBO relaxation).
+std::vector<RowSpec> beyond_paper_rows();
+// "all" (the paper's rows) or a comma list of keys of either list (max_class, nodes_only,
+// nodes_only_tuned, object_only, sub_activity_only, no_temporal, no_object_object, full,
+// full_exact); std::invalid_argument naming the known keys otherwise.
 std::vector<RowSpec> select_rows(const std::string& list);
 
 struct ProtocolOptions {

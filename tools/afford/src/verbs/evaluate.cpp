@@ -168,7 +168,8 @@ void add_evaluate(CLI::App& root) {
   cmd->add_option("--folds", a->folds, "folder with fold1-4.txt, cvfold1-4.txt (default: FEATURES_FOLDER/../../folds)");
   cmd->add_option("--rows", a->rows,
                   "comma list of rows: max_class, nodes_only, nodes_only_tuned (per-node linear SVMs, C by leave-one-subject-out on the training subjects), object_only, sub_activity_only, "
-                  "no_temporal, no_object_object, full (default: all)")
+                  "no_temporal, no_object_object, full (default: all: the paper's table); beyond the paper: full_exact (the full model's SSVMs trained with "
+                  "exact loss-augmented MAP instead of the authors' QPBO relaxation)")
       ->capture_default_str();
   cmd->add_option("--jobs,-j", a->train.jobs, "threads for oracle calls and labeling (0 = all cores)")
       ->capture_default_str();
