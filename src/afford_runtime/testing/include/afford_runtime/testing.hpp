@@ -12,6 +12,7 @@
 #include <cctype>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -77,25 +78,18 @@ class SpinningThread {
   std::thread thread_;
 };
 
-// An executor spinning on its own thread until destroyed.
+// An executor spinning on its own thread from start() until stop() or destruction.
 class Spinner {
  public:
   explicit Spinner(std::shared_ptr<Context> ctx, size_t threads = 1) : exec_(std::move(ctx), threads) {}
-  ~Spinner() { stop(); }
   void add(std::shared_ptr<Node> n) { exec_.add_node(std::move(n)); }
-  void start() {
-    thread_ = std::thread([this] { exec_.spin(); });
-  }
+  void start() { thread_.emplace(exec_); }
   // A cancel() that comes before the thread has begun to spin is kept by the executor.
-  void stop() {
-    if (!thread_.joinable()) return;
-    exec_.cancel();
-    thread_.join();
-  }
+  void stop() { thread_.reset(); }
 
  private:
   Executor exec_;
-  std::thread thread_;
+  std::optional<SpinningThread> thread_;  // after exec_: joined before the executor goes
 };
 
 }  // namespace afford::runtime::testing
