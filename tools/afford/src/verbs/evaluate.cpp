@@ -66,6 +66,14 @@ std::string paper_markdown(const std::vector<evaluation::RowResult>& rows) {
   return md.str();
 }
 
+// " (full model, exact oracle: exact)" for the rows that train with an oracle of their own.
+std::string own_oracles(const std::vector<evaluation::RowSpec>& rows) {
+  std::string s;
+  for (const auto& r : rows)
+    if (!r.oracle.empty()) s += (s.empty() ? "" : "; ") + r.name + ": " + r.oracle;
+  return s.empty() ? s : " (" + s + ")";
+}
+
 void run(const Args& a, const std::string& command_line) {
   const fs::path features(a.features);
   const fs::path folds_dir = a.folds.empty() ? evaluation::default_folds_folder(features) : fs::path(a.folds);
@@ -129,7 +137,8 @@ void run(const Args& a, const std::string& command_line) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::cout << "\nCAD-120 " << name << ", 4-fold leave-one-subject-out (SSVM C=" << a.train.ssvm.C
-            << ", eps=" << a.train.ssvm.epsilon << ", oracle " << a.train.ssvm.oracle << ", test engine "
+            << ", eps=" << a.train.ssvm.epsilon << ", oracle " << a.train.ssvm.oracle << own_oracles(rows)
+            << ", test engine "
             << a.train.engine
             << ", training set: " << (a.train_set == "all" ? "all 93 training-subject videos" : "fold files (63 videos)")
             << ")\n";
