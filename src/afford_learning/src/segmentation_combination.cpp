@@ -12,12 +12,6 @@ namespace {
 
 using mrf::FrameLabels;
 
-// One hypothesis's frame labels and the frames its segments own, on the combination's span.
-struct Placed {
-  std::vector<int> owner;  // [frame - begin] -> segment, -1 none
-  FrameLabels labels;
-};
-
 void check_weights(const CombinationWeights& theta, int n) {
   if (theta.hypotheses() != n || static_cast<int>(theta.affordance.size()) != n)
     throw std::invalid_argument("combine_segmentations: weights for " + std::to_string(theta.hypotheses()) +
@@ -55,7 +49,8 @@ void vote_track(const std::vector<const std::vector<int>*>& tracks, const std::v
   }
 }
 
-FrameLabels vote(const std::vector<Placed>& placed, const CombinationWeights& theta, int num_objects,
+// y from the hypotheses' frame labels (all on frames [begin, end)).
+FrameLabels vote(const std::vector<FrameLabels>& placed, const CombinationWeights& theta, int num_objects,
                  const FrameLabels& previous, int begin, int end) {
   FrameLabels y;
   y.begin = begin;
@@ -65,16 +60,16 @@ FrameLabels vote(const std::vector<Placed>& placed, const CombinationWeights& th
   std::vector<const std::vector<int>*> tracks(placed.size());
   std::vector<const std::vector<double>*> weights(placed.size());
   for (std::size_t n = 0; n < placed.size(); ++n) {
-    tracks[n] = &placed[n].labels.sub_activity;
+    tracks[n] = &placed[n].sub_activity;
     weights[n] = &theta.sub_activity[n];
   }
   vote_track(tracks, weights, dataset::kNumSubActivities, previous.sub_activity, y.sub_activity);
+  static const std::vector<int> none;
   for (int o = 0; o < num_objects; ++o) {
     for (std::size_t n = 0; n < placed.size(); ++n) {
-      tracks[n] = &placed[n].labels.affordance[o];
+      tracks[n] = &placed[n].affordance[o];
       weights[n] = &theta.affordance[n];
     }
-    static const std::vector<int> none;
     vote_track(tracks, weights, dataset::kNumAffordances,
                o < static_cast<int>(previous.affordance.size()) ? previous.affordance[o] : none, y.affordance[o]);
   }
@@ -96,6 +91,17 @@ double agreement(const FrameLabels& yn, const FrameLabels& y, const CombinationW
   return lambda * g;
 }
 
+// J from the hypotheses' labelings and the same labels on y's frames.
+double objective(const std::vector<Hypothesis>& hyps, const CombinationWeights& theta,
+                 const std::vector<mrf::Labeling>& labelings, const std::vector<FrameLabels>& placed,
+                 const FrameLabels& y, int num_objects, double lambda) {
+  double j = 0;
+  for (std::size_t n = 0; n < hyps.size(); ++n)
+    j += mrf::score(*hyps[n].potentials, labelings[n]) +
+         agreement(placed[n], y, theta, static_cast<int>(n), num_objects, lambda);
+  return j;
+}
+
 // Hypothesis n's MRF with g added: each frame's label in y raises the score of that label at
 // the node of the segment that owns the frame.
 mrf::Potentials with_agreement(const mrf::Potentials& p, const std::vector<int>& owner, const FrameLabels& y,
@@ -106,13 +112,11 @@ mrf::Potentials with_agreement(const mrf::Potentials& p, const std::vector<int>&
     const int s = owner[i];
     if (s < 0) continue;
     const int k = y.sub_activity[i];
-    const int u = s < static_cast<int>(g.sub_activity_node.size()) ? g.sub_activity_node[s] : -1;
+    const int u = g.sub_activity_node[s];  // s < num_segments: combine_segmentations checked the ranges
     if (k >= 0 && u >= 0) q.unary[u][k] += lambda * theta.sub_activity[n][k];
     for (int o = 0; o < num_objects; ++o) {
       const int a = y.affordance[o][i];
-      const int v = s < static_cast<int>(g.object_node.size()) && o < static_cast<int>(g.object_node[s].size())
-                        ? g.object_node[s][o]
-                        : -1;
+      const int v = o < static_cast<int>(g.object_node[s].size()) ? g.object_node[s][o] : -1;
       if (a >= 0 && v >= 0) q.unary[v][a] += lambda * theta.affordance[n][a];
     }
   }
@@ -195,12 +199,10 @@ CombinationWeights learn_combination_weights(const std::vector<HeldOutVideo>& vi
 double joint_objective(const std::vector<Hypothesis>& hyps, const CombinationWeights& theta,
                        const std::vector<mrf::Labeling>& labelings, const FrameLabels& y, int num_objects,
                        double lambda) {
-  double j = 0;
-  for (std::size_t n = 0; n < hyps.size(); ++n) {
-    const auto yn = mrf::to_frames(labelings[n], hyps[n].frames, y.begin, y.end, num_objects);
-    j += mrf::score(*hyps[n].potentials, labelings[n]) + agreement(yn, y, theta, static_cast<int>(n), num_objects, lambda);
-  }
-  return j;
+  std::vector<FrameLabels> placed;
+  for (std::size_t n = 0; n < hyps.size(); ++n)
+    placed.push_back(mrf::to_frames(labelings[n], hyps[n].frames, y.begin, y.end, num_objects));
+  return objective(hyps, theta, labelings, placed, y, num_objects, lambda);
 }
 
 CombinationResult combine_segmentations(const std::vector<Hypothesis>& hyps, const CombinationWeights& theta,
@@ -226,28 +228,29 @@ CombinationResult combine_segmentations(const std::vector<Hypothesis>& hyps, con
   }
   CombinationResult r;
   r.lambda = opt.agreement_weight * segments / frames;
-  std::vector<Placed> placed(n_hyp);
+  // Per hypothesis: the segment that owns each frame of [begin, end), and its labels there.
+  std::vector<std::vector<int>> owner(n_hyp);
+  std::vector<FrameLabels> placed(n_hyp);
   r.hypotheses.resize(n_hyp);
-  auto place = [&](int n) { placed[n].labels = mrf::to_frames(r.hypotheses[n], hyps[n].frames, begin, end, num_objects); };
+  auto solve = [&](int n, const mrf::Potentials& p) {
+    r.hypotheses[n] = engine.solve(p).labeling;
+    placed[n] = mrf::to_frames(r.hypotheses[n], owner[n], begin, num_objects);
+  };
   for (int n = 0; n < n_hyp; ++n) {
-    placed[n].owner = mrf::frame_owners(hyps[n].frames, begin, end);
-    r.hypotheses[n] = engine.solve(*hyps[n].potentials).labeling;
-    place(n);
+    owner[n] = mrf::frame_owners(hyps[n].frames, begin, end);
+    solve(n, *hyps[n].potentials);
   }
-  auto objective = [&] { return joint_objective(hyps, theta, r.hypotheses, r.labels, num_objects, r.lambda); };
+  auto j = [&] { return objective(hyps, theta, r.hypotheses, placed, r.labels, num_objects, r.lambda); };
   r.labels = vote(placed, theta, num_objects, FrameLabels{}, begin, end);
-  r.objective.push_back(objective());
+  r.objective.push_back(j());
   for (int it = 1; it <= opt.max_iterations; ++it) {
-    for (int n = 0; n < n_hyp; ++n) {  // inference1
-      const auto q = with_agreement(*hyps[n].potentials, placed[n].owner, r.labels, theta, n, num_objects, r.lambda);
-      r.hypotheses[n] = engine.solve(q).labeling;
-      place(n);
-    }
-    r.objective.push_back(objective());
+    for (int n = 0; n < n_hyp; ++n)  // inference1
+      solve(n, with_agreement(*hyps[n].potentials, owner[n], r.labels, theta, n, num_objects, r.lambda));
+    r.objective.push_back(j());
     auto y = vote(placed, theta, num_objects, r.labels, begin, end);  // inference2
     const bool changed = y.sub_activity != r.labels.sub_activity || y.affordance != r.labels.affordance;
     r.labels = std::move(y);
-    r.objective.push_back(objective());
+    r.objective.push_back(j());
     r.iterations = it;
     if (!changed) {
       r.converged = true;

@@ -66,15 +66,23 @@ FrameLabels to_frames(const Labeling& l, const SegmentFrames& f, int begin, int 
   if (static_cast<int>(l.sub_activity.size()) != f.size() || static_cast<int>(l.affordance.size()) != f.size())
     throw std::invalid_argument("to_frames: " + std::to_string(l.sub_activity.size()) + " labelled segments but " +
                                 std::to_string(f.size()) + " frame ranges");
-  const auto owner = frame_owners(f, begin, end);
+  return to_frames(l, frame_owners(f, begin, end), begin, num_objects);
+}
+
+FrameLabels to_frames(const Labeling& l, const std::vector<int>& owner, int begin, int num_objects) {
   FrameLabels out;
   out.begin = begin;
-  out.end = std::max(begin, end);
+  out.end = begin + static_cast<int>(owner.size());
   out.sub_activity.assign(owner.size(), -1);
   out.affordance.assign(num_objects, std::vector<int>(owner.size(), -1));
+  const int segments = static_cast<int>(std::min(l.sub_activity.size(), l.affordance.size()));
   for (std::size_t i = 0; i < owner.size(); ++i) {
     const int s = owner[i];
     if (s < 0) continue;
+    if (s >= segments)
+      throw std::invalid_argument("to_frames: frame " + std::to_string(begin + static_cast<int>(i)) +
+                                  " belongs to segment " + std::to_string(s + 1) + " of a labeling with " +
+                                  std::to_string(segments));
     out.sub_activity[i] = l.sub_activity[s];
     for (int o = 0; o < num_objects && o < static_cast<int>(l.affordance[s].size()); ++o)
       out.affordance[o][i] = l.affordance[s][o];

@@ -39,6 +39,11 @@ TEST(FrameLabels, SegmentLabelsCoverTheirFramesAndGapsStayUnlabelled) {
   EXPECT_EQ(f.sub_activity_at(-3), -1);
   EXPECT_EQ(f.sub_activity_at(10), -1);
   EXPECT_EQ(f.affordance_at(2, 4), -1);  // no third object
+  // Placed from the owners directly: the same labels.
+  const auto g = to_frames(labels(), frame_owners(three(), 0, 10), 0, 2);
+  EXPECT_EQ(g.sub_activity, f.sub_activity);
+  EXPECT_EQ(g.affordance, f.affordance);
+  EXPECT_EQ(g.end, 10);
 }
 
 TEST(FrameLabels, MajorityPerSegmentReadsFramesBackOntoSegments) {
@@ -61,6 +66,7 @@ TEST(FrameLabels, RefusesRangesThatDoNotFitTheSegments) {
   EXPECT_THROW(frame_span(SegmentFrames{{1, 2}, {3}}), std::invalid_argument);
   EXPECT_THROW(frame_span(SegmentFrames{{5}, {4}}), std::invalid_argument);
   EXPECT_THROW(to_frames(labels(), SegmentFrames{{1}, {3}}, 0, 10, 2), std::invalid_argument);
+  EXPECT_THROW(to_frames(labels(), std::vector<int>{0, 1, 3}, 0, 2), std::invalid_argument);  // 3 segments
   try {
     frame_owners(SegmentFrames{{1, 9}, {3, 8}}, 0, 10);
     FAIL() << "a segment ending before it starts was accepted";

@@ -43,6 +43,10 @@ struct FrameLabels {
 // The labeling's segment labels on the frames of [begin, end). Throws std::invalid_argument
 // when `frames` has not one range per segment of `labeling`, or as frame_span.
 FrameLabels to_frames(const Labeling&, const SegmentFrames&, int begin, int end, int num_objects);
+// The same from frame_owners(frames, begin, begin + owner.size()), for a caller that places
+// many labelings of one segmentation. Throws std::invalid_argument for an owner that is not a
+// segment of `labeling`.
+FrameLabels to_frames(const Labeling&, const std::vector<int>& owner, int begin, int num_objects);
 
 // Each segment of `frames` labelled with the label most of its frames carry in `labels` (ties:
 // the smallest class; -1 when none of its frames has one): frame labels read back onto a
