@@ -6,6 +6,7 @@ include(cmake/afford_composition_register.cmake)
 
 afford_library(afford_composition
   SOURCES src/component_registry.cpp src/component_index.cpp src/component_manager.cpp
+    src/memory_keeper.cpp
   LIBRARIES afford_runtime::afford_runtime composition_interfaces::composition_interfaces
     rcl_interfaces::rcl_interfaces
   PRIVATE_LIBRARIES ${CMAKE_DL_LIBS})
@@ -40,5 +41,8 @@ set(AFFORD_PACKAGE_EXTRA_CONFIG "include(\"\${CMAKE_CURRENT_LIST_DIR}/afford_com
 afford_add_gtest(test_composition_container SOURCES test/test_container.cpp
   LIBRARIES afford_composition afford_lifecycle::afford_lifecycle std_msgs::std_msgs TIMEOUT 90
   DEFINITIONS AFFORD_COMPONENT_PREFIX="${CMAKE_INSTALL_PREFIX}")
+
+afford_add_gtest(test_composition_memory_keeper SOURCES test/test_memory_keeper.cpp
+  LIBRARIES afford_composition TIMEOUT 60)
 
 afford_install_package()

@@ -3,14 +3,19 @@
 //   --executor single|multi|isolated   (default single; rclcpp's component_container,
 //                                       component_container_mt, component_container_isolated)
 //   --threads N                        (multi: threads, default one per core)
+//   --keep-memory SECONDS              (default 1; 0 = off): every SECONDS give freed heap pages
+//                                       back and claim Fast DDS's shared-memory segments whole,
+//                                       so bursts leave the RSS flat (memory_keeper.hpp)
 // The node is named ComponentManager unless remapped (--ros-args -r __node:=my_container).
 #include <malloc.h>
 
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "afford_composition/component_manager.hpp"
+#include "afford_composition/memory_keeper.hpp"
 
 namespace {
 
@@ -18,12 +23,16 @@ namespace {
 // up to 15 MB) many times a frame. With glibc's defaults each one above the (dynamic) mmap
 // threshold is mapped and unmapped, and a freed heap top beyond 128 KB is trimmed, so every frame
 // pays page faults on fresh pages: a fifth of the RGB-D container's time (`afford bench pipeline
-// --recordings`). Fixed thresholds keep those buffers in the heap for reuse. GLIBC_TUNABLES in
-// the environment, when set, is left to decide instead.
+// --recordings`). Fixed thresholds keep those buffers in the heap for reuse. One arena: a thread's
+// own arena gives the free end of its heap back only beyond the trim threshold, and malloc_trim
+// does not trim it, so a burst received on Fast DDS's threads stayed resident (36 MB after a
+// 300 ms stall, `afford bench soak`); the main arena's end is trimmed by the MemoryKeeper.
+// GLIBC_TUNABLES in the environment, when set, is left to decide instead.
 void keep_frame_buffers_in_the_heap() {
   if (std::getenv("GLIBC_TUNABLES")) return;
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_ARENA_MAX, 1);
 }
 
 }  // namespace
@@ -34,19 +43,29 @@ int main(int argc, char** argv) {
     auto ctx = afford::runtime::Context::create(argc, argv);
     auto kind = afford::composition::ExecutorKind::Single;
     size_t threads = 0;
+    double keep_memory_s = 1.0;
     const auto& rest = ctx->arguments().unparsed;
     for (size_t i = 0; i < rest.size(); ++i) {
       if (rest[i] == "--executor" && i + 1 < rest.size()) {
         kind = afford::composition::executor_kind_from_string(rest[++i]);
       } else if (rest[i] == "--threads" && i + 1 < rest.size()) {
         threads = std::stoul(rest[++i]);
+      } else if (rest[i] == "--keep-memory" && i + 1 < rest.size()) {
+        keep_memory_s = std::stod(rest[++i]);
+        if (!(keep_memory_s >= 0)) throw std::invalid_argument("--keep-memory takes seconds >= 0");
       } else if (rest[i] == "--help" || rest[i] == "-h") {
         std::cout << "usage: afford_component_container [--executor single|multi|isolated] "
-                     "[--threads N] [--ros-args ...]\n";
+                     "[--threads N] [--keep-memory SECONDS (default 1, 0 = off)] [--ros-args ...]\n";
         return 0;
       } else {
         throw std::invalid_argument("unknown argument '" + rest[i] + "' (see --help)");
       }
+    }
+    std::unique_ptr<afford::composition::MemoryKeeper> keeper;
+    if (keep_memory_s > 0) {
+      afford::composition::MemoryKeeperOptions options;
+      options.period = std::chrono::milliseconds(static_cast<long>(keep_memory_s * 1000));
+      keeper = std::make_unique<afford::composition::MemoryKeeper>(options);
     }
     auto manager = std::make_shared<afford::composition::ComponentManager>(ctx, kind, threads);
     manager->spin();

@@ -316,7 +316,12 @@ std::vector<RowSpec> beyond_paper_rows() {
   // The authors' QPBO oracle solves a relaxation without sum-to-one, so the SSVM learns to
   // separate fractional labelings that test-time MAP never returns; the exact engine gives the
   // loss-augmented MAP itself (measured in src/afford_evaluation/RESULTS.md).
-  return {{"full model, exact oracle", "full_exact", Method::StructuredSvm, mrf::ModelOptions::full(), "exact"}};
+  // The paper's fold SSVMs train on the 63 videos of their fold files; the training subjects'
+  // other 30 (cvfold) only feed the activity SVM. With the activity SVM's rows taken from the
+  // cross-subject SSVMs (the default), the SSVMs may learn from all 93.
+  return {{"full model, exact oracle", "full_exact", Method::StructuredSvm, mrf::ModelOptions::full(), "exact"},
+          {"full model, exact oracle, all training videos", "full_exact_all", Method::StructuredSvm,
+           mrf::ModelOptions::full(), "exact", true}};
 }
 
 std::vector<RowSpec> select_rows(const std::string& list) {
@@ -344,6 +349,7 @@ RowResult evaluate_row(const dataset::Dataset& data, const dataset::Folds& folds
                        const RowSpec& row, const ProtocolOptions& given) {
   ProtocolOptions opt = given;
   if (!row.oracle.empty()) opt.train.ssvm.oracle = row.oracle;
+  if (row.all_training_videos) opt.train.include_cvfold = true;
   RowResult result;
   result.name = row.name;
   result.key = row.key;

@@ -54,11 +54,38 @@ TEST(Protocol, RowsAndSelection) {
   EXPECT_THROW(select_rows("full,bogus"), std::invalid_argument);
   // The rows beyond the paper are chosen by name; "all" stays the paper's table.
   EXPECT_EQ(select_rows("all").size(), 8u);
-  const auto beyond = select_rows("full,full_exact");
-  ASSERT_EQ(beyond.size(), 2u);
+  const auto beyond = select_rows("full,full_exact,full_exact_all");
+  ASSERT_EQ(beyond.size(), 3u);
   EXPECT_EQ(beyond[0].oracle, "");
   EXPECT_EQ(beyond[1].oracle, "exact");
   EXPECT_EQ(beyond[1].name, "full model, exact oracle");
+  EXPECT_FALSE(beyond[1].all_training_videos);
+  EXPECT_EQ(beyond[2].oracle, "exact");
+  EXPECT_TRUE(beyond[2].all_training_videos);
+}
+
+TEST(Protocol, AllVideosRowTrainsItsSsvmsOnTheCvfoldFilesToo) {
+  auto data = learning::synthetic::make_dataset(24, 17, 0.1);
+  const auto folds = synthetic_folds(data);
+  afford::testing::TempDir dir;
+  ProtocolOptions opt;
+  opt.train.ssvm.C = 10.0;
+  opt.train.jobs = 2;
+  opt.only_fold = 0;
+  opt.models_dir = dir.path;
+  // Its cross-subject SSVMs (the default activity training) train on all videos as well: the
+  // protocol shares them only with models of the same settings, and refuses otherwise.
+  const auto r = evaluate_row(data, folds, select_rows("full_exact_all")[0], opt);
+  ASSERT_EQ(r.folds.size(), 1u);
+  EXPECT_GE(r.folds[0].scores[kSubActivity]->micro_p, 0.85);
+  const auto all = learning::load_model(dir.path / "full_exact_all_fold1.model");
+  EXPECT_EQ(all.oracle, "exact");
+  // Subjects 2-4: 4 fold + 2 cvfold videos each.
+  EXPECT_EQ(all.training_videos.size(), 18u);
+  EXPECT_FALSE(opt.train.include_cvfold);  // the caller's options are left as they were
+  opt.train.activity = learning::ActivityTraining::CvFold;
+  evaluate_row(data, folds, select_rows("full_exact")[0], opt);
+  EXPECT_EQ(learning::load_model(dir.path / "full_exact_fold1.model").training_videos.size(), 12u);
 }
 
 TEST(Protocol, ExactOracleRowTrainsItsSsvmsWithTheExactEngine) {

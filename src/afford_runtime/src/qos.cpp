@@ -123,12 +123,16 @@ void common(const QoS& q, DdsQos& out) {
     // Assert at a third of the lease, as rmw_fastrtps does.
     out.liveliness().announcement_period = to_duration(q.liveliness_lease_duration * 2 / 3);
   }
-  // Samples of unbounded types grow as needed instead of being preallocated at a fixed size.
+  // Each payload is allocated at its sample's size and freed when the sample leaves the history
+  // (rmw_fastrtps keeps PREALLOCATED_WITH_REALLOC: payloads stay at the largest size they ever
+  // held, so one backlog of camera frames left a relay 50-110 MB larger for good; `afford bench
+  // soak`). Freed, a burst's memory can go back to the OS (afford_composition's MemoryKeeper).
   out.endpoint().history_memory_policy =
-      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  // Start every history pool at one sample and let it grow to the depth on demand: Fast DDS
-  // preallocates the whole depth otherwise (1,000 samples for /parameter_events), and those page
-  // faults were a third of a node's start-up time (bring-up of 5 components 0.86 s -> 0.56 s).
+      eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+  // Start every history with one sample's bookkeeping and let it grow to the depth on demand:
+  // Fast DDS preallocates the whole depth otherwise (1,000 samples for /parameter_events), and
+  // those page faults were a third of a node's start-up time (bring-up of 5 components 0.86 s ->
+  // 0.56 s).
   out.resource_limits().allocated_samples = 1;
 }
 

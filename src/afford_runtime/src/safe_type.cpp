@@ -32,8 +32,9 @@ class SafeType : public dds::TopicDataType {
     // fastddsgen sizes an unbounded type for its worst case (a ParameterEvent: 8.5 MB), and
     // Fast DDS preallocates its history pools at that size, which made every node creation
     // allocate gigabytes and take seconds. Unbounded types are written with their true
-    // serialized size and our endpoints use PREALLOCATED_WITH_REALLOC (qos.cpp), so the pools
-    // may start small and grow; bounded types keep their exact fixed size.
+    // serialized size and our endpoints allocate each payload at its sample's size
+    // (DYNAMIC_RESERVE, qos.cpp), so this is only a starting size; bounded types keep their
+    // exact fixed size.
     m_typeSize = inner_->is_bounded() ? inner_->m_typeSize
                                       : std::min<uint32_t>(inner_->m_typeSize, kInitialUnboundedSize);
     m_isGetKeyDefined = inner_->m_isGetKeyDefined;

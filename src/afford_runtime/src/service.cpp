@@ -56,7 +56,7 @@ struct Endpoints {
     // Fast DDS preallocates min(allocated_samples = 100, depth) payloads per endpoint at the
     // type's initial size (64 KiB for an unbounded type): 11 services of a node touched ~50 MB
     // and took ~0.4 s of page faults to construct. Requests and replies come one at a time and
-    // the pool grows on demand up to the depth (PREALLOCATED_WITH_REALLOC), so start with one.
+    // the pool grows on demand up to the depth (qos.cpp's memory policy), so start with one.
     wq.resource_limits().allocated_samples = 1;
     rq_qos.resource_limits().allocated_samples = 1;
     writer = ctx->dds_publisher()->create_datawriter(server ? rep_topic : req_topic, wq, wl,

@@ -36,17 +36,21 @@ struct RowSpec {
   // The loss-augmented engine of the row's SSVMs (its cross-subject ones included); empty: the
   // options' (--oracle). Set by the rows beyond the paper.
   std::string oracle;
+  // The row's SSVMs (its cross-subject ones included) train on the training subjects' fold and
+  // cvfold files, 93 videos, whatever --train-set says. Set by a row beyond the paper.
+  bool all_training_videos = false;
 };
 
 // max class, SVM multiclass (nodes only), SVM multiclass with C tuned (nodes only), object only,
 // sub-activity only, no temporal interactions, no object interactions, full model.
 std::vector<RowSpec> paper_rows();
-// Rows beyond the paper, each one change to the full model: full_exact (the SSVM trained with
-// exact loss-augmented MAP instead of the authors' QPBO relaxation).
+// Rows beyond the paper: full_exact (the full model's SSVMs trained with exact loss-augmented MAP
+// instead of the authors' QPBO relaxation) and full_exact_all (that, and every SSVM trained on
+// all the training subjects' videos: the paper's SSVMs leave their cvfold files out).
 std::vector<RowSpec> beyond_paper_rows();
 // "all" (the paper's rows) or a comma list of keys of either list (max_class, nodes_only,
 // nodes_only_tuned, object_only, sub_activity_only, no_temporal, no_object_object, full,
-// full_exact); std::invalid_argument naming the known keys otherwise.
+// full_exact, full_exact_all); std::invalid_argument naming the known keys otherwise.
 std::vector<RowSpec> select_rows(const std::string& list);
 
 struct ProtocolOptions {

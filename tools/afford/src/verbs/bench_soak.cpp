@@ -4,8 +4,10 @@
 // brought up by a lifecycle manager), and this process counts what comes out, per minute:
 // messages received and lost (sequence gaps: every publisher numbers its frames in frame_id),
 // latency p50 / p99 (header.stamp, the publisher's system clock, to arrival here: one machine),
-// and the container's RSS and open file descriptors (/proc). It ends with the RSS growth from
-// the end of minute 1 to the end (goal: <= 1 %), the fds' growth, and the losses (goal: 0).
+// and the container's RSS (at the minute's end, and its peak: sampled every second) and open
+// file descriptors (/proc). It ends with the growth of the minute's peak RSS from minute 1 to the
+// last (goal: <= 1 %; the end-of-minute figures beside it), the fds' growth, and the losses
+// (goal: 0).
 // Not in CI: it runs for --minutes (default 30). Ctrl-C ends it early with the table so far.
 //
 // The publishers are this same program (`afford bench soak --publish-as K`, started by the
@@ -108,7 +110,9 @@ void publish(const Options& o) {
 struct Minute {
   uint64_t received = 0, lost = 0, reordered = 0;
   std::vector<double> latency_ms;
-  double rss_mb = -1;
+  double rss_mb = -1;       // at the minute's end
+  double rss_peak_mb = -1;  // the largest of the minute's samples, one a second
+  double anon_mb = -1, shmem_mb = -1;  // RssAnon, RssShmem at the minute's end
   long fds = -1;
   double seconds = 0, load = -1;  // its length (the last may be short); the 1-min load average
 };
@@ -233,8 +237,8 @@ void soak(Options o) {
   std::printf("afford bench soak: %d publishers of %dx%d RGB-D (rgb8 + 16UC1) at %g Hz, RELIABLE "
               "KEEP_LAST %d, through afford_composition::ImageRelay in a container, %g min, domain %d\n",
               o.publishers, o.width, o.height, o.rate, o.depth, o.minutes, o.domain);
-  std::printf("%6s %7s %10s %8s %9s %11s %11s %10s %6s %6s\n", "minute", "seconds", "received", "lost", "reordered",
-              "p50 (ms)", "p99 (ms)", "RSS (MB)", "fds", "load");
+  std::printf("%6s %7s %10s %8s %9s %11s %11s %10s %10s %6s %6s\n", "minute", "seconds", "received", "lost",
+              "reordered", "p50 (ms)", "p99 (ms)", "RSS (MB)", "peak (MB)", "fds", "load");
   std::fflush(stdout);
   // Wait until the first relayed frame: start-up is not part of minute 1.
   while (!g_stop) {
@@ -249,8 +253,16 @@ void soak(Options o) {
   const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.minutes * 60));
   auto minute_end = t0 + std::chrono::minutes(1);
   auto minute_start = t0;
+  // A second's samples of the RSS: a frame in flight moves it by a few MB, so one sample a
+  // minute would judge the growth by where the relay happened to be.
+  auto next_sample = t0;
+  double peak_mb = -1;
   while (!g_stop) {
     const auto now = Clock::now();
+    if (now >= next_sample) {
+      peak_mb = std::max(peak_mb, proc_status_mb(container, "VmRSS:"));
+      next_sample += std::chrono::seconds(1);
+    }
     if (now >= std::min(minute_end, end)) {
       Minute done;
       {
@@ -258,14 +270,19 @@ void soak(Options o) {
         std::swap(done, current);
       }
       done.rss_mb = proc_status_mb(container, "VmRSS:");
+      done.rss_peak_mb = std::max(peak_mb, done.rss_mb);
+      peak_mb = -1;
+      done.anon_mb = proc_status_mb(container, "RssAnon:");
+      done.shmem_mb = proc_status_mb(container, "RssShmem:");
       done.fds = open_fds(container);
       done.seconds = std::chrono::duration<double>(now - minute_start).count();
       done.load = load_average();
       minute_start = now;
       const double p50 = percentile(done.latency_ms, 0.50), p99 = percentile(done.latency_ms, 0.99);
-      std::printf("%6zu %7.1f %10llu %8llu %9llu %11.2f %11.2f %10.1f %6ld %6.2f\n", minutes.size() + 1, done.seconds,
-                  static_cast<unsigned long long>(done.received), static_cast<unsigned long long>(done.lost),
-                  static_cast<unsigned long long>(done.reordered), p50, p99, done.rss_mb, done.fds, done.load);
+      std::printf("%6zu %7.1f %10llu %8llu %9llu %11.2f %11.2f %10.1f %10.1f %6ld %6.2f\n", minutes.size() + 1,
+                  done.seconds, static_cast<unsigned long long>(done.received),
+                  static_cast<unsigned long long>(done.lost), static_cast<unsigned long long>(done.reordered), p50,
+                  p99, done.rss_mb, done.rss_peak_mb, done.fds, done.load);
       std::fflush(stdout);
       minutes.push_back(std::move(done));
       if (now >= end) break;
@@ -297,11 +314,17 @@ void soak(Options o) {
               static_cast<unsigned long long>(expected * static_cast<uint64_t>(o.rate)),
               static_cast<unsigned long long>(lost), lost == 0 ? "met" : "NOT met");
   if (minutes.size() >= 2 && minutes.front().rss_mb > 0) {
-    const double growth = 100.0 * (minutes.back().rss_mb - minutes.front().rss_mb) / minutes.front().rss_mb;
-    std::printf("container RSS after minute 1: %.1f MB -> %.1f MB at minute %zu: %+.2f %% (goal <= 1 %%: %s); "
-                "open fds %ld -> %ld\n",
-                minutes.front().rss_mb, minutes.back().rss_mb, minutes.size(), growth,
-                growth <= 1.0 ? "met" : "NOT met", minutes.front().fds, minutes.back().fds);
+    const auto& first = minutes.front();
+    const auto& last = minutes.back();
+    const auto growth = [](double from, double to) { return 100.0 * (to - from) / from; };
+    const double peak_growth = growth(first.rss_peak_mb, last.rss_peak_mb);
+    std::printf("container RSS, the minute's peak: %.1f MB in minute 1 -> %.1f MB in minute %zu: %+.2f %% "
+                "(goal <= 1 %%: %s); at the minutes' ends %.1f -> %.1f MB (%+.2f %%; anon %.1f -> %.1f, "
+                "shared memory %.1f -> %.1f); open fds %ld -> %ld\n",
+                first.rss_peak_mb, last.rss_peak_mb, minutes.size(), peak_growth,
+                peak_growth <= 1.0 ? "met" : "NOT met", first.rss_mb, last.rss_mb,
+                growth(first.rss_mb, last.rss_mb), first.anon_mb, last.anon_mb, first.shmem_mb, last.shmem_mb,
+                first.fds, last.fds);
   } else {
     std::printf("container RSS growth: needs at least 2 minutes\n");
   }
@@ -313,7 +336,7 @@ void add_bench_soak(CLI::App& root) {
       "soak",
       "Health over time: N processes publish 640x480 RGB-D at 30 Hz, RELIABLE, through a relay "
       "container; per minute: messages lost (goal 0), latency p50/p99, the container's RSS and "
-      "open fds; at the end the RSS growth after minute 1 (goal <= 1 %). Not for CI");
+      "open fds; at the end the growth of the minute's peak RSS after minute 1 (goal <= 1 %). Not for CI");
   static Options o;
   cmd->add_option("--minutes", o.minutes, "How long to run (after the first frame came through)")
       ->capture_default_str()->check(CLI::PositiveNumber);

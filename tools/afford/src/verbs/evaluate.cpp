@@ -66,11 +66,15 @@ std::string paper_markdown(const std::vector<evaluation::RowResult>& rows) {
   return md.str();
 }
 
-// " (full model, exact oracle: exact)" for the rows that train with an oracle of their own.
-std::string own_oracles(const std::vector<evaluation::RowSpec>& rows) {
+// " (full model, exact oracle: exact)" for the rows that train with an oracle or a training
+// set of their own.
+std::string own_settings(const std::vector<evaluation::RowSpec>& rows) {
   std::string s;
-  for (const auto& r : rows)
-    if (!r.oracle.empty()) s += (s.empty() ? "" : "; ") + r.name + ": " + r.oracle;
+  for (const auto& r : rows) {
+    std::string own = r.oracle;
+    if (r.all_training_videos) own += (own.empty() ? "" : ", ") + std::string("all 93 videos");
+    if (!own.empty()) s += (s.empty() ? "" : "; ") + r.name + ": " + own;
+  }
   return s.empty() ? s : " (" + s + ")";
 }
 
@@ -137,7 +141,7 @@ void run(const Args& a, const std::string& command_line) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::cout << "\nCAD-120 " << name << ", 4-fold leave-one-subject-out (SSVM C=" << a.train.ssvm.C
-            << ", eps=" << a.train.ssvm.epsilon << ", oracle " << a.train.ssvm.oracle << own_oracles(rows)
+            << ", eps=" << a.train.ssvm.epsilon << ", oracle " << a.train.ssvm.oracle << own_settings(rows)
             << ", test engine "
             << a.train.engine
             << ", training set: " << (a.train_set == "all" ? "all 93 training-subject videos" : "fold files (63 videos)")
@@ -178,7 +182,8 @@ void add_evaluate(CLI::App& root) {
   cmd->add_option("--rows", a->rows,
                   "comma list of rows: max_class, nodes_only, nodes_only_tuned (per-node linear SVMs, C by leave-one-subject-out on the training subjects), object_only, sub_activity_only, "
                   "no_temporal, no_object_object, full (default: all: the paper's table); beyond the paper: full_exact (the full model's SSVMs trained with "
-                  "exact loss-augmented MAP instead of the authors' QPBO relaxation)")
+                  "exact loss-augmented MAP instead of the authors' QPBO relaxation), full_exact_all (that, every SSVM trained on all 93 "
+                  "training-subject videos: fold and cvfold files)")
       ->capture_default_str();
   cmd->add_option("--jobs,-j", a->train.jobs, "threads for oracle calls and labeling (0 = all cores)")
       ->capture_default_str();

@@ -1,0 +1,111 @@
+#include "afford_composition/memory_keeper.hpp"
+
+#include <malloc.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+
+namespace afford::composition {
+
+namespace {
+
+// Fast DDS 2.x names its SHM transport's segments and port queues fastrtps_*, its data-sharing
+// pools fast_datasharing_* (fastdds/rtps/transport/shared_mem, rtps/DataSharing).
+constexpr const char* kShmFolder = "/dev/shm/";
+constexpr const char* kFastddsPrefixes[] = {"fastrtps_", "fast_datasharing_"};
+
+struct Mapping {
+  uintptr_t begin = 0;
+  uintptr_t end = 0;
+  uint64_t offset = 0;
+  std::string path;
+};
+
+// One /proc/self/maps line: "begin-end perms offset dev inode path"; readable mappings only.
+bool parse_readable_mapping(const std::string& line, Mapping& out) {
+  std::istringstream in(line);
+  std::string range, perms, offset, dev, inode;
+  if (!(in >> range >> perms >> offset >> dev >> inode)) return false;
+  if (perms.empty() || perms[0] != 'r') return false;
+  // An anonymous mapping has no path: getline at the end of the line would leave the last one.
+  out.path.clear();
+  std::getline(in >> std::ws, out.path);
+  const auto dash = range.find('-');
+  if (dash == std::string::npos) return false;
+  out.begin = std::stoull(range.substr(0, dash), nullptr, 16);
+  out.end = std::stoull(range.substr(dash + 1), nullptr, 16);
+  out.offset = std::stoull(offset, nullptr, 16);
+  return out.end > out.begin;
+}
+
+// Reads one byte a page, no further than the file's end (a page past it would be SIGBUS).
+size_t touch_pages(const Mapping& m) {
+  struct stat st {};
+  if (::stat(m.path.c_str(), &st) != 0 || static_cast<uint64_t>(st.st_size) <= m.offset) return 0;
+  const uint64_t in_file = static_cast<uint64_t>(st.st_size) - m.offset;
+  const uintptr_t end = m.begin + std::min<uint64_t>(m.end - m.begin, in_file);
+  const auto page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
+  size_t pages = 0;
+  for (uintptr_t p = m.begin; p < end; p += page, ++pages) {
+    (void)*reinterpret_cast<const volatile unsigned char*>(p);
+  }
+  return pages;
+}
+
+}  // namespace
+
+bool is_fastdds_shared_memory(const std::string& mapped_path) {
+  const std::string folder = kShmFolder;
+  if (mapped_path.compare(0, folder.size(), folder) != 0) return false;
+  // A segment whose file is gone is left alone: its owner has ended.
+  if (mapped_path.find(" (deleted)") != std::string::npos) return false;
+  const std::string name = mapped_path.substr(folder.size());
+  for (const char* prefix : kFastddsPrefixes) {
+    if (name.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
+
+MemoryKeeperRound keep_memory_once(const MemoryKeeperOptions& options) {
+  MemoryKeeperRound round;
+  if (options.claim_shared_segments) {
+    std::ifstream maps("/proc/self/maps");
+    std::string line;
+    while (std::getline(maps, line)) {
+      Mapping m;
+      if (!parse_readable_mapping(line, m) || !is_fastdds_shared_memory(m.path)) continue;
+      ++round.segments;
+      round.pages_touched += touch_pages(m);
+    }
+  }
+  if (options.trim_heap) round.trimmed = ::malloc_trim(0) == 1;
+  return round;
+}
+
+MemoryKeeper::MemoryKeeper(MemoryKeeperOptions options)
+    : options_(options), thread_([this] { run(); }) {}
+
+MemoryKeeper::~MemoryKeeper() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void MemoryKeeper::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    lock.unlock();
+    keep_memory_once(options_);
+    lock.lock();
+    wake_.wait_for(lock, options_.period, [this] { return stop_; });
+  }
+}
+
+}  // namespace afford::composition
