@@ -43,6 +43,7 @@ afford_add_gtest(test_composition_container SOURCES test/test_container.cpp
   DEFINITIONS AFFORD_COMPONENT_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
 afford_add_gtest(test_composition_memory_keeper SOURCES test/test_memory_keeper.cpp
-  LIBRARIES afford_composition TIMEOUT 60)
+  LIBRARIES afford_composition TIMEOUT 60
+  DEFINITIONS AFFORD_CONTAINER_BIN="$<TARGET_FILE:afford_component_container>")
 
 afford_install_package()

@@ -35,6 +35,19 @@ void keep_frame_buffers_in_the_heap() {
   mallopt(M_ARENA_MAX, 1);
 }
 
+// "--keep-memory 2.5": seconds >= 0, or an error naming the option and the value.
+double seconds_option(const std::string& option, const std::string& value) {
+  std::size_t used = 0;
+  double s = -1;
+  try {
+    s = std::stod(value, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != value.size() || !(s >= 0))
+    throw std::invalid_argument(option + " takes seconds >= 0, not '" + value + "'");
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,8 +64,7 @@ int main(int argc, char** argv) {
       } else if (rest[i] == "--threads" && i + 1 < rest.size()) {
         threads = std::stoul(rest[++i]);
       } else if (rest[i] == "--keep-memory" && i + 1 < rest.size()) {
-        keep_memory_s = std::stod(rest[++i]);
-        if (!(keep_memory_s >= 0)) throw std::invalid_argument("--keep-memory takes seconds >= 0");
+        keep_memory_s = seconds_option("--keep-memory", rest[++i]);
       } else if (rest[i] == "--help" || rest[i] == "-h") {
         std::cout << "usage: afford_component_container [--executor single|multi|isolated] "
                      "[--threads N] [--keep-memory SECONDS (default 1, 0 = off)] [--ros-args ...]\n";

@@ -82,7 +82,10 @@ MemoryKeeperRound keep_memory_once(const MemoryKeeperOptions& options) {
       round.pages_touched += touch_pages(m);
     }
   }
-  if (options.trim_heap) round.trimmed = ::malloc_trim(0) == 1;
+  if (options.trim_heap) {
+    round.heap_free_bytes = ::mallinfo2().fordblks;
+    if (round.heap_free_bytes >= options.trim_above_bytes) round.trimmed = ::malloc_trim(0) == 1;
+  }
   return round;
 }
 

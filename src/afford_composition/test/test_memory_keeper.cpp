@@ -1,6 +1,7 @@
 // The container's MemoryKeeper, measured on this process's own /proc/self/status: freed heap
-// pages go back to the OS, a mapped Fast DDS segment is claimed whole (and only Fast DDS's), a
-// mapping longer than its file is read no further than the file, and the thread stops at once.
+// pages go back to the OS (not while the heap holds less free than the threshold), a mapped Fast DDS segment is claimed whole (and only Fast DDS's), a
+// mapping longer than its file is read no further than the file, and the thread stops at once;
+// the container refuses a period that is not seconds.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <malloc.h>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "afford_composition/memory_keeper.hpp"
+#include "afford_test_support/run_command.hpp"
 
 using namespace std::chrono_literals;
 using afford::composition::is_fastdds_shared_memory;
@@ -154,6 +156,13 @@ TEST(MemoryKeeper, GivesFreedHeapPagesBack) {
   EXPECT_GT(freed, in_use - 8 * 1024) << "glibc returned the blocks by itself: the test shows nothing";
   MemoryKeeperOptions o;
   o.claim_shared_segments = false;
+  // Less free than the threshold: left alone.
+  o.trim_above_bytes = size_t{1} << 40;
+  const auto kept = keep_memory_once(o);
+  EXPECT_FALSE(kept.trimmed);
+  EXPECT_GE(kept.heap_free_bytes, 40 * kMiB);
+  EXPECT_GT(status_kib("RssAnon:"), freed - 2 * 1024);
+  o.trim_above_bytes = MemoryKeeperOptions{}.trim_above_bytes;
   const auto round = keep_memory_once(o);
   const long trimmed = status_kib("RssAnon:");
   EXPECT_TRUE(round.trimmed);
@@ -171,4 +180,12 @@ TEST(MemoryKeeper, StopsAtOnceWhenDestroyed) {
     std::this_thread::sleep_for(20ms);
   }
   EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
+}
+
+TEST(MemoryKeeper, ContainerRefusesAPeriodThatIsNotSeconds) {
+  for (const std::string bad : {"soon", "-1", "2s"}) {
+    const auto r = afford::testing::run_command("ROS_DOMAIN_ID=73 " AFFORD_CONTAINER_BIN " --keep-memory " + bad);
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("--keep-memory takes seconds >= 0, not '" + bad + "'"), std::string::npos) << r.out;
+  }
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -43,6 +44,16 @@ dataset::Folds synthetic_folds(const dataset::Dataset& d) {
   return f;
 }
 
+// Fold 1 alone of the synthetic protocol, its models kept in `models`.
+ProtocolOptions fold1_options(const std::filesystem::path& models) {
+  ProtocolOptions opt;
+  opt.train.ssvm.C = 10.0;
+  opt.train.jobs = 2;
+  opt.only_fold = 0;
+  opt.models_dir = models;
+  return opt;
+}
+
 }  // namespace
 
 TEST(Protocol, RowsAndSelection) {
@@ -68,13 +79,7 @@ TEST(Protocol, AllVideosRowTrainsItsSsvmsOnTheCvfoldFilesToo) {
   auto data = learning::synthetic::make_dataset(24, 17, 0.1);
   const auto folds = synthetic_folds(data);
   afford::testing::TempDir dir;
-  ProtocolOptions opt;
-  opt.train.ssvm.C = 10.0;
-  opt.train.jobs = 2;
-  opt.only_fold = 0;
-  opt.models_dir = dir.path;
-  // Its cross-subject SSVMs (the default activity training) train on all videos as well: the
-  // protocol shares them only with models of the same settings, and refuses otherwise.
+  ProtocolOptions opt = fold1_options(dir.path);  // the default activity training: cross-subject
   const auto r = evaluate_row(data, folds, select_rows("full_exact_all")[0], opt);
   ASSERT_EQ(r.folds.size(), 1u);
   EXPECT_GE(r.folds[0].scores[kSubActivity]->micro_p, 0.85);
@@ -92,12 +97,8 @@ TEST(Protocol, ExactOracleRowTrainsItsSsvmsWithTheExactEngine) {
   auto data = learning::synthetic::make_dataset(24, 17, 0.1);
   const auto folds = synthetic_folds(data);
   afford::testing::TempDir dir;
-  ProtocolOptions opt;
-  opt.train.ssvm.C = 10.0;
-  opt.train.jobs = 2;
+  ProtocolOptions opt = fold1_options(dir.path);
   opt.train.activity = learning::ActivityTraining::CvFold;
-  opt.only_fold = 0;
-  opt.models_dir = dir.path;
   const auto row = select_rows("full_exact")[0];
   const auto r = evaluate_row(data, folds, row, opt);
   ASSERT_EQ(r.folds.size(), 1u);

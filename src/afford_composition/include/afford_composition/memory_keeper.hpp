@@ -11,7 +11,8 @@
 //   once the process first touches it, and a burst spreads samples over pages never used before.
 //   Touching every page of each mapped segment once claims what a burst would claim, up front:
 //   the segments' size bounds it, and later bursts add nothing.
-// A thread does both every `period`, for segments of peers that join later as well.
+// A thread does both every `period`, for segments of peers that join later as well; the heap is
+// trimmed only when it holds enough free to matter.
 #pragma once
 
 #include <chrono>
@@ -26,6 +27,12 @@ namespace afford::composition {
 struct MemoryKeeperOptions {
   std::chrono::milliseconds period{1000};
   bool trim_heap = true;
+  // Trim only when the heap holds at least this much free (mallinfo2's fordblks): a trim gives
+  // back the pages of every free chunk, which the next allocations fault in again, so trimming
+  // a heap that holds little free only slows its owner (every second, it made the labeling
+  // stage's MAP inference 25 % slower and its p99 latency twice as long: `afford bench
+  // pipeline`). A burst of camera frames frees tens of MB.
+  size_t trim_above_bytes = 8u << 20;
   bool claim_shared_segments = true;
 };
 
@@ -33,7 +40,8 @@ struct MemoryKeeperOptions {
 struct MemoryKeeperRound {
   size_t segments = 0;        // shared-memory segments of Fast DDS mapped in this process
   size_t pages_touched = 0;   // their pages read this round
-  bool trimmed = false;       // malloc_trim gave memory back
+  size_t heap_free_bytes = 0;  // free in the heap before the trim
+  bool trimmed = false;        // malloc_trim gave memory back
 };
 
 // Whether a mapped file is one of Fast DDS's shared-memory files (its SHM transport's segments
@@ -41,7 +49,7 @@ struct MemoryKeeperRound {
 bool is_fastdds_shared_memory(const std::string& mapped_path);
 
 // One round, on the calling thread: read one byte of every page of every Fast DDS segment
-// mapped in this process (/proc/self/maps), then trim the heap.
+// mapped in this process (/proc/self/maps), then trim the heap if it holds trim_above_bytes free.
 MemoryKeeperRound keep_memory_once(const MemoryKeeperOptions& options);
 
 // Runs keep_memory_once every `period` on its own thread until destroyed.

@@ -4,10 +4,10 @@
 // brought up by a lifecycle manager), and this process counts what comes out, per minute:
 // messages received and lost (sequence gaps: every publisher numbers its frames in frame_id),
 // latency p50 / p99 (header.stamp, the publisher's system clock, to arrival here: one machine),
-// and the container's RSS (at the minute's end, and its peak: sampled every second) and open
-// file descriptors (/proc). It ends with the growth of the minute's peak RSS from minute 1 to the
-// last (goal: <= 1 %; the end-of-minute figures beside it), the fds' growth, and the losses
-// (goal: 0).
+// and the container's RSS (sampled every second: the minute's median and peak) and open file
+// descriptors (/proc). It ends with the growth of the median RSS from minute 1 to the last
+// minute (goal: <= 1 %; the peaks and the minutes' last samples beside it), the fds' growth, and
+// the losses (goal: 0).
 // Not in CI: it runs for --minutes (default 30). Ctrl-C ends it early with the table so far.
 //
 // The publishers are this same program (`afford bench soak --publish-as K`, started by the
@@ -110,8 +110,8 @@ void publish(const Options& o) {
 struct Minute {
   uint64_t received = 0, lost = 0, reordered = 0;
   std::vector<double> latency_ms;
-  double rss_mb = -1;       // at the minute's end
-  double rss_peak_mb = -1;  // the largest of the minute's samples, one a second
+  double rss_mb = -1;  // the minute's last sample
+  double rss_median_mb = -1, rss_peak_mb = -1;
   double anon_mb = -1, shmem_mb = -1;  // RssAnon, RssShmem at the minute's end
   long fds = -1;
   double seconds = 0, load = -1;  // its length (the last may be short); the 1-min load average
@@ -239,6 +239,7 @@ void soak(Options o) {
               o.publishers, o.width, o.height, o.rate, o.depth, o.minutes, o.domain);
   std::printf("%6s %7s %10s %8s %9s %11s %11s %10s %10s %6s %6s\n", "minute", "seconds", "received", "lost",
               "reordered", "p50 (ms)", "p99 (ms)", "RSS (MB)", "peak (MB)", "fds", "load");
+  std::printf("(RSS: the median of the minute's samples, one a second; peak: the largest)\n");
   std::fflush(stdout);
   // Wait until the first relayed frame: start-up is not part of minute 1.
   while (!g_stop) {
@@ -253,14 +254,14 @@ void soak(Options o) {
   const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.minutes * 60));
   auto minute_end = t0 + std::chrono::minutes(1);
   auto minute_start = t0;
-  // A second's samples of the RSS: a frame in flight moves it by a few MB, so one sample a
-  // minute would judge the growth by where the relay happened to be.
+  // The RSS sampled every second: frames in flight move it by a few MB, so one sample a minute
+  // would judge the growth by where the relay happened to be; a level that stays is a leak.
   auto next_sample = t0;
-  double peak_mb = -1;
+  std::vector<double> samples;
   while (!g_stop) {
     const auto now = Clock::now();
     if (now >= next_sample) {
-      peak_mb = std::max(peak_mb, proc_status_mb(container, "VmRSS:"));
+      samples.push_back(proc_status_mb(container, "VmRSS:"));
       next_sample += std::chrono::seconds(1);
     }
     if (now >= std::min(minute_end, end)) {
@@ -270,8 +271,10 @@ void soak(Options o) {
         std::swap(done, current);
       }
       done.rss_mb = proc_status_mb(container, "VmRSS:");
-      done.rss_peak_mb = std::max(peak_mb, done.rss_mb);
-      peak_mb = -1;
+      samples.push_back(done.rss_mb);
+      done.rss_peak_mb = *std::max_element(samples.begin(), samples.end());
+      done.rss_median_mb = percentile(samples, 0.5);
+      samples.clear();
       done.anon_mb = proc_status_mb(container, "RssAnon:");
       done.shmem_mb = proc_status_mb(container, "RssShmem:");
       done.fds = open_fds(container);
@@ -282,7 +285,7 @@ void soak(Options o) {
       std::printf("%6zu %7.1f %10llu %8llu %9llu %11.2f %11.2f %10.1f %10.1f %6ld %6.2f\n", minutes.size() + 1,
                   done.seconds, static_cast<unsigned long long>(done.received),
                   static_cast<unsigned long long>(done.lost), static_cast<unsigned long long>(done.reordered), p50,
-                  p99, done.rss_mb, done.rss_peak_mb, done.fds, done.load);
+                  p99, done.rss_median_mb, done.rss_peak_mb, done.fds, done.load);
       std::fflush(stdout);
       minutes.push_back(std::move(done));
       if (now >= end) break;
@@ -317,12 +320,13 @@ void soak(Options o) {
     const auto& first = minutes.front();
     const auto& last = minutes.back();
     const auto growth = [](double from, double to) { return 100.0 * (to - from) / from; };
-    const double peak_growth = growth(first.rss_peak_mb, last.rss_peak_mb);
-    std::printf("container RSS, the minute's peak: %.1f MB in minute 1 -> %.1f MB in minute %zu: %+.2f %% "
-                "(goal <= 1 %%: %s); at the minutes' ends %.1f -> %.1f MB (%+.2f %%; anon %.1f -> %.1f, "
-                "shared memory %.1f -> %.1f); open fds %ld -> %ld\n",
-                first.rss_peak_mb, last.rss_peak_mb, minutes.size(), peak_growth,
-                peak_growth <= 1.0 ? "met" : "NOT met", first.rss_mb, last.rss_mb,
+    const double median_growth = growth(first.rss_median_mb, last.rss_median_mb);
+    std::printf("container RSS, the minute's median: %.1f MB in minute 1 -> %.1f MB in minute %zu: %+.2f %% "
+                "(goal <= 1 %%: %s); peaks %.1f -> %.1f MB (%+.2f %%); last samples %.1f -> %.1f MB "
+                "(%+.2f %%; anon %.1f -> %.1f, shared memory %.1f -> %.1f); open fds %ld -> %ld\n",
+                first.rss_median_mb, last.rss_median_mb, minutes.size(), median_growth,
+                median_growth <= 1.0 ? "met" : "NOT met", first.rss_peak_mb, last.rss_peak_mb,
+                growth(first.rss_peak_mb, last.rss_peak_mb), first.rss_mb, last.rss_mb,
                 growth(first.rss_mb, last.rss_mb), first.anon_mb, last.anon_mb, first.shmem_mb, last.shmem_mb,
                 first.fds, last.fds);
   } else {
@@ -336,7 +340,7 @@ void add_bench_soak(CLI::App& root) {
       "soak",
       "Health over time: N processes publish 640x480 RGB-D at 30 Hz, RELIABLE, through a relay "
       "container; per minute: messages lost (goal 0), latency p50/p99, the container's RSS and "
-      "open fds; at the end the growth of the minute's peak RSS after minute 1 (goal <= 1 %). Not for CI");
+      "open fds; at the end the growth of the minute's median RSS after minute 1 (goal <= 1 %). Not for CI");
   static Options o;
   cmd->add_option("--minutes", o.minutes, "How long to run (after the first frame came through)")
       ->capture_default_str()->check(CLI::PositiveNumber);
