@@ -3,7 +3,7 @@
 //   --executor single|multi|isolated   (default single; rclcpp's component_container,
 //                                       component_container_mt, component_container_isolated)
 //   --threads N                        (multi: threads, default one per core)
-//   --keep-memory SECONDS              (default 1; 0 = off): every SECONDS give freed heap pages
+//   --keep-memory SECONDS              (default 5; 0 = off): every SECONDS give freed heap pages
 //                                       back and claim Fast DDS's shared-memory segments whole,
 //                                       so bursts leave the RSS flat (memory_keeper.hpp)
 // The node is named ComponentManager unless remapped (--ros-args -r __node:=my_container).
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     auto ctx = afford::runtime::Context::create(argc, argv);
     auto kind = afford::composition::ExecutorKind::Single;
     size_t threads = 0;
-    double keep_memory_s = 1.0;
+    double keep_memory_s = 5.0;
     const auto& rest = ctx->arguments().unparsed;
     for (size_t i = 0; i < rest.size(); ++i) {
       if (rest[i] == "--executor" && i + 1 < rest.size()) {
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
         keep_memory_s = seconds_option("--keep-memory", rest[++i]);
       } else if (rest[i] == "--help" || rest[i] == "-h") {
         std::cout << "usage: afford_component_container [--executor single|multi|isolated] "
-                     "[--threads N] [--keep-memory SECONDS (default 1, 0 = off)] [--ros-args ...]\n";
+                     "[--threads N] [--keep-memory SECONDS (default 5, 0 = off)] [--ros-args ...]\n";
         return 0;
       } else {
         throw std::invalid_argument("unknown argument '" + rest[i] + "' (see --help)");

@@ -1,6 +1,7 @@
 #include "afford_composition/memory_keeper.hpp"
 
 #include <malloc.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -42,15 +43,21 @@ bool parse_readable_mapping(const std::string& line, Mapping& out) {
   return out.end > out.begin;
 }
 
-// Reads one byte a page, no further than the file's end (a page past it would be SIGBUS).
+// Faults every page of the mapping in, no further than the file's end (a page past it would be
+// SIGBUS). The kernel does it (MADV_POPULATE_READ, Linux 5.14): reading the pages ourselves
+// would race, in the C++ sense, with Fast DDS's threads writing samples into our own segment.
+// Older kernels: one byte read a page.
 size_t touch_pages(const Mapping& m) {
   struct stat st {};
   if (::stat(m.path.c_str(), &st) != 0 || static_cast<uint64_t>(st.st_size) <= m.offset) return 0;
   const uint64_t in_file = static_cast<uint64_t>(st.st_size) - m.offset;
   const uintptr_t end = m.begin + std::min<uint64_t>(m.end - m.begin, in_file);
   const auto page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
-  size_t pages = 0;
-  for (uintptr_t p = m.begin; p < end; p += page, ++pages) {
+  const size_t pages = (end - m.begin + page - 1) / page;
+#ifdef MADV_POPULATE_READ
+  if (::madvise(reinterpret_cast<void*>(m.begin), end - m.begin, MADV_POPULATE_READ) == 0) return pages;
+#endif
+  for (uintptr_t p = m.begin; p < end; p += page) {
     (void)*reinterpret_cast<const volatile unsigned char*>(p);
   }
   return pages;

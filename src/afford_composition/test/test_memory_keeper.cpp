@@ -162,7 +162,7 @@ TEST(MemoryKeeper, GivesFreedHeapPagesBack) {
   EXPECT_FALSE(kept.trimmed);
   EXPECT_GE(kept.heap_free_bytes, 40 * kMiB);
   EXPECT_GT(status_kib("RssAnon:"), freed - 2 * 1024);
-  o.trim_above_bytes = MemoryKeeperOptions{}.trim_above_bytes;
+  o.trim_above_bytes = 8 * kMiB;
   const auto round = keep_memory_once(o);
   const long trimmed = status_kib("RssAnon:");
   EXPECT_TRUE(round.trimmed);

@@ -9,10 +9,9 @@
 //   every arena;
 // - Fast DDS's shared-memory segments (fixed size, mapped whole from every peer): a page counts
 //   once the process first touches it, and a burst spreads samples over pages never used before.
-//   Touching every page of each mapped segment once claims what a burst would claim, up front:
+//   Faulting every page of each mapped segment in once claims what a burst would claim, up front:
 //   the segments' size bounds it, and later bursts add nothing.
-// A thread does both every `period`, for segments of peers that join later as well; the heap is
-// trimmed only when it holds enough free to matter.
+// A thread does both every `period`, for segments of peers that join later as well.
 #pragma once
 
 #include <chrono>
@@ -25,21 +24,22 @@
 namespace afford::composition {
 
 struct MemoryKeeperOptions {
-  std::chrono::milliseconds period{1000};
+  // A trim gives back the pages of every free chunk, which the next allocations fault in again:
+  // measured (`afford bench soak`, `afford bench pipeline`), trimming every second doubled the
+  // relay's and the labeling stage's p99 latency; trimming only a heap holding 8 MiB free kept
+  // the latency but let 2 MB of the relay's heap come back and stay (+2.4 % RSS after minute 1).
+  // Every 5 s, whatever the heap holds: a burst's memory is back within 5 s, and the pages of
+  // the frames in flight are faulted in again 12 times a minute, not 60.
+  std::chrono::milliseconds period{5000};
   bool trim_heap = true;
-  // Trim only when the heap holds at least this much free (mallinfo2's fordblks): a trim gives
-  // back the pages of every free chunk, which the next allocations fault in again, so trimming
-  // a heap that holds little free only slows its owner (every second, it made the labeling
-  // stage's MAP inference 25 % slower and its p99 latency twice as long: `afford bench
-  // pipeline`). A burst of camera frames frees tens of MB.
-  size_t trim_above_bytes = 8u << 20;
+  size_t trim_above_bytes = 0;  // trim only when the heap holds this much free (mallinfo2)
   bool claim_shared_segments = true;
 };
 
 // What one round did (for tests and logs).
 struct MemoryKeeperRound {
   size_t segments = 0;        // shared-memory segments of Fast DDS mapped in this process
-  size_t pages_touched = 0;   // their pages read this round
+  size_t pages_touched = 0;   // their pages faulted in (or found there) this round
   size_t heap_free_bytes = 0;  // free in the heap before the trim
   bool trimmed = false;        // malloc_trim gave memory back
 };
@@ -48,8 +48,8 @@ struct MemoryKeeperRound {
 // and port queues, its data-sharing pools): their names begin with these in /dev/shm.
 bool is_fastdds_shared_memory(const std::string& mapped_path);
 
-// One round, on the calling thread: read one byte of every page of every Fast DDS segment
-// mapped in this process (/proc/self/maps), then trim the heap if it holds trim_above_bytes free.
+// One round, on the calling thread: fault in every page of every Fast DDS segment mapped in this
+// process (/proc/self/maps), then trim the heap if it holds trim_above_bytes free.
 MemoryKeeperRound keep_memory_once(const MemoryKeeperOptions& options);
 
 // Runs keep_memory_once every `period` on its own thread until destroyed.
