@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -46,7 +47,7 @@ bool parse_readable_mapping(const std::string& line, Mapping& out) {
 // Faults every page of the mapping in, no further than the file's end (a page past it would be
 // SIGBUS). The kernel does it (MADV_POPULATE_READ, Linux 5.14): reading the pages ourselves
 // would race, in the C++ sense, with Fast DDS's threads writing samples into our own segment.
-// Older kernels: one byte read a page.
+// Older kernels (EINVAL: the advice is unknown): one byte read a page.
 size_t touch_pages(const Mapping& m) {
   struct stat st {};
   if (::stat(m.path.c_str(), &st) != 0 || static_cast<uint64_t>(st.st_size) <= m.offset) return 0;
@@ -56,6 +57,7 @@ size_t touch_pages(const Mapping& m) {
   const size_t pages = (end - m.begin + page - 1) / page;
 #ifdef MADV_POPULATE_READ
   if (::madvise(reinterpret_cast<void*>(m.begin), end - m.begin, MADV_POPULATE_READ) == 0) return pages;
+  if (errno != EINVAL) return 0;  // e.g. the file shrank under us: reading would be SIGBUS
 #endif
   for (uintptr_t p = m.begin; p < end; p += page) {
     (void)*reinterpret_cast<const volatile unsigned char*>(p);
@@ -90,7 +92,8 @@ MemoryKeeperRound keep_memory_once(const MemoryKeeperOptions& options) {
     }
   }
   if (options.trim_heap) {
-    round.heap_free_bytes = ::mallinfo2().fordblks;
+    // mallinfo2 walks every free chunk under the arena's lock: only when asked.
+    if (options.trim_above_bytes > 0) round.heap_free_bytes = ::mallinfo2().fordblks;
     if (round.heap_free_bytes >= options.trim_above_bytes) round.trimmed = ::malloc_trim(0) == 1;
   }
   return round;

@@ -5,8 +5,8 @@
 // - the heap: the history payloads a burst needed are freed when their samples go (the
 //   DYNAMIC_RESERVE history policy, afford_runtime's qos.cpp), but glibc keeps freed pages in
 //   the process (the container even asks it to, to reuse frame buffers: M_TRIM_THRESHOLD), so
-//   the heap stays at its largest. malloc_trim(0) gives every free page back to the OS, in
-//   every arena;
+//   the heap stays at its largest. malloc_trim(0) gives every free page back to the OS (the
+//   container runs one arena: the free end of a thread's own arena is never trimmed);
 // - Fast DDS's shared-memory segments (fixed size, mapped whole from every peer): a page counts
 //   once the process first touches it, and a burst spreads samples over pages never used before.
 //   Faulting every page of each mapped segment in once claims what a burst would claim, up front:
@@ -40,7 +40,7 @@ struct MemoryKeeperOptions {
 struct MemoryKeeperRound {
   size_t segments = 0;        // shared-memory segments of Fast DDS mapped in this process
   size_t pages_touched = 0;   // their pages faulted in (or found there) this round
-  size_t heap_free_bytes = 0;  // free in the heap before the trim
+  size_t heap_free_bytes = 0;  // free in the heap before the trim (read with trim_above_bytes)
   bool trimmed = false;        // malloc_trim gave memory back
 };
 
