@@ -138,6 +138,10 @@ TEST(MemoryKeeper, ReadsAMappingNoFurtherThanItsFile) {
 }
 
 TEST(MemoryKeeper, GivesFreedHeapPagesBack) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // Their allocator replaces glibc's malloc: mallopt and malloc_trim have nothing to act on.
+  GTEST_SKIP() << "built with ASan or TSan, whose allocator replaces glibc's malloc here";
+#endif
   // As the container: large blocks stay in the heap and glibc trims nothing on its own.
   ASSERT_EQ(mallopt(M_MMAP_THRESHOLD, 16 << 20), 1);
   ASSERT_EQ(mallopt(M_TRIM_THRESHOLD, 256 << 20), 1);
