@@ -113,6 +113,9 @@ cmake_args=(
   "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$sanitizer"
 )
 
+# Reports of this run only: what an earlier run wrote was summarised by that run, and counting
+# it again would blame this code for it.
+rm -rf "$reports"
 mkdir -p "$reports"
 # The options hold while building too: gtest_discover_tests runs every test binary then.
 # new_delete_type_mismatch=0: Debian's Fast DDS 2.9 deletes its StatisticsReaderImpl and
@@ -158,7 +161,7 @@ fi
 
 test_rc=0
 if [[ $test -eq 1 && $build_rc -eq 0 ]]; then
-  # Reports of this run only (the build's test discovery wrote its own, kept if any).
+  # The build's test discovery wrote its own reports, if any: kept apart from the tests'.
   mkdir -p "$reports/build"
   find "$reports" -maxdepth 1 -type f -exec mv {} "$reports/build/" \;
   # Tests start installed binaries, scripts and the CLI: the sanitized ones.

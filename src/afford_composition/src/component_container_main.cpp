@@ -3,7 +3,7 @@
 //   --executor single|multi|isolated   (default single; rclcpp's component_container,
 //                                       component_container_mt, component_container_isolated)
 //   --threads N                        (multi: threads, default one per core)
-//   --keep-memory SECONDS              (default 5; 0 = off): every SECONDS give freed heap pages
+//   --keep-memory SECONDS              (default 5; 0 = off; else >= 0.1): every SECONDS give freed heap pages
 //                                       back and claim Fast DDS's shared-memory segments whole,
 //                                       so bursts leave the RSS flat (memory_keeper.hpp)
 // The node is named ComponentManager unless remapped (--ros-args -r __node:=my_container).
@@ -35,7 +35,9 @@ void keep_frame_buffers_in_the_heap() {
   mallopt(M_ARENA_MAX, 1);
 }
 
-// "--keep-memory 2.5": seconds >= 0, or an error naming the option and the value.
+// "--keep-memory 2.5": 0 (off) or seconds >= 0.1, or an error naming the option and the value.
+// A positive period under 0.1 s is refused: each round walks /proc/self/maps and trims the heap,
+// so such a period is a busy loop (one under 1 ms would be 0 ms: no wait at all).
 double seconds_option(const std::string& option, const std::string& value) {
   std::size_t used = 0;
   double s = -1;
@@ -43,8 +45,8 @@ double seconds_option(const std::string& option, const std::string& value) {
     s = std::stod(value, &used);
   } catch (const std::exception&) {
   }
-  if (used != value.size() || !(s >= 0))
-    throw std::invalid_argument(option + " takes seconds >= 0, not '" + value + "'");
+  if (used != value.size() || !(s == 0 || s >= 0.1))
+    throw std::invalid_argument(option + " takes 0 (off) or seconds >= 0.1, not '" + value + "'");
   return s;
 }
 
@@ -67,7 +69,7 @@ int main(int argc, char** argv) {
         keep_memory_s = seconds_option("--keep-memory", rest[++i]);
       } else if (rest[i] == "--help" || rest[i] == "-h") {
         std::cout << "usage: afford_component_container [--executor single|multi|isolated] "
-                     "[--threads N] [--keep-memory SECONDS (default 5, 0 = off)] [--ros-args ...]\n";
+                     "[--threads N] [--keep-memory SECONDS (default 5, 0 = off, else >= 0.1)] [--ros-args ...]\n";
         return 0;
       } else {
         throw std::invalid_argument("unknown argument '" + rest[i] + "' (see --help)");

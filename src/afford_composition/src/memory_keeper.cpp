@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace afford::composition {
 
@@ -99,8 +101,18 @@ MemoryKeeperRound keep_memory_once(const MemoryKeeperOptions& options) {
   return round;
 }
 
+namespace {
+// A period of 0 would make run() a busy loop of /proc walks and trims.
+MemoryKeeperOptions checked(MemoryKeeperOptions options) {
+  if (options.period <= std::chrono::milliseconds(0))
+    throw std::invalid_argument("MemoryKeeper: the period must be positive, not " +
+                                std::to_string(options.period.count()) + " ms");
+  return options;
+}
+}  // namespace
+
 MemoryKeeper::MemoryKeeper(MemoryKeeperOptions options)
-    : options_(options), thread_([this] { run(); }) {}
+    : options_(checked(options)), thread_([this] { run(); }) {}
 
 MemoryKeeper::~MemoryKeeper() {
   {

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 #include <string>
 #include <vector>
@@ -186,10 +187,18 @@ TEST(MemoryKeeper, StopsAtOnceWhenDestroyed) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
 }
 
+TEST(MemoryKeeper, RefusesAPeriodThatIsNotPositive) {
+  for (const auto period : {std::chrono::milliseconds(0), std::chrono::milliseconds(-5)}) {
+    MemoryKeeperOptions o;
+    o.period = period;
+    EXPECT_THROW(MemoryKeeper keeper(o), std::invalid_argument) << period.count() << " ms";
+  }
+}
+
 TEST(MemoryKeeper, ContainerRefusesAPeriodThatIsNotSeconds) {
-  for (const std::string bad : {"soon", "-1", "2s"}) {
+  for (const std::string bad : {"soon", "-1", "2s", "0.0004", "0.05"}) {
     const auto r = afford::testing::run_command("ROS_DOMAIN_ID=73 " AFFORD_CONTAINER_BIN " --keep-memory " + bad);
     EXPECT_EQ(r.code, 1) << r.out;
-    EXPECT_NE(r.out.find("--keep-memory takes seconds >= 0, not '" + bad + "'"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--keep-memory takes 0 (off) or seconds >= 0.1, not '" + bad + "'"), std::string::npos) << r.out;
   }
 }

@@ -22,6 +22,18 @@ namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::rtps::InstanceHandle_t;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
+// Reads a sample out of the payload Fast DDS hands to take(). A named frame of its own, and the
+// one line of tools/sanitize/tsan.supp about our code's stack: a writer and a reader of a topic
+// in one process share that payload through Fast DDS's reference count (TopicPayloadPool,
+// DYNAMIC_RESERVE histories, qos.cpp), whose atomics ThreadSanitizer does not see in Debian's
+// uninstrumented libfastrtps, so the writer's free of a payload the reader has finished with is
+// reported against this read. The sample written here is the caller's own (a new message per
+// take), so the payload is the only memory this frame shares with another thread.
+[[gnu::noinline]] bool deserialize_fastdds_shared_payload(dds::TopicDataType& type,
+                                                          SerializedPayload_t* payload, void* data) {
+  return type.deserialize(payload, data);
+}
+
 // Initial history-pool payload size for types without a bound; larger samples grow the pool.
 constexpr uint32_t kInitialUnboundedSize = 64 * 1024;
 
@@ -56,7 +68,7 @@ class SafeType : public dds::TopicDataType {
     try {
       if (payload == nullptr || payload->length < 4) {
         why = "payload shorter than the 4-byte encapsulation header";
-      } else if (inner_->deserialize(payload, data)) {
+      } else if (deserialize_fastdds_shared_payload(*inner_, payload, data)) {
         return true;
       } else {
         why = "truncated payload (Fast CDR ran out of data)";
