@@ -7,7 +7,7 @@ set -uo pipefail
 
 usage() {
   cat <<'EOF'
-usage: tools/sanitize.sh [--help] [--no-build] [--no-test] SANITIZER [PACKAGE...] [-- CTEST_ARG...]
+usage: tools/sanitize.sh [--help] [--no-build] [--no-test] [--keep-reports] SANITIZER [PACKAGE...] [-- CTEST_ARG...]
 
 SANITIZER  address | undefined | address,undefined | thread
 PACKAGE    test these packages (built with --packages-up-to: they and what they depend on).
@@ -20,6 +20,8 @@ root, <tag> = asan, ubsan, asan-ubsan or tsan. Every sanitizer report of every p
 starts is written there (one file a process), then summarised.
 
 --no-build  only run the tests of an earlier build   --no-test  only build
+--keep-reports  add to the reports folder instead of emptying it first: for a run of other
+           packages beside or after another run of the same build (the summary counts both)
 -- CTEST_ARG...  passed to ctest (colcon test --ctest-args), e.g. -- -E 'Perception\.' to leave
            out tests run on their own
 Environment: SANITIZE_JOBS (make -j of each package, default 1), SANITIZE_NICE (default 10),
@@ -30,6 +32,7 @@ EOF
 
 build=1
 test=1
+keep_reports=0
 sanitizer=""
 packages=()
 ctest_args=()
@@ -41,6 +44,7 @@ while [[ $# -gt 0 ]]; do
     -h | --help) usage; exit 0 ;;
     --no-build) build=0 ;;
     --no-test) test=0 ;;
+    --keep-reports) keep_reports=1 ;;
     -*) echo "sanitize.sh: unknown option '$arg'" >&2; usage >&2; exit 2 ;;
     *) if [[ -z "$sanitizer" ]]; then sanitizer="$arg"; else packages+=("$arg"); fi ;;
   esac
@@ -114,8 +118,8 @@ cmake_args=(
 )
 
 # Reports of this run only: what an earlier run wrote was summarised by that run, and counting
-# it again would blame this code for it.
-rm -rf "$reports"
+# it again would blame this code for it (unless told to add to them).
+[[ $keep_reports -eq 1 ]] || rm -rf "$reports"
 mkdir -p "$reports"
 # The options hold while building too: gtest_discover_tests runs every test binary then.
 # new_delete_type_mismatch=0: Debian's Fast DDS 2.9 deletes its StatisticsReaderImpl and
@@ -162,8 +166,10 @@ fi
 test_rc=0
 if [[ $test -eq 1 && $build_rc -eq 0 ]]; then
   # The build's test discovery wrote its own reports, if any: kept apart from the tests'.
-  mkdir -p "$reports/build"
-  find "$reports" -maxdepth 1 -type f -exec mv {} "$reports/build/" \;
+  if [[ $build -eq 1 ]]; then
+    mkdir -p "$reports/build"
+    find "$reports" -maxdepth 1 -type f -exec mv {} "$reports/build/" \;
+  fi
   # Tests start installed binaries, scripts and the CLI: the sanitized ones.
   # shellcheck disable=SC1091
   set +u  # colcon's setup scripts read variables that may be unset
