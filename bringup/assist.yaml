@@ -29,6 +29,11 @@ launch:
       name: assist_container
       namespace: $(var namespace)
       executor: single
+      # No MemoryKeeper here: its trims every 5 s (the container's default, for streams of camera
+      # frames) made the labeling stage fault its freed pages in again, and this pipeline carries
+      # a few kB a segment. `afford bench pipeline` (fold 1 model, subject 1, rate 10, 2026-12-18,
+      # quiet machine, alternated): labels p99 17.7 / 14.8 ms with the keeper, 9.1 / 12.0 without.
+      arguments: ["--keep-memory", "0"]
       components:
         - package: afford_components
           plugin: afford_components::FeatureSource

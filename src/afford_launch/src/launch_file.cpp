@@ -232,6 +232,13 @@ LaunchDescription load_launch_file(const std::string& path,
         if (c.executor != "single" && c.executor != "multi" && c.executor != "isolated")
           fail(path, where, "executor '" + c.executor + "': expected single, multi or isolated");
         c.respawn = n["respawn"] && n["respawn"].as<bool>();
+        if (const auto args = n["arguments"]) {
+          if (!args.IsSequence()) fail(path, where, "'arguments' must be a list of strings");
+          for (const auto& a : args) {
+            if (!a.IsScalar()) fail(path, where, "'arguments' must be a list of strings");
+            c.arguments.push_back(a.as<std::string>());
+          }
+        }
         int j = 0;
         for (const auto& comp : n["components"])
           c.components.push_back(component(comp, path, where + ".components[" + std::to_string(j++) + "]"));

@@ -163,9 +163,11 @@ void Launcher::start(int domain_id) {
     // and the processes' start-up and discovery overlap.
     for (size_t i = 0; i < d_.containers.size(); ++i) {
       const auto& c = d_.containers[i];
-      Child ch{c.name, {find_executable("afford_component_container"), "--executor", c.executor,
-                        "--ros-args", "-r", "__node:=" + c.name, "-r", "__ns:=" + c.name_space},
-               -1, c.respawn, false, static_cast<int>(i)};
+      std::vector<std::string> argv{find_executable("afford_component_container"), "--executor",
+                                    c.executor};
+      argv.insert(argv.end(), c.arguments.begin(), c.arguments.end());
+      argv.insert(argv.end(), {"--ros-args", "-r", "__node:=" + c.name, "-r", "__ns:=" + c.name_space});
+      Child ch{c.name, argv, -1, c.respawn, false, static_cast<int>(i)};
       children_.push_back(ch);
       spawn(children_.back());
     }

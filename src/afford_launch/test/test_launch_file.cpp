@@ -38,6 +38,7 @@ TEST(LaunchFile, ReadsEveryEntityKind) {
   - container:
       name: box
       executor: multi
+      arguments: [--keep-memory, 0]
       components:
         - package: afford_composition
           plugin: afford_composition::Talker
@@ -57,6 +58,7 @@ TEST(LaunchFile, ReadsEveryEntityKind) {
   const auto d = load_launch_file(f);
   ASSERT_EQ(d.containers.size(), 1u);
   EXPECT_EQ(d.containers[0].executor, "multi");
+  EXPECT_EQ(d.containers[0].arguments, (std::vector<std::string>{"--keep-memory", "0"}));
   ASSERT_EQ(d.containers[0].components.size(), 1u);
   const auto& c = d.containers[0].components[0];
   EXPECT_EQ(c.plugin, "afford_composition::Talker");
@@ -96,6 +98,11 @@ TEST(LaunchFile, MalformedFilesNameTheFileAndTheEntity) {
   EXPECT_NE(error_of(no_file).find("'nope.yaml' not found"), std::string::npos);
   const auto bad_exec = t.write("badexec.yaml", "launch:\n  - container: {name: c, executor: fast}\n");
   EXPECT_NE(error_of(bad_exec).find("executor 'fast'"), std::string::npos);
+  for (const std::string args : {"--keep-memory 0", "{keep: 0}", "[[--keep-memory, 0]]"}) {
+    const auto bad_args = t.write("badargs.yaml", "launch:\n  - container: {name: c, arguments: " + args + "}\n");
+    EXPECT_NE(error_of(bad_args).find("badargs.yaml: launch[0]: 'arguments' must be a list of strings"),
+              std::string::npos) << args << ": " << error_of(bad_args);
+  }
   const auto no_names = t.write("nonames.yaml", "launch:\n  - lifecycle_manager: {name: m}\n");
   EXPECT_NE(error_of(no_names).find("node_names"), std::string::npos);
   const auto no_cmd = t.write("nocmd.yaml", "launch:\n  - process: {name: p, cmd: []}\n");

@@ -8,6 +8,9 @@
 //         respawn: false                 # true: a container that dies is started again and
 //                                        # its components loaded again (a lifecycle manager
 //                                        # with bonds then brings them back up)
+//         arguments: [--keep-memory, "0"]   # optional: the container program's own options,
+//                                        # before its --ros-args (ROS 2 launch's `arguments`
+//                                        # of ComposableNodeContainer); see its --help
 //         components:
 //           - package: afford_composition
 //             plugin: afford_composition::Talker
@@ -58,6 +61,7 @@ struct ContainerSpec {
   std::string name, name_space = "/", executor = "single";
   std::vector<ComponentSpec> components;
   bool respawn = false;
+  std::vector<std::string> arguments;  // afford_component_container's options (--keep-memory 0)
 };
 struct ManagerSpec {
   std::string name = "lifecycle_manager", name_space = "/";
